@@ -1,0 +1,72 @@
+# Default study: the paper's seal (Tables 1-4) with a coned, wavy face whose film the Reynolds
+# solver computes per speed. SI units; speeds in rpm. Reference: README "Configuration".
+study: example
+speeds_rpm: [800, 1200, 1600]
+
+face:                          # the contact annulus between the rings (Table 1 overlap)
+  inner_radius: 0.0315         # m
+  outer_radius: 0.0375         # m
+  film_thickness: 3.43e-6      # m, h0 at the inner radius (paper, Hamrock-Dowson)
+  coning: 1.5e-4               # rad: gap opens by 0.9 um towards the outer (high-pressure) edge
+  waviness:
+    amplitude: 0.5e-6          # m
+    count: 3                   # waves per revolution
+fluid:
+  viscosity: 0.03              # Pa s
+  cavitation_pressure: 0.0     # Pa (absolute); null switches cavitation off
+pressure:
+  inner: 1.0e+5                # Pa (absolute) at r = inner_radius
+  outer: 5.0e+5                # Pa (absolute) at r = outer_radius
+contact:
+  stiffness: 4.32e+8           # N/m, Hertz contact stiffness k_c (paper Table 3)
+mesh:
+  radial: 16                   # elements across the face width
+  circumferential: 192         # elements around
+  order: 2                     # 1 or 2 (Lagrange P1 / P2)
+
+shaft:                         # simply supported shaft (Table 1); E is not in the paper
+  diameter: 0.057              # m
+  length: 1.5                  # m, between the supports
+  youngs_modulus: 2.1e+11      # Pa, steel
+  stationary_ring_position: 0.2    # m from the left support (L1)
+  rotating_ring_position: 0.35     # m from the left support (L1 + L2)
+
+dynamics:
+  duration: 5.0                # s of simulated response from rest
+  sample_rate: 20000.0         # Hz, output samples of the time histories
+  damping_ratio: 0.02          # modal damping ratio added to the film damping (0: the paper's undamped model)
+  preset: paper                # spring network: paper (the paper's reading) | seated (stationary ring held by its seat)
+  axial_film_stiffness: null   # N/m; null: k_nx3 from the film solve of each speed (paper: 6.6e+5)
+  axial_film_damping: null     # N s/m; null: c_e from the film solve of each speed (paper: 0.0)
+  parameters:                  # Table 4 (a reading of the garbled table: see README "Table 4")
+    mass_stationary_ring: 7.92     # kg, stationary ring + seat (m1)
+    mass_rotating_ring: 2.4        # kg, rotating ring + seat (m2)
+    mass_shaft: 4.34               # kg (m3)
+    inertia_rotating_ring: 0.0154  # kg m^2, polar, theta1
+    inertia_shaft: 0.0141          # kg m^2, polar, theta2
+    k_nx2: 5.6e+6                  # N/m, shaft axial to ground
+    k_nx4: 6.63e+7                 # N/m, rings to shaft, axial (reading "6.63e7" of "2 ... 6.63e7")
+    k_ex2: 3.8e+6                  # N/m, (reading "3.8e6" of "8 ... 3.8e6"); used by the seated preset
+    k_ex3: 9.2e+6                  # N/m, stationary ring to its housing, axial (seated preset)
+    k_ey2: 5.8e+8                  # N/m, stationary ring to shaft, y
+    k_ez2: 5.8e+8                  # N/m, stationary ring to shaft, z
+    k_ey3: 6.8e+8                  # N/m, stationary ring to housing, y
+    k_ez3: 6.8e+8                  # N/m, stationary ring to housing, z
+    k_ey4: 6.4e+8                  # N/m, rotating ring to shaft, y
+    k_ez4: 6.4e+8                  # N/m, rotating ring to shaft, z
+    k_ty3: 4.6e+7                  # N/m, ring to ring, tangential y
+    k_tz3: 4.6e+7                  # N/m, ring to ring, tangential z
+    k_theta1: 6.67e+8              # N m/rad, rotating ring torsion to ground
+    k_theta2: 1.08e+8              # N m/rad, shaft torsion to ground
+    k_theta12: 4.47e+8             # N m/rad, rotating ring to shaft torsion
+  loads:                       # Table 2; order = multiple of the shaft speed (0: constant from t = 0)
+    - {name: F1, dofs: [y2, z2], amplitude: 189.3, order: 1, phase: 0.0, speed_exponent: 0.0}
+    - {name: F2, dofs: [y3, z3], amplitude: 191.6, order: 1, phase: 0.0, speed_exponent: 0.0}
+    - {name: M1, dofs: [theta1], amplitude: 64.43, order: 0, phase: 0.0, speed_exponent: 0.0}
+    - {name: M2, dofs: [theta2], amplitude: 79.57, order: 0, phase: 0.0, speed_exponent: 0.0}
+  spectrum:
+    window: hann               # hann | boxcar
+    peaks: 5                   # number of spectrum peaks reported
+  campbell:                    # natural frequencies over speeds_rpm (each speed with its own film)
+    orders: [1, 2, 3]          # excitation orders (multiples of the shaft speed) drawn and checked
+    margin: 0.1                # flag a speed where |f_exc - f_n| < margin * f_n

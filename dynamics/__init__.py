@@ -1,0 +1,1 @@
+"""11-DOF ring-ring-shaft dynamics of the mechanical seal."""

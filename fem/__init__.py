@@ -1,0 +1,1 @@
+"""Reynolds film of the mechanical seal face (scikit-fem)."""

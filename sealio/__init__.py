@@ -1,0 +1,1 @@
+"""Files of the seal pipeline: config, HDF5 results, browsing."""
