@@ -1,0 +1,182 @@
+"""External loads on the 11-DOF model, declared as data.
+
+The paper's Table 2 gives four load magnitudes and never says how they vary in time. A pump's loads
+are harmonics of the shaft speed, so a load here is one harmonic of order k:
+
+- on one coordinate ``a``:         F_a(t) = A(w) cos(k w t + phase)
+- on two coordinates ``(a, b)``:   F_a(t) = A(w) cos(k w t + phase),  F_b(t) = A(w) sin(k w t + phase)
+
+that is, a force of constant magnitude A rotating in the (a, b) plane with the shaft (for w > 0 it
+turns from a towards b). Order 0 is a constant load switched on at t = 0 (a step): A cos(phase) on
+a, A sin(phase) on b. w is the signed shaft speed in rad/s; the amplitude scales with speed as
+A(w) = amplitude * (|w| / reference_speed) ** speed_exponent (exponent 2 for unbalance, 0 for a
+load independent of speed).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from dynamics.system import DOF
+
+#: rad/s: the speed at which a load has its nominal amplitude, 1200 r/min. The paper gives the
+#: Table 2 magnitudes for all its speeds (800, 1200, 1600 r/min); taking them at the middle speed
+#: keeps a speed-scaled load closest to the paper's values over that range.
+REFERENCE_SPEED = 2.0 * math.pi * 1200.0 / 60.0
+
+
+def _finite(name: str, value) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    if not math.isfinite(number):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return number
+
+
+@dataclass(frozen=True)
+class Load:
+    """One harmonic load of order `order` of the shaft speed (see the module docstring).
+
+    name: label (e.g. "F1"); dofs: one coordinate name, or two for a load rotating in that
+    plane (a list is accepted, as read from the config); amplitude: N on x, y, z and N m on a
+    theta coordinate; order: multiple of the shaft speed, >= 0 (0: constant from t = 0);
+    phase: rad; speed_exponent: 1; reference_speed: rad/s, > 0.
+    """
+
+    name: str
+    dofs: tuple[str, ...]
+    amplitude: float
+    order: float
+    phase: float = 0.0
+    speed_exponent: float = 0.0
+    reference_speed: float = REFERENCE_SPEED
+
+    def __post_init__(self):
+        if not isinstance(self.name, str) or not self.name:
+            raise ValueError(f"load name must be a non-empty string, got {self.name!r}")
+        dofs = (self.dofs,) if isinstance(self.dofs, str) else tuple(self.dofs)
+        label = f"load {self.name!r}"
+        if not 1 <= len(dofs) <= 2:
+            raise ValueError(f"{label}: dofs must name one or two coordinates, got {list(dofs)}")
+        for dof in dofs:
+            if dof not in DOF:
+                raise ValueError(f"{label}: unknown coordinate {dof!r} in dofs; known: {', '.join(DOF)}")
+        if len(dofs) == 2 and dofs[0] == dofs[1]:
+            raise ValueError(f"{label}: the two dofs of a rotating load must differ, got {list(dofs)}")
+        object.__setattr__(self, "dofs", dofs)
+        object.__setattr__(self, "amplitude", _finite(f"{label}: amplitude", self.amplitude))
+        order = _finite(f"{label}: order", self.order)
+        if order < 0:
+            raise ValueError(f"{label}: order must be >= 0, got {self.order!r}")
+        object.__setattr__(self, "order", order)
+        object.__setattr__(self, "phase", _finite(f"{label}: phase", self.phase))
+        object.__setattr__(self, "speed_exponent", _finite(f"{label}: speed_exponent", self.speed_exponent))
+        reference_speed = _finite(f"{label}: reference_speed", self.reference_speed)
+        if reference_speed <= 0:
+            raise ValueError(f"{label}: reference_speed must be > 0 rad/s, got {self.reference_speed!r}")
+        object.__setattr__(self, "reference_speed", reference_speed)
+
+    def amplitude_at(self, speed: float) -> float:
+        """Amplitude A(w) (N or N m) at the shaft speed `speed` (rad/s)."""
+        if self.speed_exponent == 0.0:
+            return self.amplitude
+        ratio = abs(speed) / self.reference_speed
+        if ratio == 0.0 and self.speed_exponent < 0:
+            raise ValueError(
+                f"load {self.name!r}: speed_exponent {self.speed_exponent} < 0 is infinite at speed 0"
+            )
+        return self.amplitude * ratio**self.speed_exponent
+
+    def angular_frequency(self, speed: float) -> float:
+        """Signed angular frequency k w (rad/s) of the load at shaft speed `speed` (rad/s)."""
+        return self.order * speed
+
+    def frequency(self, speed: float) -> float:
+        """Frequency |k w| / 2 pi (Hz) of the load at shaft speed `speed` (rad/s)."""
+        return abs(self.angular_frequency(speed)) / (2.0 * math.pi)
+
+
+def default_loads() -> tuple[Load, ...]:
+    """The paper's Table 2 loads: F1, F2 rotating once per revolution, M1, M2 start-up torques.
+
+    F1 = 189.3 N on the rotating ring (y2, z2) and F2 = 191.6 N on the shaft (y3, z3) as 1x
+    rotating loads (unbalance-like, amplitude independent of speed as in the paper);
+    M1 = 64.43 N m on theta1 and M2 = 79.57 N m on theta2, constant from t = 0.
+    """
+    return (
+        Load("F1", ("y2", "z2"), 189.3, 1),
+        Load("F2", ("y3", "z3"), 191.6, 1),
+        Load("M1", ("theta1",), 64.43, 0),
+        Load("M2", ("theta2",), 79.57, 0),
+    )
+
+
+@dataclass(frozen=True)
+class Harmonics:
+    """The loads of one speed as constant + harmonic parts on the model's coordinates.
+
+    f(t) = constant + sum_m (cosine[m] cos(frequency[m] t) + sine[m] sin(frequency[m] t))
+    for t >= 0 (zero before). frequency: distinct angular frequencies > 0 (rad/s), shape (m,);
+    constant: (dof,); cosine, sine: (m, dof); forces in N or N m.
+    """
+
+    frequency: np.ndarray
+    constant: np.ndarray
+    cosine: np.ndarray
+    sine: np.ndarray
+
+    def evaluate(self, time: np.ndarray) -> np.ndarray:
+        """The load f(t) at the times `time` (s), shape (time, dof)."""
+        time = np.asarray(time, dtype=float)
+        phase = np.multiply.outer(time, self.frequency)
+        return self.constant + np.cos(phase) @ self.cosine + np.sin(phase) @ self.sine
+
+
+def harmonics(loads, dof: tuple[str, ...], speed: float) -> Harmonics:
+    """Collect `loads` at shaft speed `speed` (rad/s) on the coordinates `dof`.
+
+    Loads of equal |k w| share one frequency; a load whose frequency is zero (order 0, or speed
+    0) is constant. ValueError if a load names a coordinate that `dof` lacks.
+    """
+    speed = _finite("speed", speed)
+    n = len(dof)
+    constant = np.zeros(n)
+    by_frequency: dict[float, tuple[np.ndarray, np.ndarray]] = {}
+    for load in loads:
+        missing = [d for d in load.dofs if d not in dof]
+        if missing:
+            raise ValueError(
+                f"load {load.name!r}: coordinate {missing[0]!r} is not in the model's dof {list(dof)}"
+            )
+        amplitude = load.amplitude_at(speed)
+        omega = load.angular_frequency(speed)
+        # A cos(w t + p) = A cos p cos|w|t - s A sin p sin|w|t, and
+        # A sin(w t + p) = A sin p cos|w|t + s A cos p sin|w|t, with s = sign(w).
+        sign = 1.0 if omega >= 0 else -1.0
+        cos_part = np.zeros(n)
+        sin_part = np.zeros(n)
+        a = dof.index(load.dofs[0])
+        cos_part[a] += amplitude * math.cos(load.phase)
+        sin_part[a] -= sign * amplitude * math.sin(load.phase)
+        if len(load.dofs) == 2:
+            b = dof.index(load.dofs[1])
+            cos_part[b] += amplitude * math.sin(load.phase)
+            sin_part[b] += sign * amplitude * math.cos(load.phase)
+        if omega == 0.0:
+            constant += cos_part
+        else:
+            cosine, sine = by_frequency.setdefault(abs(omega), (np.zeros(n), np.zeros(n)))
+            cosine += cos_part
+            sine += sin_part
+    frequency = np.array(sorted(by_frequency))
+    return Harmonics(
+        frequency=frequency,
+        constant=constant,
+        cosine=np.array([by_frequency[f][0] for f in frequency]).reshape(-1, n),
+        sine=np.array([by_frequency[f][1] for f in frequency]).reshape(-1, n),
+    )

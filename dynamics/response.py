@@ -1,0 +1,305 @@
+"""Exact time response of the linear model from rest, and its post-processing.
+
+M q'' + C q' + K q = f(t), q(0) = q'(0) = 0, where f is a sum of steps and harmonics (see
+`dynamics.loads`). Each load frequency W gets a two-state oscillator (cos W t, sin W t) and the
+steps one constant state, so that plant and load generators together form one autonomous system
+z' = A z. Its samples are z_k = Phi^k z_0 with Phi = expm(A dt): exact whatever the stiffness
+(the 20-30 kHz torsion modes need no small step), at exact resonance (the t sin W t term comes out
+of the matrix exponential by itself) and for repeated eigenvalues, without diagonalising.
+
+Rather than 1e5 Python steps, the powers Phi^j (j < B, B ~ sqrt(samples)) and the block-start
+states z_{iB} = (Phi^B)^i z_0 are formed once; then every sample z_{iB+j} = Phi^j z_{iB} comes out of a
+single matrix product.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.linalg import cho_factor, cholesky, eigh, expm, solve_triangular
+
+from dynamics.loads import Harmonics, harmonics
+from dynamics.spectrum import Spectrum, amplitude_spectrum
+from dynamics.system import LinearModel
+
+#: A mode counts as excited when its modal force is above this fraction of the largest one.
+EXCITATION_THRESHOLD = 1e-6
+
+
+def coordinate_unit(name: str) -> str:
+    """Unit of coordinate `name`: rad for the torsion angles theta*, m otherwise."""
+    return "rad" if name.startswith("theta") else "m"
+
+
+@dataclass(frozen=True)
+class ResponseSummary:
+    """The paper's figure quantities (Figs. 6-11) of one run.
+
+    Displacement maxima are over the whole run (the paper's figures start at rest), in m; NaN
+    when the model lacks the coordinates. The opening-force fluctuation amplitude is half its
+    peak-to-peak (N), over the window after `transient` (s) and over the whole run; its
+    spectrum (Fig. 11) is taken over the window after `transient`.
+    """
+
+    transient: float
+    opening_force_mean: float
+    opening_force_amplitude: float
+    opening_force_amplitude_total: float
+    max_axial_displacement_stationary_ring: float
+    max_axial_displacement_rotating_ring: float
+    max_radial_displacement_rotating_ring: float
+    max_radial_displacement_shaft: float
+    opening_force_spectrum: Spectrum
+
+
+@dataclass(frozen=True)
+class TimeResponse:
+    """Sampled response of one run; arrays are read-only.
+
+    time: (time,) s; dof: coordinate names; q: (time, dof) displacement, m or rad; velocity:
+    (time, dof) m/s or rad/s; force: (time, dof) the load that drove the run, N or N m;
+    opening_force: (time,) N; speed: shaft speed, rad/s; sample_rate: Hz; film_load: W0, N;
+    units: field name -> unit text (per-coordinate units: `coordinate_unit`).
+    """
+
+    time: np.ndarray
+    dof: tuple[str, ...]
+    q: np.ndarray
+    velocity: np.ndarray
+    force: np.ndarray
+    opening_force: np.ndarray
+    speed: float
+    sample_rate: float
+    film_load: float
+    units: dict = field(default_factory=lambda: {
+        "time": "s", "q": "m (x, y, z), rad (theta)", "velocity": "m/s (x, y, z), rad/s (theta)",
+        "force": "N (x, y, z), N m (theta)", "opening_force": "N", "speed": "rad/s",
+        "sample_rate": "Hz", "film_load": "N",
+    })
+
+    def coordinate(self, name: str) -> np.ndarray:
+        """Time history of coordinate `name` (m or rad); ValueError if unknown."""
+        if name not in self.dof:
+            raise ValueError(f"unknown coordinate {name!r}; known: {', '.join(self.dof)}")
+        return self.q[:, self.dof.index(name)]
+
+    def _largest(self, *names: str) -> float:
+        if not all(n in self.dof for n in names):
+            return math.nan
+        return float(np.sqrt(sum(self.coordinate(n) ** 2 for n in names)).max())
+
+    def summary(self, transient: float | None = None, window: str = "hann",
+                peaks: int = 5) -> ResponseSummary:
+        """The figure quantities; `transient` (s, default half the run) starts the steady window."""
+        duration = float(self.time[-1])
+        transient = duration / 2 if transient is None else transient
+        if not (isinstance(transient, (int, float)) and 0 <= transient < duration):
+            raise ValueError(f"transient must be in [0, {duration}) s, got {transient!r}")
+        steady = self.opening_force[self.time >= transient]
+        return ResponseSummary(
+            transient=float(transient),
+            opening_force_mean=float(steady.mean()),
+            opening_force_amplitude=float(np.ptp(steady) / 2),
+            opening_force_amplitude_total=float(np.ptp(self.opening_force) / 2),
+            max_axial_displacement_stationary_ring=self._largest("x1"),
+            max_axial_displacement_rotating_ring=self._largest("x2"),
+            max_radial_displacement_rotating_ring=self._largest("y2", "z2"),
+            max_radial_displacement_shaft=self._largest("y3", "z3"),
+            opening_force_spectrum=amplitude_spectrum(steady, self.sample_rate, window=window, peaks=peaks),
+        )
+
+    def to_table(self) -> dict[str, np.ndarray]:
+        """Columns for a table or a DataFrame: time (s), each coordinate (m or rad), opening_force (N)."""
+        return {"time": self.time, **{n: self.q[:, i] for i, n in enumerate(self.dof)},
+                "opening_force": self.opening_force}
+
+    def plot(self, coordinates=None):
+        """Time histories of `coordinates` (default all) in um or urad, and the opening force.
+
+        Returns a matplotlib Figure (not shown, not saved: the caller decides).
+        """
+        from matplotlib.figure import Figure
+
+        names = list(self.dof if coordinates is None else coordinates)
+        for name in names:
+            self.coordinate(name)
+        figure = Figure(figsize=(8, 1.6 * (len(names) + 1)), layout="constrained")
+        axes = figure.subplots(len(names) + 1, 1, sharex=True, squeeze=False)[:, 0]
+        for ax, name in zip(axes, names):
+            ax.plot(self.time, self.coordinate(name) * 1e6, lw=0.6)
+            ax.set_ylabel(f"{name} [{'urad' if coordinate_unit(name) == 'rad' else 'um'}]")
+        axes[-1].plot(self.time, self.opening_force, lw=0.6, color="C3")
+        axes[-1].set_ylabel("opening force [N]")
+        axes[-1].set_xlabel("time [s]")
+        figure.suptitle(f"response at {self.speed * 30 / math.pi:.0f} r/min")
+        return figure
+
+
+def simulate(model: LinearModel, loads, speed: float, duration: float, sample_rate: float,
+             film_load: float = 0.0) -> TimeResponse:
+    """Exact response of `model` from rest to `loads` at shaft speed `speed` (rad/s).
+
+    duration: s, > 0; sample_rate: Hz, >= 2 x the highest load frequency; film_load: W0, the
+    steady opening force (N). Samples at t = 0, 1/sample_rate, ... up to `duration`. The opening
+    force is W0 - k dh - c d(dh)/dt with dh = x2 - x1 (a coordinate absent from the model is a
+    rigid, fixed part: 0), k = model.film_stiffness, c = model.film_damping. Warns when modes
+    excited by the loads lie above the Nyquist frequency (their oscillation then aliases in the
+    samples, which remain exact values); RuntimeError if the response is not finite (an
+    unstable model).
+    """
+    speed = _positive_or_any("speed", speed, positive=False)
+    duration = _positive_or_any("duration", duration)
+    sample_rate = _positive_or_any("sample_rate", sample_rate)
+    film_load = _positive_or_any("film_load", film_load, positive=False)
+    loads = tuple(loads)
+    n = _check_model(model)
+    load = harmonics(loads, model.dof, speed)
+    highest = max((l.frequency(speed) for l in loads), default=0.0)
+    if sample_rate < 2 * highest:
+        raise ValueError(f"sample_rate {sample_rate} Hz is below twice the highest load frequency "
+                         f"{highest:.6g} Hz")
+    steps = math.floor(duration * sample_rate * (1 + 1e-12))
+    if steps < 1:
+        raise ValueError(f"duration {duration} s is shorter than one sample period 1/{sample_rate} s")
+
+    # Mass-normalised coordinates u = L^T q (M = L L^T) and velocity scaled by the fastest rate s,
+    # so that every block of A is of order s: the matrix exponential is then accurate to
+    # round-off for the slow modes as well as the stiff ones.
+    lower = cholesky(model.M, lower=True)
+    stiffness = _congruence(lower, model.K)
+    damping = _congruence(lower, model.C)
+    rate = max(math.sqrt(np.linalg.norm(stiffness, 2)), np.linalg.norm(damping, 2)) or 1.0
+    generators = _generators(load)
+    forcing = solve_triangular(lower, _forcing_columns(load), lower=True) / rate
+    g = generators.shape[0]
+    A = np.zeros((2 * n + g, 2 * n + g))
+    A[:n, n:2 * n] = rate * np.eye(n)
+    A[n:2 * n, :n] = -stiffness / rate
+    A[n:2 * n, n:2 * n] = -damping
+    A[n:2 * n, 2 * n:] = forcing
+    A[2 * n:, 2 * n:] = generators
+    z0 = np.concatenate([np.zeros(2 * n), _generator_start(load)])
+
+    # Back from (u, u'/s) to (q, q').
+    back = np.zeros((2 * n, 2 * n + g))
+    back[:n, :n] = solve_triangular(lower.T, np.eye(n), lower=False)
+    back[n:, n:2 * n] = rate * back[:n, :n]
+    states = _sample_powers(expm(A / sample_rate), z0, steps + 1, back)
+    if not np.all(np.isfinite(states)):
+        raise RuntimeError("the response is not finite: the model is unstable (check the signs of K and C)")
+
+    _warn_above_nyquist(lower, stiffness, load, sample_rate)
+    time = np.arange(steps + 1) / sample_rate
+    q, velocity = states[:, :n], states[:, n:]
+    opening_force = (film_load - model.film_stiffness * _gap(model.dof, q)
+                     - model.film_damping * _gap(model.dof, velocity))
+    arrays = [time, q, velocity, load.evaluate(time), opening_force]
+    for array in arrays:
+        array.flags.writeable = False
+    return TimeResponse(time=arrays[0], dof=tuple(model.dof), q=arrays[1], velocity=arrays[2],
+                        force=arrays[3], opening_force=arrays[4], speed=speed,
+                        sample_rate=sample_rate, film_load=film_load)
+
+
+def _positive_or_any(name: str, value, positive: bool = True) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    if not math.isfinite(number) or (positive and number <= 0):
+        raise ValueError(f"{name} must be {'a finite number > 0' if positive else 'finite'}, got {value!r}")
+    return number
+
+
+def _check_model(model: LinearModel) -> int:
+    n = len(model.dof)
+    for name in ("M", "C", "K"):
+        matrix = np.asarray(getattr(model, name))
+        if matrix.shape != (n, n):
+            raise ValueError(f"model.{name} must be {n}x{n} for {n} coordinates, got shape {matrix.shape}")
+        if not np.all(np.isfinite(matrix)):
+            raise ValueError(f"model.{name} must be finite")
+    for name in ("film_stiffness", "film_damping"):
+        _positive_or_any(f"model.{name}", getattr(model, name), positive=False)
+    if not np.allclose(model.M, model.M.T, rtol=1e-12, atol=0):
+        raise ValueError("model.M must be symmetric")
+    try:
+        cho_factor(model.M)
+    except np.linalg.LinAlgError:
+        raise ValueError("model.M must be positive definite") from None
+    return n
+
+
+def _congruence(lower: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """L^-1 X L^-T."""
+    half = solve_triangular(lower, matrix, lower=True)
+    return solve_triangular(lower, half.T, lower=True).T
+
+
+def _generators(load: Harmonics) -> np.ndarray:
+    """Generator block: one constant state, then (cos W t, sin W t) pairs: c' = -W s, s' = W c."""
+    m = load.frequency.size
+    block = np.zeros((1 + 2 * m, 1 + 2 * m))
+    for i, omega in enumerate(load.frequency):
+        block[1 + 2 * i, 2 + 2 * i] = -omega
+        block[2 + 2 * i, 1 + 2 * i] = omega
+    return block
+
+
+def _generator_start(load: Harmonics) -> np.ndarray:
+    """Generator states at t = 0: 1, then cos 0 = 1, sin 0 = 0 per frequency."""
+    return np.concatenate([[1.0], np.tile([1.0, 0.0], load.frequency.size)])
+
+
+def _forcing_columns(load: Harmonics) -> np.ndarray:
+    """f = G g for the generator states g: columns constant, then cosine, sine per frequency."""
+    columns = [load.constant]
+    for cosine, sine in zip(load.cosine, load.sine):
+        columns += [cosine, sine]
+    return np.column_stack(columns)
+
+
+def _sample_powers(step: np.ndarray, z0: np.ndarray, samples: int, back: np.ndarray) -> np.ndarray:
+    """back @ step^k @ z0 for k = 0 .. samples-1, shape (samples, rows of back)."""
+    block = max(1, math.isqrt(samples - 1) + 1)
+    powers = np.empty((block,) + step.shape)
+    powers[0] = np.eye(step.shape[0])
+    for j in range(1, block):
+        powers[j] = powers[j - 1] @ step
+    stride = powers[-1] @ step
+    starts = np.empty((-(-samples // block), z0.size))
+    starts[0] = z0
+    for i in range(1, starts.shape[0]):
+        starts[i] = stride @ starts[i - 1]
+    rows = np.einsum("ra,jab->jrb", back, powers)
+    states = np.tensordot(starts, rows, axes=([1], [2]))
+    return states.reshape(-1, back.shape[0])[:samples]
+
+
+def _gap(dof: tuple[str, ...], values: np.ndarray) -> np.ndarray:
+    """x2 - x1 of `values` (..., dof); an absent coordinate counts as 0."""
+    gap = np.zeros(values.shape[0])
+    if "x2" in dof:
+        gap += values[:, dof.index("x2")]
+    if "x1" in dof:
+        gap -= values[:, dof.index("x1")]
+    return gap
+
+
+def _warn_above_nyquist(lower: np.ndarray, stiffness: np.ndarray, load: Harmonics,
+                        sample_rate: float) -> None:
+    eigenvalues, shapes = eigh(stiffness)
+    frequency = np.sqrt(np.clip(eigenvalues, 0, None)) / (2 * math.pi)
+    modal_force = np.abs(shapes.T @ solve_triangular(lower, _forcing_columns(load), lower=True)).max(axis=1)
+    excited = modal_force > EXCITATION_THRESHOLD * max(modal_force.max(), np.finfo(float).tiny)
+    above = frequency[excited & (frequency > sample_rate / 2)]
+    if above.size:
+        listed = ", ".join(f"{f:.1f}" for f in above)
+        warnings.warn(
+            f"modes at {listed} Hz are excited by the loads but lie above the Nyquist frequency "
+            f"{sample_rate / 2:.1f} Hz of sample_rate {sample_rate:.1f} Hz: the samples are exact "
+            f"but these oscillations alias; use sample_rate > {2 * above.max():.0f} Hz to resolve them",
+            stacklevel=3)
