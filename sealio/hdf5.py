@@ -1,0 +1,184 @@
+"""HDF5 building blocks of every result file: atomic writing, self-describing arrays, provenance.
+
+Every dataset carries ``units`` ("1" for dimensionless, "-" for labels) and ``description``;
+every dimension is an HDF5 dimension scale in the same group, named after the dimension, so that
+``xarray.open_dataset(path, group=..., engine="h5netcdf")`` shows named dimensions with
+coordinates. A dimension without natural coordinate values (a node, a mode) gets an index scale.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import datetime
+import importlib.metadata
+import json
+import os
+import subprocess
+import uuid
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+#: Arrays with more elements than this are chunked and compressed (gzip after byte shuffling).
+COMPRESS_ABOVE = 10_000
+
+_REPOSITORY = Path(__file__).resolve().parents[1]
+
+
+@contextlib.contextmanager
+def atomic_h5(path):
+    """Open a new HDF5 file that appears at `path` only once it is complete.
+
+    Writes a temporary file in the same folder (so that the final rename stays on one file
+    system), flushes it to disk and renames it over `path` on success. On any exception the
+    temporary file is removed and an existing file at `path` is left untouched.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    temporary = path.with_name(f".{path.name}.{uuid.uuid4().hex}.tmp")
+    try:
+        with h5py.File(temporary, "x") as h5file:
+            yield h5file
+        with open(temporary, "rb+") as stream:
+            os.fsync(stream.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        temporary.unlink(missing_ok=True)
+        raise
+
+
+def _storable(name: str, data) -> np.ndarray:
+    array = np.asarray(data)
+    if array.dtype.kind in "US" or (array.dtype.kind == "O" and all(isinstance(v, str) for v in array.flat)):
+        return np.array(array.tolist(), dtype=h5py.string_dtype())
+    if array.dtype.kind == "b":
+        # netCDF (and so xarray's h5netcdf engine) has no boolean type
+        return array.astype(np.uint8)
+    if array.dtype.kind not in "iuf":
+        raise ValueError(f"{name}: cannot store data of dtype {array.dtype} (numbers, bools or strings only)")
+    return array
+
+
+def _create(group: h5py.Group, name: str, data, units: str, description: str) -> h5py.Dataset:
+    for label, text in (("units", units), ("description", description)):
+        if not isinstance(text, str) or not text:
+            raise ValueError(f"{name}: {label} must be a non-empty string, got {text!r}")
+    array = _storable(name, data)
+    options = {}
+    if array.size > COMPRESS_ABOVE:
+        options = {"chunks": True, "compression": "gzip", "shuffle": True}
+    dataset = group.create_dataset(name, data=array, **options)
+    dataset.attrs["units"] = units
+    dataset.attrs["description"] = description
+    return dataset
+
+
+def write_scale(group: h5py.Group, name: str, values, units: str, description: str) -> h5py.Dataset:
+    """The coordinate of dimension `name` in `group`: a 1-D dimension scale holding `values`."""
+    values = np.asarray(values)
+    if values.ndim != 1:
+        raise ValueError(f"{name}: a dimension scale must be 1-D, got shape {values.shape}")
+    dataset = _create(group, name, values, units, description)
+    dataset.make_scale(name)
+    return dataset
+
+
+def write_array(group: h5py.Group, name: str, data, units: str, description: str, dims=()) -> h5py.Dataset:
+    """Dataset `name` in `group` with `units`, `description` and one named dimension per axis.
+
+    dims: dimension names, one per axis of `data` (none for a scalar, stored 0-d). Each is the
+    scale of that name in `group` (`write_scale`); where there is none yet, an index scale
+    0, 1, ... is created. A scale whose length differs from the axis is a ValueError.
+    """
+    shape = np.shape(data)
+    dims = tuple(dims)
+    if len(dims) != len(shape):
+        raise ValueError(f"{name}: dims {dims} name {len(dims)} axes, but the data has shape {shape}")
+    if name in dims:
+        raise ValueError(f"{name}: a coordinate of its own dimension is written with write_scale")
+    scales = []
+    for dim, length in zip(dims, shape):
+        scale = group.get(dim)
+        if scale is None:
+            scale = write_scale(group, dim, np.arange(length), "1", f"index along {dim}")
+        if scale.shape != (length,):
+            raise ValueError(
+                f"{name}: dimension {dim!r} has {scale.shape[0]} values in {group.name}, the data {length}"
+            )
+        scales.append(scale)
+    dataset = _create(group, name, data, units, description)
+    for axis, scale in enumerate(scales):
+        dataset.dims[axis].attach_scale(scale)
+    return dataset
+
+
+def read_dataset(dataset: h5py.Dataset):
+    """A dataset's values: a float/int/str for 0-d data, else a numpy array (str arrays decoded)."""
+    if h5py.check_string_dtype(dataset.dtype) is not None:
+        values = dataset.asstr()[()]
+        return values if isinstance(values, str) else np.asarray(values, dtype=str)
+    values = dataset[()]
+    return values.item() if dataset.ndim == 0 else values
+
+
+def read_group(group: h5py.Group) -> dict:
+    """The datasets and subgroups of `group` as a nested dict (external links are not followed)."""
+    content = {}
+    for name in group:
+        if isinstance(group.get(name, getlink=True), h5py.ExternalLink):
+            continue
+        item = group[name]
+        content[name] = read_group(item) if isinstance(item, h5py.Group) else read_dataset(item)
+    return content
+
+
+def git_revision() -> str:
+    """HEAD commit of the source tree the package runs from, or "unknown" outside a checkout."""
+    if not (_REPOSITORY / ".git").exists():
+        return "unknown"
+    try:
+        done = subprocess.run(
+            ["git", "-C", str(_REPOSITORY), "rev-parse", "HEAD"],
+            capture_output=True, text=True, timeout=10, check=True,
+        )
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return done.stdout.strip() or "unknown"
+
+
+def _jsonable(value):
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    raise TypeError(f"provenance: {type(value).__name__} {value!r} is not JSON serialisable")
+
+
+def provenance(params: dict) -> dict:
+    """Root attributes recording what produced a file.
+
+    sealdyn_version (installed package), git_revision (HEAD of the source checkout or "unknown"),
+    config (the config values used, as JSON with sorted keys), created_utc (ISO 8601).
+    """
+    if not isinstance(params, dict):
+        raise ValueError(f"params must be a dict of the config values used, got {type(params).__name__}")
+    try:
+        version = importlib.metadata.version("sealdyn")
+    except importlib.metadata.PackageNotFoundError:
+        version = "unknown"
+    return {
+        "sealdyn_version": version,
+        "git_revision": git_revision(),
+        "config": json.dumps(params, sort_keys=True, default=_jsonable),
+        "created_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+    }
+
+
+def read_provenance(h5file: h5py.File) -> dict:
+    """The provenance attributes of a file, with `config` parsed back from JSON."""
+    attributes = {key: (value.decode() if isinstance(value, bytes) else str(value))
+                  for key, value in h5file.attrs.items()}
+    if "config" in attributes:
+        attributes["config"] = json.loads(attributes["config"])
+    return attributes

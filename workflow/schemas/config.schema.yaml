@@ -1,0 +1,184 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: sealdyn study configuration
+description: >
+  One study of the mechanical face seal: the film face, fluid and pressures (film jobs), the shaft
+  and the 11-DOF model (dynamics jobs), the speeds (one film and one dynamics job each). SI units;
+  speeds in rpm. Validated by sealio.config.validate_config, which first turns YAML-1.1 text such
+  as "1e-6" into numbers wherever a number is wanted, fills the defaults below, then checks the
+  physics (radius order, a gap that stays open, sample rate, load coordinates, ...).
+type: object
+additionalProperties: false
+required: [speeds_rpm, face, fluid, pressure]
+
+$defs:
+  positive:
+    type: number
+    exclusiveMinimum: 0
+  non_negative:
+    type: number
+    minimum: 0
+  load:
+    type: object
+    description: >
+      A load on one coordinate, or rotating in the plane of two coordinates (y-z). Amplitude in N
+      (N m on theta1/theta2), scaled by (speed / reference speed)^speed_exponent; order = multiple
+      of the shaft speed, 0 = constant from t = 0.
+    additionalProperties: false
+    required: [name, dofs, amplitude, order]
+    properties:
+      name: {type: string, minLength: 1}
+      dofs:
+        type: array
+        minItems: 1
+        maxItems: 2
+        items: {type: string}
+      amplitude: {type: number}
+      order: {$ref: "#/$defs/non_negative"}
+      phase: {type: number, default: 0.0, description: rad}
+      speed_exponent: {type: number, default: 0.0}
+      reference_speed_rpm:
+        $ref: "#/$defs/positive"
+        description: rpm at which the amplitude is as given (only matters with a speed_exponent)
+
+properties:
+  study:
+    type: string
+    description: results go to results/<study>/; letters, digits, '.', '_', '-'
+    pattern: "^[A-Za-z0-9][A-Za-z0-9._-]*$"
+    maxLength: 100
+    default: example
+  speeds_rpm:
+    type: array
+    description: shaft speeds in rpm, one film and one dynamics job each
+    minItems: 1
+    uniqueItems: true
+    items: {$ref: "#/$defs/positive"}
+
+  face:
+    type: object
+    description: the contact annulus, h = h0 + coning*(r - r_i) + amplitude*cos(count*theta)
+    additionalProperties: false
+    required: [inner_radius, outer_radius, film_thickness]
+    properties:
+      inner_radius: {$ref: "#/$defs/positive", description: m}
+      outer_radius: {$ref: "#/$defs/positive", description: m}
+      film_thickness: {$ref: "#/$defs/positive", description: "m, h0 at the inner radius"}
+      coning: {type: number, default: 0.0, description: "rad, radial slope of the gap"}
+      waviness:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          amplitude: {type: number, default: 0.0, description: m}
+          count: {type: integer, minimum: 0, default: 0, description: waves per revolution}
+  fluid:
+    type: object
+    additionalProperties: false
+    required: [viscosity]
+    properties:
+      viscosity: {$ref: "#/$defs/positive", description: Pa s}
+      cavitation_pressure:
+        type: [number, "null"]
+        minimum: 0
+        default: 0.0
+        description: Pa (absolute); null switches cavitation off
+  pressure:
+    type: object
+    additionalProperties: false
+    required: [inner, outer]
+    properties:
+      inner: {$ref: "#/$defs/non_negative", description: "Pa (absolute) at r = inner_radius"}
+      outer: {$ref: "#/$defs/non_negative", description: "Pa (absolute) at r = outer_radius"}
+  contact:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      stiffness:
+        $ref: "#/$defs/positive"
+        default: 4.32e+8
+        description: "N/m, k_c in k_nx3 = (1/k_e + 1/k_c)^-1"
+  mesh:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      radial: {type: integer, minimum: 1, default: 16, description: elements across the face width}
+      circumferential: {type: integer, minimum: 3, default: 192, description: elements around}
+      order: {type: integer, enum: [1, 2], default: 2, description: "Lagrange P1 / P2"}
+      file:
+        type: string
+        minLength: 1
+        description: optional external triangle mesh of the annulus (any meshio format), used instead of radial/circumferential
+
+  shaft:
+    type: object
+    description: simply supported shaft; ring positions measured from the left support
+    additionalProperties: false
+    default: {}
+    properties:
+      diameter: {$ref: "#/$defs/positive", default: 0.057, description: m}
+      length: {$ref: "#/$defs/positive", default: 1.5, description: "m, between the supports"}
+      youngs_modulus: {$ref: "#/$defs/positive", default: 2.1e+11, description: Pa}
+      stationary_ring_position: {$ref: "#/$defs/positive", default: 0.2, description: m}
+      rotating_ring_position: {$ref: "#/$defs/positive", default: 0.35, description: m}
+
+  dynamics:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      duration: {$ref: "#/$defs/positive", default: 5.0, description: "s of simulated response from rest"}
+      sample_rate: {$ref: "#/$defs/positive", default: 20000.0, description: "Hz, output samples"}
+      damping_ratio:
+        type: number
+        minimum: 0
+        exclusiveMaximum: 1
+        default: 0.0
+        description: modal damping ratio added to the film damping (0 = the paper's undamped model)
+      preset: {enum: [paper, seated], default: paper, description: spring network}
+      axial_film_stiffness:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+        description: "N/m; null: k_nx3 from the film solve of each speed"
+      axial_film_damping:
+        type: [number, "null"]
+        minimum: 0
+        default: null
+        description: "N s/m; null: c_e from the film solve of each speed"
+      parameters:
+        type: object
+        description: >
+          dynamics.SealParameters fields (masses kg, inertias kg m^2, stiffnesses N/m or N m/rad);
+          unset fields keep the package defaults, unknown names are rejected by SealParameters
+        default: {}
+        additionalProperties: {type: number}
+      loads:
+        type: array
+        description: "loads of the time response; default: dynamics.default_loads() (paper Table 2)"
+        items: {$ref: "#/$defs/load"}
+      spectrum:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          window: {enum: [hann, boxcar], default: hann}
+          peaks: {type: integer, minimum: 1, default: 5, description: number of spectrum peaks reported}
+      campbell:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          orders:
+            type: array
+            minItems: 1
+            items: {$ref: "#/$defs/positive"}
+            default: [1, 2, 3]
+            description: excitation orders (multiples of the shaft speed)
+          margin:
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+            default: 0.1
+            description: "flag a speed where |f_exc - f_n| < margin * f_n"
