@@ -187,7 +187,8 @@ def simulate(model: LinearModel, loads, speed: float, duration: float, sample_ra
     back = np.zeros((2 * n, 2 * n + g))
     back[:n, :n] = solve_triangular(lower.T, np.eye(n), lower=False)
     back[n:, n:2 * n] = rate * back[:n, :n]
-    states = _sample_powers(expm(A / sample_rate), z0, steps + 1, back)
+    with np.errstate(over="ignore", invalid="ignore"):  # an unstable model: reported just below
+        states = _sample_powers(expm(A / sample_rate), z0, steps + 1, back)
     if not np.all(np.isfinite(states)):
         raise RuntimeError("the response is not finite: the model is unstable (check the signs of K and C)")
 

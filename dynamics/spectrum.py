@@ -44,7 +44,7 @@ def amplitude_spectrum(signal, sample_rate: float, window: str = "hann", remove_
 
     remove_mean: subtract the mean first (a large constant, such as the mean opening force, would
     otherwise leak into the low bins). A peak is a local maximum of the amplitude whose
-    prominence is at least `prominence` times the largest amplitude; the default 0.05 rejects the
+    prominence is at least `prominence` times the highest such maximum; the default 0.05 rejects the
     side lobes of the Hann window (at most 0.027 of their main lobe). The `peaks` largest such
     peaks are returned (fewer if there are fewer), with the refined frequency and amplitude.
     """
@@ -75,9 +75,9 @@ def amplitude_spectrum(signal, sample_rate: float, window: str = "hann", remove_
     frequency = np.fft.rfftfreq(values.size, d=1.0 / sample_rate)
 
     peak_frequency, peak_amplitude = np.empty(0), np.empty(0)
-    largest = amplitude.max()
-    if peaks and largest > 0:
-        found, _ = find_peaks(amplitude, prominence=prominence * largest)
+    found, properties = find_peaks(amplitude, prominence=0.0)
+    if peaks and found.size:
+        found = found[properties["prominences"] >= prominence * amplitude[found].max()]
         found = found[np.argsort(amplitude[found])[::-1][:peaks]]
         refined = [_refine(windowed, sample_rate, frequency[k], frequency[1]) for k in found]
         peak_frequency = np.array([f for f, _ in refined])
