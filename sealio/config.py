@@ -1,0 +1,176 @@
+"""Reading and validating the study config: YAML-1.1 numbers, JSON schema (with defaults), physics.
+
+Use from Python or a notebook::
+
+    cfg = load_config("config/config.yaml")
+    face, fluid, pressures, mesh, contact_stiffness = film_inputs(cfg)
+
+and at the top of the Snakefile, before any rule (the config keys are replaced in place, so that
+the scripts see the validated values too)::
+
+    config.update(validate_config(config, "workflow/schemas/config.schema.yaml"))
+
+Every problem raises a ConfigError (a ValueError) naming the key path and the value, so that a
+bad config stops the run before any job starts.
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from sealio.checks import check_finite, check_mesh_file, check_sample_rate
+from sealio.errors import YAML_NUMBER_HINT, ConfigError, key_path
+from sealio.inputs import (  # noqa: F401  (the config API: build what a validated config describes)
+    DynamicsInputs,
+    FilmInputs,
+    FilmOverrides,
+    dynamics_inputs,
+    dynamics_params,
+    film_inputs,
+    film_params,
+    mesh_file,
+    shaft_inputs,
+    shaft_params,
+    speed_label,
+    speed_rad_s,
+    study_params,
+)
+
+#: The schema in the source tree (the package is installed editable from it).
+DEFAULT_SCHEMA = Path(__file__).resolve().parents[1] / "workflow" / "schemas" / "config.schema.yaml"
+
+
+def load_schema(path=DEFAULT_SCHEMA) -> dict:
+    """The JSON schema (written in YAML) at `path`."""
+    with open(path, encoding="utf-8") as stream:
+        return yaml.safe_load(stream)
+
+
+def coerce_numbers(cfg: dict, schema: dict | None = None) -> dict:
+    """A copy of `cfg` with number-like text turned into numbers where `schema` wants a number.
+
+    Strings that parse as floats become floats where the schema's type is number; where it is
+    integer they become ints when integral (as do integral floats). Text elsewhere (the study
+    name, load names, dofs, the window, the preset) is left alone, and so is text that does not
+    parse: the schema then rejects it with a hint. `schema` defaults to DEFAULT_SCHEMA.
+    """
+    schema = load_schema() if schema is None else schema
+    return _coerce(copy.deepcopy(cfg), schema, schema.get("$defs", {}))
+
+
+def _resolve(subschema: dict, defs: dict) -> dict:
+    ref = subschema.get("$ref")
+    if ref is None:
+        return subschema
+    prefix = "#/$defs/"
+    if not ref.startswith(prefix):
+        raise ValueError(f"schema $ref {ref!r} is not a local {prefix}... reference")
+    siblings = {key: value for key, value in subschema.items() if key != "$ref"}
+    return {**_resolve(defs[ref[len(prefix):]], defs), **siblings}
+
+
+def _coerce(value, subschema, defs):
+    if not isinstance(subschema, dict):
+        return value
+    subschema = _resolve(subschema, defs)
+    if isinstance(value, dict):
+        properties = subschema.get("properties", {})
+        extra = subschema.get("additionalProperties")
+        return {key: _coerce(item, properties.get(key, extra), defs) for key, item in value.items()}
+    if isinstance(value, list):
+        return [_coerce(item, subschema.get("items"), defs) for item in value]
+    wanted = subschema.get("type", ())
+    wanted = {wanted} if isinstance(wanted, str) else set(wanted)
+    if isinstance(value, str) and wanted & {"number", "integer"}:
+        try:
+            value = float(value.strip())
+        except ValueError:
+            return value
+    if isinstance(value, float) and "integer" in wanted and "number" not in wanted and value.is_integer():
+        return int(value)
+    return value
+
+
+def _with_defaults(validator_class):
+    """A validator class that fills the schema's defaults as it validates (jsonschema FAQ)."""
+    validate_properties = validator_class.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for name, subschema in properties.items():
+                if "default" in subschema and name not in instance:
+                    # a copy: the filled instance must never share objects with the schema
+                    instance[name] = copy.deepcopy(subschema["default"])
+        yield from validate_properties(validator, properties, instance, schema)
+
+    return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
+
+
+_Validator = _with_defaults(jsonschema.Draft202012Validator)
+
+
+def apply_schema(cfg: dict, schema: dict) -> dict:
+    """A copy of `cfg` with the schema's defaults filled; ConfigError at the first violation."""
+    filled = copy.deepcopy(cfg)
+    error = jsonschema.exceptions.best_match(_Validator(schema).iter_errors(filled))
+    if error is not None:
+        raise _config_error(error) from None
+    return filled
+
+
+def _config_error(error: jsonschema.ValidationError) -> ConfigError:
+    path = tuple(error.absolute_path)
+    if error.validator == "required":
+        missing = next(name for name in error.validator_value if name not in error.instance)
+        return ConfigError(key_path((*path, missing)), None, "is required but missing")
+    if error.validator == "additionalProperties" and error.validator_value is False:
+        known = error.schema.get("properties", {})
+        extra = next(name for name in error.instance if name not in known)
+        return ConfigError(
+            key_path((*path, extra)),
+            error.instance[extra],
+            f"unknown key; known here: {', '.join(known)}",
+        )
+    wanted = error.validator_value if error.validator == "type" else ()
+    wanted = {wanted} if isinstance(wanted, str) else set(wanted)
+    hint = YAML_NUMBER_HINT if isinstance(error.instance, str) and wanted & {"number", "integer"} else None
+    return ConfigError(key_path(path), error.instance, error.message, hint)
+
+
+def validate_config(cfg: dict, schema_path=DEFAULT_SCHEMA) -> dict:
+    """The validated config: numbers coerced, defaults filled, schema and physics checked.
+
+    Order: YAML-1.1 text to numbers (`coerce_numbers`); every number finite; the JSON schema at
+    `schema_path` with its defaults; `mesh.file` exists; the `fem`/`dynamics` dataclasses accept
+    the values (radius order, a gap open over the whole face, ...); the sample rate resolves the
+    fastest load at the highest speed.
+    Returns a new plain dict (the input is not modified); raises ConfigError.
+    """
+    if not isinstance(cfg, dict):
+        raise ConfigError("<config>", cfg, "a config must be a mapping of keys to values")
+    schema = load_schema(schema_path)
+    cfg = coerce_numbers(cfg, schema)
+    # before the schema: its bounds let NaN through, and its message for one would be obscure
+    check_finite(cfg)
+    cfg = apply_schema(cfg, schema)
+    check_mesh_file(cfg)
+    film_inputs(cfg)
+    shaft_inputs(cfg)
+    check_sample_rate(cfg, dynamics_inputs(cfg).loads)
+    return cfg
+
+
+def load_config(source, schema_path=DEFAULT_SCHEMA) -> dict:
+    """Read (a YAML path, with PyYAML's YAML 1.1 as Snakemake does) or take (a dict) a config,
+    and return it validated (`validate_config`)."""
+    if isinstance(source, dict):
+        return validate_config(source, schema_path)
+    path = Path(source)
+    if not path.is_file():
+        raise ConfigError("<config file>", str(path), "no such file")
+    with open(path, encoding="utf-8") as stream:
+        return validate_config(yaml.safe_load(stream), schema_path)

@@ -1,0 +1,302 @@
+"""sealio.config: YAML-1.1 numbers, schema with defaults, physics checks, builders, param subsets."""
+
+import copy
+import math
+from pathlib import Path
+
+import pytest
+import yaml
+
+from dynamics import default_loads
+from sealio.config import (
+    ConfigError,
+    coerce_numbers,
+    dynamics_inputs,
+    dynamics_params,
+    film_inputs,
+    film_params,
+    load_config,
+    mesh_file,
+    shaft_inputs,
+    shaft_params,
+    speed_label,
+    speed_rad_s,
+    study_params,
+    validate_config,
+)
+
+DEFAULT_CONFIG = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
+
+MINIMAL = """
+speeds_rpm: [800, 1200]
+face: {inner_radius: 0.0315, outer_radius: 0.0375, film_thickness: 3.43e-6}
+fluid: {viscosity: 0.03}
+pressure: {inner: 1e5, outer: 5.0e5}
+"""
+
+
+def minimal():
+    return yaml.safe_load(MINIMAL)
+
+
+def with_value(path, value, cfg=None):
+    """A copy of `cfg` (default: MINIMAL) with the value at the dotted `path` set."""
+    cfg = copy.deepcopy(minimal() if cfg is None else cfg)
+    *parents, last = path.split(".")
+    node = cfg
+    for key in parents:
+        node = node[int(key)] if isinstance(node, list) else node.setdefault(key, {})
+    node[int(last) if isinstance(node, list) else last] = value
+    return cfg
+
+
+def test_the_default_config_is_valid_and_keeps_its_values():
+    cfg = load_config(DEFAULT_CONFIG)
+    raw = yaml.safe_load(DEFAULT_CONFIG.read_text())
+    assert cfg["speeds_rpm"] == raw["speeds_rpm"] == [800, 1200, 1600]
+    assert cfg["face"] == raw["face"]
+    assert cfg["dynamics"]["parameters"] == raw["dynamics"]["parameters"]
+    assert cfg["dynamics"]["loads"] == raw["dynamics"]["loads"]
+
+
+def test_yaml_11_exponent_text_becomes_numbers():
+    text = """
+study: 1e5
+speeds_rpm: [8e2, 1.2e3, 1600]
+face: {inner_radius: 3.15e-2, outer_radius: 0.0375, film_thickness: 1e-6, coning: 0.0}
+fluid: {viscosity: 3e-2, cavitation_pressure: 1e3}
+pressure: {inner: 1e5, outer: 1.0e5}
+mesh: {radial: 1.6e1, circumferential: 192, order: 2}
+dynamics:
+  sample_rate: 2e4
+  loads:
+    - {name: 1e3, dofs: [y2, z2], amplitude: 1.893e2, order: 1}
+"""
+    raw = yaml.safe_load(text)
+    # the premise: PyYAML (YAML 1.1, as Snakemake reads it) gives text here
+    assert raw["face"]["film_thickness"] == "1e-6"
+    assert raw["pressure"] == {"inner": "1e5", "outer": "1.0e5"}
+    cfg = validate_config(raw)
+    assert cfg["face"]["film_thickness"] == 1e-6
+    assert cfg["pressure"] == {"inner": 1e5, "outer": 1e5}
+    assert cfg["speeds_rpm"] == [800.0, 1200.0, 1600]
+    assert cfg["fluid"] == {"viscosity": 0.03, "cavitation_pressure": 1000.0}
+    assert cfg["dynamics"]["sample_rate"] == 20000.0
+    assert cfg["mesh"]["radial"] == 16 and isinstance(cfg["mesh"]["radial"], int)
+    assert cfg["dynamics"]["loads"][0]["amplitude"] == 189.3
+    # text stays text where the schema wants text
+    assert cfg["study"] == "1e5"
+    assert cfg["dynamics"]["loads"][0]["name"] == "1e3"
+    assert raw["face"]["film_thickness"] == "1e-6", "the input must not be modified"
+
+
+def test_coerce_numbers_only_where_the_schema_wants_numbers():
+    cfg = coerce_numbers({"study": "2e3", "mesh": {"order": "2", "radial": "16.0"}, "speeds_rpm": ["1e3"],
+                          "dynamics": {"preset": "1e0", "parameters": {"k_nx2": "5.6e6"}}})
+    assert cfg == {"study": "2e3", "mesh": {"order": 2, "radial": 16}, "speeds_rpm": [1000.0],
+                   "dynamics": {"preset": "1e0", "parameters": {"k_nx2": 5.6e6}}}
+
+
+def test_defaults_are_filled_and_the_input_is_untouched():
+    raw = minimal()
+    before = copy.deepcopy(raw)
+    cfg = validate_config(raw)
+    assert raw == before
+    assert cfg["study"] == "example"
+    assert cfg["face"]["coning"] == 0.0 and cfg["face"]["waviness"] == {"amplitude": 0.0, "count": 0}
+    assert cfg["mesh"] == {"radial": 16, "circumferential": 192, "order": 2}
+    assert cfg["contact"] == {"stiffness": 4.32e8}
+    assert cfg["dynamics"]["campbell"] == {"orders": [1, 2, 3], "margin": 0.1}
+    assert "loads" not in cfg["dynamics"]
+    # defaults are copies, never shared with the schema or between two configs
+    cfg["dynamics"]["campbell"]["orders"].append(9)
+    assert validate_config(minimal())["dynamics"]["campbell"]["orders"] == [1, 2, 3]
+
+
+@pytest.mark.parametrize(
+    "path, value, key",
+    [
+        ("face.coning", float("nan"), "face.coning"),
+        ("fluid.viscosity", float("inf"), "fluid.viscosity"),
+        ("pressure.outer", "nan", "pressure.outer"),
+        ("speeds_rpm", [800, float("nan")], "speeds_rpm.1"),
+    ],
+)
+def test_non_finite_numbers_are_rejected(path, value, key):
+    with pytest.raises(ConfigError, match=rf"config key {key} = nan|config key {key} = inf") as info:
+        validate_config(with_value(path, value))
+    assert info.value.key == key and "finite" in str(info.value)
+
+
+def test_yaml_nan_is_rejected():
+    cfg = yaml.safe_load(MINIMAL.replace("film_thickness: 3.43e-6", "film_thickness: .nan"))
+    assert math.isnan(cfg["face"]["film_thickness"])
+    with pytest.raises(ConfigError, match="face.film_thickness = nan: must be a finite number"):
+        validate_config(cfg)
+
+
+@pytest.mark.parametrize(
+    "path, value, key, words",
+    [
+        ("face.inner_radius", 0.04, "face.inner_radius", "smaller than outer_radius"),
+        ("face.inner_radius", -0.01, "face.inner_radius", "less than or equal to the minimum of 0"),
+        ("face.film_thickness", 0.0, "face.film_thickness", "less than or equal to the minimum of 0"),
+        ("fluid.viscosity", -0.03, "fluid.viscosity", "less than or equal to the minimum of 0"),
+        ("fluid.viscosity", "thick", "fluid.viscosity", "not of type 'number'"),
+        ("face.waviness.amplitude", -1e-7, "face.waviness.amplitude", ">= 0"),
+        ("speeds_rpm", [], "speeds_rpm", "should be non-empty"),
+        ("speeds_rpm", [800, -5], "speeds_rpm.1", "less than or equal to the minimum of 0"),
+        ("speeds_rpm", [800, 1200, 800.0], "speeds_rpm", "non-unique"),
+        ("mesh.radial", 0, "mesh.radial", "less than the minimum of 1"),
+        ("mesh.radial", "16.5", "mesh.radial", "not of type 'integer'"),
+        ("mesh.order", 3, "mesh.order", "is not one of [1, 2]"),
+        ("mesh.file", "no/such/mesh.msh", "mesh.file", "no such file"),
+        ("study", "../elsewhere", "study", "does not match"),
+        ("study", "a b", "study", "does not match"),
+        ("face.inner_radios", 0.03, "face.inner_radios", "unknown key"),
+        ("dynamics.preset", "floating", "dynamics.preset", "is not one of"),
+        ("dynamics.parameters.k_foo", 1.0, "dynamics.parameters.k_foo", "SealParameters has no field 'k_foo'"),
+        ("dynamics.parameters.mass_shaft", 0.0, "dynamics.parameters.mass_shaft", "must be positive"),
+        ("shaft.rotating_ring_position", 2.0, "shaft.rotating_ring_position", "between the supports"),
+        ("dynamics.loads", [{"name": "F9", "dofs": ["y2", "q9"], "amplitude": 1.0, "order": 1}],
+         "dynamics.loads.0.dofs", "unknown coordinate 'q9'"),
+        ("dynamics.loads", [{"name": "F9", "dofs": ["y2", "y2"], "amplitude": 1.0, "order": 1}],
+         "dynamics.loads.0.dofs", "must differ"),
+    ],
+)
+def test_each_error_names_the_key_and_the_value(path, value, key, words):
+    with pytest.raises(ConfigError) as info:
+        validate_config(with_value(path, value))
+    message = str(info.value)
+    assert info.value.key == key
+    assert message.startswith(f"config key {key} = ")
+    assert words in message
+    if not isinstance(value, list):
+        assert str(value) in message
+
+
+def test_a_missing_key_is_named():
+    cfg = minimal()
+    del cfg["face"]["outer_radius"]
+    with pytest.raises(ConfigError, match="config key face.outer_radius = None: is required"):
+        validate_config(cfg)
+
+
+def test_text_for_a_number_gets_the_yaml_hint():
+    with pytest.raises(ConfigError, match=r"fluid.viscosity = '3e-2 Pa s'.*write 1.0e-6"):
+        validate_config(with_value("fluid.viscosity", "3e-2 Pa s"))
+
+
+def test_a_closing_gap_is_rejected_with_its_minimum_and_where():
+    # coned inwards: h = h0 + beta (r - r_i) - a is smallest at r_o, theta = pi/N
+    h0, beta, amplitude, count = 3.43e-6, -1.0e-3, 0.5e-6, 3
+    cfg = with_value("face.coning", beta)
+    cfg["face"]["waviness"] = {"amplitude": amplitude, "count": count}
+    expected = h0 + beta * (0.0375 - 0.0315) - amplitude
+    with pytest.raises(ConfigError) as info:
+        validate_config(cfg)
+    message = str(info.value)
+    assert info.value.key == "face.film_thickness" and "3.43e-06" in message
+    assert f"{expected:.6g}" in message and "r = 0.0375" in message
+    assert f"theta = {math.pi / count:.6g}" in message
+
+
+def test_waviness_deeper_than_the_film_closes_the_gap():
+    cfg = minimal()
+    cfg["face"]["waviness"] = {"amplitude": 4e-6, "count": 2}
+    with pytest.raises(ConfigError, match=f"{3.43e-6 - 4e-6:.6g}"):
+        validate_config(cfg)
+    cfg["face"]["waviness"]["amplitude"] = 3.4e-6  # 0.03 um left: still a film
+    validate_config(cfg)
+
+
+def test_the_sample_rate_must_resolve_the_fastest_load_at_the_highest_speed():
+    cfg = with_value("speeds_rpm", [600, 1800])
+    cfg["dynamics"] = {
+        "sample_rate": 170.0,
+        "loads": [
+            {"name": "F1", "dofs": ["y2", "z2"], "amplitude": 1.0, "order": 1},
+            {"name": "blade", "dofs": ["x2"], "amplitude": 1.0, "order": 3},
+        ],
+    }
+    # order 3 at 1800 rpm: 90 Hz, so at least 180 Hz
+    with pytest.raises(ConfigError) as info:
+        validate_config(cfg)
+    assert info.value.key == "dynamics.sample_rate"
+    assert "170.0" in str(info.value) and "'blade'" in str(info.value) and "180 Hz" in str(info.value)
+    cfg["dynamics"]["sample_rate"] = 180.0
+    validate_config(cfg)
+
+
+def test_a_config_that_is_not_a_mapping_or_file_is_rejected(tmp_path):
+    with pytest.raises(ConfigError, match="must be a mapping"):
+        validate_config([1, 2])
+    with pytest.raises(ConfigError, match="no such file"):
+        load_config(tmp_path / "missing.yaml")
+
+
+def test_builders_give_the_package_inputs():
+    cfg = load_config(DEFAULT_CONFIG)
+    face, fluid, pressures, mesh, contact_stiffness = film_inputs(cfg)
+    assert (face.inner_radius, face.outer_radius, face.film_thickness) == (0.0315, 0.0375, 3.43e-6)
+    assert (face.coning, face.waviness_amplitude, face.waviness_count) == (1.5e-4, 0.5e-6, 3)
+    assert (fluid.viscosity, fluid.cavitation_pressure) == (0.03, 0.0)
+    assert (pressures.inner, pressures.outer) == (1e5, 5e5)
+    assert (mesh.radial, mesh.circumferential, mesh.order) == (16, 192, 2)
+    assert contact_stiffness == 4.32e8
+    assert mesh_file(cfg) is None
+    shaft = shaft_inputs(cfg)
+    assert (shaft.diameter, shaft.length, shaft.rotating_ring_position) == (0.057, 1.5, 0.35)
+    parameters, loads, duration, sample_rate, overrides = dynamics_inputs(cfg)
+    assert parameters.preset == "paper" and parameters.damping_ratio == 0.02
+    assert parameters.k_nx4 == 6.63e7 and parameters.mass_shaft == 4.34
+    assert [load.name for load in loads] == ["F1", "F2", "M1", "M2"]
+    assert loads[0].dofs == ("y2", "z2") and loads[0].amplitude == 189.3
+    assert (duration, sample_rate) == (5.0, 20000.0)
+    assert overrides.resolve(1.0, 2.0) == (1.0, 2.0)
+
+
+def test_dynamics_inputs_defaults_and_overrides():
+    cfg = validate_config(minimal())
+    inputs = dynamics_inputs(cfg)
+    assert inputs.loads == default_loads()
+    assert inputs.parameters.k_theta12 == 4.47e8  # unset fields keep the paper's Table 4 reading
+    cfg = minimal()
+    cfg["dynamics"] = {
+        "axial_film_stiffness": 6.6e5,
+        "parameters": {"k_nx4": 2.663e7},
+        "loads": [{"name": "U", "dofs": ["y3", "z3"], "amplitude": 2.0, "order": 1,
+                   "speed_exponent": 2, "reference_speed_rpm": 1200}],
+    }
+    inputs = dynamics_inputs(validate_config(cfg))
+    assert inputs.parameters.k_nx4 == 2.663e7
+    assert inputs.overrides.resolve(1.0, 2.0) == (6.6e5, 2.0)
+    assert inputs.loads[0].reference_speed == pytest.approx(40.0 * math.pi, rel=1e-15)
+
+
+def test_each_stage_sees_only_its_keys():
+    base = validate_config(minimal())
+    changed_dynamics = validate_config(with_value("dynamics.duration", 1.0))
+    assert film_params(changed_dynamics) == film_params(base)
+    assert dynamics_params(changed_dynamics) != dynamics_params(base)
+    changed_campbell = validate_config(with_value("dynamics.campbell.margin", 0.2))
+    assert dynamics_params(changed_campbell) == dynamics_params(base)
+    assert study_params(changed_campbell) != study_params(base)
+    changed_mesh = validate_config(with_value("mesh.radial", 8))
+    assert film_params(changed_mesh) != film_params(base)
+    assert dynamics_params(changed_mesh) == dynamics_params(base)
+    assert shaft_params(changed_mesh) == shaft_params(base)
+    changed_shaft = validate_config(with_value("shaft.length", 1.2))
+    assert shaft_params(changed_shaft) != shaft_params(base)
+    assert dynamics_params(changed_shaft) != dynamics_params(base)
+    assert film_params(changed_shaft) == film_params(base)
+    assert set(study_params(base)) == {"study", "speeds_rpm", "campbell"}
+
+
+def test_speed_conversion_and_labels():
+    assert speed_rad_s(60) == pytest.approx(2.0 * math.pi, rel=1e-15)
+    assert speed_rad_s(1200.0) == pytest.approx(40.0 * math.pi, rel=1e-15)
+    assert [speed_label(n) for n in (800, 1200.0, 1200.5)] == ["800", "1200", "1200.5"]
+    for bad in (float("nan"), "1200", None, True):
+        with pytest.raises(ValueError, match="rpm must be a finite number"):
+            speed_rad_s(bad)
