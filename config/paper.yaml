@@ -1,0 +1,14 @@
+# Reproduction of the paper (its 800/1200/1600 r/min runs, 5 s from rest): its own axial film
+# stiffness k_nx3 = 6.6e5 N/m (Table 4) instead of the film solve's, no film damping and no modal
+# damping (the paper's model is undamped). Merged over config/config.yaml: the face, shaft,
+# parameters and loads are the default study's (the paper's Tables 1-4); the film jobs still run
+# and give the steady opening force W0.
+study: paper
+speeds_rpm: [800, 1200, 1600]
+dynamics:
+  duration: 5.0                # s, as the paper's Figs. 6-10
+  sample_rate: 20000.0         # Hz
+  damping_ratio: 0.0
+  preset: paper
+  axial_film_stiffness: 6.6e+5 # N/m, the paper's k_nx3
+  axial_film_damping: 0.0      # N s/m

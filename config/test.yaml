@@ -1,0 +1,11 @@
+# Tiny study for the tests: two speeds, a coarse P2 mesh, 0.2 s at 2 kHz. Merged over
+# config/config.yaml (the Snakefile's default study): only the keys below differ from it.
+study: test
+speeds_rpm: [800, 1600]
+mesh:
+  radial: 2
+  circumferential: 24
+  order: 2
+dynamics:
+  duration: 0.2                # s
+  sample_rate: 2000.0          # Hz; the torsion modes (20-30 kHz) lie above its Nyquist frequency

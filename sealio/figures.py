@@ -1,0 +1,189 @@
+"""Figures of a study, drawn from its result files (headless: matplotlib's Agg canvas, no display).
+
+Each public function reads one result file and returns a `matplotlib.figure.Figure`; `save` writes
+it. The figures follow the paper's: the film pressure map (Fig. 5), the time histories of the
+opening force and of the ring and shaft displacements (Figs. 6-10), the opening-force spectrum
+(Fig. 11), plus a Campbell diagram. Axes are in engineering units (MPa, mm, um, N, Hz, r/min); the
+files stay in SI.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import h5py
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.patches import Patch
+from matplotlib.tri import Triangulation
+
+#: The four corner-and-midpoint triangles of a six-node triangle in meshio's node order
+#: (corners 0, 1, 2, then the midpoints of edges 01, 12, 20): P2 nodal values drawn on them.
+P2_SUBTRIANGLES = np.array([[0, 3, 5], [3, 1, 4], [5, 4, 2], [3, 4, 5]])
+
+MICRO = 1e6  # m -> um
+
+#: Below this fraction of the steady opening force a spectrum is round-off, not a fluctuation.
+ROUND_OFF = 1e-9
+
+
+def save(figure: Figure, path, dpi: int = 150) -> None:
+    """Write `figure` to `path` (format from the suffix, e.g. .png), creating its folder."""
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    FigureCanvasAgg(figure)
+    figure.savefig(path, dpi=dpi)
+
+
+def linear_triangles(cells: np.ndarray) -> np.ndarray:
+    """(n, 3) node triangles that draw the cells: P1 cells as they are, P2 cells split in four."""
+    cells = np.asarray(cells)
+    if cells.ndim != 2 or cells.shape[1] not in (3, 6):
+        raise ValueError(f"cells must have 3 (P1) or 6 (P2) nodes per triangle, got shape {cells.shape}")
+    if cells.shape[1] == 3:
+        return cells
+    return cells[:, P2_SUBTRIANGLES].reshape(-1, 3)
+
+
+def _scalar(file: h5py.File, name: str) -> float:
+    return float(file[name][()])
+
+
+def pressure_map(film_path) -> Figure:
+    """Film pressure (MPa) on the face, cavitated zone hatched: one film file (film/<n>rpm.h5)."""
+    with h5py.File(film_path, "r") as file:
+        points = file["points"][()]
+        triangles = linear_triangles(file["cells"][()])
+        pressure = file["pressure"][()]
+        cavitated = file["cavitated"][()].astype(float)
+        load = _scalar(file, "load")
+        fraction = _scalar(file, "cavitation_fraction")
+        rpm = _scalar(file, "speed_rpm")
+
+    figure = Figure(figsize=(6.4, 5.4), layout="constrained")
+    ax = figure.subplots()
+    mesh = Triangulation(points[:, 0] * 1e3, points[:, 1] * 1e3, triangles)
+    image = ax.tripcolor(mesh, pressure / 1e6, shading="gouraud", cmap="viridis")
+    figure.colorbar(image, ax=ax, label="absolute film pressure [MPa]")
+    if cavitated.any():
+        ax.tricontourf(mesh, cavitated, levels=[0.5, 1.5], colors="none", hatches=["////"])
+        ax.tricontour(mesh, cavitated, levels=[0.5], colors="white", linewidths=0.8)
+        ax.legend(handles=[Patch(facecolor="none", edgecolor="black", hatch="////",
+                                 label=f"cavitated ({fraction:.1%} of the face)")],
+                  loc="upper right", fontsize="small")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_title(f"Film pressure at {rpm:.0f} r/min, opening force {load:.1f} N")
+    return figure
+
+
+def _radial(q: np.ndarray, dof: list[str], y: str, z: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    qy, qz = q[:, dof.index(y)], q[:, dof.index(z)]
+    return qy, qz, np.hypot(qy, qz)
+
+
+def response_histories(dynamics_path) -> Figure:
+    """Opening force and axial/radial displacements over time: one dynamics file (dynamics/<n>rpm.h5)."""
+    with h5py.File(dynamics_path, "r") as file:
+        time = file["time"][()]
+        dof = [name.decode() if isinstance(name, bytes) else str(name) for name in file["dof"][()]]
+        q = file["q"][()]
+        opening_force = file["opening_force"][()]
+        rpm = _scalar(file, "speed_rpm")
+
+    figure = Figure(figsize=(8.0, 9.0), layout="constrained")
+    axes = figure.subplots(4, 1, sharex=True)
+    axes[0].plot(time, opening_force, lw=0.6, color="C3")
+    axes[0].set_ylabel("opening force [N]")
+    axes[0].set_title("opening force on the seal face (Fig. 6)", fontsize="medium", loc="left")
+
+    axes[1].plot(time, q[:, dof.index("x2")] * MICRO, lw=0.6, label="rotating ring x2 (Fig. 7)")
+    axes[1].plot(time, q[:, dof.index("x1")] * MICRO, lw=0.6, label="stationary ring x1 (Fig. 8)")
+    axes[1].set_ylabel("axial displacement [µm]")
+
+    for ax, (label, y, z, figure_number) in zip(axes[2:], (("shaft", "y3", "z3", 9),
+                                                         ("rotating ring", "y2", "z2", 10))):
+        qy, qz, magnitude = _radial(q, dof, y, z)
+        ax.plot(time, qy * MICRO, lw=0.5, label=y)
+        ax.plot(time, qz * MICRO, lw=0.5, label=z)
+        ax.plot(time, magnitude * MICRO, lw=0.8, color="black", label=f"√({y}² + {z}²)")
+        ax.set_ylabel("radial displacement [µm]")
+        ax.set_title(f"{label} (Fig. {figure_number})", fontsize="medium", loc="left")
+    for ax in axes[1:]:
+        ax.legend(loc="upper right", fontsize="small", ncols=3)
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("time [s]")
+    axes[-1].set_xlim(time[0], time[-1])
+    figure.suptitle(f"Response from rest at {rpm:.0f} r/min")
+    return figure
+
+
+def opening_force_spectrum(dynamics_path) -> Figure:
+    """Amplitude spectrum of the opening force with its peaks marked: one dynamics file."""
+    with h5py.File(dynamics_path, "r") as file:
+        frequency = file["spectrum/frequency"][()]
+        amplitude = file["spectrum/amplitude"][()]
+        peak_frequency = np.atleast_1d(file["spectrum/peak_frequency"][()])
+        peak_amplitude = np.atleast_1d(file["spectrum/peak_amplitude"][()])
+        film_load = _scalar(file, "film_load")
+        rpm = _scalar(file, "speed_rpm")
+
+    shaft_frequency = rpm / 60.0
+    figure = Figure(figsize=(8.0, 4.2), layout="constrained")
+    ax = figure.subplots()
+    ax.plot(frequency, amplitude, lw=0.8)
+    ax.axvline(shaft_frequency, color="grey", ls=":", lw=1.0,
+               label=f"1× shaft speed, {shaft_frequency:.1f} Hz")
+    # A force that does not fluctuate leaves only round-off in its spectrum: its "peaks" mean nothing.
+    fluctuates = amplitude.max(initial=0.0) > ROUND_OFF * max(abs(film_load), 1.0)
+    if fluctuates and peak_frequency.size:
+        ax.plot(peak_frequency, peak_amplitude, "v", color="C3", label="peaks")
+        for rank, (f, a) in enumerate(zip(peak_frequency, peak_amplitude)):
+            ax.annotate(f"{f:.1f} Hz", (f, a), textcoords="offset points",
+                        xytext=(4, 6 + 11 * (rank % 2)), fontsize="small")
+    elif not fluctuates:
+        ax.text(0.5, 0.5, "no fluctuation above round-off:\nthe loads do not move the seal faces axially",
+                transform=ax.transAxes, ha="center", va="center", fontsize="medium", color="0.3")
+    # the spectrum runs to the Nyquist frequency; the peaks and the shaft orders sit far below it
+    highest = max([shaft_frequency, *(peak_frequency if fluctuates else [])])
+    ax.set_xlim(0.0, min(frequency[-1], max(1.3 * highest, 20.0 * shaft_frequency)))
+    ax.set_ylim(bottom=0.0)
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("opening-force amplitude [N]")
+    ax.set_title(f"Opening-force spectrum at {rpm:.0f} r/min (Fig. 11)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper right", fontsize="small")
+    return figure
+
+
+def campbell_diagram(study_path) -> Figure:
+    """Natural frequencies over speed, excitation orders, flagged near-resonances: study.h5."""
+    with h5py.File(study_path, "r") as file:
+        speed = file["dynamics/speed"][()]
+        natural = file["dynamics/natural_frequency"][()]
+        orders = np.atleast_1d(file["dynamics/order"][()])
+        near = file["dynamics/near_resonance"][()].astype(bool)  # speed x order x mode
+
+    figure = Figure(figsize=(7.5, 5.5), layout="constrained")
+    ax = figure.subplots()
+    for mode in range(natural.shape[1]):
+        ax.plot(speed, natural[:, mode], "o-", color="C0", ms=3, lw=1.0,
+                label="natural frequencies" if mode == 0 else None)
+    line_speed = np.linspace(0.0, 1.1 * speed.max(), 50)
+    for index, order in enumerate(orders):
+        ax.plot(line_speed[1:], order * line_speed[1:] / 60.0, "--", lw=1.0, color=f"C{index + 1}",
+                label=f"{order:g}× shaft speed")
+    hits = np.argwhere(near)
+    if hits.size:
+        ax.plot(speed[hits[:, 0]], natural[hits[:, 0], hits[:, 2]], "o", ms=11, mfc="none",
+                mec="red", mew=1.5, label="near-resonance")
+    ax.set_yscale("log")
+    ax.set_xlim(0.0, line_speed[-1])
+    ax.set_xlabel("shaft speed [r/min]")
+    ax.set_ylabel("frequency [Hz]")
+    ax.set_title("Campbell diagram" + (f": {len(hits)} near-resonance(s)" if hits.size else ": no near-resonance"))
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    return figure

@@ -1,0 +1,87 @@
+# Configuration check and the file names shared by the stages.
+#
+# The check runs while Snakemake parses the workflow, so a bad config stops the run before any job,
+# folder or log exists. Its message names the key and the value; sys.exit prints only that message
+# (an exception would make Snakemake print a traceback of the Snakefile).
+
+import sys
+
+import jsonschema
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+from sealio.config import (
+    coerce_numbers,
+    dynamics_params,
+    film_params,
+    shaft_params,
+    study_params,
+    validate_config,
+)
+
+CONFIG_SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
+
+
+def schema_error_message(error):
+    """'config key a.b: <what is wrong>' from the jsonschema error inside Snakemake's WorkflowError."""
+    cause = next((a for a in error.args if isinstance(a, jsonschema.ValidationError)), None)
+    if cause is None:
+        return str(error)
+    key = ".".join(str(part) for part in cause.absolute_path) or "(top level)"
+    return f"config key {key}: {cause.message}"
+
+
+def checked_config(raw):
+    """The validated config (numbers coerced, schema defaults filled in), or exit with the reason."""
+    try:
+        # YAML 1.1 reads 1e-6 as text: coerce first, or the schema would reject it as a string.
+        coerced = coerce_numbers(raw)
+        validate(coerced, CONFIG_SCHEMA)
+        return validate_config(coerced, CONFIG_SCHEMA)
+    except WorkflowError as error:
+        sys.exit(f"Invalid configuration: {schema_error_message(error)}")
+    except ValueError as error:
+        sys.exit(f"Invalid configuration: {error}")
+
+
+def speed_names(speeds_rpm):
+    """The speeds as they appear in file names (`1200` -> results/<study>/film/1200rpm.h5)."""
+    names = []
+    for speed in speeds_rpm:
+        if float(speed) != int(speed):
+            sys.exit(f"Invalid configuration: speeds_rpm entry {speed!r} must be a whole number "
+                     "of rpm (it names the per-speed result files)")
+        names.append(str(int(speed)))
+    return names
+
+
+def mesh_params(cfg):
+    """What the face mesh depends on: the annulus radii and the mesh options (or mesh.file)."""
+    face = cfg["face"]
+    return {"face": {"inner_radius": face["inner_radius"], "outer_radius": face["outer_radius"]},
+            "mesh": dict(cfg["mesh"])}
+
+
+# Keep Snakemake's config object (other parts of Snakemake hold it) and replace its content.
+_validated = checked_config(config)
+config.clear()
+config.update(_validated)
+
+SPEEDS = speed_names(config["speeds_rpm"])
+STUDY = f"results/{config['study']}"
+LOGS = f"{STUDY}/logs"
+BENCHMARKS = f"{STUDY}/benchmarks"
+
+MESH_FILE = f"{STUDY}/mesh/face.vtu"
+FILM_FILE = f"{STUDY}/film/{{rpm}}rpm.h5"
+PARAVIEW_VTU = f"{STUDY}/paraview/{{rpm}}rpm.vtu"
+PARAVIEW_XDMF = f"{STUDY}/paraview/{{rpm}}rpm.xdmf"
+PARAVIEW_XDMF_DATA = f"{STUDY}/paraview/{{rpm}}rpm.h5"
+SHAFT_FILE = f"{STUDY}/shaft.h5"
+DYNAMICS_FILE = f"{STUDY}/dynamics/{{rpm}}rpm.h5"
+STUDY_FILE = f"{STUDY}/study.h5"
+SUMMARY_TABLE = f"{STUDY}/summary.md"
+FIGURES = f"{STUDY}/figures"
+
+wildcard_constraints:
+    rpm=r"\d+",

@@ -1,0 +1,24 @@
+# Stage 2: the Reynolds film at one speed, on the mesh of stage 1.
+
+
+rule film:
+    """Film pressure, load, stiffness, damping, leakage and friction at `rpm`, plus its fields for
+    ParaView (the XDMF keeps its heavy data in the .h5 of the same stem beside it)."""
+    input:
+        mesh=MESH_FILE,
+    output:
+        film=update(FILM_FILE),
+        vtu=update(PARAVIEW_VTU),
+        xdmf=update(PARAVIEW_XDMF),
+        xdmf_data=update(PARAVIEW_XDMF_DATA),
+    params:
+        film=film_params(config),
+    log:
+        f"{LOGS}/film/{{rpm}}rpm.log",
+    benchmark:
+        f"{BENCHMARKS}/film/{{rpm}}rpm.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+    script:
+        "../scripts/run_film.py"

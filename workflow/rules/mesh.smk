@@ -1,0 +1,18 @@
+# Stage 1: the face mesh, written once per study and read back by every film job.
+
+
+rule mesh:
+    """The annulus mesh of the seal face (structured, from mesh.radial/circumferential/order), or
+    the external triangle mesh named by mesh.file converted to the same format."""
+    input:
+        external=lambda wildcards: config["mesh"].get("file") or [],
+    output:
+        mesh=update(MESH_FILE),
+    params:
+        mesh=mesh_params(config),
+    log:
+        f"{LOGS}/mesh.log",
+    benchmark:
+        f"{BENCHMARKS}/mesh.tsv"
+    script:
+        "../scripts/make_mesh.py"

@@ -1,0 +1,16 @@
+# Stage 3: the lateral bending stiffness of the shaft at the two ring positions.
+
+
+rule shaft:
+    """Flexibility and stiffness of the simply supported shaft by superposition, the beam finite
+    element check, and the paper's printed matrix beside them."""
+    output:
+        shaft=update(SHAFT_FILE),
+    params:
+        shaft=shaft_params(config),
+    log:
+        f"{LOGS}/shaft.log",
+    benchmark:
+        f"{BENCHMARKS}/shaft.tsv"
+    script:
+        "../scripts/run_shaft.py"
