@@ -21,21 +21,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from dynamics.system import DOF
+from dynamics.validation import _as_float as finite
+from dynamics.validation import non_negative, positive
 
 #: rad/s: the speed at which a load has its nominal amplitude, 1200 r/min. The paper gives the
 #: Table 2 magnitudes for all its speeds (800, 1200, 1600 r/min); taking them at the middle speed
 #: keeps a speed-scaled load closest to the paper's values over that range.
 REFERENCE_SPEED = 2.0 * math.pi * 1200.0 / 60.0
-
-
-def _finite(name: str, value) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(number):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return number
 
 
 @dataclass(frozen=True)
@@ -69,17 +61,11 @@ class Load:
         if len(dofs) == 2 and dofs[0] == dofs[1]:
             raise ValueError(f"{label}: the two dofs of a rotating load must differ, got {list(dofs)}")
         object.__setattr__(self, "dofs", dofs)
-        object.__setattr__(self, "amplitude", _finite(f"{label}: amplitude", self.amplitude))
-        order = _finite(f"{label}: order", self.order)
-        if order < 0:
-            raise ValueError(f"{label}: order must be >= 0, got {self.order!r}")
-        object.__setattr__(self, "order", order)
-        object.__setattr__(self, "phase", _finite(f"{label}: phase", self.phase))
-        object.__setattr__(self, "speed_exponent", _finite(f"{label}: speed_exponent", self.speed_exponent))
-        reference_speed = _finite(f"{label}: reference_speed", self.reference_speed)
-        if reference_speed <= 0:
-            raise ValueError(f"{label}: reference_speed must be > 0 rad/s, got {self.reference_speed!r}")
-        object.__setattr__(self, "reference_speed", reference_speed)
+        object.__setattr__(self, "amplitude", finite(f"{label}: amplitude", self.amplitude))
+        object.__setattr__(self, "order", non_negative(f"{label}: order", self.order))
+        object.__setattr__(self, "phase", finite(f"{label}: phase", self.phase))
+        object.__setattr__(self, "speed_exponent", finite(f"{label}: speed_exponent", self.speed_exponent))
+        object.__setattr__(self, "reference_speed", positive(f"{label}: reference_speed", self.reference_speed))
 
     def amplitude_at(self, speed: float) -> float:
         """Amplitude A(w) (N or N m) at the shaft speed `speed` (rad/s)."""
@@ -143,7 +129,7 @@ def harmonics(loads, dof: tuple[str, ...], speed: float) -> Harmonics:
     Loads of equal |k w| share one frequency; a load whose frequency is zero (order 0, or speed
     0) is constant. ValueError if a load names a coordinate that `dof` lacks.
     """
-    speed = _finite("speed", speed)
+    speed = finite("speed", speed)
     n = len(dof)
     constant = np.zeros(n)
     by_frequency: dict[float, tuple[np.ndarray, np.ndarray]] = {}

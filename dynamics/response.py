@@ -24,6 +24,8 @@ from scipy.linalg import cho_factor, cholesky, eigh, expm, solve_triangular
 from dynamics.loads import Harmonics, harmonics
 from dynamics.spectrum import Spectrum, amplitude_spectrum
 from dynamics.system import LinearModel
+from dynamics.validation import _as_float as finite
+from dynamics.validation import positive
 
 #: A mode counts as excited when its modal force is above this fraction of the largest one.
 EXCITATION_THRESHOLD = 1e-6
@@ -150,10 +152,10 @@ def simulate(model: LinearModel, loads, speed: float, duration: float, sample_ra
     samples, which remain exact values); RuntimeError if the response is not finite (an
     unstable model).
     """
-    speed = _positive_or_any("speed", speed, positive=False)
-    duration = _positive_or_any("duration", duration)
-    sample_rate = _positive_or_any("sample_rate", sample_rate)
-    film_load = _positive_or_any("film_load", film_load, positive=False)
+    speed = finite("speed", speed)
+    duration = positive("duration", duration)
+    sample_rate = positive("sample_rate", sample_rate)
+    film_load = finite("film_load", film_load)
     loads = tuple(loads)
     n = _check_model(model)
     load = harmonics(loads, model.dof, speed)
@@ -205,16 +207,6 @@ def simulate(model: LinearModel, loads, speed: float, duration: float, sample_ra
                         sample_rate=sample_rate, film_load=film_load)
 
 
-def _positive_or_any(name: str, value, positive: bool = True) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(number) or (positive and number <= 0):
-        raise ValueError(f"{name} must be {'a finite number > 0' if positive else 'finite'}, got {value!r}")
-    return number
-
-
 def _check_model(model: LinearModel) -> int:
     n = len(model.dof)
     for name in ("M", "C", "K"):
@@ -224,7 +216,7 @@ def _check_model(model: LinearModel) -> int:
         if not np.all(np.isfinite(matrix)):
             raise ValueError(f"model.{name} must be finite")
     for name in ("film_stiffness", "film_damping"):
-        _positive_or_any(f"model.{name}", getattr(model, name), positive=False)
+        finite(f"model.{name}", getattr(model, name))
     if not np.allclose(model.M, model.M.T, rtol=1e-12, atol=0):
         raise ValueError("model.M must be symmetric")
     try:

@@ -10,12 +10,13 @@ half-way between bins, where the plain FFT bins of a Hann window read 15 % low.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import minimize_scalar
 from scipy.signal import find_peaks, get_window
+
+from dynamics.validation import positive
 
 #: Window names accepted by `amplitude_spectrum`.
 WINDOWS = ("hann", "boxcar")
@@ -53,8 +54,7 @@ def amplitude_spectrum(signal, sample_rate: float, window: str = "hann", remove_
         raise ValueError(f"signal must be 1-D with at least 4 samples, got shape {values.shape}")
     if not np.all(np.isfinite(values)):
         raise ValueError("signal must be finite; it contains NaN or inf")
-    if not (isinstance(sample_rate, (int, float)) and math.isfinite(sample_rate) and sample_rate > 0):
-        raise ValueError(f"sample_rate must be a finite number > 0 Hz, got {sample_rate!r}")
+    sample_rate = positive("sample_rate", sample_rate)
     if window not in WINDOWS:
         raise ValueError(f"window must be one of {', '.join(WINDOWS)}, got {window!r}")
     if isinstance(peaks, bool) or not isinstance(peaks, (int, np.integer)) or peaks < 0:
@@ -82,7 +82,7 @@ def amplitude_spectrum(signal, sample_rate: float, window: str = "hann", remove_
         refined = [_refine(windowed, sample_rate, frequency[k], frequency[1]) for k in found]
         peak_frequency = np.array([f for f, _ in refined])
         peak_amplitude = np.array([abs(x) * scale for _, x in refined])
-    return Spectrum(frequency, amplitude, peak_frequency, peak_amplitude, window, float(sample_rate))
+    return Spectrum(frequency, amplitude, peak_frequency, peak_amplitude, window, sample_rate)
 
 
 def _refine(windowed: np.ndarray, sample_rate: float, bin_frequency: float, resolution: float):

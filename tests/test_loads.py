@@ -84,10 +84,10 @@ def test_speed_scaling_of_the_amplitude():
         ({"amplitude": math.nan}, "amplitude must be finite"),
         ({"amplitude": math.inf}, "amplitude must be finite"),
         ({"amplitude": "big"}, "amplitude must be a number"),
-        ({"order": -1}, "order must be >= 0"),
+        ({"order": -1}, "order must be non-negative"),
         ({"phase": math.inf}, "phase must be finite"),
         ({"speed_exponent": math.nan}, "speed_exponent must be finite"),
-        ({"reference_speed": 0.0}, "reference_speed must be > 0"),
+        ({"reference_speed": 0.0}, "reference_speed must be positive"),
         ({"name": ""}, "name must be a non-empty string"),
     ],
 )

@@ -215,13 +215,13 @@ BASE = {"speed": 10.0, "duration": 0.1, "sample_rate": 1000.0, "film_load": 0.0}
 @pytest.mark.parametrize(
     ("change", "message"),
     [
-        ({"duration": 0.0}, "duration must be a finite number > 0"),
-        ({"duration": -1.0}, "duration must be a finite number > 0"),
-        ({"duration": math.nan}, "duration must be a finite number > 0"),
+        ({"duration": 0.0}, "duration must be positive"),
+        ({"duration": -1.0}, "duration must be positive"),
+        ({"duration": math.nan}, "duration must be finite"),
         ({"duration": "long"}, "duration must be a number"),
         ({"duration": 1e-4}, "shorter than one sample period"),
-        ({"sample_rate": 0.0}, "sample_rate must be a finite number > 0"),
-        ({"sample_rate": math.inf}, "sample_rate must be a finite number > 0"),
+        ({"sample_rate": 0.0}, "sample_rate must be positive"),
+        ({"sample_rate": math.inf}, "sample_rate must be finite"),
         ({"sample_rate": 7.0}, r"sample_rate 7.0 Hz is below twice the highest load frequency 4.77"),
         ({"speed": math.nan}, "speed must be finite"),
         ({"film_load": math.inf}, "film_load must be finite"),

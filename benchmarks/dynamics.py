@@ -1,0 +1,117 @@
+"""Benchmark of the exact time response against scipy's solve_ivp on the seal's 11-DOF model.
+
+    python benchmarks/dynamics.py           # 5 s at 20 kHz; solve_ivp over 0.05 s
+    python benchmarks/dynamics.py --small   # CI size: 0.5 s; solve_ivp over 0.005 s
+
+The model is the paper's seal (`paper_parameters`, 2 % modal damping, k_nx3 = 6.6e5 N/m, the
+computed shaft bending), at 1200 r/min under the Table-2 loads (`default_loads`). Its torsion
+modes (23 and 48 kHz) make it stiff for an explicit integrator: DOP853 must resolve them over
+the whole run, so it only gets a short window, and the speed ratio is per simulated second. The
+accuracy of both is measured against DOP853 at rtol 1e-12 on that window (itself checked against
+rtol 1e-11). Prints a table; writes nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+# Run as a file, this script's folder comes first on sys.path and its name shadows the package.
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
+
+from dynamics.loads import default_loads, harmonics  # noqa: E402
+from dynamics.model import build_model  # noqa: E402
+from dynamics.parameters import paper_parameters  # noqa: E402
+from dynamics.response import simulate  # noqa: E402
+from dynamics.shaft import paper_shaft, shaft_stiffness  # noqa: E402
+
+SPEED = 2 * math.pi * 1200 / 60  # rad/s
+SAMPLE_RATE = 20000.0  # Hz
+
+
+def seal_model():
+    params = paper_parameters(damping_ratio=0.02)
+    return build_model(params, shaft_stiffness(paper_shaft()), film_stiffness=6.6e5, film_damping=0.0)
+
+
+def run_exact(model, loads, duration, repeats=3):
+    """Best wall time (s) of `repeats` runs, and the last response."""
+    best = math.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # the torsion modes lie above Nyquist, as expected
+            response = simulate(model, loads, SPEED, duration, SAMPLE_RATE)
+        best = min(best, time.perf_counter() - start)
+    return best, response
+
+
+def run_ivp(model, loads, window, rtol, scale):
+    """solve_ivp DOP853 from rest over `window` s at the same sample times: (wall time s, q)."""
+    load = harmonics(loads, model.dof, SPEED)
+    inverse_mass = np.linalg.inv(model.M)
+    n = len(model.dof)
+
+    def rate(t, y):
+        force = load.evaluate(np.array([t]))[0]
+        return np.concatenate([y[n:], inverse_mass @ (force - model.C @ y[n:] - model.K @ y[:n])])
+
+    times = np.arange(math.floor(window * SAMPLE_RATE * (1 + 1e-12)) + 1) / SAMPLE_RATE
+    start = time.perf_counter()
+    solution = solve_ivp(rate, (0.0, times[-1]), np.zeros(2 * n), method="DOP853", t_eval=times,
+                         rtol=rtol, atol=rtol * scale)
+    elapsed = time.perf_counter() - start
+    if not solution.success:
+        raise RuntimeError(f"solve_ivp failed: {solution.message}")
+    return elapsed, solution.y[:n].T
+
+
+def relative_error(q, reference):
+    """Largest error over the coordinates that move, each relative to its own range."""
+    size = np.abs(reference).max(axis=0)
+    moving = size > 1e-12 * size.max()
+    return float((np.abs(q - reference).max(axis=0)[moving] / size[moving]).max())
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--small", action="store_true", help="CI size: 0.5 s, solve_ivp over 5 ms")
+    args = parser.parse_args()
+    duration, window = (0.5, 0.005) if args.small else (5.0, 0.05)
+
+    model, loads = seal_model(), default_loads()
+    exact_time, response = run_exact(model, loads, duration)
+    samples = response.time.size
+    window_time, window_response = run_exact(model, loads, window)
+    # absolute tolerance of each state: its range in the exact run (floored for states that stay at 0)
+    ranges = np.concatenate([np.abs(response.q).max(axis=0), np.abs(response.velocity).max(axis=0)])
+    scale = np.maximum(ranges, 1e-6 * ranges.max())
+
+    ivp_time, ivp_q = run_ivp(model, loads, window, 1e-9, scale)
+    _, reference = run_ivp(model, loads, window, 1e-12, scale)
+    _, check = run_ivp(model, loads, window, 1e-11, scale)
+
+    per_second_exact = exact_time / duration
+    per_second_ivp = ivp_time / window
+    print(f"11-DOF seal model, 1200 r/min, Table-2 loads, {SAMPLE_RATE:.0f} Hz samples")
+    print(f"exact   {duration:6.3f} s simulated, {samples} samples x 11 dof: {exact_time:.3f} s wall "
+          f"(target <= {0.5 * duration / 5.0:.3f} s)")
+    print(f"exact   {window:6.3f} s window: {window_time * 1e3:.2f} ms wall")
+    print(f"DOP853  {window:6.3f} s window, rtol 1e-9: {ivp_time:.3f} s wall")
+    print(f"speed ratio per simulated second: {per_second_ivp / per_second_exact:.0f}x "
+          f"(same window: {ivp_time / window_time:.0f}x)")
+    print(f"error vs DOP853 rtol 1e-12 (reference self-check vs rtol 1e-11: "
+          f"{relative_error(check, reference):.1e}):")
+    print(f"  exact            {relative_error(window_response.q, reference):.1e}")
+    print(f"  DOP853 rtol 1e-9 {relative_error(ivp_q, reference):.1e}")
+
+
+if __name__ == "__main__":
+    main()
