@@ -36,7 +36,7 @@ def coordinate_unit(name: str) -> str:
     return "rad" if name.startswith("theta") else "m"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class ResponseSummary:
     """The paper's figure quantities (Figs. 6-11) of one run.
 
@@ -57,7 +57,7 @@ class ResponseSummary:
     opening_force_spectrum: Spectrum
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class TimeResponse:
     """Sampled response of one run; arrays are read-only.
 
@@ -119,7 +119,7 @@ class TimeResponse:
                 "opening_force": self.opening_force}
 
     def plot(self, coordinates=None):
-        """Time histories of `coordinates` (default all) in um or urad, and the opening force.
+        """Time histories of `coordinates` (default all) in µm or µrad, and the opening force.
 
         Returns a matplotlib Figure (not shown, not saved: the caller decides).
         """
@@ -132,7 +132,7 @@ class TimeResponse:
         axes = figure.subplots(len(names) + 1, 1, sharex=True, squeeze=False)[:, 0]
         for ax, name in zip(axes, names):
             ax.plot(self.time, self.coordinate(name) * 1e6, lw=0.6)
-            ax.set_ylabel(f"{name} [{'urad' if coordinate_unit(name) == 'rad' else 'um'}]")
+            ax.set_ylabel(f"{name} [{'µrad' if coordinate_unit(name) == 'rad' else 'µm'}]")
         axes[-1].plot(self.time, self.opening_force, lw=0.6, color="C3")
         axes[-1].set_ylabel("opening force [N]")
         axes[-1].set_xlabel("time [s]")
@@ -284,7 +284,8 @@ def _gap(dof: tuple[str, ...], values: np.ndarray) -> np.ndarray:
 
 def _warn_above_nyquist(lower: np.ndarray, stiffness: np.ndarray, load: Harmonics,
                         sample_rate: float) -> None:
-    eigenvalues, shapes = eigh(stiffness)
+    # Undamped modes of the symmetric part: the frequencies that matter here, whatever C is.
+    eigenvalues, shapes = eigh((stiffness + stiffness.T) / 2)
     frequency = np.sqrt(np.clip(eigenvalues, 0, None)) / (2 * math.pi)
     modal_force = np.abs(shapes.T @ solve_triangular(lower, _forcing_columns(load), lower=True)).max(axis=1)
     excited = modal_force > EXCITATION_THRESHOLD * max(modal_force.max(), np.finfo(float).tiny)

@@ -22,7 +22,7 @@ from dynamics.validation import positive
 WINDOWS = ("hann", "boxcar")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Spectrum:
     """Amplitude spectrum of a real signal.
 

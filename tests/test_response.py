@@ -106,6 +106,18 @@ def test_undamped_oscillator_at_exact_resonance_grows_secularly(phase):
     assert np.abs(x[t > 1.9]).max() > 10 * np.abs(x[t < 0.2]).max()  # the secular term is there
 
 
+def test_isotropic_ring_at_resonance_with_a_rotating_load():
+    # y and z share one frequency (a repeated eigenvalue) and F1 rotates at exactly that frequency.
+    m, k, F = 2.4, 6.4e8, 189.3
+    wn = math.sqrt(k / m)
+    model = LinearModel(("y2", "z2"), m * np.eye(2), np.zeros((2, 2)), k * np.eye(2), 0.0, 0.0)
+    r = simulate(model, [Load("F1", ("y2", "z2"), F, 1)], wn, 0.01, 200000.0)
+    t = r.time
+    y = F / (2 * m * wn) * t * np.sin(wn * t)
+    z = F / (2 * k) * (np.sin(wn * t) - wn * t * np.cos(wn * t))
+    np.testing.assert_allclose(r.q, np.column_stack([y, z]), rtol=0, atol=1e-10 * np.abs(y).max())
+
+
 def test_two_mass_chain_step_against_its_modes_in_closed_form():
     # ground -k1- x1 -k2- x2, the film spring k2 between the rings; step force F on x2.
     m1, m2, k1, k2, F, W0 = 7.92, 2.4, 6.63e7, 6.6e5, 189.3, 2000.0
@@ -147,6 +159,16 @@ def test_undamped_vibration_about_a_step_conserves_energy_to_round_off():
     scale = 0.5 * F @ np.linalg.solve(model.K, F)
     assert np.abs(energy).max() < 1e-11 * scale
     assert np.abs(r.q).max() > 1.5 * np.abs(np.linalg.solve(model.K, F)).max()  # it does vibrate
+
+
+def test_samples_do_not_depend_on_the_sample_rate():
+    # No step-size error: a coarse run (its fast modes above Nyquist) hits the fine run's values.
+    model = random_model(5, rayleigh=(2.0, 0.0), film_damping=10.0)
+    loads = [Load("F1", ("y2", "z2"), 189.3, 1), Load("M1", "theta1", 64.43, 0)]
+    fine = simulate(model, loads, 150.0, 0.2, 40000.0)
+    with pytest.warns(UserWarning, match="Nyquist"):
+        coarse = simulate(model, loads, 150.0, 0.2, 400.0)
+    np.testing.assert_allclose(coarse.q, fine.q[::100], rtol=0, atol=1e-10 * np.abs(fine.q).max())
 
 
 def test_agrees_with_an_independent_integrator():
@@ -295,7 +317,7 @@ def test_result_arrays_table_units_and_plot():
     np.testing.assert_array_equal(table["y3"], r.coordinate("y3"))
     assert r.units["opening_force"] == "N" and r.units["time"] == "s"
     figure = r.plot(["x2", "theta1"])
-    assert len(figure.axes) == 3 and figure.axes[1].get_ylabel() == "theta1 [urad]"
+    assert len(figure.axes) == 3 and figure.axes[1].get_ylabel() == "theta1 [µrad]"
     with pytest.raises(ValueError, match="unknown coordinate 'x9'"):
         r.plot(["x9"])
     with pytest.raises(ValueError, match="transient must be in"):
