@@ -41,7 +41,7 @@ def seal_model():
     return build_model(params, shaft_stiffness(paper_shaft()), film_stiffness=6.6e5, film_damping=0.0)
 
 
-def run_exact(model, loads, duration, repeats=3):
+def run_exact(model, loads, duration, repeats=5):
     """Best wall time (s) of `repeats` runs, and the last response."""
     best = math.inf
     for _ in range(repeats):

@@ -4,7 +4,7 @@ M q'' + C q' + K q = f(t), q(0) = q'(0) = 0, where f is a sum of steps and harmo
 `dynamics.loads`). Each load frequency W gets a two-state oscillator (cos W t, sin W t) and the
 steps one constant state, so that plant and load generators together form one autonomous system
 z' = A z. Its samples are z_k = Phi^k z_0 with Phi = expm(A dt): exact whatever the stiffness
-(the 20-30 kHz torsion modes need no small step), at exact resonance (the t sin W t term comes out
+(the stiff torsion modes, 23 and 48 kHz in the paper's model, need no small step), at exact resonance (the t sin W t term comes out
 of the matrix exponential by itself) and for repeated eigenvalues, without diagonalising.
 
 Rather than 1e5 Python steps, the powers Phi^j (j < B, B ~ sqrt(samples)) and the block-start
@@ -25,7 +25,7 @@ from dynamics.loads import Harmonics, harmonics
 from dynamics.spectrum import Spectrum, amplitude_spectrum
 from dynamics.system import LinearModel
 from dynamics.validation import _as_float as finite
-from dynamics.validation import positive
+from dynamics.validation import non_negative, positive
 
 #: A mode counts as excited when its modal force is above this fraction of the largest one.
 EXCITATION_THRESHOLD = 1e-6
@@ -97,10 +97,11 @@ class TimeResponse:
                 peaks: int = 5) -> ResponseSummary:
         """The figure quantities; `transient` (s, default half the run) starts the steady window."""
         duration = float(self.time[-1])
-        transient = duration / 2 if transient is None else transient
-        if not (isinstance(transient, (int, float)) and 0 <= transient < duration):
-            raise ValueError(f"transient must be in [0, {duration}) s, got {transient!r}")
+        transient = duration / 2 if transient is None else non_negative("transient", transient)
         steady = self.opening_force[self.time >= transient]
+        if steady.size < 4:  # the spectrum needs a few samples
+            raise ValueError(f"transient must leave at least 4 samples before the end {duration} s, "
+                             f"got {transient!r}")
         return ResponseSummary(
             transient=float(transient),
             opening_force_mean=float(steady.mean()),

@@ -320,5 +320,7 @@ def test_result_arrays_table_units_and_plot():
     assert len(figure.axes) == 3 and figure.axes[1].get_ylabel() == "theta1 [µrad]"
     with pytest.raises(ValueError, match="unknown coordinate 'x9'"):
         r.plot(["x9"])
-    with pytest.raises(ValueError, match="transient must be in"):
+    with pytest.raises(ValueError, match="transient must leave at least 4 samples"):
         r.summary(transient=0.5)
+    with pytest.raises(ValueError, match="transient must be non-negative"):
+        r.summary(transient=-1.0)
