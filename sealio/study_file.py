@@ -1,0 +1,152 @@
+"""The study file ``results/<study>/study.h5``: the per-speed results tabulated over speed.
+
+Layout: each group has its own ``speed`` scale (rpm), since xarray shows a coordinate only from
+the group's own scale::
+
+    /film       every scalar of the film files over (speed), center_of_pressure (speed, coordinate),
+                file (speed): the film file, relative to this file
+    /dynamics   every scalar of the dynamics files over (speed), natural_frequency,
+                damped_frequency, damping_ratio, dominant_dof (speed, mode), file (speed)
+    /campbell   excitation_frequency (speed, order), near_resonance (speed, order, mode),
+                natural_frequency (speed, mode), margin
+    /files/film/<n>rpm, /files/dynamics/<n>rpm   HDF5 external links to the per-speed files
+
+The tables are self-contained: xarray does not follow external links. To open a per-speed file,
+join its ``file`` entry to this file's folder::
+
+    table = xarray.open_dataset("results/example/study.h5", group="film", engine="h5netcdf")
+    film = xarray.open_dataset(Path("results/example") / str(table.file.sel(speed=1200).item()),
+                               engine="h5netcdf")
+
+(h5py follows the links: ``h5py.File("study.h5")["files/film/1200rpm/pressure"]``.)
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from sealio.hdf5 import atomic_h5, provenance, read_dataset, read_group, read_provenance, write_array, write_scale
+from sealio.inputs import speed_label, speed_rad_s
+
+#: Dimensions, besides speed, that a tabulated dataset may have.
+_TABLE_DIMS = ("coordinate", "mode")
+#: Per-speed datasets not tabulated: the speed itself is the coordinate.
+_SKIPPED = ("speed", "speed_rpm")
+
+
+def _dims(dataset: h5py.Dataset) -> tuple[str, ...]:
+    return tuple(dataset.dims[axis][0].name.rsplit("/", 1)[-1] for axis in range(dataset.ndim))
+
+
+def _tabulated(h5file: h5py.File) -> list[str]:
+    """Names of the root datasets of a per-speed file that the study tabulates over speed."""
+    names = []
+    for name, item in h5file.items():
+        if not isinstance(item, h5py.Dataset) or item.is_scale or name in _SKIPPED:
+            continue
+        if all(dim in _TABLE_DIMS for dim in _dims(item)):
+            names.append(name)
+    return names
+
+
+def _check_speed(path: Path, h5file: h5py.File, rpm) -> None:
+    stored = float(h5file["speed"][()])
+    if not math.isclose(stored, speed_rad_s(rpm), rel_tol=1e-9):
+        raise ValueError(f"{path} holds speed {stored * 30.0 / math.pi:.6g} rpm, but its entry in speeds_rpm is {rpm!r}")
+
+
+def _write_table(group: h5py.Group, speeds_rpm, paths: list[Path], study_folder: Path) -> None:
+    """Tabulate the datasets of the per-speed files `paths` over the speed scale of `group`."""
+    files = [h5py.File(path, "r") for path in paths]
+    try:
+        for h5file, path, rpm in zip(files, paths, speeds_rpm):
+            _check_speed(path, h5file, rpm)
+        first = files[0]
+        for dim in _TABLE_DIMS:
+            if dim in first:
+                scale = first[dim]
+                write_scale(group, dim, read_dataset(scale), scale.attrs["units"], scale.attrs["description"])
+        for name in _tabulated(first):
+            dataset = first[name]
+            missing = [str(path) for h5file, path in zip(files, paths) if name not in h5file]
+            if missing:
+                raise ValueError(f"{name!r} is in {paths[0]} but not in {', '.join(missing)}")
+            values = np.stack([np.asarray(read_dataset(h5file[name])) for h5file in files])
+            write_array(group, name, values, dataset.attrs["units"], dataset.attrs["description"],
+                        ("speed", *_dims(dataset)))
+    finally:
+        for h5file in files:
+            h5file.close()
+    relative = [os.path.relpath(Path(path).resolve(), study_folder) for path in paths]
+    write_array(group, "file", relative, "-", "per-speed file, relative to the study file's folder", ("speed",))
+
+
+def _write_campbell(group: h5py.Group, speeds_rpm, table) -> None:
+    expected = [speed_rad_s(rpm) for rpm in speeds_rpm]
+    if not np.allclose(table.speed, expected, rtol=1e-9, atol=0.0):
+        raise ValueError(f"campbell_table speeds {list(table.speed)} rad/s are not speeds_rpm {list(speeds_rpm)}")
+    write_scale(group, "order", table.orders, "1", "excitation order, multiple of the shaft speed")
+    write_scale(group, "mode", np.arange(1, table.natural_frequency.shape[1] + 1), "1",
+                "mode number, by ascending undamped natural frequency at each speed")
+    write_array(group, "natural_frequency", table.natural_frequency, "Hz", "undamped natural frequency", ("speed", "mode"))
+    write_array(group, "excitation_frequency", table.excitation_frequency, "Hz",
+                "order x shaft speed / (2 pi)", ("speed", "order"))
+    write_array(group, "near_resonance", table.near_resonance, "1",
+                "1 where |excitation - natural frequency| < margin x natural frequency", ("speed", "order", "mode"))
+    write_array(group, "margin", table.margin, "1", "relative margin of the near-resonance flag")
+
+
+def write(path, speeds_rpm, film_files, dynamics_files, campbell_table, params: dict) -> None:
+    """Write the study file atomically to `path`.
+
+    speeds_rpm: the speeds (rpm), in the order of `film_files` and `dynamics_files` (paths of
+    the per-speed files, each checked against its speed); campbell_table: the
+    dynamics.CampbellTable of these speeds; params: the config values used
+    (`sealio.config.study_params(cfg)`), recorded as provenance.
+    """
+    speeds_rpm = list(speeds_rpm)
+    film_files = [Path(p) for p in film_files]
+    dynamics_files = [Path(p) for p in dynamics_files]
+    if not speeds_rpm or not len(speeds_rpm) == len(film_files) == len(dynamics_files):
+        raise ValueError(
+            f"need one film and one dynamics file per speed: {len(speeds_rpm)} speeds, "
+            f"{len(film_files)} film files, {len(dynamics_files)} dynamics files"
+        )
+    labels = [speed_label(rpm) for rpm in speeds_rpm]
+    folder = Path(path).resolve().parent
+    with atomic_h5(path) as h5file:
+        h5file.attrs.update(provenance(params))
+        for group in (h5file, *(h5file.create_group(name) for name in ("film", "dynamics", "campbell"))):
+            write_scale(group, "speed", speeds_rpm, "rpm", "shaft speed")
+        _write_table(h5file["film"], speeds_rpm, film_files, folder)
+        _write_table(h5file["dynamics"], speeds_rpm, dynamics_files, folder)
+        _write_campbell(h5file["campbell"], speeds_rpm, campbell_table)
+        links = h5file.create_group("files")
+        links.attrs["description"] = (
+            "external links to the per-speed files (relative paths); xarray does not follow them: "
+            "open the file named in film/file or dynamics/file instead"
+        )
+        for kind, paths in (("film", film_files), ("dynamics", dynamics_files)):
+            kind_group = links.create_group(kind)
+            for label, target in zip(labels, paths):
+                kind_group[f"{label}rpm"] = h5py.ExternalLink(os.path.relpath(target.resolve(), folder), "/")
+
+
+def _units(group: h5py.Group) -> dict:
+    return {name: str(item.attrs["units"]) for name, item in group.items() if isinstance(item, h5py.Dataset)}
+
+
+def read_summary(path) -> dict:
+    """The study tables: ``speed_rpm`` (array), ``film``, ``dynamics``, ``campbell`` (name ->
+    array over speed), ``units`` ("film/load" -> "N", ...) and ``provenance``."""
+    with h5py.File(path, "r") as h5file:
+        summary = {"speed_rpm": h5file["speed"][()], "units": {}, "provenance": read_provenance(h5file)}
+        for name in ("film", "dynamics", "campbell"):
+            summary[name] = read_group(h5file[name])
+            summary["units"].update({f"{name}/{key}": units for key, units in _units(h5file[name]).items()})
+    return summary
