@@ -143,21 +143,23 @@ class Modes:
 
 
 def natural_modes(model: LinearModel) -> Modes:
-    """Undamped and damped natural modes of `model` (see `Modes`)."""
-    M, C, K = model.M, model.C, model.K
-    n = len(model.dof)
-    omega = np.empty(n)
-    shapes = np.zeros((n, n))
-    pairs = np.empty((n, 2), dtype=complex)
+    """Undamped and damped natural modes of `model` (see `Modes`); ValueError unless M is
+    symmetric positive definite and K, C are symmetric."""
+    M, C, K = (np.asarray(matrix, dtype=float) for matrix in (model.M, model.C, model.K))
+    for name, matrix in (("M", M), ("C", C), ("K", K)):
+        if not np.allclose(matrix, matrix.T, rtol=1e-10, atol=1e-12 * np.abs(matrix).max()):
+            raise ValueError(f"model.{name} must be symmetric, got {matrix.tolist()!r}")
+    if np.linalg.eigvalsh(M).min() <= 0.0:
+        raise ValueError(f"model.M must be positive definite, got {M.tolist()!r}")
+    groups = coordinate_groups(M, C, K)
+    omega, shapes = _undamped_by_group(M, K, groups)
+    pairs = np.empty((len(model.dof), 2), dtype=complex)
     column = 0
-    for group in coordinate_groups(M, C, K):
+    for group in groups:
+        columns = slice(column, column + len(group))
         block = np.ix_(group, group)
-        group_omega, group_shapes = _undamped_by_group(M[block], K[block], [np.arange(len(group))])
-        width = len(group)
-        omega[column:column + width] = group_omega
-        shapes[group, column:column + width] = group_shapes
-        pairs[column:column + width] = _damped_pairs(M[block], C[block], K[block], group_shapes)
-        column += width
+        pairs[columns] = _damped_pairs(M[block], C[block], K[block], shapes[group, columns])
+        column += len(group)
     order = np.argsort(omega, kind="stable")
     omega, shapes, pairs = omega[order], shapes[:, order], pairs[order]
     damped = np.array([_frequency_and_ratio(pair) for pair in pairs])

@@ -25,6 +25,7 @@ z3); its docstring says how and why.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 import scipy.linalg
@@ -160,6 +161,7 @@ def hermite_beam_flexibility(shaft: ShaftParameters, nodes, points) -> np.ndarra
     zero at both ends. A unit point load at p is the load vector of the basis values at p, and
     the deflection at q is the FE solution's value there (both from ``Basis.probes``).
     """
+    # scikit-fem serves only this check: importing it here keeps `import dynamics` light
     from skfem import Basis, BilinearForm, ElementLineHermite, MeshLine
     from skfem.helpers import dd, ddot
 
@@ -220,10 +222,10 @@ class ShaftComparison:
     reproducing_youngs_modulus: float
     reproducing_residual: float
 
-    units = {"ours": "N/m", "paper": "N/m", "ours_eigenvalues": "N/m",
-             "paper_eigenvalues": "N/m", "sign_flip_youngs_modulus": "Pa",
-             "sign_flip_residual": "1", "reproducing_positions": "m",
-             "reproducing_youngs_modulus": "Pa", "reproducing_residual": "1"}
+    units: ClassVar[dict] = {"ours": "N/m", "paper": "N/m", "ours_eigenvalues": "N/m",
+                             "paper_eigenvalues": "N/m", "sign_flip_youngs_modulus": "Pa",
+                             "sign_flip_residual": "1", "reproducing_positions": "m",
+                             "reproducing_youngs_modulus": "Pa", "reproducing_residual": "1"}
 
     def to_table(self) -> list[dict]:
         """Rows {quantity, ours, paper, unit} for the README / a report."""
@@ -245,8 +247,9 @@ def paper_comparison(shaft: ShaftParameters) -> ShaftComparison:
     sign-flipped matrix is positive definite, but no Young's modulus turns ours into it: the
     shape (ratios of the entries) depends only on where the loads act, and Table 1's positions
     give another shape. Fitting the positions instead finds load points at which -paper is a
-    simply supported beam's stiffness; they are not Table 1's (see the report in the README), so
-    we compute the matrix from Table 1 and treat the paper's as unexplained.
+    simply supported beam's stiffness -- for Table 1's shaft 0.469 m and 0.656 m with
+    E = 3.1e13 Pa, neither Table 1's positions nor a steel -- so we compute the matrix from
+    Table 1 and treat the paper's as unexplained.
     """
     ours = shaft_stiffness(shaft)
     target = -PAPER_SHAFT_STIFFNESS

@@ -126,3 +126,12 @@ def test_table_and_plot():
     ax = modes.plot()
     assert ax.get_xlabel() == "undamped natural frequency (Hz)"
     assert len(ax.get_yticklabels()) == len(DOF)
+
+
+@pytest.mark.parametrize("M, C, K, word", [
+    ([[1.0, 0.0], [0.0, 0.0]], np.zeros((2, 2)), np.eye(2), "M must be positive definite"),
+    (np.eye(2), np.zeros((2, 2)), [[2.0, -1.0], [0.0, 2.0]], "K must be symmetric"),
+])
+def test_unphysical_models_are_rejected(M, C, K, word):
+    with pytest.raises(ValueError, match=word):
+        natural_modes(linear_model(["a", "b"], M, C, K))
