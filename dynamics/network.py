@@ -5,7 +5,10 @@ A spring of stiffness k between a and b adds k to K[a, a] and K[b, b] and -k to 
 K[b, a], so K is symmetric and positive semi-definite by construction, and every connection is
 visible as data. The paper's printed equations (2)-(6) are not symmetric (e.g. the x3 row couples
 to x1 and x2 through k_nx4 but carries one k_nx4 on its diagonal), so the model is built from this
-reading of their off-diagonal terms instead (physics notes section 3).
+reading of their off-diagonal terms instead (physics notes section 3). The paper's torsion
+equations (4) and (6) also multiply inertias and stiffnesses by lengths (L2^2, L1 L2, ...), which
+no torsion spring does: here torsion uses the polar inertias (kg m^2) and the N m/rad stiffnesses
+as they are.
 
 Preset ``"paper"`` -- the reproduction of the paper's reading:
 

@@ -89,8 +89,9 @@ class SealParameters:
     """Masses (kg), polar inertias (kg m^2) and spring stiffnesses (N/m; torsion N m/rad).
 
     Field names are the config keys under ``dynamics.parameters``; the defaults of
-    `paper_parameters()` are the paper's Table 4 as read in this module's docstring, where the two
-    ambiguous values (`k_nx4`, `k_ex2`) and their alternatives are written down. The film's axial
+    `paper_parameters()` are the paper's Table 4 as read in this module's docstring. Two values
+    are ambiguous in the print: k_nx4 = 6.63e7 N/m (or 2.663e7) and k_ex2 = 3.8e6 N/m (or
+    8.38e6); the first of each is the default. The film's axial
     stiffness k_nx3 and damping c_e are not here: they come from the film solver per speed and
     are arguments of `dynamics.model.build_model`.
 
