@@ -120,7 +120,8 @@ class Harmonics:
         """The load f(t) at the times `time` (s), shape (time, dof)."""
         time = np.asarray(time, dtype=float)
         phase = np.multiply.outer(time, self.frequency)
-        return self.constant + np.cos(phase) @ self.cosine + np.sin(phase) @ self.sine
+        return (self.constant + np.einsum("tm,md->td", np.cos(phase), self.cosine)
+                + np.einsum("tm,md->td", np.sin(phase), self.sine))
 
 
 def harmonics(loads, dof: tuple[str, ...], speed: float) -> Harmonics:

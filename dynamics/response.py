@@ -19,7 +19,7 @@ import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.linalg import cho_factor, cholesky, eigh, expm, solve_triangular
+from scipy.linalg import cholesky, eigh, expm
 
 from dynamics.loads import Harmonics, harmonics
 from dynamics.spectrum import Spectrum, amplitude_spectrum
@@ -158,7 +158,8 @@ def simulate(model: LinearModel, loads, speed: float, duration: float, sample_ra
     sample_rate = positive("sample_rate", sample_rate)
     film_load = finite("film_load", film_load)
     loads = tuple(loads)
-    n = _check_model(model)
+    lower = _mass_factor(model)
+    n = len(model.dof)
     load = harmonics(loads, model.dof, speed)
     highest = max((l.frequency(speed) for l in loads), default=0.0)
     if sample_rate < 2 * highest:
@@ -168,34 +169,14 @@ def simulate(model: LinearModel, loads, speed: float, duration: float, sample_ra
     if steps < 1:
         raise ValueError(f"duration {duration} s is shorter than one sample period 1/{sample_rate} s")
 
-    # Mass-normalised coordinates u = L^T q (M = L L^T) and velocity scaled by the fastest rate s,
-    # so that every block of A is of order s: the matrix exponential is then accurate to
-    # round-off for the slow modes as well as the stiff ones.
-    lower = cholesky(model.M, lower=True)
-    stiffness = _congruence(lower, model.K)
-    damping = _congruence(lower, model.C)
-    rate = max(math.sqrt(np.linalg.norm(stiffness, 2)), np.linalg.norm(damping, 2)) or 1.0
-    generators = _generators(load)
-    forcing = solve_triangular(lower, _forcing_columns(load), lower=True) / rate
-    g = generators.shape[0]
-    A = np.zeros((2 * n + g, 2 * n + g))
-    A[:n, n:2 * n] = rate * np.eye(n)
-    A[n:2 * n, :n] = -stiffness / rate
-    A[n:2 * n, n:2 * n] = -damping
-    A[n:2 * n, 2 * n:] = forcing
-    A[2 * n:, 2 * n:] = generators
-    z0 = np.concatenate([np.zeros(2 * n), _generator_start(load)])
-
-    # Back from (u, u'/s) to (q, q').
-    back = np.zeros((2 * n, 2 * n + g))
-    back[:n, :n] = solve_triangular(lower.T, np.eye(n), lower=False)
-    back[n:, n:2 * n] = rate * back[:n, :n]
+    inverse_lower, stiffness, damping = _mass_normalised(model, lower)
+    A, z0, back = _augmented_system(inverse_lower, stiffness, damping, load)
     with np.errstate(over="ignore", invalid="ignore"):  # an unstable model: reported just below
         states = _sample_powers(expm(A / sample_rate), z0, steps + 1, back)
     if not np.all(np.isfinite(states)):
         raise RuntimeError("the response is not finite: the model is unstable (check the signs of K and C)")
 
-    _warn_above_nyquist(lower, stiffness, load, sample_rate)
+    _warn_above_nyquist(inverse_lower, stiffness, load, sample_rate)
     time = np.arange(steps + 1) / sample_rate
     q, velocity = states[:, :n], states[:, n:]
     opening_force = (film_load - model.film_stiffness * _gap(model.dof, q)
@@ -208,7 +189,43 @@ def simulate(model: LinearModel, loads, speed: float, duration: float, sample_ra
                         sample_rate=sample_rate, film_load=film_load)
 
 
-def _check_model(model: LinearModel) -> int:
+def _mass_normalised(model: LinearModel, lower: np.ndarray):
+    """L^-1, L^-1 K L^-T and L^-1 C L^-T for M = L L^T: the model in coordinates u = L^T q.
+
+    (A triangular inverse is accurate; explicit, it also spares LAPACK's multi-right-hand-side
+    solves, which are slow for small matrices when BLAS threads compete for the cores.)
+    """
+    inverse_lower = np.linalg.inv(lower)
+    return (inverse_lower, inverse_lower @ model.K @ inverse_lower.T,
+            inverse_lower @ model.C @ inverse_lower.T)
+
+
+def _augmented_system(inverse_lower, stiffness, damping, load: Harmonics):
+    """A, z0 of the autonomous plant + load-generator system, and `back` with (q, q') = back z.
+
+    The plant state is (u, u'/s) with the fastest rate s of the model, so that every block of A
+    is of order s: the matrix exponential is then accurate to round-off for the slow modes as
+    well as the stiff ones.
+    """
+    n = stiffness.shape[0]
+    rate = max(math.sqrt(np.linalg.norm(stiffness, 2)), np.linalg.norm(damping, 2)) or 1.0
+    generators = _generators(load)
+    g = generators.shape[0]
+    A = np.zeros((2 * n + g, 2 * n + g))
+    A[:n, n:2 * n] = rate * np.eye(n)
+    A[n:2 * n, :n] = -stiffness / rate
+    A[n:2 * n, n:2 * n] = -damping
+    A[n:2 * n, 2 * n:] = inverse_lower @ _forcing_columns(load) / rate
+    A[2 * n:, 2 * n:] = generators
+    z0 = np.concatenate([np.zeros(2 * n), _generator_start(load)])
+    back = np.zeros((2 * n, 2 * n + g))
+    back[:n, :n] = inverse_lower.T
+    back[n:, n:2 * n] = rate * inverse_lower.T
+    return A, z0, back
+
+
+def _mass_factor(model: LinearModel) -> np.ndarray:
+    """Check the model's matrices; return L of M = L L^T (ValueError naming what is wrong)."""
     n = len(model.dof)
     for name in ("M", "C", "K"):
         matrix = np.asarray(getattr(model, name))
@@ -221,16 +238,9 @@ def _check_model(model: LinearModel) -> int:
     if not np.allclose(model.M, model.M.T, rtol=1e-12, atol=0):
         raise ValueError("model.M must be symmetric")
     try:
-        cho_factor(model.M)
+        return cholesky(model.M, lower=True)
     except np.linalg.LinAlgError:
         raise ValueError("model.M must be positive definite") from None
-    return n
-
-
-def _congruence(lower: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """L^-1 X L^-T."""
-    half = solve_triangular(lower, matrix, lower=True)
-    return solve_triangular(lower, half.T, lower=True).T
 
 
 def _generators(load: Harmonics) -> np.ndarray:
@@ -283,12 +293,13 @@ def _gap(dof: tuple[str, ...], values: np.ndarray) -> np.ndarray:
     return gap
 
 
-def _warn_above_nyquist(lower: np.ndarray, stiffness: np.ndarray, load: Harmonics,
+def _warn_above_nyquist(inverse_lower: np.ndarray, stiffness: np.ndarray, load: Harmonics,
                         sample_rate: float) -> None:
+    """Warn if a mode of the mass-normalised `stiffness` that the loads excite aliases."""
     # Undamped modes of the symmetric part: the frequencies that matter here, whatever C is.
     eigenvalues, shapes = eigh((stiffness + stiffness.T) / 2)
     frequency = np.sqrt(np.clip(eigenvalues, 0, None)) / (2 * math.pi)
-    modal_force = np.abs(shapes.T @ solve_triangular(lower, _forcing_columns(load), lower=True)).max(axis=1)
+    modal_force = np.abs(shapes.T @ inverse_lower @ _forcing_columns(load)).max(axis=1)
     excited = modal_force > EXCITATION_THRESHOLD * max(modal_force.max(), np.finfo(float).tiny)
     above = frequency[excited & (frequency > sample_rate / 2)]
     if above.size:
