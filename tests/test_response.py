@@ -324,3 +324,19 @@ def test_result_arrays_table_units_and_plot():
         r.summary(transient=0.5)
     with pytest.raises(ValueError, match="transient must be non-negative"):
         r.summary(transient=-1.0)
+
+
+def test_the_seal_model_under_the_papers_loads():
+    # The contract with dynamics.model: its torsion modes (tens of kHz) alias at the default 20 kHz.
+    from dynamics.loads import default_loads
+    from dynamics.model import build_model
+    from dynamics.parameters import paper_parameters
+    from dynamics.shaft import paper_shaft, shaft_stiffness
+
+    model = build_model(paper_parameters(damping_ratio=0.02), shaft_stiffness(paper_shaft()), 6.6e5, 0.0)
+    speed = 2 * math.pi * 1200 / 60
+    with pytest.warns(UserWarning, match="Nyquist frequency 10000.0 Hz"):
+        r = simulate(model, default_loads(), speed, 0.05, 20000.0, film_load=1000.0)
+    np.testing.assert_allclose(r.force[:, DOF.index("y2")], 189.3 * np.cos(speed * r.time), atol=1e-11)
+    np.testing.assert_allclose(r.force[:, DOF.index("theta2")], 79.57)
+    assert np.all(np.isfinite(r.q)) and np.abs(r.q[:, DOF.index("y3")]).max() > 0
