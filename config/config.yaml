@@ -46,7 +46,7 @@ dynamics:
     inertia_shaft: 0.0141          # kg m^2, polar, theta2
     k_nx2: 5.6e+6                  # N/m, shaft axial to ground
     k_nx4: 6.63e+7                 # N/m, rings to shaft, axial (reading "6.63e7" of "2 ... 6.63e7")
-    k_ex2: 3.8e+6                  # N/m, (reading "3.8e6" of "8 ... 3.8e6"); used by the seated preset
+    k_ex2: 3.8e+6                  # N/m, (reading "3.8e6" of "8 ... 3.8e6"); the paper never says where it acts: unused
     k_ex3: 9.2e+6                  # N/m, stationary ring to its housing, axial (seated preset)
     k_ey2: 5.8e+8                  # N/m, stationary ring to shaft, y
     k_ez2: 5.8e+8                  # N/m, stationary ring to shaft, z
