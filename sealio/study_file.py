@@ -143,8 +143,12 @@ def _units(group: h5py.Group) -> dict:
 
 def read_summary(path) -> dict:
     """The study tables: ``speed_rpm`` (array), ``film``, ``dynamics``, ``campbell`` (name ->
-    array over speed), ``units`` ("film/load" -> "N", ...) and ``provenance``."""
+    array over speed), ``units`` ("film/load" -> "N", ...) and ``provenance``. ValueError for a
+    file that is not a study file."""
     with h5py.File(path, "r") as h5file:
+        missing = [name for name in ("film", "dynamics", "campbell") if name not in h5file]
+        if missing:
+            raise ValueError(f"{path} is not a study file: it lacks the group(s) {', '.join(missing)}")
         summary = {"speed_rpm": h5file["speed"][()], "units": {}, "provenance": read_provenance(h5file)}
         for name in ("film", "dynamics", "campbell"):
             summary[name] = read_group(h5file[name])

@@ -1,0 +1,153 @@
+"""``seal-results``: look into the result files from a terminal.
+
+    seal-results results/example/film/800rpm.h5        the tree: shapes, dtypes, units, descriptions
+    seal-results results/example/study.h5 --summary    the per-speed summary table
+    seal-results results/example                       the same table (a study folder)
+    seal-results results/example --markdown            the table as Markdown
+
+A missing or unreadable file is a one-line message and exit code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from sealio.hdf5 import read_dataset, read_provenance
+from sealio.study_file import read_summary
+
+#: Summary columns: (header, group, dataset) of the study file.
+COLUMNS = (
+    ("W [N]", "film", "load"),
+    ("k_e [N/m]", "film", "stiffness"),
+    ("c_e [N s/m]", "film", "damping"),
+    ("k_nx3 [N/m]", "film", "contact_stiffness_combined"),
+    ("Q_in [m3/s]", "film", "leakage_inner"),
+    ("Q_out [m3/s]", "film", "leakage_outer"),
+    ("torque [N m]", "film", "friction_torque"),
+    ("cavitated [1]", "film", "cavitation_fraction"),
+    ("F_open amp [N]", "dynamics", "opening_force_amplitude"),
+)
+#: How many of the lowest natural frequencies the summary shows.
+LOWEST_MODES = 3
+
+
+def _attribute(item, name: str) -> str:
+    value = item.attrs.get(name, "")
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def _describe(name: str, dataset: h5py.Dataset) -> str:
+    units = _attribute(dataset, "units")
+    if dataset.ndim == 0:
+        value = read_dataset(dataset)
+        shown = f"= {value:.6g}" if isinstance(value, float) else f"= {value}"
+    elif dataset.is_scale:
+        shown = f"({name.rsplit('/', 1)[-1]}={dataset.shape[0]}) scale"
+    else:
+        dims = [dataset.dims[axis][0].name.rsplit("/", 1)[-1] if len(dataset.dims[axis]) else "?"
+                for axis in range(dataset.ndim)]
+        shown = "(" + ", ".join(f"{dim}={length}" for dim, length in zip(dims, dataset.shape)) + ")"
+    dtype = "str" if h5py.check_string_dtype(dataset.dtype) is not None else str(dataset.dtype)
+    return f"{name:<46} {shown:<28} {dtype:<8} [{units}]  {_attribute(dataset, 'description')}"
+
+
+def _tree_lines(group: h5py.Group, prefix: str = "/") -> list[str]:
+    lines, groups = [], []
+    for name in group:
+        link = group.get(name, getlink=True)
+        if isinstance(link, h5py.ExternalLink):
+            lines.append(f"  {prefix + name:<46} -> {link.filename}:{link.path}  (external link, not followed)")
+            continue
+        item = group[name]
+        if isinstance(item, h5py.Group):
+            groups.append((name, item))
+        else:
+            lines.append("  " + _describe(prefix + name, item))
+    for name, item in groups:
+        description = _attribute(item, "description")
+        lines.append(f"{prefix}{name}/" + (f"  {description}" if description else ""))
+        lines.extend(_tree_lines(item, f"{prefix}{name}/"))
+    return lines
+
+
+def tree(path) -> str:
+    """The tree of an HDF5 result file: provenance, then every dataset with its shape (named
+    dimensions) or scalar value, dtype, units and description."""
+    with h5py.File(path, "r") as h5file:
+        meta = read_provenance(h5file)
+        config = str(h5file.attrs.get("config", ""))
+        lines = [
+            str(path),
+            f"  sealdyn {meta.get('sealdyn_version', '?')}, git {meta.get('git_revision', '?')[:12]}, "
+            f"created {meta.get('created_utc', '?')}",
+            "  config: " + (config if len(config) <= 100 else config[:97] + "..."),
+            "/",
+            *_tree_lines(h5file),
+        ]
+    return "\n".join(lines)
+
+
+def _format(value) -> str:
+    return f"{value:.4g}"
+
+
+def summary_table(path, style: str = "text") -> str:
+    """The per-speed table of a study file (or of the study.h5 in a study folder).
+
+    Columns: speed (rpm), opening force, k_e, c_e, k_nx3, leakages, friction torque, cavitated
+    fraction, opening-force amplitude and the lowest natural frequencies. style: "text"
+    (aligned columns) or "markdown".
+    """
+    if style not in ("text", "markdown"):
+        raise ValueError(f"style must be 'text' or 'markdown', got {style!r}")
+    path = Path(path)
+    summary = read_summary(path / "study.h5" if path.is_dir() else path)
+    headers = ["speed [rpm]", *(header for header, _, _ in COLUMNS), "lowest f_n [Hz]"]
+    rows = []
+    for index, rpm in enumerate(summary["speed_rpm"]):
+        frequencies = np.asarray(summary["dynamics"]["natural_frequency"][index])[:LOWEST_MODES]
+        rows.append([
+            f"{rpm:g}",
+            *(_format(summary[group][name][index]) for _, group, name in COLUMNS),
+            ", ".join(f"{f:.1f}" for f in frequencies),
+        ])
+    if style == "markdown":
+        lines = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
+        lines += ["| " + " | ".join(row) + " |" for row in rows]
+        return "\n".join(lines) + "\n"
+    widths = [max(len(cell) for cell in column) for column in zip(headers, *rows)]
+    return "\n".join("  ".join(cell.rjust(width) for cell, width in zip(row, widths))
+                     for row in (headers, *rows)) + "\n"
+
+
+def main(argv=None) -> int:
+    """The `seal-results` command; returns the exit code (0, or 2 for a bad path or file)."""
+    parser = argparse.ArgumentParser(
+        prog="seal-results",
+        description="Show the tree of a seal result file (HDF5), or the per-speed summary of a study.",
+    )
+    parser.add_argument("path", help="a result file (.h5), or a study folder for its summary")
+    parser.add_argument("--summary", action="store_true", help="print the per-speed table of a study file")
+    parser.add_argument("--markdown", action="store_true", help="print the summary table as Markdown")
+    args = parser.parse_args(argv)
+    path = Path(args.path)
+    summary = args.summary or args.markdown or path.is_dir()
+    target = path / "study.h5" if path.is_dir() else path
+    if not target.is_file():
+        print(f"seal-results: no such file: {target}", file=sys.stderr)
+        return 2
+    if not h5py.is_hdf5(target):
+        print(f"seal-results: not an HDF5 file: {target}", file=sys.stderr)
+        return 2
+    try:
+        text = summary_table(target, "markdown" if args.markdown else "text") if summary else tree(target)
+    except (OSError, ValueError) as error:
+        print(f"seal-results: {error}", file=sys.stderr)
+        return 2
+    print(text, end="" if text.endswith("\n") else "\n")
+    return 0
