@@ -99,7 +99,7 @@ def speed_label(rpm) -> str:
     return str(int(rpm)) if float(rpm).is_integer() else repr(float(rpm))
 
 
-def lookup(cfg: dict, path):
+def _lookup(cfg: dict, path):
     """The value at a key path (a tuple of keys and list indices), None where a key is absent."""
     value = cfg
     for part in path:
@@ -112,7 +112,7 @@ def lookup(cfg: dict, path):
     return value
 
 
-def construct(cls, values: dict, paths: dict):
+def _construct(cls, values: dict, paths: dict):
     """cls(**values), with a ValueError turned into a ConfigError naming the config key.
 
     `paths` maps each field to its config key path; the key reported is that of the field the
@@ -148,7 +148,7 @@ def _common_prefix(paths: list[tuple]) -> tuple:
 
 
 def _build(cls, cfg: dict, paths: dict):
-    return construct(cls, {field: lookup(cfg, path) for field, path in paths.items()}, paths)
+    return _construct(cls, {field: _lookup(cfg, path) for field, path in paths.items()}, paths)
 
 
 def film_inputs(cfg: dict) -> FilmInputs:
@@ -184,7 +184,7 @@ def loads(cfg: dict) -> tuple[Load, ...]:
         if "reference_speed_rpm" in item:
             paths["reference_speed"] = ("dynamics", "loads", index, "reference_speed_rpm")
             values["reference_speed"] = speed_rad_s(item["reference_speed_rpm"])
-        built.append(construct(Load, values, paths))
+        built.append(_construct(Load, values, paths))
     return tuple(built)
 
 
@@ -196,7 +196,7 @@ def seal_parameters(cfg: dict) -> SealParameters:
     values.update(preset=dynamics["preset"], damping_ratio=dynamics["damping_ratio"])
     paths = {name: ("dynamics", "parameters", name) for name in values}
     paths.update(preset=("dynamics", "preset"), damping_ratio=("dynamics", "damping_ratio"))
-    return construct(SealParameters, values, paths)
+    return _construct(SealParameters, values, paths)
 
 
 def dynamics_inputs(cfg: dict) -> DynamicsInputs:

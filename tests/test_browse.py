@@ -1,5 +1,9 @@
 """seal-results (sealio.browse.main): the tree of a file, the summary of a study, clear failures."""
 
+import subprocess
+import sys
+from pathlib import Path
+
 import h5py
 import pytest
 
@@ -88,10 +92,6 @@ def test_a_file_that_is_not_hdf5_or_not_a_study(tmp_path, study, capsys):
 
 
 def test_the_console_command_is_installed(tmp_path):
-    import subprocess
-    import sys
-    from pathlib import Path
-
     command = Path(sys.executable).parent / "seal-results"
     done = subprocess.run([str(command), str(tmp_path / "missing.h5")], capture_output=True, text=True)
     assert done.returncode == 2

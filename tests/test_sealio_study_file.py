@@ -66,6 +66,16 @@ def test_the_tables_are_self_contained(study, tmp_path):
     assert study_file.read_summary(alone)["film"]["load"].shape == (2,)
 
 
+def test_every_dataset_has_units_and_a_description(study):
+    datasets = []
+    with h5py.File(study.path, "r") as h5file:
+        for group in (h5file, h5file["film"], h5file["dynamics"], h5file["campbell"]):
+            datasets += [item for item in group.values() if isinstance(item, h5py.Dataset)]
+        assert len(datasets) > 40
+        for dataset in datasets:
+            assert dataset.attrs["units"] and dataset.attrs["description"], dataset.name
+
+
 def test_read_summary(study):
     summary = study_file.read_summary(study.path)
     np.testing.assert_array_equal(summary["speed_rpm"], SPEEDS_RPM)
