@@ -59,9 +59,11 @@ dynamics:
     k_theta1: 6.67e+8              # N m/rad, rotating ring torsion to ground
     k_theta2: 1.08e+8              # N m/rad, shaft torsion to ground
     k_theta12: 4.47e+8             # N m/rad, rotating ring to shaft torsion
-  loads:                       # Table 2; order = multiple of the shaft speed (0: constant from t = 0)
-    - {name: F1, dofs: [y2, z2], amplitude: 189.3, order: 1, phase: 0.0, speed_exponent: 0.0}
+  loads:                       # Table 2 (our reading: README "Loads"); order = multiple of the shaft speed (0: constant from t = 0)
+    - {name: F1, dofs: [y2, z2], amplitude: 189.3, order: 1, phase: 0.0, speed_exponent: 0.0}   # two dofs: rotating in that plane
+    - {name: F1x, dofs: [x2], amplitude: 189.3, order: 1, phase: 0.0, speed_exponent: 0.0}
     - {name: F2, dofs: [y3, z3], amplitude: 191.6, order: 1, phase: 0.0, speed_exponent: 0.0}
+    - {name: F2x, dofs: [x3], amplitude: 191.6, order: 1, phase: 0.0, speed_exponent: 0.0}
     - {name: M1, dofs: [theta1], amplitude: 64.43, order: 0, phase: 0.0, speed_exponent: 0.0}
     - {name: M2, dofs: [theta2], amplitude: 79.57, order: 0, phase: 0.0, speed_exponent: 0.0}
   spectrum:

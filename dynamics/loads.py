@@ -88,15 +88,22 @@ class Load:
 
 
 def default_loads() -> tuple[Load, ...]:
-    """The paper's Table 2 loads: F1, F2 rotating once per revolution, M1, M2 start-up torques.
+    """The paper's Table 2 loads: F1, F2 once per revolution, M1, M2 start-up torques.
 
-    F1 = 189.3 N on the rotating ring (y2, z2) and F2 = 191.6 N on the shaft (y3, z3) as 1x
-    rotating loads (unbalance-like, amplitude independent of speed as in the paper);
-    M1 = 64.43 N m on theta1 and M2 = 79.57 N m on theta2, constant from t = 0.
+    The paper's eqs. (3) and (5) apply F1 (fluid excitation, rotating ring) and F2 (shaft) in x,
+    y and z, but Table 2 gives one magnitude each and no time dependence. Our reading: each
+    component has that amplitude and the shaft frequency (1x). Radially, F1 = 189.3 N on
+    (y2, z2) and F2 = 191.6 N on (y3, z3) rotate (unbalance-like); axially, F1x on x2 and F2x
+    on x3 pulsate (face runout, impeller thrust). Without the axial parts the axial coordinates
+    never move and the opening force could not fluctuate, as the paper's Fig. 6 shows it does.
+    Amplitudes are independent of speed, as in the paper. M1 = 64.43 N m on theta1 and
+    M2 = 79.57 N m on theta2 are constant from t = 0.
     """
     return (
         Load("F1", ("y2", "z2"), 189.3, 1),
+        Load("F1x", ("x2",), 189.3, 1),
         Load("F2", ("y3", "z3"), 191.6, 1),
+        Load("F2x", ("x3",), 191.6, 1),
         Load("M1", ("theta1",), 64.43, 0),
         Load("M2", ("theta2",), 79.57, 0),
     )

@@ -250,7 +250,7 @@ def test_builders_give_the_package_inputs():
     parameters, loads, duration, sample_rate, overrides = dynamics_inputs(cfg)
     assert parameters.preset == "paper" and parameters.damping_ratio == 0.02
     assert parameters.k_nx4 == 6.63e7 and parameters.mass_shaft == 4.34
-    assert [load.name for load in loads] == ["F1", "F2", "M1", "M2"]
+    assert [load.name for load in loads] == ["F1", "F1x", "F2", "F2x", "M1", "M2"]
     assert loads[0].dofs == ("y2", "z2") and loads[0].amplitude == 189.3
     assert (duration, sample_rate) == (5.0, 20000.0)
     assert overrides.resolve(1.0, 2.0) == (1.0, 2.0)

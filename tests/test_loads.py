@@ -24,7 +24,9 @@ def test_default_loads_are_the_papers_table_2():
     by_name = {load.name: load for load in default_loads()}
     assert {n: (l.dofs, l.amplitude, l.order) for n, l in by_name.items()} == {
         "F1": (("y2", "z2"), 189.3, 1.0),
+        "F1x": (("x2",), 189.3, 1.0),
         "F2": (("y3", "z3"), 191.6, 1.0),
+        "F2x": (("x3",), 191.6, 1.0),
         "M1": (("theta1",), 64.43, 0.0),
         "M2": (("theta2",), 79.57, 0.0),
     }
