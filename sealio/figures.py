@@ -158,27 +158,53 @@ def opening_force_spectrum(dynamics_path) -> Figure:
     return figure
 
 
+def _mode_labels(frequencies, dominant, tolerance: float = 0.02,
+                 spacing: float = 0.08) -> list[tuple[float, float, str]]:
+    """(frequency, label height, "y3, z3") per cluster of modes within `tolerance` of each other.
+
+    The dominant coordinates of a y/z pair (equal frequencies) share one label; label heights are
+    pushed apart to at least `spacing` decades, so that close modes do not overprint.
+    """
+    clusters: list[tuple[float, list[str]]] = []
+    for frequency, name in sorted(zip(frequencies, dominant)):
+        if clusters and frequency < clusters[-1][0] * (1.0 + tolerance):
+            clusters[-1][1].append(name)
+        else:
+            clusters.append((frequency, [name]))
+    labels, height = [], -np.inf
+    for frequency, names in clusters:
+        height = max(np.log10(frequency), height + spacing)
+        labels.append((frequency, 10.0 ** height, ", ".join(names)))
+    return labels
+
+
 def campbell_diagram(study_path) -> Figure:
     """Natural frequencies over speed, excitation orders, flagged near-resonances: study.h5."""
     with h5py.File(study_path, "r") as file:
-        speed = file["dynamics/speed"][()]
-        natural = file["dynamics/natural_frequency"][()]
-        orders = np.atleast_1d(file["dynamics/order"][()])
-        near = file["dynamics/near_resonance"][()].astype(bool)  # speed x order x mode
+        speed = file["campbell/speed"][()]
+        natural = file["campbell/natural_frequency"][()]
+        orders = np.atleast_1d(file["campbell/order"][()])
+        margin = _scalar(file, "campbell/margin")
+        near = file["campbell/near_resonance"][()].astype(bool)  # speed x order x mode
+        dominant = file["dynamics/dominant_dof"].asstr()[()]  # speed x mode
 
     figure = Figure(figsize=(7.5, 5.5), layout="constrained")
     ax = figure.subplots()
     for mode in range(natural.shape[1]):
         ax.plot(speed, natural[:, mode], "o-", color="C0", ms=3, lw=1.0,
                 label="natural frequencies" if mode == 0 else None)
-    line_speed = np.linspace(0.0, 1.1 * speed.max(), 50)
+    line_speed = np.linspace(0.0, 1.25 * speed.max(), 50)
+    for frequency, height, names in _mode_labels(natural[-1], dominant[-1]):
+        ax.annotate(names, (speed[-1], frequency), xytext=(1.04 * speed[-1], height),
+                    fontsize="x-small", color="C0", va="center",
+                    arrowprops={"arrowstyle": "-", "lw": 0.5, "color": "C0"})
     for index, order in enumerate(orders):
         ax.plot(line_speed[1:], order * line_speed[1:] / 60.0, "--", lw=1.0, color=f"C{index + 1}",
                 label=f"{order:g}× shaft speed")
     hits = np.argwhere(near)
     if hits.size:
         ax.plot(speed[hits[:, 0]], natural[hits[:, 0], hits[:, 2]], "o", ms=11, mfc="none",
-                mec="red", mew=1.5, label="near-resonance")
+                mec="red", mew=1.5, label=f"near-resonance (within {margin:.0%})")
     ax.set_yscale("log")
     ax.set_xlim(0.0, line_speed[-1])
     ax.set_xlabel("shaft speed [r/min]")

@@ -24,11 +24,15 @@ CONFIG_SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.sc
 
 def schema_error_message(error):
     """'config key a.b: <what is wrong>' from the jsonschema error inside Snakemake's WorkflowError."""
-    cause = next((a for a in error.args if isinstance(a, jsonschema.ValidationError)), None)
-    if cause is None:
+    # Snakemake raises its WorkflowError while handling the jsonschema error: that is its context.
+    cause = error.__context__
+    if not isinstance(cause, jsonschema.ValidationError):
         return str(error)
     key = ".".join(str(part) for part in cause.absolute_path) or "(top level)"
-    return f"config key {key}: {cause.message}"
+    wants_number = cause.validator == "type" and {"number", "integer"} & set(
+        [cause.validator_value] if isinstance(cause.validator_value, str) else cause.validator_value)
+    hint = " (YAML 1.1 reads 1e-6 as text: write 1.0e-6)" if wants_number and isinstance(cause.instance, str) else ""
+    return f"config key {key}: {cause.message}{hint}"
 
 
 def checked_config(raw):

@@ -1,0 +1,84 @@
+"""Wall time of whole Snakemake runs of the pipeline, each a separate process in a fresh folder.
+
+    python benchmarks/workflow.py            # default study: cold -j2, no-op rerun, 10-speed sweep -j1/-j2
+    python benchmarks/workflow.py --small    # the same on config/test.yaml (seconds; for CI)
+
+Measures (1) a cold `snakemake -j2` of the study, (2) a no-op rerun in the same folder, (3) a
+10-speed sweep run with -j1 and with -j2 in fresh folders: the ratio shows whether two jobs really
+run in parallel (2 on an idle 2-core machine). `time_snakemake_target` times one target with -j1,
+for other benchmarks to call.
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+SNAKEFILE = REPOSITORY / "Snakefile"
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+DEFAULT_CONFIG = REPOSITORY / "config" / "config.yaml"
+SMALL_CONFIG = REPOSITORY / "config" / "test.yaml"
+SWEEP_RPM = [600, 700, 800, 900, 1000, 1100, 1200, 1300, 1400, 1600]
+
+
+def run_snakemake(workdir: Path, config, *args: str) -> float:
+    """Wall time (s) of one `snakemake` process on study `config` (a YAML path) in `workdir`."""
+    command = [str(SNAKEMAKE), "--snakefile", str(SNAKEFILE), "--directory", str(workdir),
+               "--configfile", str(config), *args, "--quiet", "all"]
+    start = time.perf_counter()
+    done = subprocess.run(command, capture_output=True, text=True)
+    elapsed = time.perf_counter() - start
+    if done.returncode != 0:
+        raise RuntimeError(f"{' '.join(command)} failed:\n{done.stdout}\n{done.stderr}")
+    return elapsed
+
+
+def time_snakemake_target(target: str, config, workdir=None) -> float:
+    """Wall time (s) of `snakemake -j1 <target>` as a whole process (start-up, DAG, jobs).
+
+    target: a file the workflow makes, relative to the working folder, e.g.
+    "results/example/film/1200rpm.h5"; config: path of the study's YAML file; workdir: the
+    working folder (default a fresh temporary one, so the run is cold: mesh and all
+    prerequisites of `target` included).
+    """
+    if workdir is not None:
+        return run_snakemake(Path(workdir), config, "-j1", target)
+    with tempfile.TemporaryDirectory(prefix="sealdyn-bench-") as folder:
+        return run_snakemake(Path(folder), config, "-j1", target)
+
+
+def sweep_time(config, jobs: int) -> float:
+    """Wall time (s) of a cold run of the 10-speed sweep of `config` with `jobs` parallel jobs."""
+    speeds = "speeds_rpm=[" + ",".join(map(str, SWEEP_RPM)) + "]"
+    with tempfile.TemporaryDirectory(prefix="sealdyn-bench-") as folder:
+        return run_snakemake(Path(folder), config, f"-j{jobs}", "--config", speeds)
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--small", action="store_true", help="config/test.yaml instead of the default study")
+    parser.add_argument("--no-sweep", action="store_true", help="skip the -j1/-j2 sweep")
+    args = parser.parse_args(argv)
+    config = SMALL_CONFIG if args.small else DEFAULT_CONFIG
+
+    print(f"study {config.relative_to(REPOSITORY)}")
+    with tempfile.TemporaryDirectory(prefix="sealdyn-bench-") as folder:
+        cold = run_snakemake(Path(folder), config, "-j2")
+        print(f"cold snakemake -j2            {cold:7.1f} s")
+        noop = run_snakemake(Path(folder), config, "-j2")
+        print(f"no-op rerun                   {noop:7.1f} s")
+    if not args.no_sweep:
+        serial = sweep_time(config, 1)
+        parallel = sweep_time(config, 2)
+        print(f"10-speed sweep -j1            {serial:7.1f} s")
+        print(f"10-speed sweep -j2            {parallel:7.1f} s")
+        print(f"ratio -j1 / -j2               {serial / parallel:7.2f}")
+
+
+if __name__ == "__main__":
+    main()

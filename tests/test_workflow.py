@@ -1,0 +1,235 @@
+"""End-to-end checks of the Snakemake workflow on the tiny study config/test.yaml.
+
+One real run in a temporary folder (module fixture) feeds the checks of the result files, the
+figures, the report and the console command; dry runs on top of it check which jobs a changed
+key reruns; further runs check that a killed run leaves no truncated file and that a failing run
+does not rewrite finished results. Snakemake runs as a subprocess, as a user would run it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import h5py
+import pytest
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+SNAKEFILE = REPOSITORY / "Snakefile"
+TEST_CONFIG = REPOSITORY / "config" / "test.yaml"
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+STUDY = Path("results") / "test"
+SPEEDS = (800, 1600)
+
+
+def snakemake_command(workdir: Path, *args: str, configfiles=(TEST_CONFIG,)) -> list[str]:
+    """The command line of a Snakemake run in `workdir` of the study `configfiles` describe
+    (merged in order over config/config.yaml)."""
+    return [str(SNAKEMAKE), "--snakefile", str(SNAKEFILE), "--directory", str(workdir),
+            "--configfile", *map(str, configfiles), *args]
+
+
+def run_snakemake(workdir: Path, *args: str, check: bool = True,
+                  configfiles=(TEST_CONFIG,)) -> subprocess.CompletedProcess:
+    """Run Snakemake on the test study; with `check`, fail the test with its output if it fails."""
+    done = subprocess.run(snakemake_command(workdir, *args, configfiles=configfiles),
+                          capture_output=True, text=True, timeout=600)
+    if check and done.returncode != 0:
+        pytest.fail(f"snakemake {' '.join(args)} failed ({done.returncode}):\n{done.stdout}\n{done.stderr}")
+    return done
+
+
+def planned_jobs(workdir: Path, *args: str) -> dict[str, int]:
+    """Rule name -> number of jobs a dry run would run (from Snakemake's job-stats table)."""
+    done = run_snakemake(workdir, "--dry-run", *args)
+    output = done.stdout + done.stderr
+    if "Nothing to be done" in output:
+        return {}
+    table = output.split("Job stats:", 1)[1]
+    counts = {}
+    for line in table.splitlines():
+        match = re.fullmatch(r"\s*([A-Za-z_]\w*)\s+(\d+)\s*", line)
+        if match and match[1] not in ("job", "total"):
+            counts[match[1]] = int(match[2])
+        elif counts and line.strip().startswith("total"):
+            break
+    assert counts, f"no job table in the dry run output:\n{output}"
+    return counts
+
+
+def result_files(workdir: Path) -> dict[str, str]:
+    """Every file under the study's results folder (path -> sha256), logs and benchmarks aside."""
+    root = workdir / STUDY
+    return {str(path.relative_to(root)): hashlib.sha256(path.read_bytes()).hexdigest()
+            for path in sorted(root.rglob("*"))
+            if path.is_file() and path.relative_to(root).parts[0] not in ("logs", "benchmarks")}
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory) -> Path:
+    """A folder holding a complete run of the test study (-j2)."""
+    workdir = tmp_path_factory.mktemp("study")
+    run_snakemake(workdir, "-j2")
+    return workdir
+
+
+def h5_files(workdir: Path) -> list[Path]:
+    return sorted(path for path in (workdir / STUDY).rglob("*.h5") if "paraview" not in path.parts)
+
+
+def test_run_writes_every_result_file(finished):
+    root = finished / STUDY
+    expected = ["study.h5", "shaft.h5", "mesh/face.vtu", "summary.md", "figures/campbell.png"]
+    for n in SPEEDS:
+        expected += [f"film/{n}rpm.h5", f"dynamics/{n}rpm.h5", f"paraview/{n}rpm.vtu",
+                     f"paraview/{n}rpm.xdmf", f"paraview/{n}rpm.h5",
+                     f"figures/pressure_{n}rpm.png", f"figures/response_{n}rpm.png",
+                     f"figures/spectrum_{n}rpm.png", f"logs/film/{n}rpm.log",
+                     f"benchmarks/film/{n}rpm.tsv"]
+    missing = [name for name in expected if not (root / name).is_file()]
+    assert not missing
+    # nothing written outside the study's folder but Snakemake's own metadata
+    assert sorted(p.name for p in finished.iterdir()) == [".snakemake", "results"]
+    assert sorted(p.name for p in (finished / "results").iterdir()) == ["test"]
+
+
+def test_logs_report_stages_with_timings(finished):
+    log = (finished / STUDY / "logs" / "film" / "800rpm.log").read_text()
+    assert re.search(r"solve the film at 800 rpm done in \d+\.\d\d s", log)
+    assert re.search(r"\d+ unknowns", log)
+
+
+def test_every_dataset_has_units_and_opens_in_xarray_with_named_dims(finished):
+    xarray = pytest.importorskip("xarray")
+    files = h5_files(finished)
+    assert len(files) == 2 + 2 * len(SPEEDS)
+    for path in files:
+        groups = [""]
+        with h5py.File(path, "r") as file:
+            def visit(name, item):
+                if isinstance(item, h5py.Group):
+                    groups.append(name)
+                elif isinstance(item, h5py.Dataset):
+                    assert item.attrs.get("units"), f"{path}:{name} has no units"
+                    assert item.attrs.get("description"), f"{path}:{name} has no description"
+            file.visititems(visit)
+        for group in groups:
+            with xarray.open_dataset(path, group=group or None, engine="h5netcdf") as dataset:
+                for name, variable in dataset.variables.items():
+                    assert not any(dim.startswith("phony_dim") for dim in variable.dims), \
+                        f"{path}:{group}/{name} has unnamed dimensions {variable.dims}"
+
+
+def test_dynamics_file_holds_the_interface_names(finished):
+    with h5py.File(finished / STUDY / "dynamics" / "800rpm.h5", "r") as file:
+        dof = [name.decode() if isinstance(name, bytes) else name for name in file["dof"][()]]
+        assert dof == ["x1", "y1", "z1", "x2", "y2", "z2", "theta1", "x3", "y3", "z3", "theta2"]
+        samples = round(0.2 * 2000.0) + 1
+        assert file["q"].shape == (samples, 11)
+        assert file["opening_force"].shape == (samples,)
+        assert file["K"].shape == (11, 11)
+
+
+def test_figures_are_pngs(finished):
+    for path in (finished / STUDY / "figures").glob("*.png"):
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert path.stat().st_size > 10_000, f"{path.name} looks empty"
+
+
+def test_console_command_prints_the_summary_table(finished):
+    command = Path(sys.executable).with_name("seal-results")
+    done = subprocess.run([str(command), str(finished / STUDY / "study.h5"), "--summary"],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    rows = [line for line in done.stdout.splitlines() if re.match(r"\s*(800|1600)\b", line)]
+    assert len(rows) == len(SPEEDS), done.stdout
+    table = (finished / STUDY / "summary.md").read_text()
+    assert re.search(r"^\|\s*800\s*\|", table, re.MULTILINE)
+    assert re.search(r"^\|\s*1600\s*\|", table, re.MULTILINE)
+
+
+def test_report_collects_the_figures(finished):
+    report = finished / "report.zip"
+    run_snakemake(finished, "--report", str(report))
+    import zipfile
+    names = zipfile.ZipFile(report).namelist()
+    assert any(name.endswith("campbell.png") for name in names)
+    assert sum(name.endswith("rpm.png") for name in names) == 3 * len(SPEEDS)
+    report.unlink()
+
+
+def test_nothing_to_do_after_a_complete_run(finished):
+    assert planned_jobs(finished) == {}
+
+
+def test_a_film_key_reruns_every_film_job_but_not_the_mesh_or_shaft(finished):
+    jobs = planned_jobs(finished, "--config", "fluid={viscosity: 0.031}")
+    assert jobs.get("film") == len(SPEEDS)
+    assert jobs.get("dynamics") == len(SPEEDS)
+    assert "mesh" not in jobs and "shaft" not in jobs
+
+
+def test_a_mesh_key_reruns_the_mesh_and_the_films(finished):
+    jobs = planned_jobs(finished, "--config", "mesh={radial: 3}")
+    assert jobs.get("mesh") == 1 and jobs.get("film") == len(SPEEDS)
+    assert "shaft" not in jobs
+
+
+def test_a_dynamics_key_reruns_no_film_job(finished):
+    jobs = planned_jobs(finished, "--config", "dynamics={damping_ratio: 0.05}")
+    assert jobs.get("dynamics") == len(SPEEDS)
+    assert {"mesh", "film", "shaft", "pressure_figure"}.isdisjoint(jobs)
+    assert jobs.get("study") == 1 and jobs.get("response_figures") == len(SPEEDS)
+
+
+def test_a_new_speed_adds_only_its_own_jobs_and_the_study(finished):
+    jobs = planned_jobs(finished, "--config", "speeds_rpm=[800, 1200, 1600]")
+    assert jobs == {"all": 1, "film": 1, "dynamics": 1, "pressure_figure": 1,
+                    "response_figures": 1, "study": 1, "campbell_figure": 1, "summary": 1}
+
+
+def test_a_failing_run_leaves_the_finished_results_untouched(finished, tmp_path):
+    meshio = pytest.importorskip("meshio")
+    before = result_files(finished)
+    # a mesh file the config check accepts (it exists) but the film solver cannot use: quads
+    quads = tmp_path / "quads.vtu"
+    meshio.Mesh([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], [("quad", [[0, 1, 2, 3]])]).write(quads)
+    done = run_snakemake(finished, "-j2", "--config", f"mesh={{file: {quads}}}", check=False)
+    assert done.returncode != 0
+    assert "Error in rule mesh" in done.stderr + done.stdout
+    assert result_files(finished) == before
+
+
+def test_a_killed_run_leaves_no_truncated_file_and_the_next_run_completes(tmp_path):
+    targets = [str(STUDY / "film" / f"{n}rpm.h5") for n in SPEEDS]
+    first_film_log = tmp_path / STUDY / "logs" / "film"
+    process = subprocess.Popen(snakemake_command(tmp_path, "-j1", *targets),
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                               start_new_session=True)
+    try:
+        deadline = time.monotonic() + 120
+        # the film script's first log line: the job has started and has not written its file yet
+        while not any(path.read_text().strip() for path in first_film_log.glob("*.log")):
+            assert process.poll() is None, "snakemake ended before a film job started"
+            assert time.monotonic() < deadline, "no film job started within 120 s"
+            time.sleep(0.02)
+    finally:
+        os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+    for path in (tmp_path / STUDY).rglob("*"):
+        if path.is_file() and path.suffix == ".h5":
+            with h5py.File(path, "r"):
+                pass  # opens: complete
+
+    # Snakemake's lock of the killed run stays behind: --unlock is the documented way on
+    run_snakemake(tmp_path, "--unlock")
+    run_snakemake(tmp_path, "-j2", *targets)
+    for target in targets:
+        with h5py.File(tmp_path / target, "r") as file:
+            assert file["load"][()] > 0.0
