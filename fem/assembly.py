@@ -1,0 +1,71 @@
+"""The discrete Reynolds system on one mesh: basis, coefficients at the quadrature points, and the
+assembled operator and right-hand sides (full size, Dirichlet nodes included)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from skfem import Basis, ElementTriP1, ElementTriP2, asm
+from skfem.mesh import Mesh
+
+from . import forms
+from .mesh import boundary_circles
+from .parameters import FaceGeometry, Fluid
+from .thickness import film_thickness
+
+ELEMENTS = {1: ElementTriP1, 2: ElementTriP2}
+
+
+@dataclass(frozen=True, eq=False)
+class ReynoldsSystem:
+    """The Reynolds equation assembled on a basis, for one face, fluid and speed.
+
+    operator: ∫ h³/(12μ) ∇φ_j·∇φ_i dA, m³/(Pa s). couette: ∫ (h/2) U·∇φ_i dA, m³/s.
+    area: ∫ φ_i dA, m² (the squeeze source per unit ḣ and the load per unit nodal pressure).
+    film_thickness: h at the quadrature points, m; sliding_velocity: U = ω(−y, x) there, m/s.
+    inner_dofs / outer_dofs: nodes on the circles r_i / r_o; interior_dofs: the rest.
+    """
+
+    basis: Basis
+    operator: csr_matrix
+    couette: np.ndarray
+    area: np.ndarray
+    film_thickness: np.ndarray
+    sliding_velocity: np.ndarray
+    inner_dofs: np.ndarray
+    outer_dofs: np.ndarray
+    interior_dofs: np.ndarray
+
+
+def film_basis(mesh: Mesh, order: int) -> Basis:
+    """Lagrange P1/P2 basis on ``mesh`` (its own, possibly curved, geometry). Quadrature of
+    degree 2·order keeps the optimal convergence order with the smooth coefficient h³."""
+    return Basis(mesh, ELEMENTS[order](), intorder=2 * order)
+
+
+def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float,
+                      basis: Basis) -> ReynoldsSystem:
+    """Assemble the Reynolds operator and sources on ``basis`` at angular speed ``speed`` (rad/s)."""
+    x, y = basis.global_coordinates().value
+    gap = film_thickness(face, x, y)
+    velocity = speed * np.array([-y, x])
+    inner_facets, outer_facets = boundary_circles(basis.mesh, face.inner_radius,
+                                                  face.outer_radius)
+    inner_dofs = basis.get_dofs(inner_facets).all()
+    outer_dofs = basis.get_dofs(outer_facets).all()
+    interior = np.ones(basis.N, dtype=bool)
+    interior[inner_dofs] = interior[outer_dofs] = False
+    return ReynoldsSystem(
+        basis=basis,
+        operator=asm(forms.film_conductance, basis,
+                     conductance=gap ** 3 / (12.0 * fluid.viscosity)).tocsr(),
+        couette=asm(forms.couette_flow, basis, film_thickness=gap, sliding_velocity=velocity),
+        area=asm(forms.unit_source, basis),
+        film_thickness=gap,
+        sliding_velocity=velocity,
+        inner_dofs=inner_dofs,
+        outer_dofs=outer_dofs,
+        interior_dofs=np.flatnonzero(interior),
+    )

@@ -1,0 +1,79 @@
+"""The package's only file I/O: meshio conversion of meshes and solved fields, XDMF/VTU output,
+and reading a face mesh back.
+
+``write_fields`` writes by suffix: ``.vtu`` (one file) or ``.xdmf`` (meshio puts the heavy data in
+an ``.h5`` of the same stem beside it); both open in ParaView. P2 fields are written on
+"triangle6" cells, whose edge nodes carry the curved geometry.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import meshio
+import numpy as np
+from skfem.io.meshio import from_meshio, to_meshio as skfem_to_meshio
+from skfem.mesh import Mesh
+
+from .result import FilmResult
+
+SUFFIXES = (".vtu", ".xdmf")
+
+
+def mesh_to_meshio(mesh: Mesh) -> meshio.Mesh:
+    """The face mesh as a meshio mesh ("triangle" for MeshTri1, "triangle6" for MeshTri2)."""
+    return skfem_to_meshio(mesh, encode_cell_data=False)
+
+
+def to_meshio(result: FilmResult) -> meshio.Mesh:
+    """The solved film as a meshio mesh with point data ``pressure`` (Pa), ``film_thickness`` (m)
+    and ``cavitated`` (0/1)."""
+    return meshio.Mesh(
+        result.points,
+        [(result.cell_type, result.cells)],
+        point_data={
+            "pressure": result.pressure,
+            "film_thickness": result.film_thickness,
+            "cavitated": result.cavitated.astype(np.int8),
+        },
+    )
+
+
+def write_fields(result: FilmResult, path) -> Path:
+    """Write the film to ``path`` (``.vtu`` or ``.xdmf``); returns the path."""
+    path = _checked_suffix(path)
+    meshio.write(path, to_meshio(result))
+    return path
+
+
+def write_mesh(mesh: Mesh, path) -> Path:
+    """Write the face mesh alone to ``path`` (``.vtu`` or ``.xdmf``); returns the path."""
+    path = _checked_suffix(path)
+    meshio.write(path, mesh_to_meshio(mesh))
+    return path
+
+
+def mesh_from_file(path) -> Mesh:
+    """A MeshTri1 ("triangle" cells) or MeshTri2 ("triangle6") from any file meshio reads.
+
+    The node order is kept, so a mesh written by ``write_mesh`` comes back node for node;
+    line and vertex cells (boundary tags of mesh generators) are ignored.
+    """
+    data = meshio.read(path)
+    kinds = [block.type for block in data.cells]
+    triangles = [kind for kind in kinds if kind in ("triangle", "triangle6")]
+    if len(triangles) != 1:
+        raise ValueError(f"path {str(path)!r}: need exactly one block of triangle or triangle6 "
+                         f"cells, found cell blocks {kinds}")
+    if data.points.shape[1] > 2 and np.ptp(data.points[:, 2]) > 0.0:
+        raise ValueError(f"path {str(path)!r}: the mesh is not planar (z varies)")
+    only_triangles = meshio.Mesh(data.points[:, :2], [(triangles[0],
+                                                       data.cells_dict[triangles[0]])])
+    return from_meshio(only_triangles)
+
+
+def _checked_suffix(path) -> Path:
+    path = Path(path)
+    if path.suffix not in SUFFIXES:
+        raise ValueError(f"path {str(path)!r}: suffix must be one of {SUFFIXES}")
+    return path

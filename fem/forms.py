@@ -1,0 +1,55 @@
+"""The terms of the weak Reynolds equation as scikit-fem forms.
+
+    ∫ h³/(12μ) ∇p·∇v dA  =  ∫ (h/2) U·∇v dA  −  ∫ ḣ v dA ,      U = ω (−y, x)
+
+Coefficients come in as arrays at the quadrature points (``conductance`` = h³/(12μ),
+``film_thickness``, ``sliding_velocity``), computed once, rather than evaluating h in each form.
+"""
+
+from skfem import BilinearForm, Functional, LinearForm
+from skfem.helpers import dot, grad
+
+
+@BilinearForm
+def film_conductance(p, v, w):
+    """∫ k ∇p·∇v dA with k = w.conductance: the Reynolds (Poiseuille) operator."""
+    return w.conductance * dot(grad(p), grad(v))
+
+
+@LinearForm
+def conductance_action(v, w):
+    """∫ k ∇p·∇v dA for a given pressure field w.pressure: the operator with conductance k applied
+    to p, as a vector (the derivative of the operator with respect to h0 acting on p)."""
+    return w.conductance * dot(grad(w.pressure), grad(v))
+
+
+@LinearForm
+def couette_flow(v, w):
+    """∫ (h/2) U·∇v dA: the flow dragged by the sliding face."""
+    return 0.5 * w.film_thickness * dot(w.sliding_velocity, grad(v))
+
+
+@LinearForm
+def unit_source(v, w):
+    """∫ v dA: the squeeze term per unit ḣ, and the load per unit pressure."""
+    return v
+
+
+@Functional
+def pressure_moment(w):
+    """∫ p x_k dA, k = w.axis (0: x, 1: y): the moment of the pressure about an axis."""
+    return w.pressure * w.x[w.axis]
+
+
+@Functional
+def couette_torque(w):
+    """∫ μ |ω| r² / h dA: the shear torque of the sliding face in a full film."""
+    return w.viscosity * abs(w.speed) * dot(w.x, w.x) / w.film_thickness
+
+
+@Functional
+def poiseuille_torque(w):
+    """∫ (h/2) ∂p/∂θ dA = ∫ (h/2) (x ∂p/∂y − y ∂p/∂x) dA: the shear torque of the pressure flow."""
+    x, y = w.x
+    p_x, p_y = grad(w.pressure)
+    return 0.5 * w.film_thickness * (x * p_y - y * p_x)

@@ -1,0 +1,111 @@
+"""The annulus mesh: structured, periodic in θ by construction, P1 or curved P2.
+
+Vertices sit on ``radial + 1`` circles at ``circumferential`` equally spaced angles; the last column
+of cells connects back to the first, so there is no seam and no duplicated node. Each polar cell is
+split along a diagonal whose direction alternates like a chessboard: with an even
+``circumferential`` the mesh is then its own mirror image in the x axis, so reversing the rotation
+mirrors the discrete field exactly.
+
+For P2 the mesh is a scikit-fem ``MeshTri2`` whose edge midpoints are the images of the polar
+midpoints, so boundary edges are arcs of the true circles (isoparametric geometry): a
+straight-edged P2 annulus would cap the L2 error at second order.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from skfem import MeshTri1, MeshTri2
+from skfem.mesh import Mesh
+
+from .parameters import MeshOptions, check_radii
+
+
+def annulus_mesh(inner_radius: float, outer_radius: float,
+                 options: MeshOptions) -> MeshTri1 | MeshTri2:
+    """Structured annulus inner_radius <= r <= outer_radius (m): ``MeshTri1`` for order 1,
+    curved ``MeshTri2`` for order 2."""
+    inner, outer = check_radii(inner_radius, outer_radius)
+    n_r, n_theta = options.radial, options.circumferential
+    ring = np.arange(n_theta)
+    radius = np.repeat(np.linspace(inner, outer, n_r + 1), n_theta)
+    angle = np.tile(2.0 * np.pi * ring / n_theta, n_r + 1)
+    vertices = np.vstack((radius * np.cos(angle), radius * np.sin(angle)))
+
+    # corners of cell (j, k), counter-clockwise in the (r, θ) plane
+    j, k = np.meshgrid(np.arange(n_r), ring, indexing="ij")
+    a = j * n_theta + k
+    b = a + n_theta
+    c = (j + 1) * n_theta + (k + 1) % n_theta
+    d = j * n_theta + (k + 1) % n_theta
+    along_ac = ((j + k) % 2 == 0).ravel()
+    a, b, c, d = (corner.ravel() for corner in (a, b, c, d))
+    triangles = np.hstack((
+        np.where(along_ac, [a, b, c], [a, b, d]),
+        np.where(along_ac, [a, c, d], [b, c, d]),
+    ))
+    linear = MeshTri1(vertices, triangles)
+    if options.order == 1:
+        return linear
+    return _curved(linear, radius, angle)
+
+
+def _curved(linear: MeshTri1, radius: np.ndarray, angle: np.ndarray) -> MeshTri2:
+    """The P2 mesh of ``linear`` with every edge midpoint at the polar midpoint of its edge."""
+    quadratic = MeshTri2.from_mesh(linear)
+    first, second = linear.facets
+    mid_radius = 0.5 * (radius[first] + radius[second])
+    # the shorter way round, so the edge closing the ring does not average 0 and 2π
+    turn = np.mod(angle[second] - angle[first] + np.pi, 2.0 * np.pi) - np.pi
+    mid_angle = angle[first] + 0.5 * turn
+    doflocs = quadratic.doflocs.copy()
+    # MeshTri2 numbers the edge nodes after the vertices, in facet order
+    doflocs[:, linear.nvertices:] = mid_radius * np.vstack((np.cos(mid_angle), np.sin(mid_angle)))
+    return MeshTri2(doflocs, quadratic.t)
+
+
+def read_mesh(path) -> MeshTri1 | MeshTri2:
+    """Read a triangle mesh of the annulus from any file meshio reads ("triangle" cells give a
+    ``MeshTri1``, "triangle6" cells a ``MeshTri2``); the mesh written by ``fem.export`` from
+    ``annulus_mesh`` comes back node for node."""
+    # file I/O is confined to fem.export, imported only when a file is read
+    from .export import mesh_from_file
+    return mesh_from_file(path)
+
+
+def boundary_circles(mesh: Mesh, inner_radius: float, outer_radius: float
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """Boundary facet indices on the inner and on the outer circle.
+
+    Facets are told apart by the radius of their midpoint against the mid-radius: facet midpoints
+    of a polygonal circle lie inside the circle, so a test |r − r_i| < tol would miss them.
+    A boundary vertex far from both circles means the mesh is not this face's annulus.
+    """
+    facets = mesh.boundary_facets()
+    ends = mesh.p[:, mesh.facets[:, facets]]
+    vertex_radius = np.hypot(ends[0], ends[1])
+    width = outer_radius - inner_radius
+    off_circle = np.minimum(abs(vertex_radius - inner_radius), abs(vertex_radius - outer_radius))
+    worst = np.unravel_index(np.argmax(off_circle), off_circle.shape)
+    if off_circle[worst] > 1e-6 * width:
+        raise ValueError(
+            f"annulus: boundary vertex at r = {vertex_radius[worst]:.9g} m lies on neither circle "
+            f"r = {inner_radius:.9g} m nor r = {outer_radius:.9g} m: the mesh does not fit the face")
+    midpoint_radius = np.hypot(*ends.mean(axis=1))
+    on_inner = midpoint_radius < 0.5 * (inner_radius + outer_radius)
+    return facets[on_inner], facets[~on_inner]
+
+
+def interpolate_on_grid(vertex_values: np.ndarray, inner_radius: float, outer_radius: float,
+                        options: MeshOptions, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Values given at the vertices of ``annulus_mesh(inner_radius, outer_radius, options)``,
+    interpolated bilinearly in (r, θ) — periodic in θ — at the points (x, y) in m."""
+    n_r, n_theta = options.radial, options.circumferential
+    s = np.clip((np.hypot(x, y) - inner_radius) / (outer_radius - inner_radius) * n_r, 0.0, n_r)
+    t = np.mod(np.arctan2(y, x), 2.0 * np.pi) / (2.0 * np.pi) * n_theta
+    j = np.minimum(np.floor(s).astype(int), n_r - 1)
+    k = np.floor(t).astype(int) % n_theta
+    s, t = s - j, t - np.floor(t)
+    grid = vertex_values.reshape(n_r + 1, n_theta)
+    k_next = (k + 1) % n_theta
+    return ((1 - s) * ((1 - t) * grid[j, k] + t * grid[j, k_next])
+            + s * ((1 - t) * grid[j + 1, k] + t * grid[j + 1, k_next]))

@@ -1,0 +1,57 @@
+"""Nested iteration: a first guess of the cavitating film from coarser structured P1 films.
+
+From a cold start the active-set solver moves the edge of the cavitated zone by about one cell
+layer per iteration, so on a fine mesh it costs dozens of factorisations. Solving first on
+structured P1 meshes that halve the resolution level by level, each started from the pressure of
+the level below, leaves every level — the fine one included — an edge to correct by a cell or
+two. The guess only changes the iteration count: the bound-constrained problem has one solution.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .assembly import assemble_reynolds, film_basis
+from .mesh import annulus_mesh, interpolate_on_grid
+from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions
+from .pressure import solve_pressure
+
+# the coarsest level still resolving a few waves and the face width
+_COARSEST_RADIAL = 4
+_COARSEST_CIRCUMFERENTIAL = 24
+
+
+def coarse_levels(options: MeshOptions) -> list[MeshOptions]:
+    """P1 levels from coarsest to finest below ``options``: the same vertices for a P2 mesh
+    (P1 there has a quarter of the unknowns), then halving both counts."""
+    radial, circumferential = options.radial, options.circumferential
+    if options.order == 1:
+        radial, circumferential = radial // 2, circumferential // 2
+    levels = []
+    while radial >= _COARSEST_RADIAL and circumferential >= _COARSEST_CIRCUMFERENTIAL:
+        levels.append(MeshOptions(radial, circumferential, order=1))
+        radial, circumferential = radial // 2, circumferential // 2
+    return levels[::-1]
+
+
+def coarse_pressure(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
+                    speed: float, options: MeshOptions, x: np.ndarray, y: np.ndarray
+                    ) -> np.ndarray | None:
+    """Pressure (Pa) of the finest coarse level at the points (x, y) (m), or None if ``options``
+    is too coarse to have a level below it."""
+    guess = None
+    for level in coarse_levels(options):
+        mesh = annulus_mesh(face.inner_radius, face.outer_radius, level)
+        system = assemble_reynolds(face, fluid, speed, film_basis(mesh, 1))
+        nodes = system.basis.doflocs[:, system.interior_dofs]
+        pressure, _ = solve_pressure(system, fluid, pressures,
+                                     None if guess is None else guess(*nodes))
+        guess = _interpolant(pressure, face, level)
+    return None if guess is None else guess(x, y)
+
+
+def _interpolant(vertex_pressure: np.ndarray, face: FaceGeometry, level: MeshOptions):
+    def at(x, y):
+        return interpolate_on_grid(vertex_pressure, face.inner_radius, face.outer_radius, level,
+                                   x, y)
+    return at

@@ -1,0 +1,138 @@
+"""Frozen inputs of the film problem: face geometry, fluid, boundary pressures, mesh options.
+
+Every dataclass checks its values in ``__post_init__`` and raises a ``ValueError`` that names the
+parameter and the offending value, so that a bad input fails before any mesh or matrix is built.
+SI units throughout (m, rad, Pa, Pa s).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass
+
+
+def finite_number(name: str, value) -> float:
+    """``value`` as a float, or a ValueError naming ``name`` if it is not a finite real number."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a real number, got {value!r}")
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return float(value)
+
+
+def positive_number(name: str, value) -> float:
+    """``value`` as a float, or a ValueError naming ``name`` unless it is finite and > 0."""
+    number = finite_number(name, value)
+    if number <= 0.0:
+        raise ValueError(f"{name} must be positive, got {value!r}")
+    return number
+
+
+def whole_number(name: str, value, minimum: int) -> int:
+    """``value`` as an int, or a ValueError naming ``name`` unless it is an integer >= minimum."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise ValueError(f"{name} must be an integer, got {value!r}")
+    if value < minimum:
+        raise ValueError(f"{name} must be at least {minimum}, got {value!r}")
+    return int(value)
+
+
+def check_radii(inner_radius, outer_radius) -> tuple[float, float]:
+    """The two radii of the annulus (m) as floats, validated: 0 < inner < outer."""
+    inner = positive_number("inner_radius", inner_radius)
+    outer = positive_number("outer_radius", outer_radius)
+    if inner >= outer:
+        raise ValueError(
+            f"inner_radius must be smaller than outer_radius, got inner_radius={inner_radius!r}, "
+            f"outer_radius={outer_radius!r}")
+    return inner, outer
+
+
+@dataclass(frozen=True)
+class FaceGeometry:
+    """The contact annulus r_i <= r <= r_o and its gap h(r, θ) = h0 + β (r − r_i) + a cos(N θ).
+
+    inner_radius, outer_radius: m. film_thickness: h0, the gap at r_i where cos(Nθ) = 0, m.
+    coning: β, radial slope of the gap (rad, i.e. m/m; positive opens towards r_o).
+    waviness_amplitude: a, m (>= 0). waviness_count: N, waves per revolution (>= 0).
+    A gap that closes anywhere on the annulus is contact, not a film, and is rejected.
+    """
+
+    inner_radius: float
+    outer_radius: float
+    film_thickness: float
+    coning: float = 0.0
+    waviness_amplitude: float = 0.0
+    waviness_count: int = 0
+
+    def __post_init__(self):
+        check_radii(self.inner_radius, self.outer_radius)
+        positive_number("film_thickness", self.film_thickness)
+        finite_number("coning", self.coning)
+        if finite_number("waviness_amplitude", self.waviness_amplitude) < 0.0:
+            raise ValueError(
+                f"waviness_amplitude must be >= 0, got {self.waviness_amplitude!r}")
+        whole_number("waviness_count", self.waviness_count, minimum=0)
+        gap, radius, angle = self.minimum_gap()
+        if gap <= 0.0:
+            raise ValueError(
+                f"the film gap closes: minimum gap h = {gap:.6g} m at r = {radius:.6g} m, "
+                f"theta = {angle:.6g} rad (h = film_thickness + coning (r - inner_radius) "
+                f"+ waviness_amplitude cos(waviness_count theta)); contact is not a film")
+
+    def minimum_gap(self) -> tuple[float, float, float]:
+        """(h_min in m, r in m, θ in rad) of the smallest gap on the annulus, exactly.
+
+        h is linear in r, so its minimum lies on a circle; cos(Nθ) is smallest (−1) at θ = π/N,
+        or is 1 everywhere when N = 0.
+        """
+        radius = self.inner_radius if self.coning >= 0.0 else self.outer_radius
+        if self.waviness_count == 0:
+            angle, waviness = 0.0, self.waviness_amplitude
+        else:
+            angle, waviness = math.pi / self.waviness_count, -self.waviness_amplitude
+        gap = self.film_thickness + self.coning * (radius - self.inner_radius) + waviness
+        return gap, radius, angle
+
+
+@dataclass(frozen=True)
+class Fluid:
+    """viscosity: μ, Pa s (> 0). cavitation_pressure: p_cav, Pa absolute; None switches the
+    Reynolds cavitation condition p >= p_cav off (the film then carries any pressure)."""
+
+    viscosity: float
+    cavitation_pressure: float | None = 0.0
+
+    def __post_init__(self):
+        positive_number("viscosity", self.viscosity)
+        if self.cavitation_pressure is not None:
+            finite_number("cavitation_pressure", self.cavitation_pressure)
+
+
+@dataclass(frozen=True)
+class BoundaryPressures:
+    """Absolute pressures (Pa) held on the inner circle r = r_i and the outer circle r = r_o."""
+
+    inner: float
+    outer: float
+
+    def __post_init__(self):
+        finite_number("inner", self.inner)
+        finite_number("outer", self.outer)
+
+
+@dataclass(frozen=True)
+class MeshOptions:
+    """Structured annulus mesh: ``radial`` elements across the face width, ``circumferential``
+    elements around (>= 3), Lagrange ``order`` 1 (P1) or 2 (P2, with curved isoparametric cells)."""
+
+    radial: int = 16
+    circumferential: int = 192
+    order: int = 2
+
+    def __post_init__(self):
+        whole_number("radial", self.radial, minimum=1)
+        whole_number("circumferential", self.circumferential, minimum=3)
+        if whole_number("order", self.order, minimum=1) not in (1, 2):
+            raise ValueError(f"order must be 1 or 2, got {self.order!r}")
