@@ -49,9 +49,11 @@ def _describe(name: str, dataset: h5py.Dataset) -> str:
     elif dataset.is_scale:
         shown = f"({name.rsplit('/', 1)[-1]}={dataset.shape[0]}) scale"
     else:
+        # a file written elsewhere may have axes without a scale: "?"
         dims = [dataset.dims[axis][0].name.rsplit("/", 1)[-1] if len(dataset.dims[axis]) else "?"
                 for axis in range(dataset.ndim)]
-        shown = "(" + ", ".join(f"{dim}={length}" for dim, length in zip(dims, dataset.shape)) + ")"
+        sizes = zip(dims, dataset.shape, strict=True)
+        shown = "(" + ", ".join(f"{dim}={length}" for dim, length in sizes) + ")"
     dtype = "str" if h5py.check_string_dtype(dataset.dtype) is not None else str(dataset.dtype)
     return f"{name:<46} {shown:<28} {dtype:<8} [{units}]  {_attribute(dataset, 'description')}"
 
@@ -61,7 +63,8 @@ def _tree_lines(group: h5py.Group, prefix: str = "/") -> list[str]:
     for name in group:
         link = group.get(name, getlink=True)
         if isinstance(link, h5py.ExternalLink):
-            lines.append(f"  {prefix + name:<46} -> {link.filename}:{link.path}  (external link, not followed)")
+            target = f"{link.filename}:{link.path}"
+            lines.append(f"  {prefix + name:<46} -> {target}  (external link, not followed)")
             continue
         item = group[name]
         if isinstance(item, h5py.Group):
@@ -81,19 +84,16 @@ def tree(path) -> str:
     with h5py.File(path, "r") as h5file:
         meta = read_provenance(h5file)
         config = str(h5file.attrs.get("config", ""))
+        revision = meta.get("git_revision", "?")[:12]
         lines = [
             str(path),
-            f"  sealdyn {meta.get('sealdyn_version', '?')}, git {meta.get('git_revision', '?')[:12]}, "
+            f"  sealdyn {meta.get('sealdyn_version', '?')}, git {revision}, "
             f"created {meta.get('created_utc', '?')}",
             "  config: " + (config if len(config) <= 100 else config[:97] + "..."),
             "/",
             *_tree_lines(h5file),
         ]
     return "\n".join(lines)
-
-
-def _format(value) -> str:
-    return f"{value:.4g}"
 
 
 def summary_table(path, style: str = "text") -> str:
@@ -113,16 +113,17 @@ def summary_table(path, style: str = "text") -> str:
         frequencies = np.asarray(summary["dynamics"]["natural_frequency"][index])[:LOWEST_MODES]
         rows.append([
             f"{rpm:g}",
-            *(_format(summary[group][name][index]) for _, group, name in COLUMNS),
+            *(f"{summary[group][name][index]:.4g}" for _, group, name in COLUMNS),
             ", ".join(f"{f:.1f}" for f in frequencies),
         ])
     if style == "markdown":
         lines = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
         lines += ["| " + " | ".join(row) + " |" for row in rows]
         return "\n".join(lines) + "\n"
-    widths = [max(len(cell) for cell in column) for column in zip(headers, *rows)]
-    return "\n".join("  ".join(cell.rjust(width) for cell, width in zip(row, widths))
-                     for row in (headers, *rows)) + "\n"
+    widths = [max(len(cell) for cell in column) for column in zip(headers, *rows, strict=True)]
+    lines = ["  ".join(cell.rjust(width) for cell, width in zip(row, widths, strict=True))
+             for row in (headers, *rows)]
+    return "\n".join(lines) + "\n"
 
 
 def main(argv=None) -> int:
@@ -132,8 +133,8 @@ def main(argv=None) -> int:
         description="Show the tree of a seal result file (HDF5), or the per-speed summary of a study.",
     )
     parser.add_argument("path", help="a result file (.h5), or a study folder for its summary")
-    parser.add_argument("--summary", action="store_true", help="print the per-speed table of a study file")
-    parser.add_argument("--markdown", action="store_true", help="print the summary table as Markdown")
+    parser.add_argument("--summary", action="store_true", help="the per-speed table of a study")
+    parser.add_argument("--markdown", action="store_true", help="the summary table as Markdown")
     args = parser.parse_args(argv)
     path = Path(args.path)
     summary = args.summary or args.markdown or path.is_dir()
@@ -145,7 +146,10 @@ def main(argv=None) -> int:
         print(f"seal-results: not an HDF5 file: {target}", file=sys.stderr)
         return 2
     try:
-        text = summary_table(target, "markdown" if args.markdown else "text") if summary else tree(target)
+        if summary:
+            text = summary_table(target, "markdown" if args.markdown else "text")
+        else:
+            text = tree(target)
     except (OSError, ValueError) as error:
         print(f"seal-results: {error}", file=sys.stderr)
         return 2

@@ -70,7 +70,7 @@ def _resolve(subschema: dict, defs: dict) -> dict:
     if not ref.startswith(prefix):
         raise ValueError(f"schema $ref {ref!r} is not a local {prefix}... reference")
     siblings = {key: value for key, value in subschema.items() if key != "$ref"}
-    return {**_resolve(defs[ref[len(prefix):]], defs), **siblings}
+    return {**_resolve(defs[ref[len(prefix) :]], defs), **siblings}
 
 
 def _coerce(value, subschema, defs):
@@ -90,7 +90,12 @@ def _coerce(value, subschema, defs):
             value = float(value.strip())
         except ValueError:
             return value
-    if isinstance(value, float) and "integer" in wanted and "number" not in wanted and value.is_integer():
+    if (
+        isinstance(value, float)
+        and "integer" in wanted
+        and "number" not in wanted
+        and value.is_integer()
+    ):
         return int(value)
     return value
 
@@ -137,7 +142,11 @@ def _config_error(error: jsonschema.ValidationError) -> ConfigError:
         )
     wanted = error.validator_value if error.validator == "type" else ()
     wanted = {wanted} if isinstance(wanted, str) else set(wanted)
-    hint = YAML_NUMBER_HINT if isinstance(error.instance, str) and wanted & {"number", "integer"} else None
+    hint = (
+        YAML_NUMBER_HINT
+        if isinstance(error.instance, str) and wanted & {"number", "integer"}
+        else None
+    )
     return ConfigError(key_path(path), error.instance, error.message, hint)
 
 

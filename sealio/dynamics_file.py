@@ -21,20 +21,55 @@ import math
 
 import h5py
 import numpy as np
-from dynamics.response import coordinate_unit
 
+from dynamics.response import coordinate_unit
 from sealio.hdf5 import atomic_h5, provenance, read_group, read_provenance, write_array, write_scale
 
-#: Scalars of dynamics.ResponseSummary: (name, units, description).
-SUMMARY = (
-    ("transient", "s", "start of the steady window of the opening-force amplitude and spectrum"),
-    ("opening_force_mean", "N", "mean opening force over the steady window"),
-    ("opening_force_amplitude", "N", "opening-force fluctuation amplitude, half its peak-to-peak over the steady window"),
-    ("opening_force_amplitude_total", "N", "opening-force fluctuation amplitude, half its peak-to-peak over the whole run"),
-    ("max_axial_displacement_stationary_ring", "m", "max |x1| over the run"),
-    ("max_axial_displacement_rotating_ring", "m", "max |x2| over the run"),
-    ("max_radial_displacement_rotating_ring", "m", "max sqrt(y2^2 + z2^2) over the run"),
-    ("max_radial_displacement_shaft", "m", "max sqrt(y3^2 + z3^2) over the run"),
+#: Datasets of the root group: (name, source, attribute, units, dims, description); the source
+#: is the argument of `write` the value comes from.
+FIELDS = (
+    ("q", "response", "q", "m or rad (see dof_units)", ("time", "dof"), "displacement from rest"),
+    ("force", "response", "force", "N or N m (theta)", ("time", "dof"), "load that drove the run"),
+    ("opening_force", "response", "opening_force", "N", ("time",),
+     "film force on the face, W0 - k_nx3 dh - c_e d(dh)/dt with dh = x2 - x1"),
+    ("speed", "response", "speed", "rad/s", (), "shaft speed"),
+    ("sample_rate", "response", "sample_rate", "Hz", (), "sample rate of the time histories"),
+    ("film_load", "response", "film_load", "N", (), "steady opening force W0 of the film"),
+    ("M", "model", "M", "kg or kg m^2", ("dof", "dof_j"), "mass matrix"),
+    ("C", "model", "C", "N s/m or N m s/rad", ("dof", "dof_j"), "damping matrix"),
+    ("K", "model", "K", "N/m or N m/rad", ("dof", "dof_j"), "stiffness matrix"),
+    ("film_stiffness", "model", "film_stiffness", "N/m", (),
+     "axial film stiffness k_nx3 between x1 and x2"),
+    ("film_damping", "model", "film_damping", "N s/m", (),
+     "axial film damping c_e between x1 and x2"),
+    ("natural_frequency", "modes", "undamped_frequency", "Hz", ("mode",),
+     "undamped natural frequency"),
+    ("damped_frequency", "modes", "damped_frequency", "Hz", ("mode",),
+     "damped natural frequency (0: overdamped)"),
+    ("damping_ratio", "modes", "damping_ratio", "1", ("mode",),
+     "modal damping ratio (nan: rigid body)"),
+    ("dominant_dof", "modes", "dominant_dof", "-", ("mode",),
+     "coordinate with the largest share of the mode's kinetic energy"),
+    ("mode_shape", "modes", "shapes", "m/sqrt(kg) or rad/sqrt(kg m^2)", ("dof", "mode"),
+     "mass-normalised undamped mode shape"),
+    ("energy_fraction", "modes", "energy_fraction", "1", ("dof", "mode"),
+     "each coordinate's share of the mode's kinetic energy"),
+    ("transient", "summary", "transient", "s", (),
+     "start of the steady window of the opening-force amplitude"),
+    ("opening_force_mean", "summary", "opening_force_mean", "N", (),
+     "mean opening force over the steady window"),
+    ("opening_force_amplitude", "summary", "opening_force_amplitude", "N", (),
+     "opening-force fluctuation amplitude, half its peak-to-peak over the steady window"),
+    ("opening_force_amplitude_total", "summary", "opening_force_amplitude_total", "N", (),
+     "opening-force fluctuation amplitude, half its peak-to-peak over the whole run"),
+    ("max_axial_displacement_stationary_ring", "summary",
+     "max_axial_displacement_stationary_ring", "m", (), "max |x1| over the run"),
+    ("max_axial_displacement_rotating_ring", "summary",
+     "max_axial_displacement_rotating_ring", "m", (), "max |x2| over the run"),
+    ("max_radial_displacement_rotating_ring", "summary",
+     "max_radial_displacement_rotating_ring", "m", (), "max sqrt(y2^2 + z2^2) over the run"),
+    ("max_radial_displacement_shaft", "summary",
+     "max_radial_displacement_shaft", "m", (), "max sqrt(y3^2 + z3^2) over the run"),
 )
 
 
@@ -44,50 +79,28 @@ def write(response, model, modes, spectrum, path, params: dict, summary=None) ->
     response: dynamics.TimeResponse; model: dynamics.LinearModel; modes: dynamics.Modes;
     spectrum: the dynamics.Spectrum of the opening force to store; params: the config values
     used (`sealio.config.dynamics_params(cfg)`), recorded as provenance; summary: the
-    dynamics.ResponseSummary of the scalars, default ``response.summary()``.
+    dynamics.ResponseSummary of the scalars, default ``response.summary()`` (steady window =
+    the second half of the run).
     """
     dof = tuple(response.dof)
     if tuple(model.dof) != dof or tuple(modes.dof) != dof:
-        raise ValueError(
-            f"response, model and modes must share one dof order, got {dof}, {tuple(model.dof)}, {tuple(modes.dof)}"
-        )
-    summary = response.summary() if summary is None else summary
+        raise ValueError(f"response, model and modes must share one dof order, got {dof}, "
+                         f"{tuple(model.dof)}, {tuple(modes.dof)}")
+    sources = {"response": response, "model": model, "modes": modes,
+               "summary": response.summary() if summary is None else summary}
     with atomic_h5(path) as h5file:
         h5file.attrs.update(provenance(params))
         write_scale(h5file, "time", response.time, "s", "sample times from rest")
         write_scale(h5file, "dof", list(dof), "-", "generalized coordinates (paper eq. 1)")
-        write_scale(h5file, "dof_j", list(dof), "-", "generalized coordinates, column index of M, C, K")
+        write_scale(h5file, "dof_j", list(dof), "-", "the same coordinates: columns of M, C, K")
         write_scale(h5file, "mode", np.arange(1, len(modes.undamped_frequency) + 1), "1",
                     "mode number, by ascending undamped natural frequency")
-        write_array(h5file, "dof_units", [coordinate_unit(name) for name in dof], "-", "unit of each coordinate", ("dof",))
-        write_array(h5file, "q", response.q, "m or rad (see dof_units)", "displacement from rest", ("time", "dof"))
-        write_array(h5file, "force", response.force, "N or N m (theta)", "load that drove the run", ("time", "dof"))
-        write_array(h5file, "opening_force", response.opening_force, "N",
-                    "film force on the face, W0 - k_nx3 dh - c_e d(dh)/dt with dh = x2 - x1", ("time",))
-        for name, units, description in (
-            ("M", "kg or kg m^2", "mass matrix"),
-            ("C", "N s/m or N m s/rad", "damping matrix"),
-            ("K", "N/m or N m/rad", "stiffness matrix"),
-        ):
-            write_array(h5file, name, getattr(model, name), units, description, ("dof", "dof_j"))
-        write_array(h5file, "natural_frequency", modes.undamped_frequency, "Hz", "undamped natural frequency", ("mode",))
-        write_array(h5file, "damped_frequency", modes.damped_frequency, "Hz",
-                    "damped natural frequency (0: overdamped)", ("mode",))
-        write_array(h5file, "damping_ratio", modes.damping_ratio, "1", "modal damping ratio (nan: rigid body)", ("mode",))
-        write_array(h5file, "dominant_dof", list(modes.dominant_dof), "-",
-                    "coordinate with the largest share of the mode's kinetic energy", ("mode",))
-        write_array(h5file, "mode_shape", modes.shapes, "m/sqrt(kg) or rad/sqrt(kg m^2)",
-                    "mass-normalised undamped mode shape", ("dof", "mode"))
-        write_array(h5file, "energy_fraction", modes.energy_fraction, "1",
-                    "each coordinate's share of the mode's kinetic energy", ("dof", "mode"))
-        for name, units, description in SUMMARY:
-            write_array(h5file, name, getattr(summary, name), units, description)
-        write_array(h5file, "speed", response.speed, "rad/s", "shaft speed")
+        write_array(h5file, "dof_units", [coordinate_unit(name) for name in dof], "-",
+                    "unit of each coordinate", ("dof",))
+        for name, source, attribute, units, dims, description in FIELDS:
+            value = getattr(sources[source], attribute)
+            write_array(h5file, name, value, units, description, dims)
         write_array(h5file, "speed_rpm", response.speed * 30.0 / math.pi, "rpm", "shaft speed")
-        write_array(h5file, "sample_rate", response.sample_rate, "Hz", "sample rate of the time histories")
-        write_array(h5file, "film_load", response.film_load, "N", "steady opening force W0 of the film")
-        write_array(h5file, "film_stiffness", model.film_stiffness, "N/m", "axial film stiffness k_nx3 between x1 and x2")
-        write_array(h5file, "film_damping", model.film_damping, "N s/m", "axial film damping c_e between x1 and x2")
         _write_spectrum(h5file.create_group("spectrum"), spectrum)
 
 
@@ -95,10 +108,14 @@ def _write_spectrum(group: h5py.Group, spectrum) -> None:
     group.attrs["description"] = "one-sided amplitude spectrum of the opening force"
     group.attrs["window"] = spectrum.window
     write_scale(group, "frequency", spectrum.frequency, "Hz", "bin frequency")
-    write_array(group, "amplitude", spectrum.amplitude, "N", "one-sided amplitude of the opening force", ("frequency",))
-    write_scale(group, "peak", np.arange(1, len(spectrum.peak_frequency) + 1), "1", "peak rank, largest first")
-    write_array(group, "peak_frequency", spectrum.peak_frequency, "Hz", "refined peak frequency", ("peak",))
-    write_array(group, "peak_amplitude", spectrum.peak_amplitude, "N", "refined peak amplitude", ("peak",))
+    write_array(group, "amplitude", spectrum.amplitude, "N",
+                "one-sided amplitude of the opening force", ("frequency",))
+    write_scale(group, "peak", np.arange(1, len(spectrum.peak_frequency) + 1), "1",
+                "peak rank, largest first")
+    write_array(group, "peak_frequency", spectrum.peak_frequency, "Hz", "refined peak frequency",
+                ("peak",))
+    write_array(group, "peak_amplitude", spectrum.peak_amplitude, "N", "refined peak amplitude",
+                ("peak",))
 
 
 def read(path) -> dict:

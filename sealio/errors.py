@@ -20,7 +20,9 @@ class ConfigError(ValueError):
     def __init__(self, key: str, value, problem: str, hint: str | None = None):
         self.key = key
         self.value = value
-        super().__init__(f"config key {key} = {value!r}: {problem}" + (f" ({hint})" if hint else ""))
+        super().__init__(
+            f"config key {key} = {value!r}: {problem}" + (f" ({hint})" if hint else "")
+        )
 
 
 def key_path(parts) -> str:

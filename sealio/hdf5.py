@@ -50,13 +50,17 @@ def atomic_h5(path):
 
 def _storable(name: str, data) -> np.ndarray:
     array = np.asarray(data)
-    if array.dtype.kind in "US" or (array.dtype.kind == "O" and all(isinstance(v, str) for v in array.flat)):
+    if array.dtype.kind in "US" or (
+        array.dtype.kind == "O" and all(isinstance(v, str) for v in array.flat)
+    ):
         return np.array(array.tolist(), dtype=h5py.string_dtype())
     if array.dtype.kind == "b":
         # netCDF (and so xarray's h5netcdf engine) has no boolean type
         return array.astype(np.uint8)
     if array.dtype.kind not in "iuf":
-        raise ValueError(f"{name}: cannot store data of dtype {array.dtype} (numbers, bools or strings only)")
+        raise ValueError(
+            f"{name}: cannot store data of dtype {array.dtype} (numbers, bools or strings only)"
+        )
     return array
 
 
@@ -84,7 +88,9 @@ def write_scale(group: h5py.Group, name: str, values, units: str, description: s
     return dataset
 
 
-def write_array(group: h5py.Group, name: str, data, units: str, description: str, dims=()) -> h5py.Dataset:
+def write_array(
+    group: h5py.Group, name: str, data, units: str, description: str, dims=()
+) -> h5py.Dataset:
     """Dataset `name` in `group` with `units`, `description` and one named dimension per axis.
 
     dims: dimension names, one per axis of `data` (none for a scalar, stored 0-d). Each is the
@@ -94,11 +100,13 @@ def write_array(group: h5py.Group, name: str, data, units: str, description: str
     shape = np.shape(data)
     dims = tuple(dims)
     if len(dims) != len(shape):
-        raise ValueError(f"{name}: dims {dims} name {len(dims)} axes, but the data has shape {shape}")
+        raise ValueError(
+            f"{name}: dims {dims} name {len(dims)} axes, but the data has shape {shape}"
+        )
     if name in dims:
         raise ValueError(f"{name}: a coordinate of its own dimension is written with write_scale")
     scales = []
-    for dim, length in zip(dims, shape):
+    for dim, length in zip(dims, shape, strict=True):
         scale = group.get(dim)
         if scale is None:
             scale = write_scale(group, dim, np.arange(length), "1", f"index along {dim}")
@@ -140,7 +148,10 @@ def git_revision() -> str:
     try:
         done = subprocess.run(
             ["git", "-C", str(_REPOSITORY), "rev-parse", "HEAD"],
-            capture_output=True, text=True, timeout=10, check=True,
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
         )
     except (OSError, subprocess.SubprocessError):
         return "unknown"
@@ -162,7 +173,9 @@ def provenance(params: dict) -> dict:
     config (the config values used, as JSON with sorted keys), created_utc (ISO 8601).
     """
     if not isinstance(params, dict):
-        raise ValueError(f"params must be a dict of the config values used, got {type(params).__name__}")
+        raise ValueError(
+            f"params must be a dict of the config values used, got {type(params).__name__}"
+        )
     try:
         version = importlib.metadata.version("sealdyn")
     except importlib.metadata.PackageNotFoundError:
@@ -177,8 +190,10 @@ def provenance(params: dict) -> dict:
 
 def read_provenance(h5file: h5py.File) -> dict:
     """The provenance attributes of a file, with `config` parsed back from JSON."""
-    attributes = {key: (value.decode() if isinstance(value, bytes) else str(value))
-                  for key, value in h5file.attrs.items()}
+    attributes = {
+        key: (value.decode() if isinstance(value, bytes) else str(value))
+        for key, value in h5file.attrs.items()
+    }
     if "config" in attributes:
         attributes["config"] = json.loads(attributes["config"])
     return attributes

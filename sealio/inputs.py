@@ -17,7 +17,6 @@ from typing import NamedTuple
 
 from dynamics import Load, SealParameters, ShaftParameters, default_loads, paper_parameters
 from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions
-
 from sealio.errors import ConfigError, key_path
 
 #: dataclass field -> config key path, for the builders that map keys one to one.
@@ -130,7 +129,9 @@ def _construct(cls, values: dict, paths: dict):
         return cls(**values)
     except ValueError as error:
         message = str(error)
-        hits = [(m.start(), field) for field in values if (m := re.search(rf"\b{field}\b", message))]
+        hits = [
+            (m.start(), field) for field in values if (m := re.search(rf"\b{field}\b", message))
+        ]
         if hits:
             field = min(hits)[1]
             raise ConfigError(key_path(paths[field]), values[field], message) from None
@@ -140,7 +141,7 @@ def _construct(cls, values: dict, paths: dict):
 
 def _common_prefix(paths: list[tuple]) -> tuple:
     prefix = []
-    for parts in zip(*paths):
+    for parts in zip(*paths):  # noqa: B905  (stops at the shortest path, as a prefix must)
         if any(part != parts[0] for part in parts):
             break
         prefix.append(parts[0])
@@ -179,7 +180,9 @@ def loads(cfg: dict) -> tuple[Load, ...]:
         return default_loads()
     built = []
     for index, item in enumerate(declared):
-        paths = {field: ("dynamics", "loads", index, field) for field in _LOAD_FIELDS if field in item}
+        paths = {
+            field: ("dynamics", "loads", index, field) for field in _LOAD_FIELDS if field in item
+        }
         values = {field: item[field] for field in paths}
         if "reference_speed_rpm" in item:
             paths["reference_speed"] = ("dynamics", "loads", index, "reference_speed_rpm")
@@ -213,7 +216,9 @@ def dynamics_inputs(cfg: dict) -> DynamicsInputs:
 
 def film_params(cfg: dict) -> dict:
     """The keys a film job reads: face, fluid, pressure, contact, mesh."""
-    return copy.deepcopy({key: cfg[key] for key in ("face", "fluid", "pressure", "contact", "mesh")})
+    return copy.deepcopy(
+        {key: cfg[key] for key in ("face", "fluid", "pressure", "contact", "mesh")}
+    )
 
 
 def shaft_params(cfg: dict) -> dict:
@@ -230,5 +235,9 @@ def dynamics_params(cfg: dict) -> dict:
 def study_params(cfg: dict) -> dict:
     """The keys the study tables read: study, speeds_rpm and dynamics.campbell."""
     return copy.deepcopy(
-        {"study": cfg["study"], "speeds_rpm": cfg["speeds_rpm"], "campbell": cfg["dynamics"]["campbell"]}
+        {
+            "study": cfg["study"],
+            "speeds_rpm": cfg["speeds_rpm"],
+            "campbell": cfg["dynamics"]["campbell"],
+        }
     )

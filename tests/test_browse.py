@@ -6,9 +6,9 @@ from pathlib import Path
 
 import h5py
 import pytest
+from test_sealio_samples import study  # noqa: F401  (fixture)
 
 from sealio.browse import main, summary_table
-from test_sealio_samples import study  # noqa: F401  (fixture)
 
 
 def test_the_tree_shows_shapes_dtypes_units_and_descriptions(study, capsys):
@@ -49,8 +49,18 @@ def test_the_summary_prints_one_row_per_speed(study, capsys, use_folder):
     assert main(argv) == 0
     out = capsys.readouterr().out
     header, *rows = out.strip().splitlines()
-    for column in ("speed [rpm]", "W [N]", "k_e [N/m]", "c_e [N s/m]", "k_nx3 [N/m]", "Q_in [m3/s]",
-                   "torque [N m]", "cavitated [1]", "F_open amp [N]", "lowest f_n [Hz]"):
+    for column in (
+        "speed [rpm]",
+        "W [N]",
+        "k_e [N/m]",
+        "c_e [N s/m]",
+        "k_nx3 [N/m]",
+        "Q_in [m3/s]",
+        "torque [N m]",
+        "cavitated [1]",
+        "F_open amp [N]",
+        "lowest f_n [Hz]",
+    ):
         assert column in header
     assert [row.split()[0] for row in rows] == ["800", "1200"]
     for row, film, run in zip(rows, study.films, study.runs):
@@ -93,6 +103,8 @@ def test_a_file_that_is_not_hdf5_or_not_a_study(tmp_path, study, capsys):
 
 def test_the_console_command_is_installed(tmp_path):
     command = Path(sys.executable).parent / "seal-results"
-    done = subprocess.run([str(command), str(tmp_path / "missing.h5")], capture_output=True, text=True)
+    done = subprocess.run(
+        [str(command), str(tmp_path / "missing.h5")], capture_output=True, text=True
+    )
     assert done.returncode == 2
     assert "seal-results: no such file" in done.stderr and "Traceback" not in done.stderr

@@ -91,10 +91,20 @@ dynamics:
 
 
 def test_coerce_numbers_only_where_the_schema_wants_numbers():
-    cfg = coerce_numbers({"study": "2e3", "mesh": {"order": "2", "radial": "16.0"}, "speeds_rpm": ["1e3"],
-                          "dynamics": {"preset": "1e0", "parameters": {"k_nx2": "5.6e6"}}})
-    assert cfg == {"study": "2e3", "mesh": {"order": 2, "radial": 16}, "speeds_rpm": [1000.0],
-                   "dynamics": {"preset": "1e0", "parameters": {"k_nx2": 5.6e6}}}
+    cfg = coerce_numbers(
+        {
+            "study": "2e3",
+            "mesh": {"order": "2", "radial": "16.0"},
+            "speeds_rpm": ["1e3"],
+            "dynamics": {"preset": "1e0", "parameters": {"k_nx2": "5.6e6"}},
+        }
+    )
+    assert cfg == {
+        "study": "2e3",
+        "mesh": {"order": 2, "radial": 16},
+        "speeds_rpm": [1000.0],
+        "dynamics": {"preset": "1e0", "parameters": {"k_nx2": 5.6e6}},
+    }
 
 
 def test_defaults_are_filled_and_the_input_is_untouched():
@@ -103,7 +113,10 @@ def test_defaults_are_filled_and_the_input_is_untouched():
     cfg = validate_config(raw)
     assert raw == before
     assert cfg["study"] == "example"
-    assert cfg["face"]["coning"] == 0.0 and cfg["face"]["waviness"] == {"amplitude": 0.0, "count": 0}
+    assert cfg["face"]["coning"] == 0.0 and cfg["face"]["waviness"] == {
+        "amplitude": 0.0,
+        "count": 0,
+    }
     assert cfg["mesh"] == {"radial": 16, "circumferential": 192, "order": 2}
     assert cfg["contact"] == {"stiffness": 4.32e8}
     assert cfg["dynamics"]["campbell"] == {"orders": [1, 2, 3], "margin": 0.1}
@@ -123,7 +136,9 @@ def test_defaults_are_filled_and_the_input_is_untouched():
     ],
 )
 def test_non_finite_numbers_are_rejected(path, value, key):
-    with pytest.raises(ConfigError, match=rf"config key {key} = nan|config key {key} = inf") as info:
+    with pytest.raises(
+        ConfigError, match=rf"config key {key} = nan|config key {key} = inf"
+    ) as info:
         validate_config(with_value(path, value))
     assert info.value.key == key and "finite" in str(info.value)
 
@@ -140,7 +155,12 @@ def test_yaml_nan_is_rejected():
     [
         ("face.inner_radius", 0.04, "face.inner_radius", "smaller than outer_radius"),
         ("face.inner_radius", -0.01, "face.inner_radius", "less than or equal to the minimum of 0"),
-        ("face.film_thickness", 0.0, "face.film_thickness", "less than or equal to the minimum of 0"),
+        (
+            "face.film_thickness",
+            0.0,
+            "face.film_thickness",
+            "less than or equal to the minimum of 0",
+        ),
         ("fluid.viscosity", -0.03, "fluid.viscosity", "less than or equal to the minimum of 0"),
         ("fluid.viscosity", "thick", "fluid.viscosity", "not of type 'number'"),
         ("face.waviness.amplitude", -1e-7, "face.waviness.amplitude", ">= 0"),
@@ -155,13 +175,36 @@ def test_yaml_nan_is_rejected():
         ("study", "a b", "study", "does not match"),
         ("face.inner_radios", 0.03, "face.inner_radios", "unknown key"),
         ("dynamics.preset", "floating", "dynamics.preset", "is not one of"),
-        ("dynamics.parameters.k_foo", 1.0, "dynamics.parameters.k_foo", "SealParameters has no field 'k_foo'"),
-        ("dynamics.parameters.mass_shaft", 0.0, "dynamics.parameters.mass_shaft", "must be positive"),
-        ("shaft.rotating_ring_position", 2.0, "shaft.rotating_ring_position", "between the supports"),
-        ("dynamics.loads", [{"name": "F9", "dofs": ["y2", "q9"], "amplitude": 1.0, "order": 1}],
-         "dynamics.loads.0.dofs", "unknown coordinate 'q9'"),
-        ("dynamics.loads", [{"name": "F9", "dofs": ["y2", "y2"], "amplitude": 1.0, "order": 1}],
-         "dynamics.loads.0.dofs", "must differ"),
+        (
+            "dynamics.parameters.k_foo",
+            1.0,
+            "dynamics.parameters.k_foo",
+            "SealParameters has no field 'k_foo'",
+        ),
+        (
+            "dynamics.parameters.mass_shaft",
+            0.0,
+            "dynamics.parameters.mass_shaft",
+            "must be positive",
+        ),
+        (
+            "shaft.rotating_ring_position",
+            2.0,
+            "shaft.rotating_ring_position",
+            "between the supports",
+        ),
+        (
+            "dynamics.loads",
+            [{"name": "F9", "dofs": ["y2", "q9"], "amplitude": 1.0, "order": 1}],
+            "dynamics.loads.0.dofs",
+            "unknown coordinate 'q9'",
+        ),
+        (
+            "dynamics.loads",
+            [{"name": "F9", "dofs": ["y2", "y2"], "amplitude": 1.0, "order": 1}],
+            "dynamics.loads.0.dofs",
+            "must differ",
+        ),
     ],
 )
 def test_each_error_names_the_key_and_the_value(path, value, key, words):
@@ -223,7 +266,9 @@ def test_the_sample_rate_must_resolve_the_fastest_load_at_the_highest_speed():
     with pytest.raises(ConfigError) as info:
         validate_config(cfg)
     assert info.value.key == "dynamics.sample_rate"
-    assert "170.0" in str(info.value) and "'blade'" in str(info.value) and "180 Hz" in str(info.value)
+    assert (
+        "170.0" in str(info.value) and "'blade'" in str(info.value) and "180 Hz" in str(info.value)
+    )
     cfg["dynamics"]["sample_rate"] = 180.0
     validate_config(cfg)
 
@@ -265,8 +310,16 @@ def test_dynamics_inputs_defaults_and_overrides():
     cfg["dynamics"] = {
         "axial_film_stiffness": 6.6e5,
         "parameters": {"k_nx4": 2.663e7},
-        "loads": [{"name": "U", "dofs": ["y3", "z3"], "amplitude": 2.0, "order": 1,
-                   "speed_exponent": 2, "reference_speed_rpm": 1200}],
+        "loads": [
+            {
+                "name": "U",
+                "dofs": ["y3", "z3"],
+                "amplitude": 2.0,
+                "order": 1,
+                "speed_exponent": 2,
+                "reference_speed_rpm": 1200,
+            }
+        ],
     }
     inputs = dynamics_inputs(validate_config(cfg))
     assert inputs.parameters.k_nx4 == 2.663e7

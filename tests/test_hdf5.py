@@ -62,13 +62,24 @@ def _sample_file(path):
         h5file.attrs.update(provenance({"face": {"inner_radius": 0.0315}}))
         write_scale(h5file, "time", time, "s", "sample times")
         write_scale(h5file, "dof", ["x1", "y1", "theta1"], "-", "coordinate names")
-        write_array(h5file, "q", np.outer(time, [1.0, 2.0, 3.0]), "m or rad", "displacement", ("time", "dof"))
+        write_array(
+            h5file,
+            "q",
+            np.outer(time, [1.0, 2.0, 3.0]),
+            "m or rad",
+            "displacement",
+            ("time", "dof"),
+        )
         write_array(h5file, "natural_frequency", [10.0, 20.0], "Hz", "undamped", ("mode",))
         write_array(h5file, "load", 3.5, "N", "opening force")
-        write_array(h5file, "cavitated", np.array([True, False, True]), "1", "on the bound", ("dof",))
+        write_array(
+            h5file, "cavitated", np.array([True, False, True]), "1", "on the bound", ("dof",)
+        )
         group = h5file.create_group("spectrum")
         write_scale(group, "frequency", [0.0, 1.0, 2.0], "Hz", "bin frequency")
-        write_array(group, "amplitude", [0.5, 1.5, 0.25], "N", "one-sided amplitude", ("frequency",))
+        write_array(
+            group, "amplitude", [0.5, 1.5, 0.25], "N", "one-sided amplitude", ("frequency",)
+        )
     return time
 
 
@@ -77,10 +88,21 @@ def test_every_dataset_has_units_and_description(tmp_path):
     _sample_file(path)
     seen = []
     with h5py.File(path, "r") as h5file:
-        h5file.visititems(lambda name, item: seen.append((name, dict(item.attrs))) if isinstance(item, h5py.Dataset) else None)
+        h5file.visititems(
+            lambda name, item: (
+                seen.append((name, dict(item.attrs))) if isinstance(item, h5py.Dataset) else None
+            )
+        )
     assert {name for name, _ in seen} == {
-        "time", "dof", "q", "mode", "natural_frequency", "load", "cavitated",
-        "spectrum/frequency", "spectrum/amplitude",
+        "time",
+        "dof",
+        "q",
+        "mode",
+        "natural_frequency",
+        "load",
+        "cavitated",
+        "spectrum/frequency",
+        "spectrum/amplitude",
     }
     for name, attrs in seen:
         assert attrs["units"] and attrs["description"], name
@@ -130,7 +152,9 @@ def test_read_group_round_trip(tmp_path):
 
 
 def test_provenance_attributes():
-    attributes = provenance({"speeds_rpm": [800, np.float64(1200.0)], "mesh": {"order": np.int64(2)}})
+    attributes = provenance(
+        {"speeds_rpm": [800, np.float64(1200.0)], "mesh": {"order": np.int64(2)}}
+    )
     assert json.loads(attributes["config"]) == {"mesh": {"order": 2}, "speeds_rpm": [800, 1200.0]}
     created = datetime.datetime.fromisoformat(attributes["created_utc"])
     assert created.utcoffset() == datetime.timedelta(0)
@@ -142,11 +166,17 @@ def test_provenance_attributes():
 @pytest.mark.parametrize(
     "call, match",
     [
-        (lambda g: write_array(g, "q", np.zeros((2, 3)), "m", "d", ("time",)), r"q: dims \('time',\) name 1 axes"),
+        (
+            lambda g: write_array(g, "q", np.zeros((2, 3)), "m", "d", ("time",)),
+            r"q: dims \('time',\) name 1 axes",
+        ),
         (lambda g: write_array(g, "q", np.zeros(3), "m", "", ("time",)), "q: description"),
         (lambda g: write_array(g, "q", np.zeros(3), "m", "d", ("q",)), "q: a coordinate"),
         (lambda g: write_array(g, "q", {"a": 1}, "m", "d"), "q: cannot store"),
-        (lambda g: write_scale(g, "t", np.zeros((2, 2)), "s", "d"), "t: a dimension scale must be 1-D"),
+        (
+            lambda g: write_scale(g, "t", np.zeros((2, 2)), "s", "d"),
+            "t: a dimension scale must be 1-D",
+        ),
     ],
 )
 def test_bad_arrays_are_rejected_naming_the_dataset(tmp_path, call, match):

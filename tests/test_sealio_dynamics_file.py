@@ -4,10 +4,10 @@ import h5py
 import numpy as np
 import pytest
 import xarray as xr
+from test_sealio_samples import study  # noqa: F401  (fixture)
 
 from dynamics import DOF
 from sealio import dynamics_file
-from test_sealio_samples import study  # noqa: F401  (fixture)
 
 
 def test_the_run_is_stored_whole(study):
@@ -35,10 +35,18 @@ def test_summary_scalars_match_an_independent_reduction_of_the_stored_histories(
     q, time, force = content["q"], content["time"], content["opening_force"]
     column = {name: i for i, name in enumerate(content["dof"])}
     steady = force[time >= content["transient"]]
-    assert content["opening_force_amplitude"] == pytest.approx((steady.max() - steady.min()) / 2, rel=1e-12)
-    assert content["opening_force_amplitude_total"] == pytest.approx((force.max() - force.min()) / 2, rel=1e-12)
-    assert content["max_axial_displacement_rotating_ring"] == pytest.approx(np.abs(q[:, column["x2"]]).max(), rel=1e-12)
-    assert content["max_axial_displacement_stationary_ring"] == pytest.approx(np.abs(q[:, column["x1"]]).max(), rel=1e-12)
+    assert content["opening_force_amplitude"] == pytest.approx(
+        (steady.max() - steady.min()) / 2, rel=1e-12
+    )
+    assert content["opening_force_amplitude_total"] == pytest.approx(
+        (force.max() - force.min()) / 2, rel=1e-12
+    )
+    assert content["max_axial_displacement_rotating_ring"] == pytest.approx(
+        np.abs(q[:, column["x2"]]).max(), rel=1e-12
+    )
+    assert content["max_axial_displacement_stationary_ring"] == pytest.approx(
+        np.abs(q[:, column["x1"]]).max(), rel=1e-12
+    )
     shaft = np.hypot(q[:, column["y3"]], q[:, column["z3"]]).max()
     assert content["max_radial_displacement_shaft"] == pytest.approx(shaft, rel=1e-12)
     ring = np.hypot(q[:, column["y2"]], q[:, column["z2"]]).max()
@@ -52,7 +60,9 @@ def test_the_dynamics_file_opens_in_xarray_with_named_dimensions(study):
         assert float(ds["K"].sel(dof="x1", dof_j="x2")) == model.K[0, 3]
         np.testing.assert_array_equal(ds["q"].sel(dof="x2").values, response.q[:, 3])
         assert ds["time"].dtype == np.float64 and ds["time"].attrs["units"] == "s"
-        assert ds["natural_frequency"].dims == ("mode",) and list(ds["mode"].values) == list(range(1, 12))
+        assert ds["natural_frequency"].dims == ("mode",) and list(ds["mode"].values) == list(
+            range(1, 12)
+        )
         assert ds["mode_shape"].dims == ("dof", "mode")
         for name, variable in ds.variables.items():
             assert variable.attrs.get("units") and variable.attrs.get("description"), name
@@ -72,8 +82,14 @@ def test_the_spectrum_peaks_are_stored_largest_first(study):
 
 def test_mismatched_coordinates_are_rejected(study, tmp_path):
     response, model, modes, spectrum = study.runs[0]
-    reordered = type(model)(dof=tuple(reversed(model.dof)), M=model.M, C=model.C, K=model.K,
-                            film_stiffness=model.film_stiffness, film_damping=model.film_damping)
+    reordered = type(model)(
+        dof=tuple(reversed(model.dof)),
+        M=model.M,
+        C=model.C,
+        K=model.K,
+        film_stiffness=model.film_stiffness,
+        film_damping=model.film_damping,
+    )
     with pytest.raises(ValueError, match="share one dof order"):
         dynamics_file.write(response, reordered, modes, spectrum, tmp_path / "bad.h5", {})
     assert not (tmp_path / "bad.h5").exists()

@@ -6,10 +6,10 @@ import math
 import h5py
 import numpy as np
 import xarray as xr
+from test_sealio_samples import study  # noqa: F401  (fixture)
 
 from fem import FilmResult
 from sealio import film_file
-from test_sealio_samples import study  # noqa: F401  (fixture)
 
 
 def test_every_film_result_field_is_in_the_file(study):
@@ -31,10 +31,15 @@ def test_every_film_result_field_is_in_the_file(study):
 def test_every_dataset_has_units_and_a_description(study):
     with h5py.File(study.film_files[0], "r") as h5file:
         datasets = []
-        h5file.visititems(lambda name, item: datasets.append(item) if isinstance(item, h5py.Dataset) else None)
+        h5file.visititems(
+            lambda name, item: datasets.append(item) if isinstance(item, h5py.Dataset) else None
+        )
         for dataset in datasets:
             assert dataset.attrs["units"] and dataset.attrs["description"], dataset.name
-        assert h5file["pressure"].attrs["units"] == "Pa" and h5file["stiffness"].attrs["units"] == "N/m"
+        assert (
+            h5file["pressure"].attrs["units"] == "Pa"
+            and h5file["stiffness"].attrs["units"] == "N/m"
+        )
 
 
 def test_the_film_file_opens_in_xarray_with_named_dimensions(study):
@@ -42,7 +47,10 @@ def test_the_film_file_opens_in_xarray_with_named_dimensions(study):
     with xr.open_dataset(study.film_files[0], engine="h5netcdf") as ds:
         assert ds["points"].dims == ("node", "coordinate")
         assert list(ds["coordinate"].values) == ["x", "y"]
-        assert ds["cells"].dims == ("cell", "cell_node") and ds.sizes["cell_node"] == film.cells.shape[1]
+        assert (
+            ds["cells"].dims == ("cell", "cell_node")
+            and ds.sizes["cell_node"] == film.cells.shape[1]
+        )
         assert ds["pressure"].dims == ("node",) and ds.sizes["node"] == len(film.pressure)
         np.testing.assert_array_equal(ds["points"].sel(coordinate="y").values, film.points[:, 1])
         assert float(ds["load"]) == film.load and ds["load"].attrs["units"] == "N"

@@ -53,10 +53,15 @@ def dynamics_at(cfg: dict, rpm, film):
     with warnings.catch_warnings():
         # the paper's stiff torsion modes (23, 48 kHz) alias at 20 kHz; known and irrelevant here
         warnings.filterwarnings("ignore", message=".*above the Nyquist frequency")
-        response = simulate(model, loads, speed_rad_s(rpm), duration, sample_rate, film_load=film.load)
-    spectrum = amplitude_spectrum(response.opening_force, sample_rate,
-                                  window=cfg["dynamics"]["spectrum"]["window"],
-                                  peaks=cfg["dynamics"]["spectrum"]["peaks"])
+        response = simulate(
+            model, loads, speed_rad_s(rpm), duration, sample_rate, film_load=film.load
+        )
+    spectrum = amplitude_spectrum(
+        response.opening_force,
+        sample_rate,
+        window=cfg["dynamics"]["spectrum"]["window"],
+        peaks=cfg["dynamics"]["spectrum"]["peaks"],
+    )
     return response, model, natural_modes(model), spectrum
 
 
@@ -79,9 +84,21 @@ def study(tmp_path_factory):
         runs.append(run)
         film_files.append(film_path)
         dynamics_files.append(dynamics_path)
-    table = campbell([speed_rad_s(n) for n in SPEEDS_RPM], [run[1] for run in runs],
-                     cfg["dynamics"]["campbell"]["orders"], cfg["dynamics"]["campbell"]["margin"])
+    table = campbell(
+        [speed_rad_s(n) for n in SPEEDS_RPM],
+        [run[1] for run in runs],
+        cfg["dynamics"]["campbell"]["orders"],
+        cfg["dynamics"]["campbell"]["margin"],
+    )
     study_path = folder / "study.h5"
     study_file.write(study_path, SPEEDS_RPM, film_files, dynamics_files, table, study_params(cfg))
-    return SimpleNamespace(cfg=cfg, folder=folder, films=films, runs=runs, film_files=film_files,
-                           dynamics_files=dynamics_files, campbell=table, path=study_path)
+    return SimpleNamespace(
+        cfg=cfg,
+        folder=folder,
+        films=films,
+        runs=runs,
+        film_files=film_files,
+        dynamics_files=dynamics_files,
+        campbell=table,
+        path=study_path,
+    )

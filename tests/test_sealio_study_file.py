@@ -6,18 +6,30 @@ import h5py
 import numpy as np
 import pytest
 import xarray as xr
+from test_sealio_samples import SPEEDS_RPM, study  # noqa: F401  (fixture)
 
 from sealio import study_file
-from test_sealio_samples import SPEEDS_RPM, study  # noqa: F401  (fixture)
 
 
 def test_film_table_over_speed(study):
     with xr.open_dataset(study.path, group="film", engine="h5netcdf") as film:
         assert film["load"].dims == ("speed",)
         assert list(film["speed"].values) == SPEEDS_RPM and film["speed"].attrs["units"] == "rpm"
-        for name in ("load", "stiffness", "damping", "leakage_inner", "leakage_outer", "friction_torque",
-                     "cavitation_fraction", "contact_stiffness_combined", "friction_power", "unknowns"):
-            np.testing.assert_array_equal(film[name].values, [getattr(f, name) for f in study.films], err_msg=name)
+        for name in (
+            "load",
+            "stiffness",
+            "damping",
+            "leakage_inner",
+            "leakage_outer",
+            "friction_torque",
+            "cavitation_fraction",
+            "contact_stiffness_combined",
+            "friction_power",
+            "unknowns",
+        ):
+            np.testing.assert_array_equal(
+                film[name].values, [getattr(f, name) for f in study.films], err_msg=name
+            )
             assert film[name].attrs["units"] and film[name].attrs["description"]
         assert film["center_of_pressure"].dims == ("speed", "coordinate")
         assert float(film["load"].sel(speed=1200)) == study.films[1].load
@@ -28,21 +40,29 @@ def test_film_table_over_speed(study):
 def test_dynamics_and_campbell_tables_over_speed(study):
     with xr.open_dataset(study.path, group="dynamics", engine="h5netcdf") as dynamics:
         assert dynamics["natural_frequency"].dims == ("speed", "mode")
-        np.testing.assert_array_equal(dynamics["natural_frequency"].values,
-                                      [run[2].undamped_frequency for run in study.runs])
+        np.testing.assert_array_equal(
+            dynamics["natural_frequency"].values, [run[2].undamped_frequency for run in study.runs]
+        )
         assert dynamics["opening_force_amplitude"].dims == ("speed",)
         assert dynamics["opening_force_amplitude"].attrs["units"] == "N"
         assert dynamics["dominant_dof"].dims == ("speed", "mode")
         assert list(dynamics["speed"].values) == SPEEDS_RPM
-        for name in ("max_axial_displacement_rotating_ring", "max_radial_displacement_shaft", "film_stiffness"):
+        for name in (
+            "max_axial_displacement_rotating_ring",
+            "max_radial_displacement_shaft",
+            "film_stiffness",
+        ):
             assert dynamics[name].dims == ("speed",), name
     with xr.open_dataset(study.path, group="campbell", engine="h5netcdf") as campbell:
         assert campbell["near_resonance"].dims == ("speed", "order", "mode")
-        np.testing.assert_array_equal(campbell["near_resonance"].values, study.campbell.near_resonance)
+        np.testing.assert_array_equal(
+            campbell["near_resonance"].values, study.campbell.near_resonance
+        )
         np.testing.assert_array_equal(campbell["order"].values, [1, 2, 3])
         # order x rpm / 60: independent of the code under test
-        np.testing.assert_allclose(campbell["excitation_frequency"].sel(speed=1200).values,
-                                   [20.0, 40.0, 60.0], rtol=1e-13)
+        np.testing.assert_allclose(
+            campbell["excitation_frequency"].sel(speed=1200).values, [20.0, 40.0, 60.0], rtol=1e-13
+        )
     with xr.open_dataset(study.path, engine="h5netcdf") as root:
         assert list(root["speed"].values) == SPEEDS_RPM
         assert "campbell" in root.attrs["config"]
@@ -80,17 +100,34 @@ def test_read_summary(study):
     summary = study_file.read_summary(study.path)
     np.testing.assert_array_equal(summary["speed_rpm"], SPEEDS_RPM)
     np.testing.assert_array_equal(summary["film"]["stiffness"], [f.stiffness for f in study.films])
-    assert summary["units"]["film/load"] == "N" and summary["units"]["dynamics/natural_frequency"] == "Hz"
+    assert (
+        summary["units"]["film/load"] == "N"
+        and summary["units"]["dynamics/natural_frequency"] == "Hz"
+    )
     assert summary["provenance"]["config"]["speeds_rpm"] == SPEEDS_RPM
 
 
 def test_files_of_other_speeds_are_rejected(study, tmp_path):
     target = tmp_path / "study.h5"
-    with pytest.raises(ValueError, match=r"800rpm.h5 holds speed 800 rpm, but its entry in speeds_rpm is 1200"):
-        study_file.write(target, [1200, 800], study.film_files, study.dynamics_files, study.campbell, {})
-    with pytest.raises(ValueError, match="one film and one dynamics file per speed: 2 speeds, 1 film files"):
-        study_file.write(target, SPEEDS_RPM, study.film_files[:1], study.dynamics_files, study.campbell, {})
+    with pytest.raises(
+        ValueError, match=r"800rpm.h5 holds speed 800 rpm, but its entry in speeds_rpm is 1200"
+    ):
+        study_file.write(
+            target, [1200, 800], study.film_files, study.dynamics_files, study.campbell, {}
+        )
+    with pytest.raises(
+        ValueError, match="one film and one dynamics file per speed: 2 speeds, 1 film files"
+    ):
+        study_file.write(
+            target, SPEEDS_RPM, study.film_files[:1], study.dynamics_files, study.campbell, {}
+        )
     with pytest.raises(ValueError, match="campbell_table speeds"):
-        study_file.write(target, [800, 1200], study.film_files, study.dynamics_files,
-                         type(study.campbell)(**{**vars(study.campbell), "speed": np.array([1.0, 2.0])}), {})
+        study_file.write(
+            target,
+            [800, 1200],
+            study.film_files,
+            study.dynamics_files,
+            type(study.campbell)(**{**vars(study.campbell), "speed": np.array([1.0, 2.0])}),
+            {},
+        )
     assert not target.exists()
