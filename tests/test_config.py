@@ -273,6 +273,19 @@ def test_the_sample_rate_must_resolve_the_fastest_load_at_the_highest_speed():
     validate_config(cfg)
 
 
+def test_an_existing_mesh_file_is_accepted(tmp_path):
+    path = tmp_path / "face.msh"
+    path.write_text("a mesh file")
+    assert mesh_file(validate_config(with_value("mesh.file", str(path)))) == str(path)
+
+
+def test_validation_is_idempotent_and_allows_no_loads():
+    cfg = with_value("dynamics.loads", [])
+    once = validate_config(cfg)
+    assert validate_config(once) == once
+    assert dynamics_inputs(once).loads == ()
+
+
 def test_a_config_that_is_not_a_mapping_or_file_is_rejected(tmp_path):
     with pytest.raises(ConfigError, match="must be a mapping"):
         validate_config([1, 2])

@@ -109,7 +109,9 @@ properties:
       file:
         type: string
         minLength: 1
-        description: optional external triangle mesh of the annulus (any meshio format), used instead of radial/circumferential
+        description: >
+          optional external triangle mesh of the annulus (any meshio format), used instead of
+          radial/circumferential; a relative path is taken from the working directory
 
   shaft:
     type: object
