@@ -22,7 +22,7 @@ ELEMENTS = {1: ElementTriP1, 2: ElementTriP2}
 class ReynoldsSystem:
     """The Reynolds equation assembled on a basis, for one face, fluid and speed.
 
-    operator: ∫ h³/(12μ) ∇φ_j·∇φ_i dA, m³/(Pa s). couette: ∫ (h/2) U·∇φ_i dA, m³/s.
+    operator: ∫ h³/(12μ) ∇φ_j·∇φ_i dA, m³/(Pa s). rhs: ∫ (h/2) U·∇φ_i dA − ḣ ∫ φ_i dA, m³/s.
     area: ∫ φ_i dA, m² (the squeeze source per unit ḣ and the load per unit nodal pressure).
     film_thickness: h at the quadrature points, m; sliding_velocity: U = ω(−y, x) there, m/s.
     inner_dofs / outer_dofs: nodes on the circles r_i / r_o; interior_dofs: the rest.
@@ -30,7 +30,7 @@ class ReynoldsSystem:
 
     basis: Basis
     operator: csr_matrix
-    couette: np.ndarray
+    rhs: np.ndarray
     area: np.ndarray
     film_thickness: np.ndarray
     sliding_velocity: np.ndarray
@@ -45,10 +45,11 @@ def film_basis(mesh: Mesh, order: int) -> Basis:
     return Basis(mesh, ELEMENTS[order](), intorder=2 * order)
 
 
-def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float,
-                      basis: Basis) -> ReynoldsSystem:
-    """Assemble the Reynolds operator and sources on ``basis`` at angular speed ``speed`` (rad/s)."""
-    x, y = basis.global_coordinates().value
+def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Basis,
+                      squeeze_rate: float = 0.0) -> ReynoldsSystem:
+    """Assemble the Reynolds operator and sources on ``basis`` at angular speed ``speed`` (rad/s)
+    and a uniform rate of change of the gap ``squeeze_rate`` ḣ (m/s)."""
+    x, y = np.asarray(basis.global_coordinates())
     gap = film_thickness(face, x, y)
     velocity = speed * np.array([-y, x])
     inner_facets, outer_facets = boundary_circles(basis.mesh, face.inner_radius,
@@ -57,12 +58,14 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float,
     outer_dofs = basis.get_dofs(outer_facets).all()
     interior = np.ones(basis.N, dtype=bool)
     interior[inner_dofs] = interior[outer_dofs] = False
+    area = asm(forms.unit_source, basis)
     return ReynoldsSystem(
         basis=basis,
         operator=asm(forms.film_conductance, basis,
                      conductance=gap ** 3 / (12.0 * fluid.viscosity)).tocsr(),
-        couette=asm(forms.couette_flow, basis, film_thickness=gap, sliding_velocity=velocity),
-        area=asm(forms.unit_source, basis),
+        rhs=(asm(forms.couette_flow, basis, film_thickness=gap, sliding_velocity=velocity)
+             - squeeze_rate * area),
+        area=area,
         film_thickness=gap,
         sliding_velocity=velocity,
         inner_dofs=inner_dofs,

@@ -23,11 +23,14 @@ def opening_force(system: ReynoldsSystem, pressure: np.ndarray) -> float:
 
 
 def center_of_pressure(system: ReynoldsSystem, pressure: np.ndarray) -> np.ndarray:
-    """(∫ p x dA, ∫ p y dA) / W, m."""
+    """(∫ p x dA, ∫ p y dA) / W, m; NaN where W = 0, which has no centre."""
+    load = opening_force(system, pressure)
+    if load == 0.0:
+        return np.full(2, np.nan)
     field = system.basis.interpolate(pressure)
     moments = [asm(forms.pressure_moment, system.basis, pressure=field, axis=axis)
                for axis in (0, 1)]
-    return np.array(moments) / opening_force(system, pressure)
+    return np.array(moments) / load
 
 
 def film_stiffness(system: ReynoldsSystem, fluid: Fluid, pressure: np.ndarray,
@@ -56,10 +59,10 @@ def leakage(system: ReynoldsSystem, pressure: np.ndarray) -> tuple[float, float]
     """(flow leaving through r_i, flow entering through r_o), m³/s, positive radially inwards.
 
     The residual R_i = (A p − b)_i of a Dirichlet node is −∮ φ_i q·n ds with the flux
-    q = hU/2 − h³∇p/(12μ) and n the outward normal of the annulus; summed over a circle it is the
-    conservative (consistent) flux through it, exact for the discrete solution.
+    q = hU/2 − h³∇p/(12μ) and n the outward normal of the annulus (∇·q = −ḣ); summed over a
+    circle it is the conservative (consistent) flux through it, exact for the discrete solution.
     """
-    residual = system.operator @ pressure - system.couette
+    residual = system.operator @ pressure - system.rhs
     return -float(residual[system.inner_dofs].sum()), float(residual[system.outer_dofs].sum())
 
 

@@ -24,7 +24,7 @@ def solve_pressure(system: ReynoldsSystem, fluid: Fluid, pressures: BoundaryPres
     pressure[system.outer_dofs] = pressures.outer
     interior = system.interior_dofs
     operator = system.operator[interior][:, interior]
-    rhs = (system.couette - system.operator @ pressure)[interior]
+    rhs = (system.rhs - system.operator @ pressure)[interior]
     if fluid.cavitation_pressure is None:
         solution = solve_unbounded(operator, rhs)
     else:

@@ -25,7 +25,7 @@ _CELL_TYPES = {3: "triangle", 6: "triangle6"}
 
 def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, speed: float,
                mesh: MeshOptions | None = None, contact_stiffness: float = PAPER_CONTACT_STIFFNESS,
-               annulus: Mesh | None = None) -> FilmResult:
+               annulus: Mesh | None = None, squeeze_rate: float = 0.0) -> FilmResult:
     """Solve the Reynolds film and its coefficients at angular speed ``speed`` (rad/s, sign =
     direction of rotation of the rotating face) with the face and fluid given.
 
@@ -34,9 +34,12 @@ def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, s
     (default ``MeshOptions()``). The order of the Lagrange space is ``mesh.order`` when ``mesh``
     is given; with ``annulus`` and no ``mesh`` it follows the mesh: ``MeshTri2`` → P2 (curved
     cells), ``MeshTri1`` → P1. ``contact_stiffness``: k_c in N/m for k_nx3.
+    ``squeeze_rate``: uniform ∂h/∂t (m/s) of the state solved for; 0 is the steady film, about
+    which ``stiffness`` and ``damping`` linearise.
     Raises ValueError for bad input, RuntimeError if the cavitation solver does not converge.
     """
     _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulus)
+    finite_number("squeeze_rate", squeeze_rate)
     timings = {}
     started = time.perf_counter()
     options = mesh if mesh is not None else MeshOptions()
@@ -48,15 +51,16 @@ def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, s
     timings["mesh"] = time.perf_counter() - started
 
     started = time.perf_counter()
-    system = assemble_reynolds(face, fluid, float(speed), film_basis(annulus, order))
+    system = assemble_reynolds(face, fluid, float(speed), film_basis(annulus, order),
+                               float(squeeze_rate))
     timings["assembly"] = time.perf_counter() - started
 
     started = time.perf_counter()
     initial_guess = None
     if fluid.cavitation_pressure is not None:
         # an external mesh gets its guess from the structured levels below ``options``
-        initial_guess = coarse_pressure(face, fluid, pressures, float(speed), options,
-                                        *system.basis.doflocs[:, system.interior_dofs])
+        initial_guess = coarse_pressure(face, fluid, pressures, float(speed), float(squeeze_rate),
+                                        options, *system.basis.doflocs[:, system.interior_dofs])
     pressure, solution = solve_pressure(system, fluid, pressures, initial_guess)
     timings["solve"] = time.perf_counter() - started
 
