@@ -13,6 +13,7 @@ import datetime
 import importlib.metadata
 import json
 import os
+import platform
 import subprocess
 import uuid
 from pathlib import Path
@@ -24,6 +25,8 @@ import numpy as np
 COMPRESS_ABOVE = 10_000
 
 _REPOSITORY = Path(__file__).resolve().parents[1]
+#: Packages whose versions each file records beside sealdyn's own.
+_RECORDED_PACKAGES = ("sealdyn", "numpy", "scipy", "scikit-fem", "h5py")
 
 
 @contextlib.contextmanager
@@ -141,21 +144,34 @@ def read_group(group: h5py.Group) -> dict:
     return content
 
 
+def _git(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(["git", "-C", str(_REPOSITORY), *args], capture_output=True, text=True,
+                          timeout=10)
+
+
 def git_revision() -> str:
-    """HEAD commit of the source tree the package runs from, or "unknown" outside a checkout."""
+    """HEAD commit of the source tree the package runs from, with "-dirty" appended when tracked
+    files differ from it, or "unknown" outside a git checkout."""
     if not (_REPOSITORY / ".git").exists():
         return "unknown"
     try:
-        done = subprocess.run(
-            ["git", "-C", str(_REPOSITORY), "rev-parse", "HEAD"],
-            capture_output=True,
-            text=True,
-            timeout=10,
-            check=True,
-        )
+        head = _git("rev-parse", "HEAD")
+        changed = _git("diff", "--quiet", "HEAD")
     except (OSError, subprocess.SubprocessError):
         return "unknown"
-    return done.stdout.strip() or "unknown"
+    if head.returncode != 0 or not head.stdout.strip():
+        return "unknown"
+    return head.stdout.strip() + ("-dirty" if changed.returncode == 1 else "")
+
+
+def _versions() -> dict:
+    versions = {"python": platform.python_version()}
+    for package in _RECORDED_PACKAGES:
+        try:
+            versions[package] = importlib.metadata.version(package)
+        except importlib.metadata.PackageNotFoundError:
+            versions[package] = "unknown"
+    return versions
 
 
 def _jsonable(value):
@@ -169,31 +185,31 @@ def _jsonable(value):
 def provenance(params: dict) -> dict:
     """Root attributes recording what produced a file.
 
-    sealdyn_version (installed package), git_revision (HEAD of the source checkout or "unknown"),
-    config (the config values used, as JSON with sorted keys), created_utc (ISO 8601).
+    sealdyn_version (installed package), git_revision (`git_revision`), config (the config values
+    used, as JSON with sorted keys), software (JSON: versions of Python and the numerical
+    packages), created_utc (ISO 8601).
     """
     if not isinstance(params, dict):
         raise ValueError(
             f"params must be a dict of the config values used, got {type(params).__name__}"
         )
-    try:
-        version = importlib.metadata.version("sealdyn")
-    except importlib.metadata.PackageNotFoundError:
-        version = "unknown"
+    versions = _versions()
     return {
-        "sealdyn_version": version,
+        "sealdyn_version": versions.pop("sealdyn"),
         "git_revision": git_revision(),
         "config": json.dumps(params, sort_keys=True, default=_jsonable),
+        "software": json.dumps(versions, sort_keys=True),
         "created_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
     }
 
 
 def read_provenance(h5file: h5py.File) -> dict:
-    """The provenance attributes of a file, with `config` parsed back from JSON."""
+    """The provenance attributes of a file, with `config` and `software` parsed back from JSON."""
     attributes = {
         key: (value.decode() if isinstance(value, bytes) else str(value))
         for key, value in h5file.attrs.items()
     }
-    if "config" in attributes:
-        attributes["config"] = json.loads(attributes["config"])
+    for key in ("config", "software"):
+        if key in attributes:
+            attributes[key] = json.loads(attributes[key])
     return attributes

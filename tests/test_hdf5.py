@@ -2,6 +2,8 @@
 
 import datetime
 import json
+import platform
+import re
 
 import h5py
 import numpy as np
@@ -149,6 +151,7 @@ def test_read_group_round_trip(tmp_path):
     assert list(content["dof"]) == ["x1", "y1", "theta1"]
     np.testing.assert_array_equal(content["spectrum"]["amplitude"], [0.5, 1.5, 0.25])
     assert meta["config"] == {"face": {"inner_radius": 0.0315}}
+    assert "numpy" in meta["software"]
 
 
 def test_provenance_attributes():
@@ -159,8 +162,10 @@ def test_provenance_attributes():
     created = datetime.datetime.fromisoformat(attributes["created_utc"])
     assert created.utcoffset() == datetime.timedelta(0)
     assert attributes["sealdyn_version"] == "0.1.0"
-    revision = attributes["git_revision"]
-    assert revision == "unknown" or (len(revision) == 40 and int(revision, 16) >= 0)
+    assert re.fullmatch(r"[0-9a-f]{40}(-dirty)?|unknown", attributes["git_revision"])
+    software = json.loads(attributes["software"])
+    assert software["numpy"] == np.__version__ and software["h5py"] == h5py.__version__
+    assert software["python"] == platform.python_version()
 
 
 @pytest.mark.parametrize(
