@@ -70,7 +70,7 @@ def pressure_map(film_path) -> Figure:
         ax.tricontour(mesh, cavitated, levels=[0.5], colors="white", linewidths=0.8)
         ax.legend(handles=[Patch(facecolor="none", edgecolor="black", hatch="////",
                                  label=f"cavitated ({fraction:.1%} of the face)")],
-                  loc="upper right", fontsize="small")
+                  loc="center", fontsize="small")  # in the hole of the annulus
     ax.set_aspect("equal")
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")
@@ -78,13 +78,31 @@ def pressure_map(film_path) -> Figure:
     return figure
 
 
-def _radial(q: np.ndarray, dof: list[str], y: str, z: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    qy, qz = q[:, dof.index(y)], q[:, dof.index(z)]
-    return qy, qz, np.hypot(qy, qz)
+#: Revolutions of the shaft shown in the close-up column of the time histories.
+CLOSE_UP_REVOLUTIONS = 5
+
+
+def _history_panels(time: np.ndarray, q: np.ndarray, dof: list[str], opening_force: np.ndarray):
+    """(title, y label, [(label, values, style)]) of the four time-history panels, values in N or um."""
+    def coordinate(name):
+        return q[:, dof.index(name)] * MICRO
+
+    panels = [("opening force on the seal face (Fig. 6)", "opening force [N]",
+               [("F_open", opening_force, {"color": "C3"})]),
+              # dashed: the rings often move together, and x1 would hide x2
+              ("axial displacement of the rings (Figs. 7, 8)", "axial displacement [µm]",
+               [("rotating ring x2", coordinate("x2"), {}),
+                ("stationary ring x1", coordinate("x1"), {"ls": "--"})])]
+    for label, y, z, number in (("shaft", "y3", "z3", 9), ("rotating ring", "y2", "z2", 10)):
+        panels.append((f"radial displacement, {label} (Fig. {number})", "radial displacement [µm]",
+                       [(y, coordinate(y), {}), (z, coordinate(z), {}),
+                        (f"√({y}² + {z}²)", np.hypot(coordinate(y), coordinate(z)), {"color": "black"})]))
+    return panels
 
 
 def response_histories(dynamics_path) -> Figure:
-    """Opening force and axial/radial displacements over time: one dynamics file (dynamics/<n>rpm.h5)."""
+    """Opening force and axial/radial displacements over time, the whole run beside a close-up of
+    its last revolutions: one dynamics file (dynamics/<n>rpm.h5)."""
     with h5py.File(dynamics_path, "r") as file:
         time = file["time"][()]
         dof = [name.decode() if isinstance(name, bytes) else str(name) for name in file["dof"][()]]
@@ -92,30 +110,25 @@ def response_histories(dynamics_path) -> Figure:
         opening_force = file["opening_force"][()]
         rpm = _scalar(file, "speed_rpm")
 
-    figure = Figure(figsize=(8.0, 9.0), layout="constrained")
-    axes = figure.subplots(4, 1, sharex=True)
-    axes[0].plot(time, opening_force, lw=0.6, color="C3")
-    axes[0].set_ylabel("opening force [N]")
-    axes[0].set_title("opening force on the seal face (Fig. 6)", fontsize="medium", loc="left")
-
-    axes[1].plot(time, q[:, dof.index("x2")] * MICRO, lw=0.6, label="rotating ring x2 (Fig. 7)")
-    axes[1].plot(time, q[:, dof.index("x1")] * MICRO, lw=0.6, label="stationary ring x1 (Fig. 8)")
-    axes[1].set_ylabel("axial displacement [µm]")
-
-    for ax, (label, y, z, figure_number) in zip(axes[2:], (("shaft", "y3", "z3", 9),
-                                                         ("rotating ring", "y2", "z2", 10))):
-        qy, qz, magnitude = _radial(q, dof, y, z)
-        ax.plot(time, qy * MICRO, lw=0.5, label=y)
-        ax.plot(time, qz * MICRO, lw=0.5, label=z)
-        ax.plot(time, magnitude * MICRO, lw=0.8, color="black", label=f"√({y}² + {z}²)")
-        ax.set_ylabel("radial displacement [µm]")
-        ax.set_title(f"{label} (Fig. {figure_number})", fontsize="medium", loc="left")
-    for ax in axes[1:]:
-        ax.legend(loc="upper right", fontsize="small", ncols=3)
-    for ax in axes:
-        ax.grid(True, alpha=0.3)
-    axes[-1].set_xlabel("time [s]")
-    axes[-1].set_xlim(time[0], time[-1])
+    # a run of many revolutions draws as a solid band: the close-up shows the waveform
+    close_up = time >= time[-1] - CLOSE_UP_REVOLUTIONS * 60.0 / rpm
+    figure = Figure(figsize=(11.0, 9.5), layout="constrained")
+    axes = figure.subplots(4, 2, sharex="col", sharey="row", width_ratios=[2.2, 1])
+    for row, (title, ylabel, lines) in zip(axes, _history_panels(time, q, dof, opening_force)):
+        for label, values, style in lines:
+            row[0].plot(time, values, lw=0.5, label=label, **style)
+            row[1].plot(time[close_up], values[close_up], lw=0.8, **style)
+        row[0].set_title(title, fontsize="medium", loc="left")
+        row[0].set_ylabel(ylabel)
+        if len(lines) > 1:
+            row[0].legend(loc="upper right", fontsize="small", ncols=len(lines))
+        for ax in row:
+            ax.grid(True, alpha=0.3)
+    axes[0, 1].set_title(f"last {CLOSE_UP_REVOLUTIONS} revolutions", fontsize="medium", loc="left")
+    axes[-1, 0].set_xlim(time[0], time[-1])
+    axes[-1, 1].set_xlim(time[close_up][0], time[-1])
+    for ax in axes[-1]:
+        ax.set_xlabel("time [s]")
     figure.suptitle(f"Response from rest at {rpm:.0f} r/min")
     return figure
 
@@ -149,12 +162,17 @@ def opening_force_spectrum(dynamics_path) -> Figure:
     # the spectrum runs to the Nyquist frequency; the peaks and the shaft orders sit far below it
     highest = max([shaft_frequency, *(peak_frequency if fluctuates else [])])
     ax.set_xlim(0.0, min(frequency[-1], max(1.3 * highest, 20.0 * shaft_frequency)))
-    ax.set_ylim(bottom=0.0)
+    if fluctuates:
+        # a logarithmic axis shows the small peaks (free vibration at natural frequencies) beside the 1x one
+        ax.set_yscale("log")
+        ax.set_ylim(amplitude.max() * 1e-7, amplitude.max() * 3.0)
+    else:
+        ax.set_ylim(bottom=0.0)
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("opening-force amplitude [N]")
     ax.set_title(f"Opening-force spectrum at {rpm:.0f} r/min (Fig. 11)")
     ax.grid(True, alpha=0.3)
-    ax.legend(loc="upper right", fontsize="small")
+    figure.legend(loc="outside lower center", ncols=2, fontsize="small")  # clear of the peak labels
     return figure
 
 
