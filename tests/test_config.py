@@ -4,6 +4,7 @@ import copy
 import math
 from pathlib import Path
 
+import jsonschema
 import pytest
 import yaml
 
@@ -16,6 +17,7 @@ from sealio.config import (
     film_inputs,
     film_params,
     load_config,
+    load_schema,
     mesh_file,
     shaft_inputs,
     shaft_params,
@@ -48,6 +50,12 @@ def with_value(path, value, cfg=None):
         node = node[int(key)] if isinstance(node, list) else node.setdefault(key, {})
     node[int(last) if isinstance(node, list) else last] = value
     return cfg
+
+
+def test_the_schema_is_a_valid_draft_2020_12_schema():
+    schema = load_schema()
+    jsonschema.Draft202012Validator.check_schema(schema)
+    assert schema["$schema"] == "https://json-schema.org/draft/2020-12/schema"
 
 
 def test_the_default_config_is_valid_and_keeps_its_values():
