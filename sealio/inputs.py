@@ -98,16 +98,11 @@ def speed_label(rpm) -> str:
     return str(int(rpm)) if float(rpm).is_integer() else repr(float(rpm))
 
 
-def _lookup(cfg: dict, path):
-    """The value at a key path (a tuple of keys and list indices), None where a key is absent."""
+def _lookup(cfg: dict, path: tuple):
+    """The value at a key path (a tuple of keys), None where a key is absent."""
     value = cfg
-    for part in path:
-        if isinstance(value, dict):
-            value = value.get(part)
-        elif isinstance(value, list) and isinstance(part, int) and part < len(value):
-            value = value[part]
-        else:
-            return None
+    for key in path:
+        value = value.get(key) if isinstance(value, dict) else None
     return value
 
 

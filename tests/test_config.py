@@ -1,6 +1,7 @@
 """sealio.config: YAML-1.1 numbers, schema with defaults, physics checks, builders, param subsets."""
 
 import copy
+import dataclasses
 import math
 from pathlib import Path
 
@@ -26,6 +27,7 @@ from sealio.config import (
     study_params,
     validate_config,
 )
+from sealio.inputs import _construct
 
 DEFAULT_CONFIG = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
 
@@ -365,6 +367,22 @@ def test_each_stage_sees_only_its_keys():
     assert dynamics_params(changed_shaft) != dynamics_params(base)
     assert film_params(changed_shaft) == film_params(base)
     assert set(study_params(base)) == {"study", "speeds_rpm", "campbell"}
+
+
+@dataclasses.dataclass(frozen=True)
+class _Pair:
+    low: float
+    high: float
+
+    def __post_init__(self):
+        if self.low > self.high:
+            raise ValueError("the pair is out of order")
+
+
+def test_a_package_error_naming_no_field_reports_the_common_key():
+    paths = {"low": ("band", "low"), "high": ("band", "high")}
+    with pytest.raises(ConfigError, match=r"config key band = \{'low': 2.0, 'high': 1.0\}: the pair"):
+        _construct(_Pair, {"low": 2.0, "high": 1.0}, paths)
 
 
 def test_speed_conversion_and_labels():
