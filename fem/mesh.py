@@ -58,7 +58,8 @@ def _curved(linear: MeshTri1, radius: np.ndarray, angle: np.ndarray) -> MeshTri2
     turn = np.mod(angle[second] - angle[first] + np.pi, 2.0 * np.pi) - np.pi
     mid_angle = angle[first] + 0.5 * turn
     doflocs = quadratic.doflocs.copy()
-    # MeshTri2 numbers the edge nodes after the vertices, in facet order
+    # MeshTri2 numbers the vertices first, then the edge nodes in facet order
+    doflocs[:, :linear.nvertices] = linear.p
     doflocs[:, linear.nvertices:] = mid_radius * np.vstack((np.cos(mid_angle), np.sin(mid_angle)))
     return MeshTri2(doflocs, quadratic.t)
 
@@ -76,9 +77,9 @@ def boundary_circles(mesh: Mesh, inner_radius: float, outer_radius: float
                      ) -> tuple[np.ndarray, np.ndarray]:
     """Boundary facet indices on the inner and on the outer circle.
 
-    Facets are told apart by the radius of their midpoint against the mid-radius: facet midpoints
-    of a polygonal circle lie inside the circle, so a test |r − r_i| < tol would miss them.
-    A boundary vertex far from both circles means the mesh is not this face's annulus.
+    Facets are told apart by the radius of their end vertices against the mid-radius, not by a
+    test |r − r_i| < tol at facet midpoints: those of a polygonal circle lie inside it. A boundary
+    vertex far from both circles means the mesh is not this face's annulus.
     """
     facets = mesh.boundary_facets()
     ends = mesh.p[:, mesh.facets[:, facets]]
@@ -90,8 +91,7 @@ def boundary_circles(mesh: Mesh, inner_radius: float, outer_radius: float
         raise ValueError(
             f"annulus: boundary vertex at r = {vertex_radius[worst]:.9g} m lies on neither circle "
             f"r = {inner_radius:.9g} m nor r = {outer_radius:.9g} m: the mesh does not fit the face")
-    midpoint_radius = np.hypot(*ends.mean(axis=1))
-    on_inner = midpoint_radius < 0.5 * (inner_radius + outer_radius)
+    on_inner = vertex_radius.mean(axis=0) < 0.5 * (inner_radius + outer_radius)
     return facets[on_inner], facets[~on_inner]
 
 
