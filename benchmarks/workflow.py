@@ -4,8 +4,9 @@
     python benchmarks/workflow.py --small    # the same on config/test.yaml (seconds; for CI)
 
 Measures (1) a cold `snakemake -j2` of the study, (2) a no-op rerun in the same folder, (3) a
-10-speed sweep run with -j1 and with -j2 in fresh folders: the ratio shows whether two jobs really
-run in parallel (2 on an idle 2-core machine). `time_snakemake_target` times one target with -j1,
+10-speed sweep run with -j1 and with -j2 in fresh folders: the wall-time ratio shows whether two
+jobs really run in parallel (2 on an idle 2-core machine; less when other processes share the
+cores), and so does the summed job time over the wall time (the mean number of jobs at once). `time_snakemake_target` times one target with -j1,
 for other benchmarks to call.
 """
 
@@ -52,11 +53,22 @@ def time_snakemake_target(target: str, config, workdir=None) -> float:
         return run_snakemake(Path(folder), config, "-j1", target)
 
 
-def sweep_time(config, jobs: int) -> float:
-    """Wall time (s) of a cold run of the 10-speed sweep of `config` with `jobs` parallel jobs."""
+def busy_time(workdir: Path) -> float:
+    """Sum (s) of the wall times of all jobs of a run, from Snakemake's per-job benchmark files."""
+    total = 0.0
+    for path in workdir.glob("results/*/benchmarks/**/*.tsv"):
+        header, values = path.read_text().splitlines()[:2]
+        total += float(values.split("\t")[header.split("\t").index("s")])
+    return total
+
+
+def sweep_time(config, jobs: int) -> tuple[float, float]:
+    """(wall time, summed job time) in s of a cold run of the 10-speed sweep of `config` with
+    `jobs` parallel jobs. Their ratio is the mean number of jobs running at once."""
     speeds = "speeds_rpm=[" + ",".join(map(str, SWEEP_RPM)) + "]"
     with tempfile.TemporaryDirectory(prefix="sealdyn-bench-") as folder:
-        return run_snakemake(Path(folder), config, f"-j{jobs}", "--config", speeds)
+        wall = run_snakemake(Path(folder), config, f"-j{jobs}", "--config", speeds)
+        return wall, busy_time(Path(folder))
 
 
 def main(argv=None) -> None:
@@ -73,11 +85,13 @@ def main(argv=None) -> None:
         noop = run_snakemake(Path(folder), config, "-j2")
         print(f"no-op rerun                   {noop:7.1f} s")
     if not args.no_sweep:
-        serial = sweep_time(config, 1)
-        parallel = sweep_time(config, 2)
-        print(f"10-speed sweep -j1            {serial:7.1f} s")
-        print(f"10-speed sweep -j2            {parallel:7.1f} s")
-        print(f"ratio -j1 / -j2               {serial / parallel:7.2f}")
+        walls = {}
+        for jobs in (1, 2):
+            wall, busy = sweep_time(config, jobs)
+            walls[jobs] = wall
+            print(f"10-speed sweep -j{jobs}            {wall:7.1f} s   "
+                  f"jobs running at once on average: {busy / wall:4.2f}")
+        print(f"ratio -j1 / -j2               {walls[1] / walls[2]:7.2f}")
 
 
 if __name__ == "__main__":

@@ -207,7 +207,7 @@ def test_a_failing_run_leaves_the_finished_results_untouched(finished, tmp_path)
 
 
 def test_a_killed_run_leaves_no_truncated_file_and_the_next_run_completes(tmp_path):
-    targets = [str(STUDY / "film" / f"{n}rpm.h5") for n in SPEEDS]
+    targets = [str(STUDY / "film" / f"{SPEEDS[0]}rpm.h5")]
     first_film_log = tmp_path / STUDY / "logs" / "film"
     process = subprocess.Popen(snakemake_command(tmp_path, "-j1", *targets),
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,

@@ -13,8 +13,10 @@ from snakemake.utils import validate
 from sealio.config import (
     coerce_numbers,
     dynamics_params,
+    load_schema,
     film_params,
     shaft_params,
+    speed_label,
     study_params,
     validate_config,
 )
@@ -39,7 +41,7 @@ def checked_config(raw):
     """The validated config (numbers coerced, schema defaults filled in), or exit with the reason."""
     try:
         # YAML 1.1 reads 1e-6 as text: coerce first, or the schema would reject it as a string.
-        coerced = coerce_numbers(raw)
+        coerced = coerce_numbers(raw, load_schema(CONFIG_SCHEMA))
         validate(coerced, CONFIG_SCHEMA)
         return validate_config(coerced, CONFIG_SCHEMA)
     except WorkflowError as error:
@@ -50,12 +52,11 @@ def checked_config(raw):
 
 def speed_names(speeds_rpm):
     """The speeds as they appear in file names (`1200` -> results/<study>/film/1200rpm.h5)."""
-    names = []
-    for speed in speeds_rpm:
-        if float(speed) != int(speed):
+    names = [speed_label(speed) for speed in speeds_rpm]
+    for speed, name in zip(speeds_rpm, names):
+        if not name.isdigit():
             sys.exit(f"Invalid configuration: speeds_rpm entry {speed!r} must be a whole number "
                      "of rpm (it names the per-speed result files)")
-        names.append(str(int(speed)))
     return names
 
 
