@@ -227,7 +227,10 @@ def campbell_diagram(study_path) -> Figure:
     ax.set_xlim(0.0, line_speed[-1])
     ax.set_xlabel("shaft speed [r/min]")
     ax.set_ylabel("frequency [Hz]")
-    ax.set_title("Campbell diagram" + (f": {len(hits)} near-resonance(s)" if hits.size else ": no near-resonance"))
+    flagged = "; ".join(f"{speed[i]:.0f} r/min: {orders[k]:g}× near {natural[i, m]:.0f} Hz ({dominant[i, m]})"
+                        for i, k, m in hits)
+    ax.set_title("Campbell diagram: " + (f"near-resonance at {flagged}" if flagged else "no near-resonance"),
+                 fontsize="medium", wrap=True)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(loc="best", fontsize="small")
     return figure
