@@ -10,7 +10,6 @@ import h5py
 from dynamics import amplitude_spectrum, build_model, natural_modes, simulate
 from sealio import dynamics_file, film_file
 from sealio.config import dynamics_inputs, speed_rad_s
-from sealio.hdf5 import read_group
 
 from job_log import job_logger, stage
 
@@ -23,11 +22,12 @@ spectrum_options = params["dynamics"]["spectrum"]
 with stage(log, "read the film and shaft files"):
     film = film_file.read(snakemake.input.film)
     with h5py.File(snakemake.input.shaft, "r") as file:
-        shaft_stiffness = read_group(file)["stiffness"]
+        shaft_stiffness = file["stiffness"][()]  # N/m, 2x2 at the ring positions
 film_stiffness, film_damping = inputs.overrides.resolve(film["contact_stiffness_combined"],
                                                         film["damping"])
+overridden = inputs.overrides.stiffness is not None or inputs.overrides.damping is not None
 log.info("W0 %.6g N, k_nx3 %.6g N/m, c_e %.6g N s/m%s", film["load"], film_stiffness, film_damping,
-         " (config overrides)" if inputs.overrides != type(inputs.overrides)() else "")
+         " (with the config's dynamics.axial_film_* overrides)" if overridden else "")
 
 with stage(log, "build the model and its modes"):
     model = build_model(inputs.parameters, shaft_stiffness, film_stiffness, film_damping)
