@@ -56,17 +56,17 @@ def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, s
     timings["assembly"] = time.perf_counter() - started
 
     started = time.perf_counter()
-    initial_guess = None
+    initial_guess, coarse_iterations = None, 0
     if fluid.cavitation_pressure is not None:
         # an external mesh gets its guess from the structured levels below ``options``
-        initial_guess = coarse_pressure(face, fluid, pressures, float(speed), float(squeeze_rate),
+        initial_guess, coarse_iterations = coarse_pressure(face, fluid, pressures, float(speed), float(squeeze_rate),
                                         options, *system.basis.doflocs[:, system.interior_dofs])
     pressure, solution = solve_pressure(system, fluid, pressures, initial_guess)
     timings["solve"] = time.perf_counter() - started
 
     started = time.perf_counter()
     result = _result(system, face, fluid, float(speed), float(contact_stiffness), pressure,
-                     solution, timings)
+                     solution, coarse_iterations, timings)
     timings["coefficients"] = time.perf_counter() - started
     return result
 
@@ -92,7 +92,8 @@ def _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulu
                     f"{bound!r} Pa: a film cannot hold it")
 
 
-def _result(system, face, fluid, speed, contact_stiffness, pressure, solution, timings):
+def _result(system, face, fluid, speed, contact_stiffness, pressure, solution,
+            coarse_iterations, timings):
     basis = system.basis
     cavitated = np.zeros(basis.N, dtype=bool)
     cavitated[system.interior_dofs] = solution.active
@@ -124,7 +125,8 @@ def _result(system, face, fluid, speed, contact_stiffness, pressure, solution, t
         contact_stiffness=contact_stiffness,
         contact_stiffness_combined=coefficients.combined_stiffness(stiffness, contact_stiffness),
         active_set_iterations=solution.iterations,
+        coarse_active_set_iterations=coarse_iterations,
         complementarity_residual=solution.residual,
-        unknowns=basis.N,
+        unknowns=int(basis.N),
         timings=timings,
     )
