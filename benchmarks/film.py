@@ -1,4 +1,4 @@
-"""Film solver benchmark: the film job of one speed against a bare scikit-fem solve of the same size.
+"""Film benchmark: the film job of one speed against a bare scikit-fem solve of the same size.
 
     python benchmarks/film.py                                      # small, seconds (CI)
     python benchmarks/film.py --radial 48 --circumferential 768    # about 1.5e5 P2 unknowns
@@ -85,7 +85,6 @@ def film(radial: int, circumferential: int, cavitation: bool) -> dict:
                         mesh=MeshOptions(radial, circumferential, order=2))
     return {"unknowns": result.unknowns, "in_process": time.perf_counter() - started,
             "timings": result.timings, "active_set_iterations": result.active_set_iterations,
-            "coarse_active_set_iterations": result.coarse_active_set_iterations,
             "complementarity_residual": result.complementarity_residual,
             "load": result.load, "stiffness": result.stiffness, "damping": result.damping,
             "cavitation_fraction": result.cavitation_fraction}
@@ -112,8 +111,7 @@ def compare(radial: int, circumferential: int) -> None:
             stages = ", ".join(f"{stage} {seconds:.2f}"
                                for stage, seconds in figures["timings"].items())
             line += (f", {ratio:.2f}x baseline (limit {LIMITS[name]:g}x), "
-                     f"{figures['active_set_iterations']} active-set iterations "
-                     f"(+{figures['coarse_active_set_iterations']} on coarse P1 levels); "
+                     f"{figures['active_set_iterations']} active-set iterations; "
                      f"stages: {stages}")
         print(line)
     cavitating = measured["cavitating"]

@@ -118,8 +118,8 @@ def solve_bounded(matrix: csr_matrix, rhs: np.ndarray, lower: np.ndarray, tolera
     """Minimise ½ xᵀA x − bᵀx subject to x >= lower for a sparse SPD ``matrix``.
 
     PDAS from the active set that its own update rule gives at ``initial_guess`` (e.g. a coarse
-    solution prolongated; None: start from the unconstrained solution), safeguarded by the energy, then
-    projected Newton if a PDAS step is rejected (see the module docstring for the argument).
+    solution prolongated; None: start from the unconstrained solution), safeguarded by the
+    energy, then projected Newton if a PDAS step is rejected (see the module docstring).
     ``tolerance``: NCP residual, in the units of x, at which the projected Newton phase stops.
     Raises RuntimeError with the iteration count and the residual if neither phase converges
     within ``max_iterations`` factorisations each.

@@ -85,7 +85,7 @@ def friction_torque(system: ReynoldsSystem, fluid: Fluid, speed: float,
 
 
 def cavitation_fraction(system: ReynoldsSystem, cavitated: np.ndarray) -> float:
-    """∫ I_h(χ) dA / ∫ dA with χ the indicator of the cavitated nodes and I_h the FE interpolant."""
+    """∫ I_h(χ) dA / ∫ dA: χ the indicator of the cavitated nodes, I_h the FE interpolant."""
     return float(system.area @ cavitated / system.area.sum())
 
 

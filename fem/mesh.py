@@ -1,8 +1,8 @@
 """The annulus mesh: structured, periodic in θ by construction, P1 or curved P2.
 
-Vertices sit on ``radial + 1`` circles at ``circumferential`` equally spaced angles; the last column
-of cells connects back to the first, so there is no seam and no duplicated node. Each polar cell is
-split along a diagonal whose direction alternates like a chessboard: with an even
+Vertices sit on ``radial + 1`` circles at ``circumferential`` equally spaced angles; the last
+column of cells connects back to the first, so there is no seam and no duplicated node. Each polar
+cell is split along a diagonal whose direction alternates like a chessboard: with an even
 ``circumferential`` the mesh is then its own mirror image in the x axis, so reversing the rotation
 mirrors the discrete field exactly.
 
@@ -89,8 +89,9 @@ def boundary_circles(mesh: Mesh, inner_radius: float, outer_radius: float
     worst = np.unravel_index(np.argmax(off_circle), off_circle.shape)
     if off_circle[worst] > 1e-6 * width:
         raise ValueError(
-            f"annulus: boundary vertex at r = {vertex_radius[worst]:.9g} m lies on neither circle "
-            f"r = {inner_radius:.9g} m nor r = {outer_radius:.9g} m: the mesh does not fit the face")
+            f"annulus: boundary vertex at r = {vertex_radius[worst]:.9g} m lies on neither "
+            f"circle r = {inner_radius:.9g} m nor r = {outer_radius:.9g} m: the mesh does not "
+            f"fit the face")
     on_inner = vertex_radius.mean(axis=0) < 0.5 * (inner_radius + outer_radius)
     return facets[on_inner], facets[~on_inner]
 

@@ -37,20 +37,18 @@ def coarse_levels(options: MeshOptions) -> list[MeshOptions]:
 def coarse_pressure(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
                     speed: float, squeeze_rate: float, options: MeshOptions,
                     x: np.ndarray, y: np.ndarray
-                    ) -> tuple[np.ndarray | None, int]:
+                    ) -> np.ndarray | None:
     """Pressure (Pa) of the finest coarse level at the points (x, y) (m), at ``speed`` (rad/s) and
-    ``squeeze_rate`` (m/s) — None if ``options`` is too coarse to have a level below it — and the
-    factorisations all levels took."""
-    guess, iterations = None, 0
+    ``squeeze_rate`` (m/s), or None if ``options`` is too coarse to have a level below it."""
+    guess = None
     for level in coarse_levels(options):
         mesh = annulus_mesh(face.inner_radius, face.outer_radius, level)
         system = assemble_reynolds(face, fluid, speed, film_basis(mesh, 1), squeeze_rate)
         nodes = system.basis.doflocs[:, system.interior_dofs]
-        pressure, solution = solve_pressure(system, fluid, pressures,
-                                            None if guess is None else guess(*nodes))
+        pressure, _ = solve_pressure(system, fluid, pressures,
+                                     None if guess is None else guess(*nodes))
         guess = _interpolant(pressure, face, level)
-        iterations += solution.iterations
-    return (None if guess is None else guess(x, y)), iterations
+    return None if guess is None else guess(x, y)
 
 
 def _interpolant(vertex_pressure: np.ndarray, face: FaceGeometry, level: MeshOptions):

@@ -125,7 +125,7 @@ class BoundaryPressures:
 @dataclass(frozen=True)
 class MeshOptions:
     """Structured annulus mesh: ``radial`` elements across the face width, ``circumferential``
-    elements around (>= 3), Lagrange ``order`` 1 (P1) or 2 (P2, with curved isoparametric cells)."""
+    elements around (>= 3), Lagrange ``order`` 1 (P1) or 2 (P2, curved isoparametric cells)."""
 
     radial: int = 16
     circumferential: int = 192

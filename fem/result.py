@@ -24,8 +24,7 @@ class FilmResult:
     friction_power = friction_torque·|speed|, W.
     cavitation_fraction: cavitated area / face area. contact_stiffness: k_c, N/m;
     contact_stiffness_combined: k_nx3 = (1/k_e + 1/k_c)⁻¹, N/m, 0 when k_e <= 0.
-    active_set_iterations: factorisations of the cavitation solver on this mesh (0 without
-    cavitation); coarse_active_set_iterations: those of the coarser P1 levels that gave its start.
+    active_set_iterations: factorisations of the cavitation solver (0 without cavitation).
     complementarity_residual: its NCP residual, Pa. unknowns: pressure nodes.
     timings: wall time in s of the stages "mesh", "assembly", "solve", "coefficients".
     """
@@ -51,7 +50,6 @@ class FilmResult:
     contact_stiffness: float
     contact_stiffness_combined: float
     active_set_iterations: int
-    coarse_active_set_iterations: int
     complementarity_residual: float
     unknowns: int
     timings: dict = field(default_factory=dict)

@@ -56,17 +56,18 @@ def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, s
     timings["assembly"] = time.perf_counter() - started
 
     started = time.perf_counter()
-    initial_guess, coarse_iterations = None, 0
+    initial_guess = None
     if fluid.cavitation_pressure is not None:
         # an external mesh gets its guess from the structured levels below ``options``
-        initial_guess, coarse_iterations = coarse_pressure(face, fluid, pressures, float(speed), float(squeeze_rate),
-                                        options, *system.basis.doflocs[:, system.interior_dofs])
+        initial_guess = coarse_pressure(face, fluid, pressures, float(speed),
+                                        float(squeeze_rate), options,
+                                        *system.basis.doflocs[:, system.interior_dofs])
     pressure, solution = solve_pressure(system, fluid, pressures, initial_guess)
     timings["solve"] = time.perf_counter() - started
 
     started = time.perf_counter()
     result = _result(system, face, fluid, float(speed), float(contact_stiffness), pressure,
-                     solution, coarse_iterations, timings)
+                     solution, timings)
     timings["coefficients"] = time.perf_counter() - started
     return result
 
@@ -92,8 +93,7 @@ def _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulu
                     f"{bound!r} Pa: a film cannot hold it")
 
 
-def _result(system, face, fluid, speed, contact_stiffness, pressure, solution,
-            coarse_iterations, timings):
+def _result(system, face, fluid, speed, contact_stiffness, pressure, solution, timings):
     basis = system.basis
     cavitated = np.zeros(basis.N, dtype=bool)
     cavitated[system.interior_dofs] = solution.active
@@ -125,7 +125,6 @@ def _result(system, face, fluid, speed, contact_stiffness, pressure, solution,
         contact_stiffness=contact_stiffness,
         contact_stiffness_combined=coefficients.combined_stiffness(stiffness, contact_stiffness),
         active_set_iterations=solution.iterations,
-        coarse_active_set_iterations=coarse_iterations,
         complementarity_residual=solution.residual,
         unknowns=int(basis.N),
         timings=timings,
