@@ -8,6 +8,8 @@ Modules, in the order a solve uses them:
 - ``forms``        the Reynolds terms as scikit-fem forms
 - ``assembly``     the Reynolds system assembled on one basis
 - ``cavitation``   the Reynolds condition p >= p_cav as a bound-constrained QP (safeguarded PDAS)
+- ``pressure``     the pressure on one system: Dirichlet circles, linear or cavitating interior
+- ``nested``       first guess of the cavitated zone from coarser structured P1 films
 - ``coefficients`` load, centre of pressure, stiffness, damping, leakage, friction, k_nx3
 - ``solve``        solve_film: inputs in, FilmResult out
 - ``result``       FilmResult

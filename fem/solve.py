@@ -38,8 +38,7 @@ def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, s
     which ``stiffness`` and ``damping`` linearise.
     Raises ValueError for bad input, RuntimeError if the cavitation solver does not converge.
     """
-    _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulus)
-    finite_number("squeeze_rate", squeeze_rate)
+    _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulus, squeeze_rate)
     timings = {}
     started = time.perf_counter()
     options = mesh if mesh is not None else MeshOptions()
@@ -72,7 +71,7 @@ def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, s
     return result
 
 
-def _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulus):
+def _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulus, squeeze_rate):
     """Types and the conditions that involve more than one input, before any work."""
     for name, value, kind in (("face", face, FaceGeometry), ("fluid", fluid, Fluid),
                               ("pressures", pressures, BoundaryPressures)):
@@ -83,6 +82,7 @@ def _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulu
     if annulus is not None and not isinstance(annulus, (MeshTri1, MeshTri2)):
         raise ValueError(f"annulus must be a skfem MeshTri1 or MeshTri2, got {annulus!r}")
     finite_number("speed", speed)
+    finite_number("squeeze_rate", squeeze_rate)
     positive_number("contact_stiffness", contact_stiffness)
     bound = fluid.cavitation_pressure
     if bound is not None:
