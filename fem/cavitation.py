@@ -23,8 +23,10 @@ Method, and what its convergence rests on:
    methods for optimization problems with simple constraints", SIAM J. Control Optim. 20) takes
    over from the best feasible point: Newton steps on the free variables, scaled gradient steps on
    the nearly binding ones, Armijo search along the projection arc. For a strictly convex
-   quadratic with bounds it converges to the unique minimiser from any start and identifies the
-   active set in finitely many steps; on a quadratic the step after that is exact.
+   quadratic with bounds it converges to the unique minimiser from any start; under strict
+   complementarity it identifies the active set in finitely many steps, and on a quadratic the
+   Newton step after that is exact. Convergence brings the NCP residual under the tolerance in
+   finitely many steps; the point is then re-solved exactly on its active set and checked again.
 
 Both phases factorise the free block once per iteration (SuperLU); the factorisation of the final
 free set is kept so that linearised problems with the cavitated set held fixed cost a
