@@ -191,3 +191,16 @@ def test_squeeze_damping_convergence_order_p1():
         sizes.append(1.0 / radial)
         errors.append(abs(result.damping / squeeze_damping_closed_form() - 1.0))
     assert _slope(sizes, errors) == pytest.approx(2.0, abs=0.2)
+
+
+def test_straight_edged_p2_is_held_to_second_order():
+    """P2 on the polygonal annulus: the geometry error caps the order, hence the curved mesh."""
+    sizes, errors = [], []
+    for radial in (2, 4, 8):
+        options = MeshOptions(radial, 12 * radial, order=2)
+        polygonal = annulus_mesh(R_I, R_O, MeshOptions(radial, 12 * radial, order=1))
+        result = solve_film(CONED, NO_CAVITATION, PRESSURES, 0.0, mesh=options,
+                            annulus=polygonal)
+        sizes.append(1.0 / radial)
+        errors.append(_l2_error(polygonal, 2, result.pressure, coned_pressure))
+    assert _slope(sizes, errors) == pytest.approx(2.0, abs=0.2)
