@@ -222,8 +222,11 @@ def test_a_killed_run_leaves_no_truncated_file_and_the_next_run_completes(tmp_pa
     finally:
         os.killpg(process.pid, signal.SIGKILL)
         process.wait()
-    for path in (tmp_path / STUDY).rglob("*"):
-        if path.is_file() and path.suffix == ".h5":
+    # Under a result name there is only ever a complete file. A job killed while writing leaves
+    # its partial files under hidden names (.<name>.partial/, .<name>.*.tmp) that nothing reads.
+    root = tmp_path / STUDY
+    for path in root.rglob("*.h5"):
+        if not any(part.startswith(".") for part in path.relative_to(root).parts):
             with h5py.File(path, "r"):
                 pass  # opens: complete
 
@@ -233,3 +236,4 @@ def test_a_killed_run_leaves_no_truncated_file_and_the_next_run_completes(tmp_pa
     for target in targets:
         with h5py.File(tmp_path / target, "r") as file:
             assert file["load"][()] > 0.0
+    assert not list(root.rglob(".*.partial")), "the rerun leaves no staging folder behind"

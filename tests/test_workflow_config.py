@@ -11,7 +11,7 @@ from test_workflow import TEST_CONFIG, run_snakemake
 BAD_CONFIGS = [
     # (--config override, words the message must contain: the key and the value)
     ("face={inner_radius: 0.04}", ["face.inner_radius", "0.04"]),
-    ("fluid={viscosity: abc}", ["fluid.viscosity", "'abc'", "1.0e-6"]),
+    ("fluid={viscosity: abc}", ["fluid.viscosity", "'abc'", "number"]),
     ("face={waviness: {amplitude: 5.0e-6}}", ["face.film_thickness", "gap"]),
     ("speeds_rpm=[]", ["speeds_rpm", "[]"]),
     ("speeds_rpm=[1200.5]", ["speeds_rpm", "1200.5"]),

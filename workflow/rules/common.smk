@@ -13,8 +13,8 @@ from snakemake.utils import validate
 from sealio.config import (
     coerce_numbers,
     dynamics_params,
-    load_schema,
     film_params,
+    load_schema,
     shaft_params,
     speed_label,
     study_params,
@@ -31,10 +31,7 @@ def schema_error_message(error):
     if not isinstance(cause, jsonschema.ValidationError):
         return str(error)
     key = ".".join(str(part) for part in cause.absolute_path) or "(top level)"
-    wants_number = cause.validator == "type" and {"number", "integer"} & set(
-        [cause.validator_value] if isinstance(cause.validator_value, str) else cause.validator_value)
-    hint = " (YAML 1.1 reads 1e-6 as text: write 1.0e-6)" if wants_number and isinstance(cause.instance, str) else ""
-    return f"config key {key}: {cause.message}{hint}"
+    return f"config key {key}: {cause.message}"
 
 
 def checked_config(raw):
