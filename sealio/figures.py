@@ -105,7 +105,7 @@ def response_histories(dynamics_path) -> Figure:
     its last revolutions: one dynamics file (dynamics/<n>rpm.h5)."""
     with h5py.File(dynamics_path, "r") as file:
         time = file["time"][()]
-        dof = [name.decode() if isinstance(name, bytes) else str(name) for name in file["dof"][()]]
+        dof = list(file["dof"].asstr()[()])
         q = file["q"][()]
         opening_force = file["opening_force"][()]
         rpm = _scalar(file, "speed_rpm")

@@ -128,8 +128,7 @@ def test_every_dataset_has_units_and_opens_in_xarray_with_named_dims(finished):
 
 def test_dynamics_file_holds_the_interface_names(finished):
     with h5py.File(finished / STUDY / "dynamics" / "800rpm.h5", "r") as file:
-        dof = [name.decode() if isinstance(name, bytes) else name for name in file["dof"][()]]
-        assert dof == ["x1", "y1", "z1", "x2", "y2", "z2", "theta1", "x3", "y3", "z3", "theta2"]
+        assert list(file["dof"].asstr()[()]) == ["x1", "y1", "z1", "x2", "y2", "z2", "theta1", "x3", "y3", "z3", "theta2"]
         samples = round(0.2 * 2000.0) + 1
         assert file["q"].shape == (samples, 11)
         assert file["opening_force"].shape == (samples,)
