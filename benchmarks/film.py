@@ -3,16 +3,19 @@
     python benchmarks/film.py                                      # small, seconds (CI)
     python benchmarks/film.py --radial 48 --circumferential 768    # about 1.5e5 P2 unknowns
 
-Each measurement is a separate ``python`` process, timed by wall clock from the outside
-(``time_command``), so interpreter start-up and imports count the same for both:
+Each measurement is a separate process, timed by wall clock from the outside
+(``timing.time_command``), so interpreter start-up and imports count the same for all:
 
 - baseline: import scikit-fem, build the P2 annulus, assemble the Reynolds operator once, solve it
   once with scipy.sparse.linalg.spsolve;
 - film, cavitating: ``solve_film`` of the default config face (coning 1.5e-4, waviness 0.5 µm × 3,
-  p_cav = 0) at 1600 rpm, the full coefficient set;
-- film, no cavitation: the same with ``cavitation_pressure=None``.
-
-The film processes report their stage timings, unknowns and active-set iterations as JSON.
+  p_cav = 0) at 1600 rpm, the full coefficient set, in a bare ``python`` process (it reports its
+  stage timings, unknowns and active-set iterations as JSON);
+- film, no cavitation: the same with ``cavitation_pressure=None``;
+- film job, cavitating / no cavitation: the workflow's film job of the same case as a whole
+  process, ``snakemake -j1 results/bench/film/1600rpm.h5`` (its mesh made beforehand, untimed):
+  Snakemake start-up, config check, mesh read, solve, HDF5 result and ParaView files written.
+  These are the figures the limits apply to.
 """
 
 from __future__ import annotations
@@ -20,24 +23,21 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
+
+from timing import run_snakemake, time_command, time_snakemake_target
 
 FACE = dict(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6, coning=1.5e-4,
             waviness_amplitude=0.5e-6, waviness_count=3)
 VISCOSITY = 0.03  # Pa s
 PRESSURES = dict(inner=1.0e5, outer=5.0e5)  # Pa
-SPEED = 2.0 * math.pi * 1600 / 60  # rad/s
+SPEED_RPM = 1600
+SPEED = 2.0 * math.pi * SPEED_RPM / 60  # rad/s
 # ratios to the baseline the film job must stay within (issue 2)
-LIMITS = {"cavitating": 8.0, "no cavitation": 2.0}
-
-
-def time_command(command: list[str]) -> tuple[float, str]:
-    """Wall time (s) of ``command`` run as a subprocess, and its standard output."""
-    started = time.perf_counter()
-    finished = subprocess.run(command, check=True, capture_output=True, text=True)
-    return time.perf_counter() - started, finished.stdout
+LIMITS = {"film job, cavitating": 8.0, "film job, no cavitation": 2.0}
 
 
 def baseline(radial: int, circumferential: int) -> dict:
@@ -90,8 +90,25 @@ def film(radial: int, circumferential: int, cavitation: bool) -> dict:
             "cavitation_fraction": result.cavitation_fraction}
 
 
+def film_job(radial: int, circumferential: int, cavitation: bool) -> float:
+    """Wall time (s) of the workflow's film job of the benchmark case, as a whole process."""
+    with tempfile.TemporaryDirectory(prefix="sealdyn-bench-") as folder:
+        workdir = Path(folder)
+        study = workdir / "bench.yaml"
+        study.write_text(
+            f"study: bench\nspeeds_rpm: [{SPEED_RPM}]\n"
+            f"fluid: {{cavitation_pressure: {0.0 if cavitation else 'null'}}}\n"
+            f"mesh: {{radial: {radial}, circumferential: {circumferential}, order: 2}}\n")
+        run_snakemake(workdir, study, "-j1", targets=("results/bench/mesh/face.vtu",))
+        wall = time_snakemake_target(f"results/bench/film/{SPEED_RPM}rpm.h5", study, workdir)
+        written = (workdir / "results/bench/logs/film" / f"{SPEED_RPM}rpm.log").read_text()
+        print(f"    film job log ({'cavitating' if cavitation else 'no cavitation'}):")
+        print("".join(f"      {line}\n" for line in written.splitlines()), end="")
+        return wall
+
+
 def compare(radial: int, circumferential: int) -> None:
-    """Time the three processes and print the table."""
+    """Time the baseline, the bare solves and the workflow's film jobs; print the table."""
     size = ["--radial", str(radial), "--circumferential", str(circumferential)]
     runs = {
         "baseline": [sys.executable, __file__, "baseline", *size],
@@ -102,18 +119,21 @@ def compare(radial: int, circumferential: int) -> None:
     for name, command in runs.items():
         wall, output = time_command(command)
         measured[name] = {"wall": wall, **json.loads(output)}
+    jobs = {"film job, cavitating": film_job(radial, circumferential, cavitation=True),
+            "film job, no cavitation": film_job(radial, circumferential, cavitation=False)}
     reference = measured["baseline"]["wall"]
     print(f"mesh {radial} x {circumferential}, P2: {measured['baseline']['unknowns']} unknowns")
     for name, figures in measured.items():
-        line = f"{name:>14}: {figures['wall']:7.2f} s wall ({figures['in_process']:.2f} s solve)"
-        if name in LIMITS:
-            ratio = figures["wall"] / reference
+        line = (f"{name:>24}: {figures['wall']:7.2f} s wall ({figures['in_process']:.2f} s in "
+                f"process), {figures['wall'] / reference:.2f}x baseline")
+        if "timings" in figures:
             stages = ", ".join(f"{stage} {seconds:.2f}"
                                for stage, seconds in figures["timings"].items())
-            line += (f", {ratio:.2f}x baseline (limit {LIMITS[name]:g}x), "
-                     f"{figures['active_set_iterations']} active-set iterations; "
-                     f"stages: {stages}")
+            line += f"; {figures['active_set_iterations']} active-set iterations; stages: {stages}"
         print(line)
+    for name, wall in jobs.items():
+        print(f"{name:>24}: {wall:7.2f} s wall, {wall / reference:.2f}x baseline "
+              f"(limit {LIMITS[name]:g}x)")
     cavitating = measured["cavitating"]
     print(f"cavitating film: W = {cavitating['load']:.6g} N, k_e = {cavitating['stiffness']:.6g} "
           f"N/m, c_e = {cavitating['damping']:.6g} N s/m, cavitated "

@@ -6,51 +6,20 @@
 Measures (1) a cold `snakemake -j2` of the study, (2) a no-op rerun in the same folder, (3) a
 10-speed sweep run with -j1 and with -j2 in fresh folders: the wall-time ratio shows whether two
 jobs really run in parallel (2 on an idle 2-core machine; less when other processes share the
-cores), and so does the summed job time over the wall time (the mean number of jobs at once). `time_snakemake_target` times one target with -j1,
-for other benchmarks to call.
+cores), and so does the summed job time over the wall time (the mean number of jobs at once).
 """
 
 from __future__ import annotations
 
 import argparse
-import subprocess
-import sys
 import tempfile
-import time
 from pathlib import Path
 
-REPOSITORY = Path(__file__).resolve().parents[1]
-SNAKEFILE = REPOSITORY / "Snakefile"
-SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+from timing import REPOSITORY, run_snakemake
+
 DEFAULT_CONFIG = REPOSITORY / "config" / "config.yaml"
 SMALL_CONFIG = REPOSITORY / "config" / "test.yaml"
 SWEEP_RPM = [600, 700, 800, 900, 1000, 1100, 1200, 1300, 1400, 1600]
-
-
-def run_snakemake(workdir: Path, config, *args: str) -> float:
-    """Wall time (s) of one `snakemake` process on study `config` (a YAML path) in `workdir`."""
-    command = [str(SNAKEMAKE), "--snakefile", str(SNAKEFILE), "--directory", str(workdir),
-               "--configfile", str(config), *args, "--quiet", "all"]
-    start = time.perf_counter()
-    done = subprocess.run(command, capture_output=True, text=True)
-    elapsed = time.perf_counter() - start
-    if done.returncode != 0:
-        raise RuntimeError(f"{' '.join(command)} failed:\n{done.stdout}\n{done.stderr}")
-    return elapsed
-
-
-def time_snakemake_target(target: str, config, workdir=None) -> float:
-    """Wall time (s) of `snakemake -j1 <target>` as a whole process (start-up, DAG, jobs).
-
-    target: a file the workflow makes, relative to the working folder, e.g.
-    "results/example/film/1200rpm.h5"; config: path of the study's YAML file; workdir: the
-    working folder (default a fresh temporary one, so the run is cold: mesh and all
-    prerequisites of `target` included).
-    """
-    if workdir is not None:
-        return run_snakemake(Path(workdir), config, "-j1", target)
-    with tempfile.TemporaryDirectory(prefix="sealdyn-bench-") as folder:
-        return run_snakemake(Path(folder), config, "-j1", target)
 
 
 def busy_time(workdir: Path) -> float:

@@ -1,0 +1,23 @@
+"""The benchmark scripts run at their small (CI) size and print their tables.
+
+They are measured by hand (figures in the README); here they only have to keep working.
+"""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
+
+
+@pytest.mark.parametrize("script, arguments, expected", [
+    ("dynamics.py", ["--small"], "DOP853"),
+    ("film.py", [], "film job, no cavitation"),
+])
+def test_benchmark_runs_at_its_small_size(script, arguments, expected):
+    done = subprocess.run([sys.executable, str(BENCHMARKS / script), *arguments],
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    assert expected in done.stdout
