@@ -14,7 +14,6 @@ from typing import ClassVar
 
 import numpy as np
 import scipy.linalg
-from scipy.optimize import linear_sum_assignment
 from scipy.sparse.csgraph import connected_components
 
 from dynamics.system import LinearModel
@@ -66,6 +65,8 @@ def _damped_pairs(M, C, K, shapes):
     overlap = np.abs(shapes.T @ M @ displacement) ** 2
     norms = np.real(np.einsum("ik,ij,jk->k", displacement.conj(), M, displacement))
     mac = overlap / np.where(norms > 0, norms, 1.0)
+    from scipy.optimize import linear_sum_assignment  # here, not at the top: slow to import
+
     rows, slots = linear_sum_assignment(-np.repeat(mac, 2, axis=0))
     pairs = np.empty((m, 2), dtype=complex)
     filled = np.zeros(m, dtype=int)

@@ -13,10 +13,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import minimize_scalar
-from scipy.signal import find_peaks, get_window
 
 from dynamics.validation import positive
+
+# scipy.signal and scipy.optimize are imported where they are used: together they take about a
+# second to import, which every workflow job would pay just to read its config.
 
 #: Window names accepted by `amplitude_spectrum`.
 WINDOWS = ("hann", "boxcar")
@@ -62,6 +63,8 @@ def amplitude_spectrum(signal, sample_rate: float, window: str = "hann", remove_
     if not (isinstance(prominence, (int, float)) and 0 <= prominence < 1):
         raise ValueError(f"prominence must be a fraction in [0, 1), got {prominence!r}")
 
+    from scipy.signal import find_peaks, get_window
+
     if remove_mean:
         values = values - values.mean()
     weights = get_window(window, values.size)
@@ -91,6 +94,8 @@ def _refine(windowed: np.ndarray, sample_rate: float, bin_frequency: float, reso
     The nearest bin to an isolated tone is its FFT maximum, so the tone lies within half a bin;
     searching 0.6 bin either side stays inside the main lobe even of the boxcar (+-1 bin).
     """
+    from scipy.optimize import minimize_scalar
+
     n = np.arange(windowed.size) / sample_rate
     # Demodulate once so that each evaluation only rotates by the small offset.
     shifted = windowed * np.exp(-2j * np.pi * bin_frequency * n)
