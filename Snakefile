@@ -18,6 +18,7 @@ configfile: str(Path(workflow.basedir) / "config" / "config.yaml")
 report: "workflow/report/workflow.rst"
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/lock.smk"
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/film.smk"
 include: "workflow/rules/shaft.smk"

@@ -12,14 +12,14 @@ import contextlib
 import datetime
 import importlib.metadata
 import json
-import os
 import platform
 import subprocess
-import uuid
 from pathlib import Path
 
 import h5py
 import numpy as np
+
+from sealio.atomic import staged_outputs
 
 #: Arrays with more elements than this are chunked and compressed (gzip after byte shuffling).
 COMPRESS_ABOVE = 10_000
@@ -33,22 +33,12 @@ _RECORDED_PACKAGES = ("sealdyn", "numpy", "scipy", "scikit-fem", "h5py")
 def atomic_h5(path):
     """Open a new HDF5 file that appears at `path` only once it is complete.
 
-    Writes a temporary file in the same folder (so that the final rename stays on one file
-    system), flushes it to disk and renames it over `path` on success. On any exception the
-    temporary file is removed and an existing file at `path` is left untouched.
+    Written in a hidden staging folder beside `path` and renamed over it on success
+    (`sealio.atomic.staged_outputs`); on any exception an existing file at `path` is left
+    untouched, and what a killed writer left behind is cleared by the next write.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    temporary = path.with_name(f".{path.name}.{uuid.uuid4().hex}.tmp")
-    try:
-        with h5py.File(temporary, "x") as h5file:
-            yield h5file
-        with open(temporary, "rb+") as stream:
-            os.fsync(stream.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        temporary.unlink(missing_ok=True)
-        raise
+    with staged_outputs(path) as (temporary,), h5py.File(temporary, "x") as h5file:
+        yield h5file
 
 
 def _storable(name: str, data) -> np.ndarray:

@@ -22,7 +22,7 @@ from sealio.hdf5 import (
 
 
 def _leftovers(folder):
-    return sorted(p.name for p in folder.iterdir() if p.name.endswith(".tmp"))
+    return sorted(p.name for p in folder.iterdir() if p.name.startswith("."))
 
 
 def test_atomic_write_replaces_the_file_on_success(tmp_path):
@@ -56,6 +56,19 @@ def test_atomic_write_creates_nothing_when_the_first_write_fails(tmp_path):
             write_array(h5file, "load", 1.0, "", "no units")
     assert not path.exists()
     assert _leftovers(path.parent) == []
+
+
+def test_the_next_write_clears_what_a_killed_writer_left(tmp_path):
+    path = tmp_path / "out.h5"
+    # a writer killed with SIGKILL runs no cleanup: its half-written file stays where it was staged
+    staging = tmp_path / ".out.h5.partial"
+    staging.mkdir()
+    (staging / "out.h5").write_bytes(b"truncated")
+    with atomic_h5(path) as h5file:
+        write_array(h5file, "load", 1.0, "N", "complete")
+    with h5py.File(path, "r") as h5file:
+        assert h5file["load"][()] == 1.0
+    assert _leftovers(tmp_path) == []
 
 
 def _sample_file(path):

@@ -12,6 +12,7 @@ import hashlib
 import os
 import re
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -193,6 +194,18 @@ def test_a_new_speed_adds_only_its_own_jobs_and_the_study(finished):
                     "response_figures": 1, "study": 1, "campbell_figure": 1, "summary": 1}
 
 
+def test_the_lock_of_a_live_run_is_kept(tmp_path):
+    # a lock whose recorded owner is alive (this test process) belongs to a run still going on
+    locks = tmp_path / ".snakemake" / "locks"
+    locks.mkdir(parents=True)
+    (locks / "0.output.lock").write_text(str(STUDY / "shaft.h5") + "\n")
+    (tmp_path / ".snakemake" / "sealdyn-lock-owner").write_text(f"{socket.gethostname()} {os.getpid()}\n")
+    done = run_snakemake(tmp_path, "-j1", str(STUDY / "shaft.h5"), check=False)
+    assert done.returncode != 0
+    assert "cannot be locked" in done.stdout + done.stderr
+    assert not (tmp_path / STUDY / "shaft.h5").exists()
+
+
 def test_a_failing_run_leaves_the_finished_results_untouched(finished, tmp_path):
     meshio = pytest.importorskip("meshio")
     before = result_files(finished)
@@ -222,16 +235,17 @@ def test_a_killed_run_leaves_no_truncated_file_and_the_next_run_completes(tmp_pa
         os.killpg(process.pid, signal.SIGKILL)
         process.wait()
     # Under a result name there is only ever a complete file. A job killed while writing leaves
-    # its partial files under hidden names (.<name>.partial/, .<name>.*.tmp) that nothing reads.
+    # its partial files in hidden folders (.<name>.partial/) that nothing reads and the rerun clears.
     root = tmp_path / STUDY
     for path in root.rglob("*.h5"):
         if not any(part.startswith(".") for part in path.relative_to(root).parts):
             with h5py.File(path, "r"):
                 pass  # opens: complete
 
-    # Snakemake's lock of the killed run stays behind: --unlock is the documented way on
-    run_snakemake(tmp_path, "--unlock")
-    run_snakemake(tmp_path, "-j2", *targets)
+    # Snakemake's lock of the killed run stays behind; the next plain run releases it itself
+    assert list((tmp_path / ".snakemake" / "locks").glob("*.lock")), "the killed run held a lock"
+    rerun = run_snakemake(tmp_path, "-j2", *targets)
+    assert "Removed the lock left by a killed run" in rerun.stderr
     for target in targets:
         with h5py.File(tmp_path / target, "r") as file:
             assert file["load"][()] > 0.0

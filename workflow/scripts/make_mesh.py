@@ -9,7 +9,7 @@ from fem.export import mesh_to_meshio
 from fem.mesh import annulus_mesh, read_mesh
 
 from job_log import job_logger, stage
-from staged_files import staged_outputs
+from sealio.atomic import staged_outputs
 
 log = job_logger(snakemake)
 face, options = snakemake.params.mesh["face"], snakemake.params.mesh["mesh"]

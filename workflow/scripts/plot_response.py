@@ -3,7 +3,7 @@
 from sealio import figures
 
 from job_log import job_logger, stage
-from staged_files import staged_outputs
+from sealio.atomic import staged_outputs
 
 log = job_logger(snakemake)
 output = snakemake.output

@@ -12,7 +12,7 @@ from sealio import film_file
 from sealio.config import film_inputs, speed_rad_s
 
 from job_log import job_logger, stage
-from staged_files import staged_outputs
+from sealio.atomic import staged_outputs
 
 log = job_logger(snakemake)
 rpm = int(snakemake.wildcards.rpm)
