@@ -7,6 +7,7 @@ factorisation the pressure solve ended with (``solve_free``).
 
 from __future__ import annotations
 
+import math
 from typing import Callable
 
 import numpy as np
@@ -90,11 +91,14 @@ def cavitation_fraction(system: ReynoldsSystem, cavitated: np.ndarray) -> float:
 
 
 def combined_stiffness(film: float, contact: float) -> float:
-    """k_nx3 = (1/k_e + 1/k_c)⁻¹ (paper eq. 12), N/m: film and contact springs in series.
+    """k_nx3 = (1/k_e + 1/k_c)⁻¹ = k_e k_c / (k_e + k_c) (paper eq. 12), N/m: film and contact
+    springs in series.
 
-    A film with k_e <= 0 does not resist closing; the series formula would then give a negative
-    or infinite spring, so such a film contributes 0.
+    k_e = 0 (parallel faces) gives 0. A film with k_e < 0 (a gap diverging towards the sealed side)
+    pushes the faces together as they close: the series spring is then negative (and infinite at
+    k_e = -k_c), and is reported as such rather than hidden; the dynamic model rejects it.
     """
-    if film <= 0.0:
+    if film == 0.0:
         return 0.0
-    return 1.0 / (1.0 / film + 1.0 / contact)
+    total = film + contact
+    return math.copysign(math.inf, film) if total == 0.0 else film * contact / total

@@ -82,8 +82,39 @@ def test_combined_stiffness_is_the_series_spring():
     assert combined_stiffness(film, contact) == pytest.approx(film * contact / (film + contact),
                                                               rel=1e-15)
     assert combined_stiffness(0.0, contact) == 0.0
-    assert combined_stiffness(-1e6, contact) == 0.0
+    # a film that opens as the faces close makes the series spring negative, not zero
+    assert combined_stiffness(-1e6, contact) == pytest.approx(-1e6 * contact / (contact - 1e6),
+                                                              rel=1e-15)
+    assert combined_stiffness(-contact, contact) == -math.inf
     result, _, _ = _film(4)
     assert result.contact_stiffness == 4.32e8
     assert result.contact_stiffness_combined == pytest.approx(
         1.0 / (1.0 / result.stiffness + 1.0 / result.contact_stiffness), rel=1e-14)
+
+
+@pytest.mark.parametrize("speed", [167.5, -167.5])
+def test_friction_power_balances_dissipation_and_flow_work(speed):
+    # Energy of the film: what the torque puts in, T |omega|, plus the flow work of the liquid
+    # entering at p_o and leaving at p_i, is dissipated by shear, mu U^2 / h + h^3 |grad p|^2 / (12 mu).
+    # A wrong sign or factor of either torque part, or of a leakage, breaks the balance.
+    face = FaceGeometry(0.0315, 0.0375, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.8e-6,
+                        waviness_count=3)
+    viscosity, pressures = 0.03, BoundaryPressures(1e5, 5e5)
+    options = MeshOptions(8, 96, 2)
+    mesh = annulus_mesh(face.inner_radius, face.outer_radius, options)
+    result = solve_film(face, Fluid(viscosity, None), pressures, speed, options, annulus=mesh)
+    basis = Basis(mesh, ElementTriP2(), intorder=6)
+
+    @Functional
+    def dissipation(w):
+        x, y = w.x
+        gap = (face.film_thickness + face.coning * (np.hypot(x, y) - face.inner_radius)
+               + face.waviness_amplitude * np.cos(face.waviness_count * np.arctan2(y, x)))
+        return (viscosity * speed**2 * (x**2 + y**2) / gap
+                + gap**3 * (w.p.grad[0]**2 + w.p.grad[1]**2) / (12 * viscosity))
+
+    dissipated = dissipation.assemble(basis, p=basis.interpolate(result.pressure))
+    flow_work = pressures.outer * result.leakage_outer - pressures.inner * result.leakage_inner
+    assert abs(result.friction_torque_pressure) > 1e-3 * result.friction_torque
+    assert result.friction_power == pytest.approx(result.friction_torque * abs(speed), rel=1e-15)
+    assert result.friction_power + flow_work == pytest.approx(dissipated, rel=1e-8)

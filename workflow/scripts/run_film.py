@@ -32,6 +32,9 @@ log.info("%d unknowns, %d active-set iterations, stages %s", result.unknowns,
 log.info("load %.6g N, k_e %.6g N/m, c_e %.6g N s/m, k_nx3 %.6g N/m, cavitated %.3f",
          result.load, result.stiffness, result.damping, result.contact_stiffness_combined,
          result.cavitation_fraction)
+if result.stiffness <= 0.0:
+    log.warning("the film has no positive axial stiffness (k_e = %.6g N/m): the faces are not held "
+                "apart by it; the dynamics stage rejects a negative k_nx3", result.stiffness)
 
 output = snakemake.output
 with stage(log, "write the film file and the ParaView fields"):
