@@ -136,3 +136,16 @@ class MeshOptions:
         whole_number("circumferential", self.circumferential, minimum=3)
         if whole_number("order", self.order, minimum=1) not in (1, 2):
             raise ValueError(f"order must be 1 or 2, got {self.order!r}")
+
+
+def check_cavitation_bound(fluid: Fluid, pressures: BoundaryPressures) -> None:
+    """Both boundary pressures at or above the cavitation pressure (Pa): a film cannot hold a
+    pressure below it. ValueError naming cavitation_pressure and the pressure otherwise."""
+    bound = fluid.cavitation_pressure
+    if bound is None:
+        return
+    for name, value in (("inner", pressures.inner), ("outer", pressures.outer)):
+        if value < bound:
+            raise ValueError(
+                f"cavitation_pressure {bound!r} Pa is above the {name} pressure {value!r} Pa: "
+                f"a film cannot hold a pressure below its cavitation pressure")

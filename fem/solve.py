@@ -12,8 +12,8 @@ from . import coefficients
 from .assembly import assemble_reynolds, film_basis
 from .mesh import annulus_mesh
 from .nested import coarse_pressure
-from .parameters import (BoundaryPressures, FaceGeometry, Fluid, MeshOptions, finite_number,
-                         positive_number)
+from .parameters import (BoundaryPressures, FaceGeometry, Fluid, MeshOptions,
+                         check_cavitation_bound, finite_number, positive_number)
 from .pressure import solve_pressure
 from .result import FilmResult
 from .thickness import film_thickness
@@ -84,13 +84,7 @@ def _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulu
     finite_number("speed", speed)
     finite_number("squeeze_rate", squeeze_rate)
     positive_number("contact_stiffness", contact_stiffness)
-    bound = fluid.cavitation_pressure
-    if bound is not None:
-        for name, value in (("inner", pressures.inner), ("outer", pressures.outer)):
-            if value < bound:
-                raise ValueError(
-                    f"pressure {name} = {value!r} Pa is below the cavitation_pressure "
-                    f"{bound!r} Pa: a film cannot hold it")
+    check_cavitation_bound(fluid, pressures)
 
 
 def _result(system, face, fluid, speed, contact_stiffness, pressure, solution, timings):

@@ -28,6 +28,31 @@ def check_finite(value, path=()) -> None:
         raise ConfigError(key_path(path), value, "must be a finite number")
 
 
+#: Bounds on the size of a run, so that a typo (duration: 1.0e+6) stops at once instead of filling
+#: the memory: samples of a time response (about 0.5 kB each in memory), cells of the face mesh.
+MIN_SAMPLES = 8
+MAX_SAMPLES = 2_000_000
+MAX_MESH_CELLS = 500_000
+
+
+def check_run_size(cfg: dict) -> None:
+    """A time response of MIN_SAMPLES..MAX_SAMPLES samples and a face mesh of at most
+    MAX_MESH_CELLS quadrilaterals (radial x circumferential)."""
+    dynamics = cfg["dynamics"]
+    samples = dynamics["duration"] * dynamics["sample_rate"]
+    if not MIN_SAMPLES <= samples <= MAX_SAMPLES:
+        raise ConfigError(
+            "dynamics.duration", dynamics["duration"],
+            f"gives {samples:.6g} samples at dynamics.sample_rate {dynamics['sample_rate']!r} Hz; "
+            f"a run needs {MIN_SAMPLES} to {MAX_SAMPLES:.0e}")
+    mesh = cfg["mesh"]
+    cells = mesh["radial"] * mesh["circumferential"]
+    if cells > MAX_MESH_CELLS:
+        raise ConfigError(
+            "mesh.circumferential", mesh["circumferential"],
+            f"with mesh.radial {mesh['radial']} gives {cells} cells, more than {MAX_MESH_CELLS}")
+
+
 def check_sample_rate(cfg: dict, loads) -> None:
     """dynamics.sample_rate at least twice the highest load frequency at the highest speed."""
     sample_rate = cfg["dynamics"]["sample_rate"]

@@ -22,7 +22,7 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-from sealio.checks import check_finite, check_mesh_file, check_sample_rate
+from sealio.checks import check_finite, check_mesh_file, check_run_size, check_sample_rate
 from sealio.errors import YAML_NUMBER_HINT, ConfigError, key_path
 from sealio.inputs import (  # noqa: F401  (the config API: build what a validated config describes)
     DynamicsInputs,
@@ -155,8 +155,8 @@ def validate_config(cfg: dict, schema_path=DEFAULT_SCHEMA) -> dict:
 
     Order: YAML-1.1 text to numbers (`coerce_numbers`); every number finite; the JSON schema at
     `schema_path` with its defaults; `mesh.file` exists; the `fem`/`dynamics` dataclasses accept
-    the values (radius order, a gap open over the whole face, ...); the sample rate resolves the
-    fastest load at the highest speed.
+    the values (radius order, a gap open over the whole face, ...); the run's size is bounded; the
+    sample rate resolves the fastest load at the highest speed.
     Returns a new plain dict (the input is not modified); raises ConfigError.
     """
     if not isinstance(cfg, dict):
@@ -167,6 +167,7 @@ def validate_config(cfg: dict, schema_path=DEFAULT_SCHEMA) -> dict:
     check_finite(cfg)
     cfg = apply_schema(cfg, schema)
     check_mesh_file(cfg)
+    check_run_size(cfg)
     film_inputs(cfg)
     shaft_inputs(cfg)
     check_sample_rate(cfg, dynamics_inputs(cfg).loads)

@@ -17,6 +17,7 @@ from typing import NamedTuple
 
 from dynamics import Load, SealParameters, ShaftParameters, default_loads, paper_parameters
 from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions
+from fem.parameters import check_cavitation_bound
 from sealio.errors import ConfigError, key_path
 
 #: dataclass field -> config key path, for the builders that map keys one to one.
@@ -149,13 +150,19 @@ def _build(cls, cfg: dict, paths: dict):
 
 def film_inputs(cfg: dict) -> FilmInputs:
     """Face, fluid, boundary pressures, mesh options and contact stiffness (N/m) of a config."""
-    return FilmInputs(
+    inputs = FilmInputs(
         face=_build(FaceGeometry, cfg, _FACE_KEYS),
         fluid=_build(Fluid, cfg, _FLUID_KEYS),
         pressures=_build(BoundaryPressures, cfg, _PRESSURE_KEYS),
         mesh=_build(MeshOptions, cfg, _MESH_KEYS),
         contact_stiffness=float(cfg["contact"]["stiffness"]),
     )
+    try:
+        check_cavitation_bound(inputs.fluid, inputs.pressures)
+    except ValueError as error:
+        raise ConfigError("fluid.cavitation_pressure", inputs.fluid.cavitation_pressure,
+                          str(error)) from None
+    return inputs
 
 
 def mesh_file(cfg: dict) -> str | None:
@@ -190,6 +197,10 @@ def seal_parameters(cfg: dict) -> SealParameters:
     """SealParameters from `dynamics.parameters` (unset fields: the paper's Table 4 reading,
     `dynamics.paper_parameters`), `dynamics.preset` and `dynamics.damping_ratio`."""
     dynamics = cfg["dynamics"]
+    for key in ("preset", "damping_ratio"):
+        if key in dynamics["parameters"]:
+            raise ConfigError(f"dynamics.parameters.{key}", dynamics["parameters"][key],
+                              f"belongs one level up, as dynamics.{key}")
     values = {**dataclasses.asdict(paper_parameters()), **dynamics["parameters"]}
     values.update(preset=dynamics["preset"], damping_ratio=dynamics["damping_ratio"])
     paths = {name: ("dynamics", "parameters", name) for name in values}

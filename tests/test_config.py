@@ -215,6 +215,12 @@ def test_yaml_nan_is_rejected():
             "dynamics.loads.0.dofs",
             "must differ",
         ),
+        ("fluid.cavitation_pressure", 2.0e5, "fluid.cavitation_pressure", "above the inner pressure"),
+        ("dynamics.duration", 1e-9, "dynamics.duration", "samples"),
+        ("dynamics.duration", 1.0e6, "dynamics.duration", "a run needs 8 to 2e+06"),
+        ("mesh.circumferential", 100_000, "mesh.circumferential", "more than 500000"),
+        ("dynamics.parameters.damping_ratio", 0.3, "dynamics.parameters.damping_ratio",
+         "as dynamics.damping_ratio"),
     ],
 )
 def test_each_error_names_the_key_and_the_value(path, value, key, words):

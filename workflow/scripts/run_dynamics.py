@@ -3,11 +3,12 @@
 The film file of the same speed gives the steady opening force W0 and the axial film coefficients
 (k_nx3, c_e) unless the config overrides them (dynamics.axial_film_stiffness/_damping); the shaft
 file gives the lateral shaft stiffness. Then `dynamics.build_model` -> `simulate` (exact response
-from rest) -> `natural_modes`, `amplitude_spectrum(opening_force)` -> `sealio.dynamics_file.write`.
+from rest) -> `natural_modes`, `summary()` (the figure quantities and the opening-force spectrum over
+the second half of the run) -> `sealio.dynamics_file.write`.
 """
 
 import h5py
-from dynamics import amplitude_spectrum, build_model, natural_modes, simulate
+from dynamics import build_model, natural_modes, simulate
 from sealio import dynamics_file, film_file
 from sealio.config import dynamics_inputs, speed_rad_s
 
@@ -39,11 +40,14 @@ with stage(log, f"simulate {inputs.duration} s at {inputs.sample_rate} Hz from r
     response = simulate(model, inputs.loads, speed_rad_s(rpm), inputs.duration, inputs.sample_rate,
                         film_load=film["load"])
 
-with stage(log, "opening-force spectrum"):
-    spectrum = amplitude_spectrum(response.opening_force, inputs.sample_rate,
-                                  window=spectrum_options["window"], peaks=spectrum_options["peaks"])
-log.info("spectrum peaks %s Hz", ", ".join(f"{f:.1f}" for f in spectrum.peak_frequency))
+with stage(log, "figure quantities and the opening-force spectrum after the start-up"):
+    # one steady window (the second half of the run) for the amplitudes and the spectrum alike
+    summary = response.summary(window=spectrum_options["window"], peaks=spectrum_options["peaks"])
+    spectrum = summary.opening_force_spectrum
+log.info("opening-force amplitude %.4g N; spectrum peaks %s Hz (t >= %g s)",
+         summary.opening_force_amplitude,
+         ", ".join(f"{f:.1f}" for f in spectrum.peak_frequency), summary.transient)
 
 with stage(log, f"write {snakemake.output.dynamics}"):
     dynamics_file.write(response, model, modes, spectrum, snakemake.output.dynamics,
-                        {**params, "speed_rpm": rpm})
+                        {**params, "speed_rpm": rpm}, summary=summary)
