@@ -40,7 +40,3 @@ class LinearModel:
             return self.dof.index(name)
         except ValueError:
             raise ValueError(f"unknown coordinate {name!r}; known: {', '.join(self.dof)}") from None
-
-    def gap_change(self, q: np.ndarray) -> np.ndarray:
-        """Film gap change dh = x2 - x1 (m) for displacements q (..., dof)."""
-        return q[..., self.index("x2")] - q[..., self.index("x1")]

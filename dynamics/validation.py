@@ -7,8 +7,9 @@ import math
 
 
 def _as_float(name: str, value) -> float:
-    # bool is an int in Python; a True stiffness is a config typo, not a number.
-    if isinstance(value, bool):
+    # bool is an int in Python; a True stiffness is a config typo, not a number. Text is refused
+    # too (as fem does): "1e7" from a YAML file is the config reader's to convert, with its hint.
+    if isinstance(value, (bool, str, bytes)):
         raise ValueError(f"{name} must be a number, got {value!r}")
     try:
         number = float(value)

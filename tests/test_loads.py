@@ -86,6 +86,7 @@ def test_speed_scaling_of_the_amplitude():
         ({"amplitude": math.nan}, "amplitude must be finite"),
         ({"amplitude": math.inf}, "amplitude must be finite"),
         ({"amplitude": "big"}, "amplitude must be a number"),
+        ({"amplitude": "189.3"}, "amplitude must be a number"),  # text, even of a number
         ({"order": -1}, "order must be non-negative"),
         ({"phase": math.inf}, "phase must be finite"),
         ({"speed_exponent": math.nan}, "speed_exponent must be finite"),
