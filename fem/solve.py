@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+import warnings
 
 import numpy as np
 from skfem import MeshTri1, MeshTri2
@@ -39,6 +40,8 @@ def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, s
     Raises ValueError for bad input, RuntimeError if the cavitation solver does not converge.
     """
     _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulus, squeeze_rate)
+    if mesh is not None:
+        _warn_if_waves_unresolved(face, mesh)
     timings = {}
     started = time.perf_counter()
     options = mesh if mesh is not None else MeshOptions()
@@ -85,6 +88,23 @@ def _check_inputs(face, fluid, pressures, speed, mesh, contact_stiffness, annulu
     finite_number("squeeze_rate", squeeze_rate)
     positive_number("contact_stiffness", contact_stiffness)
     check_cavitation_bound(fluid, pressures)
+
+
+#: Fewer cells than this per wave of the waviness and the load is wrong by percents, the
+#: cavitated area by tens of percents (60 waves: 192 cells give 3 % less load than 768).
+CELLS_PER_WAVE = 8
+
+
+def _warn_if_waves_unresolved(face: FaceGeometry, mesh: MeshOptions) -> None:
+    if face.waviness_amplitude == 0.0 or face.waviness_count == 0:
+        return
+    per_wave = mesh.circumferential / face.waviness_count
+    if per_wave < CELLS_PER_WAVE:
+        warnings.warn(
+            f"the mesh has {per_wave:.3g} circumferential cells per wave of the waviness "
+            f"(waviness_count {face.waviness_count}, circumferential {mesh.circumferential}); "
+            f"use at least {CELLS_PER_WAVE * face.waviness_count} for a resolved film",
+            stacklevel=3)
 
 
 def _result(system, face, fluid, speed, contact_stiffness, pressure, solution, timings):

@@ -112,3 +112,10 @@ def test_annulus_that_does_not_fit_the_face_is_rejected():
 def test_annulus_mesh_rejects_radii(inner, outer):
     with pytest.raises(ValueError, match="radius"):
         annulus_mesh(inner, outer, SMALL)
+
+
+def test_an_unresolved_waviness_is_warned_about():
+    face = FaceGeometry(0.0315, 0.0375, 3.43e-6, waviness_amplitude=0.3e-6, waviness_count=12)
+    with pytest.warns(UserWarning, match="4 circumferential cells per wave"):
+        solve_film(face, Fluid(0.03, None), BoundaryPressures(1e5, 5e5), 100.0,
+                   MeshOptions(2, 48, 1))
