@@ -33,7 +33,12 @@ housing and does not touch the shaft, so x1 - x3 (k_nx4) is replaced by x1 - gro
 seat); all other springs as in ``"paper"``. (Radially a real stationary ring also clears the
 shaft; both presets keep the paper's k_ey2 there.) Table 4's k_ex2 is used by neither preset.
 
-The film's damping is a dashpot x1 - x2 (`film_dashpot`), assembled the same way.
+The film's damping is a dashpot x1 - x2 (`film_dashpot`), assembled the same way, in parallel with
+k_nx3 as the design prescribes. Strictly, the squeeze film (k_e with c_e) is in series with the
+contact k_c; the parallel dashpot overstates the damping wherever omega c_e > k_c, i.e. above
+k_c / (2 pi c_e), about 5 Hz for the default face (c_e ~ 1.4e7 N s/m): its ring-to-ring axial
+mode comes out overdamped (zeta ~ 300) where the series arrangement would leave it to k_c. A
+series model needs one more (massless) coordinate between film and contact.
 """
 
 from __future__ import annotations
