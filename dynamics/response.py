@@ -58,6 +58,20 @@ class ResponseSummary:
 
 
 @dataclass(frozen=True, eq=False)
+class Envelope:
+    """Lower and upper envelope of every coordinate, one value per window of `period` s.
+
+    time: (window,) start of each window, s; lower, upper: (window, dof) min and max of each
+    coordinate over its window, m or rad; period: window length, s (one shaft revolution).
+    """
+
+    time: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    period: float
+
+
+@dataclass(frozen=True, eq=False)
 class TimeResponse:
     """Sampled response of one run; arrays are read-only.
 
@@ -113,6 +127,19 @@ class TimeResponse:
             max_radial_displacement_shaft=self._largest("y3", "z3"),
             opening_force_spectrum=amplitude_spectrum(steady, self.sample_rate, window=window, peaks=peaks),
         )
+
+    def envelope(self, period: float | None = None) -> Envelope:
+        """Min and max of every coordinate over consecutive windows of `period` s (default one
+        shaft revolution, 2 pi / |speed|; at zero speed a hundredth of the run); the last window
+        may be shorter."""
+        if period is None:
+            period = (2 * math.pi / abs(self.speed) if self.speed else float(self.time[-1]) / 100)
+        period = positive("period", period)
+        per_window = max(1, round(period * self.sample_rate))
+        starts = np.arange(0, self.time.size, per_window)
+        return Envelope(time=self.time[starts],
+                        lower=np.minimum.reduceat(self.q, starts, axis=0),
+                        upper=np.maximum.reduceat(self.q, starts, axis=0), period=float(period))
 
     def to_table(self) -> dict[str, np.ndarray]:
         """Columns for a table or a DataFrame: time (s), each coordinate (m or rad), opening_force (N)."""

@@ -4,6 +4,7 @@ Layout (every dataset has ``units`` and ``description``)::
 
     /   time (time) s, dof (dof) names, dof_j (dof_j) the same names, mode (mode) 1, 2, ...
         q, force (time, dof); opening_force (time); dof_units (dof)
+        envelope_lower, envelope_upper (envelope_time, dof): per-revolution min/max of q
         M, C, K (dof, dof_j)                       xarray cannot select on a repeated dimension
         natural_frequency, damped_frequency, damping_ratio, dominant_dof (mode)
         mode_shape, energy_fraction (dof, mode)
@@ -54,6 +55,10 @@ FIELDS = (
      "mass-normalised undamped mode shape"),
     ("energy_fraction", "modes", "energy_fraction", "1", ("dof", "mode"),
      "each coordinate's share of the mode's kinetic energy"),
+    ("envelope_lower", "envelope", "lower", "m or rad (see dof_units)", ("envelope_time", "dof"),
+     "displacement envelope: minimum of each coordinate over each shaft revolution"),
+    ("envelope_upper", "envelope", "upper", "m or rad (see dof_units)", ("envelope_time", "dof"),
+     "displacement envelope: maximum of each coordinate over each shaft revolution"),
     ("transient", "summary", "transient", "s", (),
      "start of the steady window of the opening-force amplitude"),
     ("opening_force_mean", "summary", "opening_force_mean", "N", (),
@@ -87,7 +92,8 @@ def write(response, model, modes, spectrum, path, params: dict, summary=None) ->
         raise ValueError(f"response, model and modes must share one dof order, got {dof}, "
                          f"{tuple(model.dof)}, {tuple(modes.dof)}")
     sources = {"response": response, "model": model, "modes": modes,
-               "summary": response.summary() if summary is None else summary}
+               "summary": response.summary() if summary is None else summary,
+               "envelope": response.envelope()}
     with atomic_h5(path) as h5file:
         h5file.attrs.update(provenance(params))
         write_scale(h5file, "time", response.time, "s", "sample times from rest")
@@ -95,6 +101,8 @@ def write(response, model, modes, spectrum, path, params: dict, summary=None) ->
         write_scale(h5file, "dof_j", list(dof), "-", "the same coordinates: columns of M, C, K")
         write_scale(h5file, "mode", np.arange(1, len(modes.undamped_frequency) + 1), "1",
                     "mode number, by ascending undamped natural frequency")
+        write_scale(h5file, "envelope_time", sources["envelope"].time, "s",
+                    "start of each shaft revolution over which the envelope is taken")
         write_array(h5file, "dof_units", [coordinate_unit(name) for name in dof], "-",
                     "unit of each coordinate", ("dof",))
         for name, source, attribute, units, dims, description in FIELDS:

@@ -340,3 +340,22 @@ def test_the_seal_model_under_the_papers_loads():
     np.testing.assert_allclose(r.force[:, DOF.index("y2")], 189.3 * np.cos(speed * r.time), atol=1e-11)
     np.testing.assert_allclose(r.force[:, DOF.index("theta2")], 79.57)
     assert np.all(np.isfinite(r.q)) and np.abs(r.q[:, DOF.index("y3")]).max() > 0
+
+
+def test_the_envelope_brackets_each_revolution():
+    # 1-DOF undamped oscillator under a constant load from rest: q = (F/k)(1 - cos wn t), whose
+    # extremes over a window are known in closed form; the windows here are whole periods of wn
+    mass, stiffness, force = 2.0, 800.0, 3.0
+    omega_n = math.sqrt(stiffness / mass)
+    model = LinearModel(dof=("x2",), M=np.array([[mass]]), C=np.zeros((1, 1)),
+                        K=np.array([[stiffness]]), film_stiffness=0.0, film_damping=0.0)
+    period = 2 * math.pi / omega_n
+    response = simulate(model, [Load("F", ("x2",), force, 0)], speed=omega_n,
+                        duration=10.5 * period, sample_rate=400 / period)
+    envelope = response.envelope()
+    assert envelope.period == pytest.approx(period, rel=1e-12)
+    assert envelope.time.size == 11 and envelope.time[1] == pytest.approx(period, rel=1e-6)
+    np.testing.assert_allclose(envelope.lower[:, 0], 0.0, atol=1e-12 * force / stiffness)
+    np.testing.assert_allclose(envelope.upper[:, 0], 2 * force / stiffness, rtol=1e-9)
+    with pytest.raises(ValueError, match="period"):
+        response.envelope(period=-1.0)

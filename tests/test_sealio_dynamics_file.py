@@ -93,3 +93,17 @@ def test_mismatched_coordinates_are_rejected(study, tmp_path):
     with pytest.raises(ValueError, match="share one dof order"):
         dynamics_file.write(response, reordered, modes, spectrum, tmp_path / "bad.h5", {})
     assert not (tmp_path / "bad.h5").exists()
+
+
+def test_the_envelope_is_each_revolution_s_extremes(study):
+    content = dynamics_file.read(study.dynamics_files[1])
+    q, time = content["q"], content["time"]
+    revolution = 60.0 / content["speed_rpm"]  # s
+    starts = content["envelope_time"]
+    assert starts[0] == 0.0 and np.diff(starts) == pytest.approx(revolution, rel=1e-3)
+    for k, start in enumerate(starts):
+        window = (time >= start - 1e-12) & (time < start + revolution - 1e-12)
+        np.testing.assert_array_equal(content["envelope_lower"][k], q[window].min(axis=0))
+        np.testing.assert_array_equal(content["envelope_upper"][k], q[window].max(axis=0))
+    with xr.open_dataset(study.dynamics_files[1], engine="h5netcdf") as dataset:
+        assert dataset["envelope_upper"].dims == ("envelope_time", "dof")
