@@ -42,14 +42,14 @@ def to_meshio(result: FilmResult) -> meshio.Mesh:
 def write_fields(result: FilmResult, path) -> Path:
     """Write the film to ``path`` (``.vtu`` or ``.xdmf``); returns the path."""
     path = _checked_suffix(path)
-    meshio.write(path, to_meshio(result))
+    meshio.write(path, _in_space(to_meshio(result)))
     return path
 
 
 def write_mesh(mesh: Mesh, path) -> Path:
     """Write the face mesh alone to ``path`` (``.vtu`` or ``.xdmf``); returns the path."""
     path = _checked_suffix(path)
-    meshio.write(path, mesh_to_meshio(mesh))
+    meshio.write(path, _in_space(mesh_to_meshio(mesh)))
     return path
 
 
@@ -70,6 +70,13 @@ def mesh_from_file(path) -> Mesh:
     only_triangles = meshio.Mesh(data.points[:, :2], [(triangles[0],
                                                        data.cells_dict[triangles[0]])])
     return from_meshio(only_triangles)
+
+
+def _in_space(mesh: meshio.Mesh) -> meshio.Mesh:
+    """The planar mesh with z = 0 added: VTU stores 3-D points (and meshio warns about 2-D ones);
+    `mesh_from_file` drops the z again."""
+    mesh.points = np.column_stack([mesh.points, np.zeros(len(mesh.points))])
+    return mesh
 
 
 def _checked_suffix(path) -> Path:
