@@ -5,7 +5,7 @@ external mesh named by `mesh.file`, read by `fem.mesh.read_mesh` and written in 
 """
 
 from fem import MeshOptions
-from fem.export import mesh_to_meshio
+from fem.export import write_mesh
 from fem.mesh import annulus_mesh, read_mesh
 
 from job_log import job_logger, stage
@@ -24,4 +24,4 @@ with stage(log, f"read {external}" if external else "structured annulus mesh"):
 log.info("%s: %d nodes, %d cells", type(mesh).__name__, mesh.doflocs.shape[1], mesh.t.shape[1])
 
 with stage(log, f"write {snakemake.output.mesh}"), staged_outputs(snakemake.output.mesh) as (staged,):
-    mesh_to_meshio(mesh).write(staged)
+    write_mesh(mesh, staged)
