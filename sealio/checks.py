@@ -2,8 +2,9 @@
 
 A schema bounds one value at a time and lets NaN through (every comparison with NaN is false);
 the radius order and the closing gap are `fem.FaceGeometry`'s checks. What is left: finiteness
-everywhere, samples that resolve the fastest load at the highest speed (a relation between
-sections), and an external mesh file that exists. Each raises a ConfigError naming the key and
+everywhere, whole speeds (they name files), samples that resolve the fastest load at the highest
+speed (a relation between sections), a run of bounded size, and an external mesh file that
+exists. Each raises a ConfigError naming the key and
 the value.
 """
 
@@ -69,6 +70,14 @@ def check_sample_rate(cfg: dict, loads) -> None:
             f"{fastest.order:g}) at {top_rpm} rpm is {frequency:.6g} Hz, so at least "
             f"{2.0 * frequency:.6g} Hz is needed",
         )
+
+
+def check_whole_speeds(cfg: dict) -> None:
+    """Every entry of speeds_rpm a whole number of rpm: it names the per-speed result files."""
+    for index, speed in enumerate(cfg["speeds_rpm"]):
+        if not float(speed).is_integer():
+            raise ConfigError(f"speeds_rpm.{index}", speed,
+                              "must be a whole number of rpm (it names the per-speed result files)")
 
 
 def check_mesh_file(cfg: dict) -> None:

@@ -22,7 +22,8 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-from sealio.checks import check_finite, check_mesh_file, check_run_size, check_sample_rate
+from sealio.checks import (check_finite, check_mesh_file, check_run_size, check_sample_rate,
+                           check_whole_speeds)
 from sealio.errors import YAML_NUMBER_HINT, ConfigError, key_path
 from sealio.inputs import (  # noqa: F401  (the config API: build what a validated config describes)
     DynamicsInputs,
@@ -33,6 +34,7 @@ from sealio.inputs import (  # noqa: F401  (the config API: build what a validat
     film_inputs,
     film_params,
     mesh_file,
+    mesh_params,
     shaft_inputs,
     shaft_params,
     speed_label,
@@ -166,6 +168,7 @@ def validate_config(cfg: dict, schema_path=DEFAULT_SCHEMA) -> dict:
     # before the schema: its bounds let NaN through, and its message for one would be obscure
     check_finite(cfg)
     cfg = apply_schema(cfg, schema)
+    check_whole_speeds(cfg)
     check_mesh_file(cfg)
     check_run_size(cfg)
     film_inputs(cfg)

@@ -227,6 +227,15 @@ def film_params(cfg: dict) -> dict:
     )
 
 
+def mesh_params(cfg: dict) -> dict:
+    """The keys the face mesh reads: the annulus radii and the mesh options (or mesh.file)."""
+    face = cfg["face"]
+    return copy.deepcopy(
+        {"face": {"inner_radius": face["inner_radius"], "outer_radius": face["outer_radius"]},
+         "mesh": cfg["mesh"]}
+    )
+
+
 def shaft_params(cfg: dict) -> dict:
     """The keys the shaft stiffness reads: shaft."""
     return copy.deepcopy({"shaft": cfg["shaft"]})

@@ -177,6 +177,7 @@ def test_yaml_nan_is_rejected():
         ("speeds_rpm", [], "speeds_rpm", "should be non-empty"),
         ("speeds_rpm", [800, -5], "speeds_rpm.1", "less than or equal to the minimum of 0"),
         ("speeds_rpm", [800, 1200, 800.0], "speeds_rpm", "non-unique"),
+        ("speeds_rpm", [800, 1200.5], "speeds_rpm.1", "whole number of rpm"),
         ("mesh.radial", 0, "mesh.radial", "less than the minimum of 1"),
         ("mesh.radial", "16.5", "mesh.radial", "not of type 'integer'"),
         ("mesh.order", 3, "mesh.order", "is not one of [1, 2]"),

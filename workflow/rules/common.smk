@@ -15,6 +15,7 @@ from sealio.config import (
     dynamics_params,
     film_params,
     load_schema,
+    mesh_params,
     shaft_params,
     speed_label,
     study_params,
@@ -47,29 +48,13 @@ def checked_config(raw):
         sys.exit(f"Invalid configuration: {error}")
 
 
-def speed_names(speeds_rpm):
-    """The speeds as they appear in file names (`1200` -> results/<study>/film/1200rpm.h5)."""
-    names = [speed_label(speed) for speed in speeds_rpm]
-    for speed, name in zip(speeds_rpm, names):
-        if not name.isdigit():
-            sys.exit(f"Invalid configuration: speeds_rpm entry {speed!r} must be a whole number "
-                     "of rpm (it names the per-speed result files)")
-    return names
-
-
-def mesh_params(cfg):
-    """What the face mesh depends on: the annulus radii and the mesh options (or mesh.file)."""
-    face = cfg["face"]
-    return {"face": {"inner_radius": face["inner_radius"], "outer_radius": face["outer_radius"]},
-            "mesh": dict(cfg["mesh"])}
-
-
 # Keep Snakemake's config object (other parts of Snakemake hold it) and replace its content.
 _validated = checked_config(config)
 config.clear()
 config.update(_validated)
 
-SPEEDS = speed_names(config["speeds_rpm"])
+# the speeds as they appear in file names (1200 -> results/<study>/film/1200rpm.h5)
+SPEEDS = [speed_label(speed) for speed in config["speeds_rpm"]]
 STUDY = f"results/{config['study']}"
 LOGS = f"{STUDY}/logs"
 BENCHMARKS = f"{STUDY}/benchmarks"
