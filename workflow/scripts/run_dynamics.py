@@ -7,9 +7,8 @@ from rest) -> `natural_modes`, `summary()` (the figure quantities and the openin
 the second half of the run) -> `sealio.dynamics_file.write`.
 """
 
-import h5py
 from dynamics import build_model, natural_modes, simulate
-from sealio import dynamics_file, film_file
+from sealio import dynamics_file, film_file, shaft_file
 from sealio.config import dynamics_inputs, speed_rad_s
 
 from job_log import job_logger, stage
@@ -22,8 +21,7 @@ spectrum_options = params["dynamics"]["spectrum"]
 
 with stage(log, "read the film and shaft files"):
     film = film_file.read(snakemake.input.film)
-    with h5py.File(snakemake.input.shaft, "r") as file:
-        shaft_stiffness = file["stiffness"][()]  # N/m, 2x2 at the ring positions
+    shaft_stiffness = shaft_file.read(snakemake.input.shaft)["stiffness"]  # N/m, 2x2
 film_stiffness, film_damping = inputs.overrides.resolve(film["contact_stiffness_combined"],
                                                         film["damping"])
 overridden = inputs.overrides.stiffness is not None or inputs.overrides.damping is not None

@@ -1,0 +1,74 @@
+"""The shaft file of a study, ``results/<study>/shaft.h5``: the lateral bending stiffness at the
+two ring positions, ours beside the paper's.
+
+Layout (root group; every dataset has ``units`` and ``description``)::
+
+    ring, ring_j (2)                      the two ring positions: stationary (L1), rotating (L1 + L2)
+    position (ring)                       m
+    flexibility, flexibility_beam_fe (ring, ring_j)      m/N   superposition; Hermite beam FE
+    stiffness, paper_stiffness (ring, ring_j)            N/m   ours (inverse flexibility); the paper's
+    beam_fe_difference, condensed_stiffness, sign_flip_*, reproducing_* (0-d or ring)
+
+Open it with ``xarray.open_dataset(path, engine="h5netcdf")``.
+"""
+
+from __future__ import annotations
+
+import h5py
+import numpy as np
+
+from sealio.hdf5 import atomic_h5, provenance, read_group, read_provenance, write_array, write_scale
+
+MATRIX = ("ring", "ring_j")
+
+
+def write(path, shaft, flexibility, stiffness, beam_flexibility, beam_elements: int, comparison,
+          condensed_stiffness: float, params: dict) -> None:
+    """Write the shaft stiffness atomically to `path`.
+
+    shaft: dynamics.ShaftParameters; flexibility (m/N), stiffness (N/m): 2x2 by superposition;
+    beam_flexibility (m/N): 2x2 from `beam_elements` Hermite beam elements; comparison:
+    dynamics.shaft.paper_comparison(shaft); condensed_stiffness (N/m): what y3/z3 see; params:
+    the config values used (`sealio.config.shaft_params(cfg)`), recorded as provenance.
+    """
+    difference = np.abs(beam_flexibility - flexibility).max() / np.abs(flexibility).max()
+    with atomic_h5(path) as file:
+        file.attrs.update(provenance(params))
+        for dim in MATRIX:
+            write_scale(file, dim, ["stationary", "rotating"], "-",
+                        "ring position on the shaft: stationary ring (L1), rotating ring (L1 + L2)")
+        write_array(file, "position", shaft.ring_positions, "m",
+                    "distance of the ring from the left support", dims=("ring",))
+        write_array(file, "flexibility", flexibility, "m/N",
+                    "lateral flexibility, superposition of point-load deflections (eq. 7)",
+                    dims=MATRIX)
+        write_array(file, "stiffness", stiffness, "N/m",
+                    "lateral stiffness, inverse of the flexibility (eq. 8)", dims=MATRIX)
+        write_array(file, "flexibility_beam_fe", beam_flexibility, "m/N",
+                    f"lateral flexibility from {beam_elements} Hermite beam elements "
+                    "(independent check)", dims=MATRIX)
+        write_array(file, "beam_fe_difference", difference, "1",
+                    "max |beam FE - superposition| / max |superposition| of the flexibility")
+        write_array(file, "paper_stiffness", comparison.paper, "N/m",
+                    "the paper's printed stiffness matrix (negative diagonal: no stable beam)",
+                    dims=MATRIX)
+        write_array(file, "condensed_stiffness", condensed_stiffness, "N/m",
+                    "stiffness of the shaft coordinate y3/z3: deflection at the rotating ring, "
+                    "stationary-ring point force-free (1/delta22)")
+        write_array(file, "sign_flip_youngs_modulus", comparison.sign_flip_youngs_modulus, "Pa",
+                    "E bringing our matrix closest to minus the paper's (least squares)")
+        write_array(file, "sign_flip_residual", comparison.sign_flip_residual, "1",
+                    "relative misfit left at that E (0: the paper's matrix reproduced)")
+        write_array(file, "reproducing_position", np.array(comparison.reproducing_positions), "m",
+                    "load points at which minus the paper's matrix is a simply supported beam's "
+                    "stiffness", dims=("ring",))
+        write_array(file, "reproducing_youngs_modulus", comparison.reproducing_youngs_modulus,
+                    "Pa", "E that those load points need with this diameter")
+
+
+def read(path) -> dict:
+    """Everything in a shaft file: name -> value, plus `provenance` (root attributes)."""
+    with h5py.File(path, "r") as h5file:
+        content = read_group(h5file)
+        content["provenance"] = read_provenance(h5file)
+    return content
