@@ -24,7 +24,9 @@ import h5py
 import numpy as np
 
 from dynamics.response import coordinate_unit
-from sealio.hdf5 import atomic_h5, provenance, read_group, read_provenance, write_array, write_scale
+from dynamics.system import LinearModel
+from sealio.hdf5 import (atomic_h5, provenance, read_dataset, read_group, read_provenance,
+                         write_array, write_scale)
 
 #: Datasets of the root group: (name, source, attribute, units, dims, description); the source
 #: is the argument of `write` the value comes from.
@@ -133,3 +135,12 @@ def read(path) -> dict:
         content["spectrum"]["window"] = str(h5file["spectrum"].attrs["window"])
         content["provenance"] = read_provenance(h5file)
     return content
+
+
+def read_model(path) -> LinearModel:
+    """The linear model of the run in a dynamics file, reading only its matrices and film
+    coefficients (not the time histories)."""
+    with h5py.File(path, "r") as h5file:
+        values = {name: read_dataset(h5file[name])
+                  for name in ("M", "C", "K", "film_stiffness", "film_damping")}
+        return LinearModel(dof=tuple(read_dataset(h5file["dof"])), **values)

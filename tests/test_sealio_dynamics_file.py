@@ -107,3 +107,13 @@ def test_the_envelope_is_each_revolution_s_extremes(study):
         np.testing.assert_array_equal(content["envelope_upper"][k], q[window].max(axis=0))
     with xr.open_dataset(study.dynamics_files[1], engine="h5netcdf") as dataset:
         assert dataset["envelope_upper"].dims == ("envelope_time", "dof")
+
+
+def test_the_model_reads_back_alone(study):
+    response, model, modes, spectrum = study.runs[1]
+    stored = dynamics_file.read_model(study.dynamics_files[1])
+    assert stored.dof == model.dof
+    for name in ("M", "C", "K"):
+        np.testing.assert_array_equal(getattr(stored, name), getattr(model, name))
+    assert (stored.film_stiffness, stored.film_damping) == (model.film_stiffness,
+                                                            model.film_damping)

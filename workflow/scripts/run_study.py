@@ -5,7 +5,7 @@ tabulates the natural frequencies against the excitation orders (`dynamics.campb
 the study file with links to the per-speed files (`sealio.study_file.write`).
 """
 
-from dynamics import LinearModel, campbell
+from dynamics import campbell
 from sealio import dynamics_file, study_file
 from sealio.config import speed_rad_s
 
@@ -16,12 +16,7 @@ params = snakemake.params.study
 speeds_rpm = snakemake.params.speeds_rpm
 
 with stage(log, f"Campbell table over {len(speeds_rpm)} speeds"):
-    models = []
-    for path in snakemake.input.dynamics:
-        data = dynamics_file.read(path)
-        models.append(LinearModel(dof=tuple(data["dof"]), M=data["M"], C=data["C"], K=data["K"],
-                                  film_stiffness=data["film_stiffness"],
-                                  film_damping=data["film_damping"]))
+    models = [dynamics_file.read_model(path) for path in snakemake.input.dynamics]
     table = campbell([speed_rad_s(n) for n in speeds_rpm], models,
                      orders=params["campbell"]["orders"], margin=params["campbell"]["margin"])
 
