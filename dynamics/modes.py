@@ -33,7 +33,8 @@ Per row, with lambda the least stable root (largest real part):
   stiffness), ``dynamically unstable`` (a growing oscillation);
 * ``unstable``: a root with Re lambda > ``UNSTABLE_TOLERANCE`` |lambda| + 64 eps rho, rho the
   spectral radius of the row's coordinate group (round-off of an undamped model is not growth);
-  a root with |lambda| <= ``ZERO_ROOT`` rho is a zero (rigid-body) root, neutral.
+  a root with |lambda| <= ``ZERO_ROOT`` omega_max (the group's highest undamped frequency) is a
+  zero (rigid-body) root, neutral, whatever its sign or imaginary part.
 
 The seal's springs never join different directions, so the coordinates fall apart into
 independent groups (axial x, radial y, radial z, torsion). Modes are computed group by group:
@@ -57,8 +58,11 @@ from dynamics.validation import ParameterError
 
 #: A root grows when Re lambda exceeds this fraction of |lambda| (plus a round-off floor).
 UNSTABLE_TOLERANCE = 1e-9
-#: A root is zero (rigid body) when |lambda| is below this fraction of its group's spectral radius.
-ZERO_ROOT = 1e-8
+#: A root is zero (rigid body) when |lambda| is below this fraction of its group's highest undamped
+#: frequency. Round-off moves a zero eigenvalue of K by eps |K|, so a zero root by sqrt(eps) omega_max
+#: (1.5e-8 omega_max), real or imaginary, of either sign, as the BLAS happens to round: 8x that.
+#: Not the state-space spectral radius: a film damper's fast real root inflates it by 1e4.
+ZERO_ROOT = 8 * math.sqrt(np.finfo(float).eps)
 
 KINDS = ("oscillating", "overdamped", "creep", "rigid body", "statically unstable",
          "dynamically unstable")
@@ -236,7 +240,8 @@ def natural_modes(model: LinearModel) -> Modes:
     A, _ = model.state_matrices()
     groups = coordinate_groups(M, C, K, gap)
 
-    rows = []  # (undamped omega, undamped shape, roots, their displacement parts, internal?, rho)
+    # (undamped omega, undamped shape, roots, their displacement parts, internal?, rho, zero root)
+    rows = []
     for group in groups:
         block = np.ix_(group, group)
         eigenvalues, vectors = scipy.linalg.eigh(static[block], M[block])
@@ -247,6 +252,7 @@ def natural_modes(model: LinearModel) -> Modes:
         states = np.concatenate([group, n + group, [2 * n] if internal else []]).astype(int)
         roots, eigenvectors = scipy.linalg.eig(A[np.ix_(states, states)])
         rho = float(np.abs(roots).max(initial=0.0))
+        zero_root = ZERO_ROOT * float(omega.max(initial=0.0)) + 64 * np.finfo(float).eps * rho
         m = len(group)
         displacement = np.zeros((n, roots.size), dtype=complex)
         displacement[group] = eigenvectors[:m]
@@ -256,7 +262,7 @@ def natural_modes(model: LinearModel) -> Modes:
             is_internal = k == m
             rows.append((math.nan if is_internal else omega[k],
                          None if is_internal else shapes[:, k],
-                         roots[indices], displacement[:, indices], is_internal, rho))
+                         roots[indices], displacement[:, indices], is_internal, rho, zero_root))
 
     structural = sorted((r for r in rows if not r[4]), key=lambda r: r[0])
     rows = structural + [r for r in rows if r[4]]
@@ -305,7 +311,7 @@ def _assign(roots, displacement, internal_part, shapes, M, gap, internal):
     return [np.array(assigned[k], dtype=int) for k in range(m + int(internal))]
 
 
-def _row_numbers(roots: np.ndarray, internal: bool, rho: float):
+def _row_numbers(roots: np.ndarray, internal: bool, rho: float, zero_root: float):
     """kind, damped frequency (rad/s), zeta, log decrement, decay rate, unstable, and the order
     of `roots` that puts the least stable (of a pair: the upper member) first."""
     order = np.argsort(-roots.real, kind="stable")  # least stable first
@@ -313,11 +319,12 @@ def _row_numbers(roots: np.ndarray, internal: bool, rho: float):
         order = order[::-1]
     roots = roots[order]
     lead = roots[0]
-    zero = np.abs(roots) <= ZERO_ROOT * rho
+    zero = np.abs(roots) <= zero_root
     round_off = UNSTABLE_TOLERANCE * np.abs(roots) + 64 * np.finfo(float).eps * rho
     growing = (roots.real > round_off) & ~zero
     unstable = bool(growing.any())
-    oscillating = roots.size == 2 and roots[0].imag != 0
+    # zero roots first: round-off turns a rigid body's double zero into +-1e-14 i as often as not
+    oscillating = roots.size == 2 and not zero.any() and abs(roots[0].imag) > round_off[0]
     if oscillating:
         # an undamped pair comes out with a real part of either sign at round-off level
         zeta = 0.0 if abs(lead.real) <= round_off[0] else -lead.real / abs(lead)
@@ -354,8 +361,9 @@ def _modes(dof, M, rows) -> Modes:
     damped_shapes = np.zeros((n, count), dtype=complex)
     eigenvalues = np.full((count, 2), np.nan, dtype=complex)
     numbers = []
-    for k, (omega, shape, roots, vectors, internal, rho) in enumerate(rows):
-        kind, frequency, zeta, delta, decay, unstable, order = _row_numbers(roots, internal, rho)
+    for k, (omega, shape, roots, vectors, internal, rho, zero_root) in enumerate(rows):
+        kind, frequency, zeta, delta, decay, unstable, order = _row_numbers(roots, internal, rho,
+                                                                            zero_root)
         numbers.append((kind, frequency, zeta, delta, decay, unstable, internal))
         eigenvalues[k, :roots.size] = roots[order]
         vector = vectors[:, order[0]]

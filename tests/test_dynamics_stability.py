@@ -109,6 +109,15 @@ def test_free_rigid_body_and_a_static_divergence():
     rigid = natural_modes(LinearModel(("a", "b"), np.eye(2), np.zeros((2, 2)),
                                       np.array([[1e4, -1e4], [-1e4, 1e4]])))
     assert "rigid body" in rigid.kind and rigid.stable
+    # a zero root comes out real or imaginary, of either sign, as the BLAS rounds: the same verdict
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        noise = 1e-15 * rng.standard_normal((2, 2))
+        K = np.array([[1e4, -1e4], [-1e4, 1e4]]) * (1 + noise + noise.T)
+        M = np.eye(2) + np.diag(1e-15 * rng.standard_normal(2))
+        perturbed = natural_modes(LinearModel(("a", "b"), M, np.zeros((2, 2)), K))
+        assert perturbed.kind.count("rigid body") == 1 and perturbed.stable
+        assert perturbed.damped_frequency[perturbed.kind.index("rigid body")] == 0.0
     divergent = natural_modes(LinearModel(("a",), [[1.0]], [[0.0]], [[-4.0e4]]))
     assert divergent.kind == ("statically unstable",)
     assert divergent.eigenvalues[0, 0] == pytest.approx(200.0, rel=1e-12)
