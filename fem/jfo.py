@@ -50,7 +50,7 @@ Solver, and what its convergence rests on:
    puts R in units of c). No set can recur, so this phase ends after finitely many solves, solved
    or rejected. From the nested warm start it ends solved in 4 to 7 solves per level on the seal
    faces of the tests; on random problems of the same structure the fallback takes over in a few
-   per cent of the cases (tests/test_fem_jfo_solver.py).
+   per cent of the cases (tests/fem/test_jfo_solver.py).
 3. After a rejection, damped Newton on the Fischer–Burmeister equations from the best iterate
    (De Luca, Facchinei & Kanzow 1996, Math. Programming 75; the FBNS of Woloszynski et al. 2015):
    φ_i = a_i + b_i − √(a_i² + b_i²), a = (p − p_cav)/c, b = 1 − θ; Ψ is C¹, the Newton direction

@@ -22,7 +22,7 @@ D is symmetric with zero row and column sums, hence:
   P1 Reynolds film.
 
 The price is first-order accuracy of θ where θ varies (the cavity and its edges); the order is
-measured in ``tests/test_fem_jfo_strip.py``.
+measured in ``tests/fem/test_jfo_strip.py``.
 
 Only nodal values at the vertices (P1 triangles, or Q1 with the vertex rule on the polar grid:
 ``fem.assembly.film_basis``) keep this structure: the upwinding acts on pairs of nodes that share

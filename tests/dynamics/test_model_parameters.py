@@ -13,7 +13,7 @@ from dynamics.shaft import ShaftParameters, paper_shaft
 from dynamics.torsion import (PAPER_RING_TORSIONAL_STIFFNESS, RingGeometry, paper_ring,
                               ring_torsional_stiffness)
 
-CONFIG = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+CONFIG = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
 
 
 def test_config_keys_build_the_parameter_classes():

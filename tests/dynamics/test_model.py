@@ -50,7 +50,7 @@ def test_mass_matrix_puts_each_body_on_its_coordinates():
 
 def test_paper_preset_stiffness_entries_follow_the_physics_table():
     # the earlier one-station shaft reading, whose entries are single springs (the two-station
-    # default: tests/test_dynamics_stations.py)
+    # default: tests/dynamics/test_stations.py)
     p, K = paper_parameters(), total(model("paper", film_stiffness=6.6e5,
                                            shaft_model="rotating_station"))[2]
     assert K[I["x1"], I["x1"]] == pytest.approx(6.6e5 + p.k_nx4)

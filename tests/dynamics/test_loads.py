@@ -10,7 +10,7 @@ import yaml
 from dynamics.loads import REFERENCE_SPEED, Load, default_loads, harmonics
 from dynamics.system import DOF
 
-CONFIG = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
+CONFIG = Path(__file__).resolve().parents[2] / "config" / "config.yaml"
 
 
 def test_config_entries_build_loads_equal_to_the_defaults():

@@ -167,7 +167,7 @@ def test_coned_face_on_the_polar_grid_converges_at_second_order_to_the_closed_fo
     slopes = [np.polyfit(np.log(sizes), np.log(errors[:, k]), 1)[0] for k in range(4)]
     for name, slope in zip(("pressure", "load", "leakage", "stiffness"), slopes):
         assert slope == pytest.approx(2.0, abs=0.1), name
-    # the P1 tolerances of tests/test_fem_closed_forms.py (L2 1.5e-3, W 1.5e-3, Q 2e-4,
+    # the P1 tolerances of tests/fem/test_closed_forms.py (L2 1.5e-3, W 1.5e-3, Q 2e-4,
     # k_e 1e-2), met on 32×384
     assert np.all(errors[-1] < [1.5e-3, 1.5e-3, 2e-4, 1e-2])
 
@@ -256,7 +256,7 @@ def test_damping_matches_central_differences_of_the_frozen_cavity_squeeze(wavy, 
     """The instantaneous film at a uniform ḣ with θ frozen: p = p_cav where θ < 1, and on the
     full film the Reynolds condition (it may rupture at once, never refill at once), solved here
     by the bound-constrained Reynolds solver of fem.cavitation. (A steady JFO solve at ḣ ≠ 0 is
-    refused, see tests/test_fem_parameters.py: the damping is this linearised response.)"""
+    refused, see tests/fem/test_parameters.py: the damping is this linearised response.)"""
     system, transport = _system(WAVY, SMALL, kind=kind)
     cavitated = wavy.cavitated
     full = system.interior_dofs[~cavitated[system.interior_dofs]]
