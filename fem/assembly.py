@@ -4,6 +4,7 @@ assembled operator and right-hand sides (full size, Dirichlet nodes included).""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -12,10 +13,14 @@ from skfem.mesh import Mesh
 
 from . import forms
 from .mesh import boundary_circles
-from .parameters import FaceGeometry, Fluid
+from .parameters import FaceGeometry, Fluid, ParameterError
 from .thickness import film_thickness
 
 ELEMENTS = {1: ElementTriP1, 2: ElementTriP2}
+
+#: μ(x, y) in Pa s at points (m) of the face: the film's viscosity as a field (e.g. following the
+#: face temperature); None in the functions that take one means ``fluid.viscosity`` everywhere.
+ViscosityField = Callable[[np.ndarray, np.ndarray], np.ndarray]
 
 
 @dataclass(frozen=True, eq=False)
@@ -24,7 +29,9 @@ class ReynoldsSystem:
 
     operator: ∫ h³/(12μ) ∇φ_j·∇φ_i dA, m³/(Pa s). rhs: ∫ (h/2) U·∇φ_i dA − ḣ ∫ φ_i dA, m³/s.
     area: ∫ φ_i dA, m² (the squeeze source per unit ḣ and the load per unit nodal pressure).
-    film_thickness: h at the quadrature points, m; sliding_velocity: U = ω(−y, x) there, m/s.
+    film_thickness: h at the quadrature points, m; sliding_velocity: U = ω(−y, x) there, m/s;
+    viscosity: μ there, Pa s: the one place every term that has μ (conductance, shear, the
+    stiffness's ∂k/∂h) reads it.
     inner_dofs / outer_dofs: nodes on the circles r_i / r_o; interior_dofs: the rest.
     """
 
@@ -34,9 +41,16 @@ class ReynoldsSystem:
     area: np.ndarray
     film_thickness: np.ndarray
     sliding_velocity: np.ndarray
+    viscosity: np.ndarray
     inner_dofs: np.ndarray
     outer_dofs: np.ndarray
     interior_dofs: np.ndarray
+
+    @property
+    def mean_viscosity(self) -> float:
+        """The area-weighted mean of μ over the face, Pa s."""
+        weights = self.basis.dx
+        return float(np.sum(self.viscosity * weights) / np.sum(weights))
 
 
 #: The vertex (trapezoidal) rule on the reference square: each cell corner, weight 1/4.
@@ -67,11 +81,14 @@ def film_basis(mesh: Mesh, order: int = 1) -> Basis:
 
 
 def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Basis,
-                      squeeze_rate: float = 0.0) -> ReynoldsSystem:
+                      squeeze_rate: float = 0.0,
+                      viscosity: ViscosityField | None = None) -> ReynoldsSystem:
     """Assemble the Reynolds operator and sources on ``basis`` at angular speed ``speed`` (rad/s)
-    and a uniform rate of change of the gap ``squeeze_rate`` ḣ (m/s)."""
+    and a uniform rate of change of the gap ``squeeze_rate`` ḣ (m/s), with the film's
+    ``viscosity`` field (None: ``fluid.viscosity`` everywhere)."""
     x, y = np.asarray(basis.global_coordinates())
     gap = film_thickness(face, x, y)
+    mu = viscosity_at(fluid, viscosity, x, y)
     velocity = speed * np.array([-y, x])
     inner_facets, outer_facets = boundary_circles(basis.mesh, face.inner_radius,
                                                   face.outer_radius)
@@ -83,13 +100,28 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
     return ReynoldsSystem(
         basis=basis,
         operator=asm(forms.film_conductance, basis,
-                     conductance=gap ** 3 / (12.0 * fluid.viscosity)).tocsr(),
+                     conductance=gap ** 3 / (12.0 * mu)).tocsr(),
         rhs=(asm(forms.couette_flow, basis, film_thickness=gap, sliding_velocity=velocity)
              - squeeze_rate * area),
         area=area,
         film_thickness=gap,
         sliding_velocity=velocity,
+        viscosity=mu,
         inner_dofs=inner_dofs,
         outer_dofs=outer_dofs,
         interior_dofs=np.flatnonzero(interior),
     )
+
+
+def viscosity_at(fluid: Fluid, viscosity: ViscosityField | None, x: np.ndarray,
+                 y: np.ndarray) -> np.ndarray:
+    """μ (Pa s) at the points (x, y) (m): ``fluid.viscosity`` if ``viscosity`` is None, else the
+    field's values, which must be finite and positive (ParameterError naming ``viscosity``)."""
+    if viscosity is None:
+        return np.full(np.shape(x), fluid.viscosity)
+    mu = np.broadcast_to(np.asarray(viscosity(x, y), dtype=float), np.shape(x))
+    if not np.all(np.isfinite(mu) & (mu > 0.0)):
+        raise ParameterError("viscosity", float(np.min(mu)),
+                             "the film's viscosity field must be finite and positive, got a "
+                             f"smallest value of {np.min(mu)!r} Pa s")
+    return mu

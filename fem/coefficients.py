@@ -15,7 +15,6 @@ from skfem import asm
 
 from . import forms
 from .assembly import ReynoldsSystem
-from .parameters import Fluid
 from .transport import UpwindedTransport, galerkin_transport
 
 
@@ -42,7 +41,7 @@ def center_of_pressure(system: ReynoldsSystem, pressure: np.ndarray) -> np.ndarr
 ROUND_OFF = 1e-9
 
 
-def film_stiffness(system: ReynoldsSystem, fluid: Fluid, pressure: np.ndarray,
+def film_stiffness(system: ReynoldsSystem, pressure: np.ndarray,
                    transport_sensitivity: np.ndarray,
                    solve_pressure_change: Callable[[np.ndarray], np.ndarray]) -> float:
     """k_e = −∂W/∂h0, N/m, for a uniform change of the gap (∂h/∂h0 = 1), any cavitation model.
@@ -57,7 +56,7 @@ def film_stiffness(system: ReynoldsSystem, fluid: Fluid, pressure: np.ndarray,
     """
     interior = system.interior_dofs
     conductance = asm(forms.conductance_action, system.basis, pressure=pressure,
-                      conductance=system.film_thickness ** 2 / (4.0 * fluid.viscosity))
+                      conductance=system.film_thickness ** 2 / (4.0 * system.viscosity))
     parts = [float(system.area[interior] @ solve_pressure_change(part[interior]))
              for part in (conductance, transport_sensitivity)]
     stiffness = parts[0] - parts[1]
@@ -99,7 +98,7 @@ def leakage(system: ReynoldsSystem, pressure: np.ndarray) -> tuple[float, float]
     return -float(residual[system.inner_dofs].sum()), float(residual[system.outer_dofs].sum())
 
 
-def friction_torque(system: ReynoldsSystem, fluid: Fluid, speed: float, pressure: np.ndarray,
+def friction_torque(system: ReynoldsSystem, speed: float, pressure: np.ndarray,
                     film_fraction: np.ndarray | None = None) -> tuple[float, float]:
     """(Couette part, pressure-gradient part) of the moment on the rotating face, N m.
 
@@ -111,7 +110,7 @@ def friction_torque(system: ReynoldsSystem, fluid: Fluid, speed: float, pressure
     cavitated zone as full of liquid, an upper bound. ∇p = 0 in a cavity: no pressure part there.
     """
     fraction = (np.ones(system.basis.N) if film_fraction is None else film_fraction)
-    couette = asm(forms.partial_film_couette_torque, system.basis, viscosity=fluid.viscosity,
+    couette = asm(forms.partial_film_couette_torque, system.basis, viscosity=system.viscosity,
                   speed=speed, film_thickness=system.film_thickness,
                   film_fraction=system.basis.interpolate(fraction))
     poiseuille = asm(forms.poiseuille_torque, system.basis,

@@ -77,7 +77,7 @@ from scipy.sparse import csc_matrix, csr_matrix, diags
 from scipy.sparse.linalg import splu
 from skfem.mesh import Mesh
 
-from .assembly import ReynoldsSystem, assemble_reynolds, film_basis
+from .assembly import ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, ParameterError
 from .transport import UpwindedTransport, film_content_transport
 
@@ -382,12 +382,13 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
 
 
 def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
-                 speed: float) -> Callable[[Mesh, Callable | None], np.ndarray]:
+                 speed: float, viscosity: ViscosityField | None = None
+                 ) -> Callable[[Mesh, Callable | None], np.ndarray]:
     """``solve_level`` for ``fem.nested.nested_fields``: the JFO film of one coarse structured
-    level (the polar grid, ``fem.mesh.polar_grid``), returned as (p in Pa, θ) at its vertices,
-    shape (2, vertices)."""
+    level (the polar grid, ``fem.mesh.polar_grid``) with the ``viscosity`` field, returned as
+    (p in Pa, θ) at its vertices, shape (2, vertices)."""
     def solve_level(mesh, guess):
-        system = assemble_reynolds(face, fluid, float(speed), film_basis(mesh))
+        system = assemble_reynolds(face, fluid, float(speed), film_basis(mesh), 0.0, viscosity)
         transport = film_content_transport(system)
         nodes = system.basis.doflocs[:, system.interior_dofs]
         solution = solve_mass_conserving(system, transport, fluid, pressures,

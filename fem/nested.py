@@ -16,7 +16,7 @@ from typing import Callable
 import numpy as np
 from skfem.mesh import Mesh
 
-from .assembly import assemble_reynolds, film_basis
+from .assembly import ViscosityField, assemble_reynolds, film_basis
 from .mesh import annulus_mesh, interpolate_on_grid
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions
 from .pressure import solve_pressure
@@ -41,13 +41,14 @@ def coarse_levels(options: MeshOptions) -> list[MeshOptions]:
 
 def coarse_pressure(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
                     speed: float, squeeze_rate: float, options: MeshOptions,
-                    x: np.ndarray, y: np.ndarray
+                    x: np.ndarray, y: np.ndarray, viscosity: ViscosityField | None = None
                     ) -> np.ndarray | None:
     """Reynolds pressure (Pa) of the finest coarse level at the points (x, y) (m), at ``speed``
-    (rad/s) and ``squeeze_rate`` (m/s), or None if ``options`` is too coarse to have a level
-    below it."""
+    (rad/s) and ``squeeze_rate`` (m/s) with the ``viscosity`` field, or None if ``options`` is too
+    coarse to have a level below it."""
     def solve_level(mesh, guess):
-        system = assemble_reynolds(face, fluid, speed, film_basis(mesh, 1), squeeze_rate)
+        system = assemble_reynolds(face, fluid, speed, film_basis(mesh, 1), squeeze_rate,
+                                   viscosity)
         nodes = system.basis.doflocs[:, system.interior_dofs]
         pressure, _ = solve_pressure(system, fluid, pressures,
                                      None if guess is None else guess(*nodes)[0])

@@ -13,7 +13,7 @@ from skfem import MeshQuad1, MeshTri1, MeshTri2
 from skfem.mesh import Mesh
 
 from . import coefficients
-from .assembly import assemble_reynolds, film_basis
+from .assembly import ViscosityField, assemble_reynolds, film_basis
 from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzContact
 from .jfo import level_solver, solve_mass_conserving
 from .mesh import film_mesh, polar_grid
@@ -91,7 +91,8 @@ class FilmModel:
         return annulus, order
 
     def solve(self, speed: float, gap: float | None = None, squeeze_rate: float = 0.0,
-              warm: FilmResult | None = None, closing_force: float | None = None) -> FilmResult:
+              warm: FilmResult | None = None, closing_force: float | None = None,
+              viscosity: ViscosityField | None = None) -> FilmResult:
         """The film at angular speed ``speed`` (rad/s, sign = direction of rotation of the
         rotating face) and nominal gap ``gap`` h0 (m), with the gap imposed.
 
@@ -99,7 +100,9 @@ class FilmModel:
         is the steady film about which stiffness and damping linearise). ``warm``: a film solved
         on this model, whose pressure (and film fraction) start the cavitation solver instead of
         the coarse levels. ``closing_force``: F_close (N), reported with the imbalance.
-        Raises RuntimeError if the cavitation solver does not converge.
+        ``viscosity``: μ(x, y) (Pa s) of the film (``fem.assembly.ViscosityField``; None:
+        ``fluid.viscosity`` everywhere). Raises RuntimeError if the cavitation solver does not
+        converge.
         """
         finite_number("speed", speed)
         finite_number("squeeze_rate", squeeze_rate)
@@ -107,31 +110,31 @@ class FilmModel:
             raise ParameterError("squeeze_rate", squeeze_rate,
                                  "the mass-conserving film is solved steady: squeeze_rate must be "
                                  f"0 (its damping is the linearised response), got {squeeze_rate!r}")
-        state = self._solved(float(speed), gap, float(squeeze_rate), warm)
+        state = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity)
         return self._result(state, closing_force)
 
-    def _solved(self, speed, gap, squeeze_rate, warm) -> _Solved:
+    def _solved(self, speed, gap, squeeze_rate, warm, viscosity) -> _Solved:
         """The film solved at one gap, with its stiffness; the other coefficients on demand."""
         face = self.face if gap is None else replace(self.face, film_thickness=gap)
         timings = {"mesh": self.mesh_time}
         started = time.perf_counter()
-        system = assemble_reynolds(face, self.fluid, speed, self.basis, squeeze_rate)
+        system = assemble_reynolds(face, self.fluid, speed, self.basis, squeeze_rate, viscosity)
         timings["assembly"] = time.perf_counter() - started
         started = time.perf_counter()
         solver = self._mass_conserving if self.fluid.mass_conserving else self._reynolds
-        state = solver(system, face, speed, squeeze_rate, warm)
+        state = solver(system, face, speed, squeeze_rate, warm, viscosity)
         timings["solve"] = time.perf_counter() - started
         state.timings = timings
         return state
 
-    def _reynolds(self, system, face, speed, squeeze_rate, warm) -> _Solved:
+    def _reynolds(self, system, face, speed, squeeze_rate, warm, viscosity) -> _Solved:
         interior = system.interior_dofs
         if warm is not None:
             guess = warm.pressure[interior]
         elif self.fluid.cavitation_pressure is not None:
             # an external mesh gets its guess from the structured levels below the options
             guess = coarse_pressure(face, self.fluid, self.pressures, speed, squeeze_rate,
-                                    self.options, *system.basis.doflocs[:, interior])
+                                    self.options, *system.basis.doflocs[:, interior], viscosity)
         else:
             guess = None
         pressure, solution = solve_pressure(system, self.fluid, self.pressures, guess)
@@ -139,22 +142,23 @@ class FilmModel:
         cavitated[interior] = solution.active
         return _Solved(
             system, face, speed, pressure, np.ones(system.basis.N), cavitated,
-            stiffness=coefficients.film_stiffness(system, self.fluid, pressure,
+            stiffness=coefficients.film_stiffness(system, pressure,
                                                   coefficients.couette_sensitivity(system),
                                                   solution.solve_free),
             iterations=solution.iterations, residual=solution.residual,
             damping=lambda: coefficients.squeeze_damping(system, solution.solve_free),
             leakage=lambda: coefficients.leakage(system, pressure),
-            torque=lambda: coefficients.friction_torque(system, self.fluid, speed, pressure))
+            torque=lambda: coefficients.friction_torque(system, speed, pressure))
 
-    def _mass_conserving(self, system, face, speed, squeeze_rate, warm) -> _Solved:
+    def _mass_conserving(self, system, face, speed, squeeze_rate, warm, viscosity) -> _Solved:
         interior = system.interior_dofs
         transport = film_content_transport(system, self._edges)
         if warm is not None:
             guess = (warm.pressure[interior], warm.film_fraction[interior])
         else:
             fields = nested_fields(face, replace(self.options, order=1),
-                                   level_solver(face, self.fluid, self.pressures, speed),
+                                   level_solver(face, self.fluid, self.pressures, speed,
+                                                viscosity),
                                    *system.basis.doflocs[:, interior], grid=polar_grid)
             guess = None if fields is None else tuple(fields)
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess)
@@ -162,15 +166,14 @@ class FilmModel:
         return _Solved(
             system, face, speed, pressure, fraction, solution.cavitated,
             stiffness=coefficients.film_stiffness(
-                system, self.fluid, pressure,
+                system, pressure,
                 coefficients.content_sensitivity(system, transport, fraction),
                 lambda residual: solution.solve_linearised(residual)[0]),
             iterations=solution.iterations, residual=solution.complementarity_residual,
             damping=lambda: coefficients.squeeze_damping(system, solution.solve_full_film),
             leakage=lambda: coefficients.mass_conserving_leakage(system, transport, pressure,
                                                                  fraction),
-            torque=lambda: coefficients.friction_torque(system, self.fluid, speed, pressure,
-                                                        fraction))
+            torque=lambda: coefficients.friction_torque(system, speed, pressure, fraction))
 
     def _contact(self, gap: float, film_stiffness: float):
         """(model, load N, stiffness N/m, combined N/m, nodal pressure Pa, h_min/σ) at h0."""
@@ -224,7 +227,7 @@ class FilmModel:
             friction_power=torque * abs(speed),
             friction_coefficient=(face_friction_coefficient(torque, opening, face)
                                   if opening > 0.0 else math.nan),
-            duty_parameter=(duty_parameter(self.fluid.viscosity, speed, opening, face)
+            duty_parameter=(duty_parameter(system.mean_viscosity, speed, opening, face)
                             if opening > 0.0 else math.nan),
             gap_to_roughness=ratio,
             cavitation_fraction=coefficients.cavitation_fraction(system, state.cavitated),
@@ -235,7 +238,8 @@ class FilmModel:
         return result
 
     def balance(self, speed: float, closing_force: float, start: float | None = None,
-                warm: FilmResult | None = None) -> FilmResult:
+                warm: FilmResult | None = None,
+                viscosity: ViscosityField | None = None) -> FilmResult:
         """The film at the gap where W(h0) + F_c(h0) = F_close (N), at ``speed`` (rad/s).
 
         Newton with the stiffness the solve gives, safeguarded by a bracket
@@ -243,6 +247,7 @@ class FilmModel:
         default: ``warm``'s gap, else the balanced gap of a coarser mesh, else
         face.film_thickness), each solve started from the last;
         the coefficients beyond load and stiffness are evaluated at the final gap only.
+        ``viscosity``: the film's μ(x, y) field, as in ``solve``.
         Raises ``fem.operating.NoEquilibrium`` when no gap in ``fem.operating.gap_bounds``
         balances the faces (its ``remedy`` says which way to change the closing force).
         """
@@ -256,14 +261,15 @@ class FilmModel:
             # the last film starts the next only when the gap barely moved: after a large step
             # its cavitated set is far off, and the coarse levels get there in fewer solves
             near = last[0] is not None and abs(gap - last[0].gap) <= WARM_STEP * gap
-            state = self._solved(speed, gap, 0.0, last[0] if near else None)
+            state = self._solved(speed, gap, 0.0, last[0] if near else None, viscosity)
             for stage in ("assembly", "solve"):
                 spent[stage] = spent.get(stage, 0.0) + state.timings[stage]
             last[0] = state
             return state.load, state.stiffness
 
         if start is None:
-            start = warm.gap if warm is not None else self._coarse_gap(speed, closing_force)
+            start = (warm.gap if warm is not None
+                     else self._coarse_gap(speed, closing_force, viscosity))
         point = balance_gap(film, closing_force, min(max(start, lower), upper), lower, upper,
                             self.asperities)
         state = last[0]
@@ -271,7 +277,8 @@ class FilmModel:
         return self._result(state, closing_force, balance_iterations=point.iterations)
 
 
-    def _coarse_gap(self, speed: float, closing_force: float) -> float:
+    def _coarse_gap(self, speed: float, closing_force: float,
+                    viscosity: ViscosityField | None) -> float:
         """A start for the balance of a fine model: the balanced gap of the same film on the
         structured mesh COARSENING times coarser both ways (within a fraction of a per cent of
         the fine one: the fine balance then takes small, warm-started steps), when that mesh
@@ -284,7 +291,8 @@ class FilmModel:
                            replace(self.options, radial=radial, circumferential=circumferential),
                            self.contact)
         try:
-            return coarse.balance(speed, closing_force, start=self.face.film_thickness).gap
+            return coarse.balance(speed, closing_force, start=self.face.film_thickness,
+                                  viscosity=viscosity).gap
         except NoEquilibrium:  # the fine film gives the verdict, with its own numbers
             return self.face.film_thickness
 

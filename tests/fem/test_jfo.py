@@ -86,12 +86,12 @@ def _reynolds_on(system, speed=SPEED):
     fem.pressure and fem.coefficients (the Reynolds path, no transport, no film fraction)."""
     pressure, solution = solve_pressure(system, NO_CAVITATION, PRESSURES)
     inner, outer = coefficients.leakage(system, pressure)
-    couette, poiseuille = coefficients.friction_torque(system, NO_CAVITATION, speed, pressure)
+    couette, poiseuille = coefficients.friction_torque(system, speed, pressure)
     return {
         "friction_torque_couette": couette, "friction_torque_pressure": poiseuille,
         "pressure": pressure,
         "load": coefficients.opening_force(system, pressure),
-        "stiffness": coefficients.film_stiffness(system, NO_CAVITATION, pressure,
+        "stiffness": coefficients.film_stiffness(system, pressure,
                                                  coefficients.couette_sensitivity(system),
                                                  solution.solve_free),
         "damping": coefficients.squeeze_damping(system, solution.solve_free),

@@ -115,6 +115,7 @@ def strip_system(cells, kind="triangle"):
         area=asm(forms.unit_source, basis),
         film_thickness=thickness,
         sliding_velocity=velocity,
+        viscosity=np.full_like(x, MU),
         inner_dofs=inlet, outer_dofs=outlet, interior_dofs=interior)
 
 
