@@ -21,6 +21,9 @@ ELEMENTS = {1: ElementTriP1, 2: ElementTriP2}
 #: μ(x, y) in Pa s at points (m) of the face: the film's viscosity as a field (e.g. following the
 #: face temperature); None in the functions that take one means ``fluid.viscosity`` everywhere.
 ViscosityField = Callable[[np.ndarray, np.ndarray], np.ndarray]
+#: δh(x, y) in m at points (m) of the face, added to the gap of the face geometry: a thermal
+#: deformation of the rings, a tilt of a face.
+GapChange = Callable[[np.ndarray, np.ndarray], np.ndarray]
 
 
 @dataclass(frozen=True, eq=False)
@@ -82,12 +85,21 @@ def film_basis(mesh: Mesh, order: int = 1) -> Basis:
 
 def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Basis,
                       squeeze_rate: float = 0.0,
-                      viscosity: ViscosityField | None = None) -> ReynoldsSystem:
+                      viscosity: ViscosityField | None = None,
+                      gap_change: GapChange | None = None) -> ReynoldsSystem:
     """Assemble the Reynolds operator and sources on ``basis`` at angular speed ``speed`` (rad/s)
     and a uniform rate of change of the gap ``squeeze_rate`` ḣ (m/s), with the film's
-    ``viscosity`` field (None: ``fluid.viscosity`` everywhere)."""
+    ``viscosity`` field (None: ``fluid.viscosity`` everywhere) and the gap of ``face`` plus
+    ``gap_change`` (None: the face's own gap). ParameterError ``gap_change`` if the gap closes
+    at a quadrature point."""
     x, y = np.asarray(basis.global_coordinates())
     gap = film_thickness(face, x, y)
+    if gap_change is not None:
+        gap = gap + np.broadcast_to(np.asarray(gap_change(x, y), dtype=float), gap.shape)
+        if not np.all(np.isfinite(gap) & (gap > 0.0)):
+            raise ParameterError("gap_change", float(np.min(gap)),
+                                 "gap_change: the gap with its change must stay open, got a "
+                                 f"smallest gap of {float(np.min(gap))!r} m")
     mu = viscosity_at(fluid, viscosity, x, y)
     velocity = speed * np.array([-y, x])
     inner_facets, outer_facets = boundary_circles(basis.mesh, face.inner_radius,
@@ -122,6 +134,6 @@ def viscosity_at(fluid: Fluid, viscosity: ViscosityField | None, x: np.ndarray,
     mu = np.broadcast_to(np.asarray(viscosity(x, y), dtype=float), np.shape(x))
     if not np.all(np.isfinite(mu) & (mu > 0.0)):
         raise ParameterError("viscosity", float(np.min(mu)),
-                             "the film's viscosity field must be finite and positive, got a "
-                             f"smallest value of {np.min(mu)!r} Pa s")
+                             "viscosity: the film's field must be finite and positive, got a "
+                             f"smallest value of {float(np.min(mu))!r} Pa s")
     return mu

@@ -1,6 +1,7 @@
-"""The film's viscosity as a field μ(x, y): the constant field is the constant fluid, and a
-radially varying μ on parallel faces against the closed forms of the leakage and the Couette
-torque (r h³/(12μ) dp/dr constant), with measured orders on both film models."""
+"""The film's fields beside the face geometry: the viscosity μ(x, y) (the constant field is the
+constant fluid; a radially varying μ on parallel faces against the closed forms of the leakage
+and the Couette torque, r h³/(12μ) dp/dr constant, with measured orders on both film models) and
+a gap change δh(x, y) (the changed face's gap)."""
 
 import math
 
@@ -70,3 +71,20 @@ def test_a_non_positive_viscosity_field_is_refused_naming_it():
     with pytest.raises(ParameterError, match="viscosity") as error:
         film.solve(SPEED, viscosity=lambda x, y: MU - 2 * MU * (np.hypot(x, y) > 0.035))
     assert error.value.parameter == "viscosity"
+
+
+def test_a_gap_change_is_the_gap_of_the_changed_face():
+    from fem.assembly import assemble_reynolds, film_basis
+    from fem.mesh import polar_grid
+
+    basis = film_basis(polar_grid(R_I, R_O, MeshOptions(4, 48)))
+    coned = FaceGeometry(R_I, R_O, H0, coning=1.5e-4)
+    reference = assemble_reynolds(coned, FLUIDS["jfo"], SPEED, basis)
+    changed = assemble_reynolds(PARALLEL, FLUIDS["jfo"], SPEED, basis,
+                                gap_change=lambda x, y: 1.5e-4 * (np.hypot(x, y) - R_I))
+    np.testing.assert_allclose(changed.film_thickness, reference.film_thickness, rtol=1e-12)
+    assert abs(changed.operator - reference.operator).max() <= 1e-12 * abs(reference.operator).max()
+    np.testing.assert_allclose(changed.rhs, reference.rhs, rtol=1e-12, atol=1e-12 * abs(reference.rhs).max())
+    with pytest.raises(ParameterError, match="gap") as error:
+        assemble_reynolds(PARALLEL, FLUIDS["jfo"], SPEED, basis, gap_change=lambda x, y: -2 * H0)
+    assert error.value.parameter == "gap_change"
