@@ -15,7 +15,8 @@ Modules, in the order a solve uses them:
 - ``jfo``          mass-conserving cavitation (JFO / Elrod–Adams) as a complementarity problem
 - ``nested``       first guess of the cavitated zone from coarser structured films
 - ``coefficients`` load, centre of pressure, stiffness, damping, leakage, friction, k_nx3
-- ``solve``        FilmModel, solve_film, solve_operating_point: inputs in, FilmResult out
+- ``solve``        FilmModel, solve_film, solve_operating_point: inputs in, a SolvedFilm
+- ``outputs``      the output families that make a FilmResult of a SolvedFilm
 - ``result``       FilmResult, each field declared with its units (``quantities``)
 - ``figures``      the pressure and film-fraction maps of a FilmResult (matplotlib, lazily)
 - ``export``       the only file I/O: meshio conversion, XDMF/VTU fields, reading a mesh file

@@ -1,12 +1,16 @@
 """The film of one face on one mesh, solved at any speed and gap: `FilmModel`, `solve_film` (the
-gap imposed) and `solve_operating_point` (the gap from the force balance)."""
+gap imposed) and `solve_operating_point` (the gap from the force balance).
+
+A solve ends in a `fem.outputs.SolvedFilm`; the output families of `fem.outputs` turn it into the
+`FilmResult`. A new output is one function there plus one declaration in `fem.result` (the
+recipe: the docstring of `fem.outputs`).
+"""
 
 from __future__ import annotations
 
-import math
 import time
 import warnings
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
 import numpy as np
 from skfem import MeshQuad1, MeshTri1, MeshTri2
@@ -18,17 +22,13 @@ from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzCon
 from .jfo import level_solver, solve_mass_conserving
 from .mesh import film_mesh, polar_grid
 from .nested import coarse_pressure, nested_fields
-from .operating import (NoEquilibrium, balance_gap, duty_parameter, face_friction_coefficient,
-                        gap_bounds, mean_radius)
+from .operating import NoEquilibrium, balance_gap, gap_bounds
+from .outputs import Film, SolvedFilm, film_result
 from .parameters import (BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError,
                          check_cavitation_bound, finite_number, positive_number)
 from .pressure import solve_pressure
 from .result import FilmResult
-from .thickness import film_thickness
 from .transport import cell_edges, film_content_transport
-
-#: meshio cell type by nodes per cell: P1, P2 triangles, the polar grid's quadrilaterals
-_CELL_TYPES = {3: "triangle", 6: "triangle6", 4: "quad"}
 
 #: A film starts the next solve of a balance (instead of the coarse levels) when the gap moves by
 #: at most this fraction (measured: a 30 % first step costs 30 active-set iterations warm at
@@ -38,6 +38,12 @@ WARM_STEP = 0.05
 #: Fewer cells than this per wave of the waviness and the load is wrong by percents, the
 #: cavitated area by tens of percents (60 waves: 192 cells give 3 % less load than 768).
 CELLS_PER_WAVE = 8
+
+#: The coarse model of `FilmModel._coarse_gap`: this many times coarser, if it keeps at least
+#: COARSE_RADIAL x COARSE_CIRCUMFERENTIAL cells (the default face's gap is within 0.3 % there).
+COARSENING = 4
+COARSE_RADIAL = 8
+COARSE_CIRCUMFERENTIAL = 96
 
 
 class FilmModel:
@@ -110,10 +116,10 @@ class FilmModel:
             raise ParameterError("squeeze_rate", squeeze_rate,
                                  "the mass-conserving film is solved steady: squeeze_rate must be "
                                  f"0 (its damping is the linearised response), got {squeeze_rate!r}")
-        state = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity)
-        return self._result(state, closing_force)
+        solved = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity)
+        return film_result(Film(solved, self, closing_force))
 
-    def _solved(self, speed, gap, squeeze_rate, warm, viscosity) -> _Solved:
+    def _solved(self, speed, gap, squeeze_rate, warm, viscosity) -> SolvedFilm:
         """The film solved at one gap, with its stiffness; the other coefficients on demand."""
         face = self.face if gap is None else replace(self.face, film_thickness=gap)
         timings = {"mesh": self.mesh_time}
@@ -122,12 +128,11 @@ class FilmModel:
         timings["assembly"] = time.perf_counter() - started
         started = time.perf_counter()
         solver = self._mass_conserving if self.fluid.mass_conserving else self._reynolds
-        state = solver(system, face, speed, squeeze_rate, warm, viscosity)
+        solved = solver(system, face, speed, squeeze_rate, warm, viscosity)
         timings["solve"] = time.perf_counter() - started
-        state.timings = timings
-        return state
+        return replace(solved, timings=timings)
 
-    def _reynolds(self, system, face, speed, squeeze_rate, warm, viscosity) -> _Solved:
+    def _reynolds(self, system, face, speed, squeeze_rate, warm, viscosity) -> SolvedFilm:
         interior = system.interior_dofs
         if warm is not None:
             guess = warm.pressure[interior]
@@ -140,7 +145,7 @@ class FilmModel:
         pressure, solution = solve_pressure(system, self.fluid, self.pressures, guess)
         cavitated = np.zeros(system.basis.N, dtype=bool)
         cavitated[interior] = solution.active
-        return _Solved(
+        return SolvedFilm(
             system, face, speed, pressure, np.ones(system.basis.N), cavitated,
             stiffness=coefficients.film_stiffness(system, pressure,
                                                   coefficients.couette_sensitivity(system),
@@ -150,7 +155,7 @@ class FilmModel:
             leakage=lambda: coefficients.leakage(system, pressure),
             torque=lambda: coefficients.friction_torque(system, speed, pressure))
 
-    def _mass_conserving(self, system, face, speed, squeeze_rate, warm, viscosity) -> _Solved:
+    def _mass_conserving(self, system, face, speed, squeeze_rate, warm, viscosity) -> SolvedFilm:
         interior = system.interior_dofs
         transport = film_content_transport(system, self._edges)
         if warm is not None:
@@ -163,7 +168,7 @@ class FilmModel:
             guess = None if fields is None else tuple(fields)
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess)
         pressure, fraction = solution.pressure, solution.film_fraction
-        return _Solved(
+        return SolvedFilm(
             system, face, speed, pressure, fraction, solution.cavitated,
             stiffness=coefficients.film_stiffness(
                 system, pressure,
@@ -174,68 +179,6 @@ class FilmModel:
             leakage=lambda: coefficients.mass_conserving_leakage(system, transport, pressure,
                                                                  fraction),
             torque=lambda: coefficients.friction_torque(system, speed, pressure, fraction))
-
-    def _contact(self, gap: float, film_stiffness: float):
-        """(model, load N, stiffness N/m, combined N/m, nodal pressure Pa, h_min/σ) at h0."""
-        if self.asperities is None:
-            combined = coefficients.combined_stiffness(film_stiffness, self.contact.stiffness)
-            return ("hertz_series", 0.0, self.contact.stiffness, combined,
-                    np.zeros(self.basis.N), math.nan)
-        load, stiffness = self.asperities(gap)
-        minimum = gap - self.face.film_thickness + self.face.minimum_gap()[0]
-        return ("asperity", load, stiffness, film_stiffness + stiffness,
-                self.asperities.pressure(gap), minimum / self.contact.roughness)
-
-    def _result(self, state: _Solved, closing_force: float | None,
-                balance_iterations: int | None = None) -> FilmResult:
-        started = time.perf_counter()
-        system, face, speed = state.system, state.face, state.speed
-        basis = system.basis
-        points = basis.doflocs.T.copy()
-        cells = basis.element_dofs.T.copy()
-        load = state.load
-        model, contact_load, contact_stiffness, combined, contact_pressure, ratio = self._contact(
-            face.film_thickness, state.stiffness)
-        opening = load + contact_load
-        couette, pressure_part = state.torque()
-        contact_torque = (self.contact.friction_coefficient * contact_load * mean_radius(face)
-                          if model == "asperity" else 0.0)
-        torque = couette + pressure_part + contact_torque
-        leakage_inner, leakage_outer = state.leakage()
-        closing = math.nan if closing_force is None else float(closing_force)
-        timings = state.timings
-        result = FilmResult(
-            speed=speed, points=points, cells=cells,
-            cell_type=_CELL_TYPES[cells.shape[1]],
-            cavitation_model=self.cavitation_model, contact_model=model,
-            operating_gap="imposed" if balance_iterations is None else "balanced",
-            pressure=state.pressure,
-            film_thickness=film_thickness(face, points[:, 0], points[:, 1]),
-            film_fraction=state.film_fraction, cavitated=state.cavitated,
-            contact_pressure=contact_pressure,
-            gap=face.film_thickness, minimum_gap=face.minimum_gap()[0],
-            load=load, contact_load=contact_load, opening_force=opening,
-            closing_force=closing, contact_share=contact_load / opening if opening else math.nan,
-            balance_residual=opening - closing, balance_iterations=balance_iterations or 0,
-            center_of_pressure=coefficients.center_of_pressure(system, state.pressure),
-            stiffness=state.stiffness, damping=state.damping(),
-            contact_stiffness=contact_stiffness, contact_stiffness_combined=combined,
-            leakage_inner=leakage_inner, leakage_outer=leakage_outer,
-            leakage_imbalance=_imbalance(leakage_inner, leakage_outer),
-            friction_torque=torque, friction_torque_couette=couette,
-            friction_torque_pressure=pressure_part, friction_torque_contact=contact_torque,
-            friction_power=torque * abs(speed),
-            friction_coefficient=(face_friction_coefficient(torque, opening, face)
-                                  if opening > 0.0 else math.nan),
-            duty_parameter=(duty_parameter(system.mean_viscosity, speed, opening, face)
-                            if opening > 0.0 else math.nan),
-            gap_to_roughness=ratio,
-            cavitation_fraction=coefficients.cavitation_fraction(system, state.cavitated),
-            active_set_iterations=state.iterations, complementarity_residual=state.residual,
-            unknowns=int(basis.N), timings=timings,
-        )
-        timings["coefficients"] = timings.get("coefficients", 0.0) + time.perf_counter() - started
-        return result
 
     def balance(self, speed: float, closing_force: float, start: float | None = None,
                 warm: FilmResult | None = None,
@@ -254,28 +197,14 @@ class FilmModel:
         speed = finite_number("speed", speed)
         closing_force = positive_number("closing_force", closing_force)
         lower, upper = gap_bounds(self.face)
-        last = [warm]
-        spent = {"mesh": self.mesh_time}
-
-        def film(gap):
-            # the last film starts the next only when the gap barely moved: after a large step
-            # its cavitated set is far off, and the coarse levels get there in fewer solves
-            near = last[0] is not None and abs(gap - last[0].gap) <= WARM_STEP * gap
-            state = self._solved(speed, gap, 0.0, last[0] if near else None, viscosity)
-            for stage in ("assembly", "solve"):
-                spent[stage] = spent.get(stage, 0.0) + state.timings[stage]
-            last[0] = state
-            return state.load, state.stiffness
-
+        solves = _BalanceSolves(self, speed, warm, viscosity)
         if start is None:
             start = (warm.gap if warm is not None
                      else self._coarse_gap(speed, closing_force, viscosity))
-        point = balance_gap(film, closing_force, min(max(start, lower), upper), lower, upper,
+        point = balance_gap(solves, closing_force, min(max(start, lower), upper), lower, upper,
                             self.asperities)
-        state = last[0]
-        state.timings = spent
-        return self._result(state, closing_force, balance_iterations=point.iterations)
-
+        solved = replace(solves.last, timings=solves.timings)
+        return film_result(Film(solved, self, closing_force, point.iterations))
 
     def _coarse_gap(self, speed: float, closing_force: float,
                     viscosity: ViscosityField | None) -> float:
@@ -297,46 +226,26 @@ class FilmModel:
             return self.face.film_thickness
 
 
-#: The coarse model of `FilmModel._coarse_gap`: this many times coarser, if it keeps at least
-#: COARSE_RADIAL x COARSE_CIRCUMFERENTIAL cells (the default face's gap is within 0.3 % there).
-COARSENING = 4
-COARSE_RADIAL = 8
-COARSE_CIRCUMFERENTIAL = 96
+class _BalanceSolves:
+    """The film load (N) and stiffness (N/m) at each gap a balance tries (``fem.operating.
+    balance_gap`` calls it), keeping the last film and the stage timings summed over the solves."""
 
+    def __init__(self, model: FilmModel, speed: float, warm: FilmResult | None,
+                 viscosity: ViscosityField | None):
+        self.model, self.speed, self.viscosity = model, speed, viscosity
+        self.last: FilmResult | SolvedFilm | None = warm
+        self.timings = {"mesh": model.mesh_time}
 
-@dataclass(eq=False)
-class _Solved:
-    """A film solved at one gap: its state, its stiffness (N/m), the solver's iterations and
-    residual, and the coefficients that cost a solve or an assembly, evaluated on demand."""
-
-    system: object
-    face: FaceGeometry
-    speed: float
-    pressure: np.ndarray
-    film_fraction: np.ndarray
-    cavitated: np.ndarray
-    stiffness: float
-    iterations: int
-    residual: float
-    damping: object
-    leakage: object
-    torque: object
-    timings: dict = field(default_factory=dict)
-
-    @property
-    def load(self) -> float:
-        """W = ∫ p dA, N."""
-        return coefficients.opening_force(self.system, self.pressure)
-
-    @property
-    def gap(self) -> float:
-        """h0, m."""
-        return self.face.film_thickness
-
-
-def _imbalance(inner: float, outer: float) -> float:
-    scale = max(abs(inner), abs(outer))
-    return abs(inner - outer) / scale if scale > 0.0 else 0.0
+    def __call__(self, gap: float) -> tuple[float, float]:
+        # the last film starts the next only when the gap barely moved: after a large step its
+        # cavitated set is far off, and the coarse levels get there in fewer solves
+        near = self.last is not None and abs(gap - self.last.gap) <= WARM_STEP * gap
+        solved = self.model._solved(self.speed, gap, 0.0, self.last if near else None,
+                                    self.viscosity)
+        for stage in ("assembly", "solve"):
+            self.timings[stage] = self.timings.get(stage, 0.0) + solved.timings[stage]
+        self.last = solved
+        return solved.load, solved.stiffness
 
 
 def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, speed: float,

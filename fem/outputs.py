@@ -1,0 +1,207 @@
+"""What a film solve reports, by family: each family is one function of the solved film that
+returns some of `FilmResult`'s fields by name; `film_result` merges them into the result.
+
+How a new output is added (a scalar or a nodal field):
+
+1. declare it once, as a field of `fem.result.FilmResult` with ``quantity(units, description,
+   dims)`` (the HDF5 file, the study tables, ``seal-results`` and the docs read it from there);
+2. compute it in one function ``family(film: Film, found: Mapping[str, object]) -> dict`` here
+   that returns ``{"field_name": value}`` (``found``: the fields the families before it
+   returned, e.g. ``found["opening_force"]``), and append the function to `FAMILIES`, after the
+   families it reads. An output of an existing family is one more key of that family's dict.
+
+What the solvers know that a family needs goes into `SolvedFilm` (filled by
+``FilmModel._reynolds`` / ``FilmModel._mass_conserving`` in `fem.solve`); what the model knows
+(face, contact, cavitation model) is ``film.model``. `film_result` refuses a field that no family
+or two families return, so a declaration without its function (or the reverse) fails at the
+first solve. ``timings`` is the one field `film_result` fills itself (the families' own cost is
+its "coefficients" entry).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, fields
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from . import coefficients
+from .assembly import ReynoldsSystem
+from .operating import duty_parameter, face_friction_coefficient, mean_radius
+from .parameters import FaceGeometry
+from .result import FilmResult
+from .thickness import film_thickness
+
+if TYPE_CHECKING:
+    from .solve import FilmModel
+
+#: meshio cell type by nodes per cell: P1, P2 triangles, the polar grid's quadrilaterals
+_CELL_TYPES = {3: "triangle", 6: "triangle6", 4: "quad"}
+
+
+@dataclass(frozen=True, eq=False)
+class SolvedFilm:
+    """A film solved at one gap: its state, its stiffness (N/m), the solver's iterations and
+    residual, and the coefficients that cost a solve or an assembly, evaluated on demand:
+    ``damping()`` c_e (N s/m), ``leakage()`` (inner, outer) (m³/s), ``torque()`` (Couette,
+    pressure) parts of the viscous friction torque (N m). ``timings``: seconds by solver stage."""
+
+    system: ReynoldsSystem
+    face: FaceGeometry
+    speed: float
+    pressure: np.ndarray
+    film_fraction: np.ndarray
+    cavitated: np.ndarray
+    stiffness: float
+    iterations: int
+    residual: float
+    damping: Callable[[], float]
+    leakage: Callable[[], tuple[float, float]]
+    torque: Callable[[], tuple[float, float]]
+    timings: dict = field(default_factory=dict)
+
+    @property
+    def load(self) -> float:
+        """W = ∫ p dA, N."""
+        return coefficients.opening_force(self.system, self.pressure)
+
+    @property
+    def gap(self) -> float:
+        """h0, m."""
+        return self.face.film_thickness
+
+
+@dataclass(frozen=True, eq=False)
+class Film:
+    """What the families read: the solved film, the model it was solved on, the closing force
+    (N; None: not given) and the gap steps of the balance (None: the gap was imposed)."""
+
+    solved: SolvedFilm
+    model: FilmModel
+    closing_force: float | None = None
+    balance_iterations: int | None = None
+
+
+def film_on_mesh(film: Film, found: Mapping[str, object]) -> dict:
+    """The mesh, the nodal fields and the gap."""
+    solved = film.solved
+    basis = solved.system.basis
+    points = basis.doflocs.T.copy()
+    cells = basis.element_dofs.T.copy()
+    return {
+        "speed": solved.speed, "points": points, "cells": cells,
+        "cell_type": _CELL_TYPES[cells.shape[1]],
+        "cavitation_model": film.model.cavitation_model,
+        "operating_gap": "imposed" if film.balance_iterations is None else "balanced",
+        "pressure": solved.pressure,
+        "film_thickness": film_thickness(solved.face, points[:, 0], points[:, 1]),
+        "film_fraction": solved.film_fraction, "cavitated": solved.cavitated,
+        "gap": solved.face.film_thickness, "minimum_gap": solved.face.minimum_gap()[0],
+        "cavitation_fraction": coefficients.cavitation_fraction(solved.system, solved.cavitated),
+    }
+
+
+def load_and_contact(film: Film, found: Mapping[str, object]) -> dict:
+    """The film load, the asperity contact (GW, in parallel) or the Hertz contact (in series),
+    and the force balance."""
+    solved, model = film.solved, film.model
+    if model.asperities is None:
+        contact = {
+            "contact_model": "hertz_series", "contact_load": 0.0,
+            "contact_stiffness": model.contact.stiffness,
+            "contact_stiffness_combined": coefficients.combined_stiffness(
+                solved.stiffness, model.contact.stiffness),
+            "contact_pressure": np.zeros(model.basis.N), "gap_to_roughness": math.nan}
+    else:
+        gap = solved.gap
+        load, stiffness = model.asperities(gap)
+        minimum = gap - model.face.film_thickness + model.face.minimum_gap()[0]
+        contact = {
+            "contact_model": "asperity", "contact_load": load, "contact_stiffness": stiffness,
+            "contact_stiffness_combined": solved.stiffness + stiffness,
+            "contact_pressure": model.asperities.pressure(gap),
+            "gap_to_roughness": minimum / model.contact.roughness}
+    load = solved.load
+    opening = load + contact["contact_load"]
+    closing = math.nan if film.closing_force is None else float(film.closing_force)
+    return contact | {
+        "load": load, "opening_force": opening, "closing_force": closing,
+        "contact_share": contact["contact_load"] / opening if opening else math.nan,
+        "balance_residual": opening - closing,
+        "balance_iterations": film.balance_iterations or 0,
+        "center_of_pressure": coefficients.center_of_pressure(solved.system, solved.pressure),
+    }
+
+
+def film_coefficients(film: Film, found: Mapping[str, object]) -> dict:
+    """The film's axial stiffness and damping."""
+    return {"stiffness": film.solved.stiffness, "damping": film.solved.damping()}
+
+
+def leakage(film: Film, found: Mapping[str, object]) -> dict:
+    """The volume flows through the two edges and their imbalance."""
+    inner, outer = film.solved.leakage()
+    scale = max(abs(inner), abs(outer))
+    return {"leakage_inner": inner, "leakage_outer": outer,
+            "leakage_imbalance": abs(inner - outer) / scale if scale > 0.0 else 0.0}
+
+
+def friction(film: Film, found: Mapping[str, object]) -> dict:
+    """The friction torque by part, its power, and the face's friction coefficient and duty
+    parameter (reads the opening and contact loads of `load_and_contact`)."""
+    solved, face = film.solved, film.solved.face
+    couette, pressure_part = solved.torque()
+    opening = found["opening_force"]
+    contact_torque = (film.model.contact.friction_coefficient * found["contact_load"]
+                      * mean_radius(face) if found["contact_model"] == "asperity" else 0.0)
+    torque = couette + pressure_part + contact_torque
+    return {
+        "friction_torque": torque, "friction_torque_couette": couette,
+        "friction_torque_pressure": pressure_part, "friction_torque_contact": contact_torque,
+        "friction_power": torque * abs(solved.speed),
+        "friction_coefficient": (face_friction_coefficient(torque, opening, face)
+                                 if opening > 0.0 else math.nan),
+        "duty_parameter": (duty_parameter(solved.system.mean_viscosity, solved.speed, opening,
+                                          face) if opening > 0.0 else math.nan),
+    }
+
+
+def solver_report(film: Film, found: Mapping[str, object]) -> dict:
+    """How the cavitation solver did."""
+    return {"active_set_iterations": film.solved.iterations,
+            "complementarity_residual": film.solved.residual,
+            "unknowns": int(film.solved.system.basis.N)}
+
+
+#: The output families, in the order they run (a family reads what those before it returned).
+FAMILIES: tuple[Callable[[Film, Mapping[str, object]], dict], ...] = (
+    film_on_mesh, load_and_contact, film_coefficients, leakage, friction, solver_report)
+
+#: The field `film_result` fills itself.
+_OWN_FIELDS = frozenset({"timings"})
+
+
+def film_result(film: Film) -> FilmResult:
+    """The `FilmResult` of ``film``: the fields of every family in `FAMILIES`, and the timings
+    (the solver's stages, and the families' cost as "coefficients", s)."""
+    started = time.perf_counter()
+    found: dict[str, object] = {}
+    for family in FAMILIES:
+        part = family(film, found)
+        twice = found.keys() & part.keys()
+        if twice:
+            raise RuntimeError(f"{family.__name__} returns {sorted(twice)}, "
+                               "which an earlier output family already returned")
+        found.update(part)
+    declared = {f.name for f in fields(FilmResult)} - _OWN_FIELDS
+    if found.keys() != declared:
+        raise RuntimeError(
+            "the output families and FilmResult's declarations differ: "
+            f"declared but not returned {sorted(declared - found.keys())}, "
+            f"returned but not declared {sorted(found.keys() - declared)}")
+    timings = dict(film.solved.timings)
+    timings["coefficients"] = timings.get("coefficients", 0.0) + time.perf_counter() - started
+    return FilmResult(**found, timings=timings)
