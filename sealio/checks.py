@@ -14,7 +14,8 @@ import math
 from pathlib import Path
 
 from sealio.errors import ConfigError, key_path
-from sealio.inputs import map_speeds, speed_rad_s
+from sealio.speeds import speed_rad_s
+from sealio.sweep import map_speeds
 
 
 def check_finite(value, path=()) -> None:

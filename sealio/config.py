@@ -4,7 +4,7 @@ The schema belongs to the workflow (``workflow/schemas/config.schema.yaml``), wh
 sealio itself knows no paths of the source tree. Use from Python or a notebook, in a checkout::
 
     cfg = load_config("config/config.yaml", "workflow/schemas/config.schema.yaml")
-    film = film_inputs(cfg)     # face, fluid, pressures, mesh, contact, closing force, gap
+    film = sealio.inputs.film_inputs(cfg)   # face, fluid, pressures, mesh, contact, closing, gap
 
 and at the top of the Snakefile, before any rule (the config keys are replaced in place, so that
 the scripts see the validated values too)::
@@ -28,32 +28,8 @@ import yaml
 from sealio.checks import (check_finite, check_map_size, check_mesh_file, check_run_size,
                            check_sample_rate, check_whole_speeds)
 from sealio.errors import YAML_NUMBER_HINT, ConfigError, key_path
-from sealio.inputs import (  # noqa: F401  (the config API: build what a validated config describes)
-    DynamicsInputs,
-    FilmInputs,
-    FilmOverrides,
-    check_sweep_keys,
-    dynamics_inputs,
-    dynamics_params,
-    expand_range,
-    film_inputs,
-    film_params,
-    fluid_inputs,
-    map_batches,
-    map_speeds,
-    mesh_file,
-    mesh_params,
-    no_equilibrium_message,
-    shaft_inputs,
-    shaft_params,
-    speed_label,
-    speed_rad_s,
-    study_params,
-    study_variants,
-    sweep_axes,
-    sweep_variant,
-    variant_label,
-)
+from sealio.inputs import dynamics_inputs, film_inputs, shaft_inputs
+from sealio.sweep import check_sweep_keys, sweep_axes, sweep_variant
 
 
 def load_schema(schema) -> dict:

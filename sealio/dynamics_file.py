@@ -63,7 +63,7 @@ def write(path, model, modes, response, summary, harmonic, params: dict, source=
     response: the dynamics.TimeResponse from rest, or None where the model is unstable;
     summary: response.summary(...) (its spectrum is stored), None with no response;
     harmonic: dynamics.HarmonicResponse of this speed (its steady amplitudes are stored);
-    params: the config values used (`sealio.config.dynamics_params(cfg)`), recorded as
+    params: the config values used (`sealio.params.dynamics_params(cfg)`), recorded as
     provenance with the git revision of the folder `source`.
     """
     dof = tuple(model.dof)

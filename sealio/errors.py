@@ -1,4 +1,5 @@
-"""The one error a bad configuration raises, and how it names the offending key."""
+"""The one error a bad configuration raises, how it names the offending key, and the message of
+a seal the configured closing force cannot balance."""
 
 from __future__ import annotations
 
@@ -28,3 +29,11 @@ class ConfigError(ValueError):
 def key_path(parts) -> str:
     """Dotted key path of a sequence of dict keys and list indices: ('loads', 0) -> 'loads.0'."""
     return ".".join(str(part) for part in parts) or "<config>"
+
+
+def no_equilibrium_message(error: ValueError, cfg: dict) -> str:
+    """One line for a seal without an equilibrium (``fem.NoEquilibrium``): the closing keys and
+    their values, and what the solver found (its speed, and which way to change the keys)."""
+    closing = cfg["closing"]
+    return (f"config keys closing.balance_ratio = {closing['balance_ratio']!r}, "
+            f"closing.spring_pressure = {closing['spring_pressure']!r}: {error}")

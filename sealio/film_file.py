@@ -31,7 +31,7 @@ _NOT_DATASETS = ("cell_type", "timings")
 def write(result, path, params: dict, source=None) -> None:
     """Write a `fem.FilmResult` to `path` atomically: every declared field under its own name
     (units, description and dimensions from `fem.FilmResult`'s declarations), with `params` (the
-    config values used, e.g. `sealio.config.film_params(cfg)`) and the git revision of the
+    config values used, e.g. `sealio.params.film_params(cfg)`) and the git revision of the
     folder `source` (the workflow that ran) as provenance."""
     declared = declarations(result)
     with atomic_h5(path) as h5file:

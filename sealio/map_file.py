@@ -38,8 +38,8 @@ def write(path, speeds_rpm, films, params: dict, source=None) -> None:
 
 def read(paths) -> tuple[np.ndarray, dict, list]:
     """The batches `paths` joined: (speeds in rpm, ascending; name -> array over speed;
-    one row per speed with the scalars as attributes, as `sealio.inputs.FilmOverrides.element`
-    reads a film), and the provenance of the first batch under the name ``provenance``."""
+    one row per speed with the scalars as attributes, as
+    `sealio.film_element.FilmOverrides.element` reads a film), and the provenance of the first batch under the name ``provenance``."""
     columns: dict[str, list] = {}
     speeds = []
     provenance = None

@@ -29,7 +29,7 @@ def write(path, shaft, flexibility, stiffness, beam_flexibility, beam_elements: 
     shaft: dynamics.ShaftParameters; flexibility (m/N), stiffness (N/m): 2x2 by superposition;
     beam_flexibility (m/N): 2x2 from `beam_elements` Hermite beam elements; comparison:
     dynamics.shaft.paper_comparison(shaft); condensed_stiffness (N/m): what y3/z3 see; params:
-    the config values used (`sealio.config.shaft_params(cfg)`), recorded as provenance with the
+    the config values used (`sealio.params.shaft_params(cfg)`), recorded as provenance with the
     git revision of the folder `source`.
     """
     difference = np.abs(beam_flexibility - flexibility).max() / np.abs(flexibility).max()

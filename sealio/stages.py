@@ -15,7 +15,8 @@ from dynamics import (CampbellTable, HarmonicResponse, LinearModel, Modes, Respo
                       TimeResponse, build_model, campbell_from_modes, harmonic_response,
                       natural_modes, simulate)
 from fem import FilmModel, FilmResult, NoEquilibrium
-from sealio.inputs import dynamics_inputs, film_inputs, speed_rad_s
+from sealio.inputs import dynamics_inputs, film_inputs
+from sealio.speeds import speed_rad_s
 
 
 def film_model(cfg: dict, annulus=None) -> FilmModel:
@@ -31,7 +32,7 @@ def film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = None) ->
     started from `warm` (a film of the same model, e.g. the previous speed's) when given.
     Raises fem.NoEquilibrium for a seal without a balanced gap."""
     inputs = film_inputs(cfg)
-    if inputs.gap != "balanced":
+    if inputs.operating_gap != "balanced":
         return model.solve(speed_rad_s(rpm), warm=warm, closing_force=inputs.closing_force)
     try:
         return model.balance(speed_rad_s(rpm), inputs.closing_force, warm=warm)

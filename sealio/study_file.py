@@ -53,7 +53,7 @@ from sealio.hdf5 import (
     write_declared,
     write_scale,
 )
-from sealio.inputs import speed_label, speed_rad_s
+from sealio.speeds import speed_label, speed_rad_s
 
 #: Dimensions, besides speed, that a tabulated dataset may have.
 _TABLE_DIMS = ("coordinate", "mode")
@@ -193,7 +193,7 @@ def write(path, speeds_rpm, film_files, dynamics_files, base, params: dict, swee
     `dynamics_files` (paths of the per-speed files, each checked against its speed); base: the
     `sealio.stages.MapResults` of the study's config over the map speeds; sweep: None, or
     (axes, grid): the `SweepAxis` list and index tuple -> MapResults of every combination;
-    params: the config values used (`sealio.config.study_params(cfg)`), recorded as provenance
+    params: the config values used (`sealio.params.study_params(cfg)`), recorded as provenance
     with the git revision of the folder `source`.
     """
     speeds_rpm = list(speeds_rpm)

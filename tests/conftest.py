@@ -12,8 +12,10 @@ import samples
 from samples import REPOSITORY, SPEEDS_RPM, dynamics_at, film_at, run_snakemake, small_config
 from dynamics import shaft_stiffness
 from sealio import dynamics_file, film_file, map_file, stages, study_file
-from sealio.config import (dynamics_params, film_params, map_batches, shaft_inputs, speed_label,
-                           study_params, variant_label)
+from sealio.inputs import shaft_inputs
+from sealio.params import dynamics_params, film_params, study_params
+from sealio.speeds import speed_label
+from sealio.sweep import map_batches, variant_label
 
 
 @pytest.fixture(scope="session")

@@ -18,7 +18,8 @@ from skfem import Functional
 
 from dynamics import shaft_stiffness
 from sealio import stages
-from sealio.config import load_config, shaft_inputs
+from sealio.config import load_config
+from sealio.inputs import shaft_inputs
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 SCHEMA = REPOSITORY / "workflow" / "schemas" / "config.schema.yaml"

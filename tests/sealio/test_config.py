@@ -11,23 +11,11 @@ import pytest
 import yaml
 
 from dynamics import default_loads
-from sealio.config import (
-    ConfigError,
-    coerce_numbers,
-    dynamics_inputs,
-    dynamics_params,
-    film_inputs,
-    film_params,
-    load_config,
-    load_schema,
-    mesh_file,
-    shaft_inputs,
-    shaft_params,
-    speed_label,
-    speed_rad_s,
-    study_params,
-    validate_config,
-)
+from sealio.config import coerce_numbers, load_config, load_schema, validate_config
+from sealio.errors import ConfigError
+from sealio.inputs import dynamics_inputs, film_inputs, mesh_file, shaft_inputs
+from sealio.params import dynamics_params, film_params, shaft_params, study_params
+from sealio.speeds import speed_label, speed_rad_s
 from fem import AsperityContact, ClosingForce, HertzContact
 from fem.contact import combined_modulus
 from sealio.inputs import _construct
@@ -467,14 +455,15 @@ def test_defaults_have_one_home_the_schema():
     # a dataclass default for a config key must be the schema's, which the docs show
     from dynamics import SealParameters
     from fem import FaceGeometry, Fluid, MeshOptions
-    from sealio import inputs
+    from sealio.inputs import section_fields
 
     schema = load_schema(SCHEMA)
-    mapped = [(FaceGeometry, inputs._FACE_KEYS), (Fluid, inputs._FLUID_KEYS),
-              (MeshOptions, inputs._MESH_KEYS), (AsperityContact, inputs._ASPERITY_KEYS),
-              (HertzContact, inputs._HERTZ_KEYS), (ClosingForce, inputs._CLOSING_KEYS),
-              (SealParameters, {"preset": ("dynamics", "preset"),
-                                "damping_ratio": ("dynamics", "damping_ratio")})]
+    cfg = load_config(minimal(), SCHEMA)
+    mapped = [(cls, section_fields(cfg, section)[1]) for cls, section in (
+        (FaceGeometry, "face"), (Fluid, "fluid"), (MeshOptions, "mesh"),
+        (AsperityContact, "contact"), (HertzContact, "contact"), (ClosingForce, "closing"))]
+    mapped.append((SealParameters, {"preset": ("dynamics", "preset"),
+                                    "damping_ratio": ("dynamics", "damping_ratio")}))
     checked = 0
     for cls, paths in mapped:
         for field in dataclasses.fields(cls):

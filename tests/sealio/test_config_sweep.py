@@ -4,15 +4,9 @@ import copy
 
 import pytest
 
-from sealio.config import (
-    ConfigError,
-    expand_range,
-    map_batches,
-    map_speeds,
-    study_variants,
-    sweep_axes,
-    validate_config,
-)
+from sealio.config import validate_config
+from sealio.errors import ConfigError
+from sealio.sweep import expand_range, map_batches, map_speeds, study_variants, sweep_axes
 from samples import SCHEMA, small_config
 
 

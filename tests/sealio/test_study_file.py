@@ -13,8 +13,10 @@ from samples import SCHEMA, SPEEDS_RPM
 from dynamics import shaft_stiffness
 from fem import BoundaryPressures, FilmModel
 from sealio import map_file, stages, study_file
-from sealio.config import (film_inputs, film_params, map_speeds, shaft_inputs, study_params,
-                           study_variants, sweep_axes, validate_config)
+from sealio.config import validate_config
+from sealio.inputs import film_inputs, shaft_inputs
+from sealio.params import film_params, study_params
+from sealio.sweep import map_speeds, study_variants, sweep_axes
 from sealio.reference import key_units
 from sealio.study_file import SweepAxis
 

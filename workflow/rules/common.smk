@@ -12,19 +12,11 @@ import sys
 
 from snakemake.exceptions import WorkflowError
 
-from sealio.config import (
-    dynamics_params,
-    film_params,
-    map_batches,
-    mesh_file,
-    mesh_params,
-    shaft_params,
-    speed_label,
-    study_params,
-    study_variants,
-    sweep_axes,
-    validate_config,
-)
+from sealio.config import validate_config
+from sealio.inputs import mesh_file
+from sealio.params import dynamics_params, film_params, mesh_params, shaft_params, study_params
+from sealio.speeds import speed_label
+from sealio.sweep import map_batches, study_variants, sweep_axes
 from sealio.reference import key_units
 
 CONFIG_SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")

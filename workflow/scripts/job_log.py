@@ -44,10 +44,10 @@ def stage(logger: logging.Logger, name: str):
 @contextmanager
 def stop_without_equilibrium(logger: logging.Logger, params: dict):
     """A seal without a balanced gap (fem.NoEquilibrium) ends the job with one line naming the
-    closing keys (`sealio.config.no_equilibrium_message`), not a traceback."""
+    closing keys (`sealio.errors.no_equilibrium_message`), not a traceback."""
     # imported here: the shaft and figure jobs use this module without the film packages
     from fem import NoEquilibrium
-    from sealio.config import no_equilibrium_message
+    from sealio.errors import no_equilibrium_message
 
     try:
         yield

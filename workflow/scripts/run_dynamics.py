@@ -8,7 +8,7 @@ steady harmonic response; `sealio.dynamics_file.write` stores them.
 """
 
 from sealio import dynamics_file, film_file, shaft_file
-from sealio.config import speed_rad_s
+from sealio.speeds import speed_rad_s
 from sealio.stages import dynamics_at
 
 from job_log import job_logger, stage

@@ -10,7 +10,7 @@ the closing keys.
 from fem.export import write_fields
 from fem.mesh import read_mesh
 from sealio import film_file
-from sealio.config import film_inputs
+from sealio.inputs import film_inputs
 from sealio.stages import film_at, film_model
 
 from job_log import job_logger, log_film, stage, stop_without_equilibrium
@@ -26,7 +26,7 @@ with stage(log, f"read mesh {snakemake.input.mesh}"):
 
 cavitation = ("none (fluid.cavitation_pressure null)" if inputs.fluid.cavitation_pressure is None
               else f"{inputs.fluid.cavitation_model} at {inputs.fluid.cavitation_pressure:g} Pa")
-log.info("%s gap, cavitation %s, contact %s", inputs.gap, cavitation, type(inputs.contact).__name__)
+log.info("%s gap, cavitation %s, contact %s", inputs.operating_gap, cavitation, type(inputs.contact).__name__)
 with stage(log, f"solve the film at {rpm} rpm"):
     with stop_without_equilibrium(log, params):
         result = film_at(params, film_model(params, annulus), rpm)

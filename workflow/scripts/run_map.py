@@ -8,7 +8,7 @@ naming the closing keys.
 
 from fem.mesh import read_mesh
 from sealio import map_file
-from sealio.config import mesh_file
+from sealio.inputs import mesh_file
 from sealio.stages import map_films
 
 from job_log import job_logger, log_film, stage, stop_without_equilibrium

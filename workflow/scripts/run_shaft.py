@@ -10,7 +10,7 @@ coordinate y3/z3 that the dynamics model uses; written by `sealio.shaft_file`.
 from dynamics.shaft import (beam_fe_flexibility, condensed_stiffness, paper_comparison,
                             shaft_flexibility, shaft_stiffness)
 from sealio import shaft_file
-from sealio.config import shaft_inputs
+from sealio.inputs import shaft_inputs
 
 from job_log import job_logger, stage
 

@@ -1,0 +1,44 @@
+"""The config subset each stage reads: the workflow passes them as Snakemake ``params`` (a change
+reruns exactly the jobs that read it) and the writers record them as provenance."""
+
+from __future__ import annotations
+
+import copy
+
+from sealio.inputs import fluid_inputs
+
+#: The config sections a film reads.
+FILM_SECTIONS = ("face", "fluid", "pressure", "contact", "mesh", "operating", "closing")
+
+
+def film_params(cfg: dict) -> dict:
+    """The keys a film job reads: face, fluid, pressure, contact, mesh, operating, closing."""
+    return copy.deepcopy({key: cfg[key] for key in FILM_SECTIONS})
+
+
+def mesh_params(cfg: dict) -> dict:
+    """The keys the face mesh reads: the annulus radii, the mesh options (or mesh.file), and
+    whether the film is mass conserving (it has its own grid)."""
+    face = cfg["face"]
+    return copy.deepcopy(
+        {"face": {"inner_radius": face["inner_radius"], "outer_radius": face["outer_radius"]},
+         "mesh": cfg["mesh"], "mass_conserving": fluid_inputs(cfg).mass_conserving}
+    )
+
+
+def shaft_params(cfg: dict) -> dict:
+    """The keys the shaft stiffness reads: shaft."""
+    return copy.deepcopy({"shaft": cfg["shaft"]})
+
+
+def dynamics_params(cfg: dict) -> dict:
+    """The keys a dynamics job reads: shaft and dynamics, without the study-level campbell."""
+    dynamics = {key: value for key, value in cfg["dynamics"].items() if key != "campbell"}
+    return copy.deepcopy({"shaft": cfg["shaft"], "dynamics": dynamics})
+
+
+def study_params(cfg: dict) -> dict:
+    """The keys the study job reads: the study, its speeds, the map, the sweep, the dynamics and
+    the shaft (it builds the map's models)."""
+    return copy.deepcopy({key: cfg[key] for key in
+                          ("study", "speeds_rpm", "map", "sweep", "dynamics", "shaft")})
