@@ -40,7 +40,6 @@ def pressure_map(result: FilmResult):
 
     points = result.points
     cavitated = np.asarray(result.cavitated, dtype=float)
-    rpm = result.speed * 30.0 / np.pi
     fraction = result.cavitation_model == "jfo"
     figure = Figure(figsize=(12.4 if fraction else 6.4, 5.4), layout="constrained")
     axes = figure.subplots(1, 2 if fraction else 1, squeeze=False)[0]
@@ -65,6 +64,6 @@ def pressure_map(result: FilmResult):
     ax.set_aspect("equal")
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")
-    ax.set_title(f"Film pressure at {rpm:.0f} r/min, h0 = {result.gap * 1e6:.3g} µm, "
+    ax.set_title(f"Film pressure at {result.speed_rpm:.0f} r/min, h0 = {result.gap * 1e6:.3g} µm, "
                  f"film load {result.load:.1f} N", fontsize="medium")
     return figure

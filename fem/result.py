@@ -6,7 +6,8 @@ film file, the study tables and the docs are written from these declarations.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -95,3 +96,31 @@ class FilmResult:
     unknowns: int = quantity("1", "number of pressure unknowns (nodes)")
     timings: dict = quantity("s", "wall-clock time of the solver stages "
                              "(mesh, assembly, solve, coefficients)", default_factory=dict)
+
+    @property
+    def units(self) -> dict[str, str]:
+        """Field name -> units, from the declarations (``film.units["load"] == "N"``)."""
+        return {item.name: item.metadata["units"] for item in fields(self)}
+
+    @property
+    def speed_rpm(self) -> float:
+        """The speed in r/min, for the user's edge (titles, tables)."""
+        return self.speed * 30.0 / math.pi
+
+    def to_table(self) -> list[dict]:
+        """One row per node: its coordinates ``x``, ``y`` (m) and every nodal field (the
+        fields declared with dims ("node",): pressure, film thickness, ...), under the field's
+        name; the units are ``units`` of the same names. The scalars are the fields themselves."""
+        nodal = [item.name for item in fields(self) if item.metadata["dims"] == NODE]
+        columns = {"x": self.points[:, 0], "y": self.points[:, 1],
+                   **{name: np.asarray(getattr(self, name)) for name in nodal}}
+        return [{name: column[node].item() for name, column in columns.items()}
+                for node in range(self.points.shape[0])]
+
+    def plot(self):
+        """The pressure map with the cavitated zone, and the film fraction of a
+        mass-conserving film (`fem.figures.pressure_map`): a matplotlib Figure, neither shown
+        nor saved."""
+        from . import figures
+
+        return figures.pressure_map(self)

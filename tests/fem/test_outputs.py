@@ -1,8 +1,12 @@
-"""The output families of `fem.outputs` give every declared field of FilmResult exactly once."""
+"""The output families of `fem.outputs` give every declared field of FilmResult exactly once;
+the result's units, node table and figure."""
+
+import dataclasses
+import math
 
 import pytest
 
-from fem import BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions, outputs
+from fem import BoundaryPressures, FaceGeometry, FilmModel, FilmResult, Fluid, MeshOptions, outputs
 
 FACE = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6)
 MODEL = FilmModel(FACE, Fluid(viscosity=0.03), BoundaryPressures(inner=1.0e5, outer=5.0e5),
@@ -28,3 +32,22 @@ def test_an_undeclared_output_is_refused(monkeypatch):
         lambda film, found: {"film_temperature": 0.0},))
     with pytest.raises(RuntimeError, match=r"returned but not declared \['film_temperature'\]"):
         MODEL.solve(100.0)
+
+
+def test_the_result_gives_its_units_a_table_of_its_nodes_and_its_figure():
+    film = MODEL.solve(2.0 * math.pi * 1200.0 / 60.0)
+    assert film.speed_rpm == pytest.approx(1200.0, abs=0.0, rel=1e-15)
+    assert film.units["load"] == "N" and film.units["pressure"] == "Pa"
+    assert list(film.units) == [item.name for item in dataclasses.fields(FilmResult)]
+    rows = film.to_table()
+    assert len(rows) == film.unknowns == len(film.points)
+    assert list(rows[0]) == ["x", "y", "pressure", "film_thickness", "film_fraction",
+                             "cavitated", "contact_pressure"]
+    node = len(rows) // 2
+    radius = math.hypot(rows[node]["x"], rows[node]["y"])
+    assert FACE.inner_radius - 1e-15 <= radius <= FACE.outer_radius + 1e-15
+    # the parallel face: h = h0 at every node
+    assert {row["film_thickness"] for row in rows} == {FACE.film_thickness}
+    assert [row["pressure"] for row in rows] == film.pressure.tolist()
+    figure = film.plot()
+    assert "1200 r/min" in figure.axes[0].get_title()
