@@ -65,14 +65,10 @@ class Dynamics(NamedTuple):
     harmonic: HarmonicResponse
 
 
-def linear_model(cfg: dict, film, shaft_stiffness) -> LinearModel:
-    """The 11-DOF model with the film element of `film` (a FilmResult, or the film file's
-    content as one; the config's dynamics.axial_film_* overrides applied) and the 2x2 lateral
-    `shaft_stiffness` (N/m)."""
-    return _model(dynamics_inputs(cfg), film, shaft_stiffness)
-
-
 def _model(inputs, film, shaft_stiffness) -> LinearModel:
+    """The 11-DOF model of `inputs` (`sealio.inputs.DynamicsInputs`) with the film element of
+    `film` (a FilmResult, or the film file's content as one; the config's dynamics.axial_film_*
+    overrides applied) and the 2x2 lateral `shaft_stiffness` (N/m)."""
     return build_model(inputs.parameters, shaft_stiffness, inputs.overrides.element(film))
 
 
