@@ -30,8 +30,9 @@ from dynamics.model import build_model
 from dynamics.parameters import paper_parameters
 from dynamics.response import simulate
 from dynamics.shaft import paper_shaft, shaft_stiffness
+from sealio.speeds import speed_rad_s
 
-SPEED = 2 * math.pi * 1200 / 60  # rad/s
+SPEED = speed_rad_s(1200)  # rad/s
 SAMPLE_RATE = 20000.0  # Hz
 
 

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import tempfile
 import time
@@ -32,12 +31,14 @@ from pathlib import Path
 
 from timing import run_snakemake, time_command, time_snakemake_target
 
+from sealio.speeds import speed_rad_s
+
 FACE = dict(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6, coning=1.5e-4,
             waviness_amplitude=0.5e-6, waviness_count=3)
 VISCOSITY = 0.03  # Pa s
 PRESSURES = dict(inner=1.0e5, outer=5.0e5)  # Pa
 SPEED_RPM = 1600
-SPEED = 2.0 * math.pi * SPEED_RPM / 60  # rad/s
+SPEED = speed_rad_s(SPEED_RPM)  # rad/s
 #: The cases: (config lines of the study, the limit of its job's wall time, what it is a ratio
 #: to: "baseline" or another case). The mesh line is added per case (JFO: 2R x 2C).
 CASES = {

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import h5py
 import numpy as np
+import yaml
 
 from sealio.browse import summary_table
 from sealio.reference import config_reference, file_reference
@@ -139,7 +140,6 @@ def resonance_note(study: Path) -> str:
 def cavitation_table() -> str:
     """Reynolds (Swift–Stieber) against mass-conserving cavitation on the default face at its
     imposed 3.43 µm and 1200 r/min, both on the default mesh (the JFO film on the polar grid)."""
-    import yaml
 
     from sealio import stages
     from sealio.config import load_config
@@ -172,9 +172,37 @@ def station_table() -> str:
     return "\n".join(rows) + "\n"
 
 
+def _number(value: float) -> str:
+    """A table value as the paper prints it: 7.92, 0.0154, 6.6e5."""
+    if abs(value) < 1e4:
+        return f"{value:g}"
+    mantissa, exponent = f"{value:.6e}".split("e")
+    return f"{mantissa.rstrip('0').rstrip('.')}e{int(exponent)}"
+
+
+def table_4() -> str:
+    """The Table-4 reading, row for row from its data (`dynamics.TABLE_4`): a key in backticks
+    is a `dynamics.parameters` field; an ambiguous value is bold, with both readings."""
+    from dataclasses import fields
+
+    from dynamics import TABLE_4, SealParameters
+
+    parameters = {field.name for field in fields(SealParameters)}
+    rows = ["| key | value | unit | between | status |", "| --- | --- | --- | --- | --- |"]
+    for entry in TABLE_4:
+        key = f"`{entry.symbol}`" if entry.symbol in parameters else entry.symbol
+        value, status = _number(entry.value), entry.status
+        if status == "ambiguous":
+            value, status = f"**{value}**", f"**{status}**"
+        status += f": {entry.note}" if entry.note else ""
+        rows.append(f"| {key} | {value} | {entry.unit} | {entry.between} | {status} |")
+    return "\n".join(rows) + "\n"
+
+
 def blocks(study: Path, paper: Path | None = None) -> dict[str, str]:
     """Block name -> its Markdown, for every block whose sources exist."""
-    rendered = {"config-reference": config_reference(SCHEMA)}
+    study_config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
+    rendered = {"config-reference": config_reference(SCHEMA, study_config)}
     rpm = _first_speed(study)
     for name, pattern in FILE_BLOCKS.items():
         path = study / pattern.format(rpm=rpm)
@@ -193,7 +221,8 @@ def blocks(study: Path, paper: Path | None = None) -> dict[str, str]:
 
 def computed_blocks() -> dict[str, str]:
     """The blocks the packages compute directly (seconds): no study needed."""
-    return {"cavitation-models": cavitation_table(), "shaft-stations": station_table()}
+    return {"cavitation-models": cavitation_table(), "shaft-stations": station_table(),
+            "table-4": table_4()}
 
 
 def render(text: str, rendered: dict[str, str]) -> str:

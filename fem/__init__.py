@@ -1,4 +1,5 @@
-"""Reynolds film of the mechanical seal face (scikit-fem), and the gap the faces balance at.
+"""The oil film of the mechanical seal face (scikit-fem): mass-conserving (JFO, the default) or
+Reynolds (Swift–Stieber) cavitation, asperity contact, and the gap the faces balance at.
 
 Modules, in the order a solve uses them:
 

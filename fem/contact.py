@@ -32,6 +32,10 @@ from skfem import Basis
 from .parameters import FaceGeometry, ParameterError, finite_number, positive_number
 from .thickness import film_thickness
 
+#: Below this h_min / σ_s the smooth-film Reynolds equation loses validity: the asperities shape
+#: the flow (flow factors, Patir & Cheng 1978, are not modelled).
+SMOOTH_FILM_LIMIT = 3.0
+
 #: Above t = h/σ = 40 both F_{1/2} and F_{3/2} are below the smallest double (≈ 1e-350): they are
 #: set to 0 there without calling pbdv, which also spares the work on the far, open part of a face.
 UNDERFLOW = 40.0

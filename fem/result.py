@@ -11,6 +11,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
+from .contact import SMOOTH_FILM_LIMIT
 from .quantities import quantity
 
 NODE = ("node",)
@@ -87,7 +88,8 @@ class FilmResult:
     duty_parameter: float = quantity(
         "1", "Lebeck's duty parameter G = mu V b / F_open, V = |omega| r_m, b the face width")
     gap_to_roughness: float = quantity(
-        "1", "h_min / sigma_s (asperity contact; the smooth film holds above about 3)")
+        "1", "h_min / sigma_s (asperity contact; the smooth film holds above about "
+             f"{SMOOTH_FILM_LIMIT:g})")
     cavitation_fraction: float = quantity("1", "cavitated area / face area")
     active_set_iterations: int = quantity(
         "1", "factorisations of the cavitation (complementarity) solver at the final gap")

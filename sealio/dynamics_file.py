@@ -103,7 +103,7 @@ def write(path, model, modes, response, summary, harmonic, params: dict, source=
         for name, coordinate, description in STEADY:
             write_array(h5file, name, harmonic.steady_amplitude(coordinate)[0],
                         harmonic.unit(coordinate), description)
-        write_array(h5file, "speed_rpm", response.speed * 30.0 / math.pi, "rpm", "shaft speed")
+        write_array(h5file, "speed_rpm", response.speed_rpm, "rpm", "shaft speed")
         _write_film_element(h5file.create_group("film_element"), model.film)
         _write_spectrum(h5file.create_group("spectrum"), summary.opening_force_spectrum)
 

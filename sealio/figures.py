@@ -17,8 +17,10 @@ from matplotlib.figure import Figure
 from dynamics import CampbellTable, HarmonicResponse
 from dynamics import figures as dynamics_figures
 from fem import figures as fem_figures
+from fem.contact import SMOOTH_FILM_LIMIT
 from sealio import dynamics_file, film_file
 from sealio.hdf5 import read_dataset, read_declared
+from sealio.speeds import to_rad_s
 
 save = dynamics_figures.save
 
@@ -65,7 +67,7 @@ def campbell_table(study_path) -> CampbellTable:
     """The tracked modes and stability over the map speeds of a study file."""
     with h5py.File(study_path, "r") as file:
         group = file["campbell"]
-        speed = group["speed"][()] * math.pi / 30.0
+        speed = to_rad_s(group["speed"][()])
         eigenvalue = -group["decay_rate"][()] + 2j * math.pi * group["damped_frequency"][()]
         return read_declared(group, CampbellTable, speed=speed, eigenvalue=eigenvalue,
                              orders=np.atleast_1d(group["order"][()]))
@@ -75,7 +77,7 @@ def harmonic(study_path) -> HarmonicResponse:
     """The steady harmonic response over the map speeds of a study file."""
     with h5py.File(study_path, "r") as file:
         group = file["harmonic"]
-        return read_declared(group, HarmonicResponse, speed=group["speed"][()] * math.pi / 30.0,
+        return read_declared(group, HarmonicResponse, speed=to_rad_s(group["speed"][()]),
                              order=np.atleast_1d(group["order"][()]),
                              dof=tuple(read_dataset(group["dof"])))
 
@@ -104,8 +106,8 @@ def operating_curve(study_path) -> Figure:
     if np.isfinite(table["gap_to_roughness"]).any():
         ratio = gap.twinx()
         ratio.plot(rpm, table["gap_to_roughness"], ":", color="C3", label="h_min / σ")
-        ratio.axhline(3.0, color="C3", lw=0.6, alpha=0.5)
-        ratio.set_ylabel("h_min / σ_s (smooth film above ≈ 3)", color="C3")
+        ratio.axhline(SMOOTH_FILM_LIMIT, color="C3", lw=0.6, alpha=0.5)
+        ratio.set_ylabel(f"h_min / σ_s (smooth film above ≈ {SMOOTH_FILM_LIMIT:g})", color="C3")
     gap.legend(loc="upper left", fontsize="small")
     gap.set_title("gap from the force balance", loc="left", fontsize="medium")
     leak.plot(rpm, table["leakage_inner"] * ML_PER_MINUTE, label="through r_i")

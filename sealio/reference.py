@@ -1,7 +1,8 @@
 """Reference tables for the docs, generated from what the software itself declares.
 
-- `config_reference(schema)`: every config key with its type, unit, default and meaning, from the
-  workflow's JSON schema (the one home of the defaults and their descriptions);
+- `config_reference(schema, study)`: every config key with its type, unit, default and meaning,
+  from the workflow's JSON schema (the one home of the defaults and their descriptions), beside
+  the value the study config `study` (config/config.yaml, which every study merges over) sets;
 - `file_reference(path)`: every dataset of a result file with its dimensions, unit and
   description, from the file's own attributes (written from the result types' declarations).
 
@@ -68,12 +69,32 @@ def _rows(node: dict, defs: dict, path: str, required=()):
         return
     items = _resolved(node.get("items", {}), defs) if node.get("type") == "array" else {}
     if items.get("properties"):
-        yield (f"`{path}`", "list", node.get("units", ""), _default(node),
+        yield (path, "list", node.get("units", ""), _default(node),
                node.get("description", ""))
         yield from _rows(items, defs, f"{path}[]")
         return
-    yield (f"`{path}`", _type(node), node.get("units", ""), _default(node),
+    yield (path, _type(node), node.get("units", ""), _default(node),
            " ".join(node.get("description", "").split()))
+
+
+def _set_by(study: dict, path: str, kind: str) -> str:
+    """What the config `study` sets at the key `path` (as `_rows` names it, of type `kind`), ""
+    where it sets nothing: a value as typed, a list of mappings or a mapping of free names
+    (type "object") by its size (the items of a list have the list's own row)."""
+    node = study
+    for part in path.split("."):
+        if part == "<name>":
+            return f"{len(node)} set" if isinstance(node, dict) and node else ""
+        if not isinstance(node, dict) or part not in node:
+            return ""
+        node = node[part]
+    if isinstance(node, list) and node and isinstance(node[0], dict):
+        return f"{len(node)} items"
+    if isinstance(node, dict) and kind == "object":
+        return f"{len(node)} keys"
+    if isinstance(node, dict):
+        return "`{" + ", ".join(f"{key}: {_shown(value)}" for key, value in node.items()) + "}`"
+    return f"`{_shown(node)}`"
 
 
 def key_units(schema, dotted: str) -> str:
@@ -86,13 +107,17 @@ def key_units(schema, dotted: str) -> str:
     return _resolved(node, schema.get("$defs", {})).get("units", "1")
 
 
-def config_reference(schema) -> str:
-    """Markdown table of every config key of `schema` (a path or the loaded schema)."""
+def config_reference(schema, study: dict) -> str:
+    """Markdown table of every config key of `schema` (a path or the loaded schema): its type,
+    unit, schema default, the value the config `study` sets (e.g. config/config.yaml as read,
+    which every study merges over: the value a study gets unless it sets the key) and meaning."""
     schema = load_schema(schema)
-    lines = ["| key | type | unit | default | meaning |", "| --- | --- | --- | --- | --- |"]
-    for row in _rows(schema, schema.get("$defs", {}), ""):
+    lines = ["| key | type | unit | schema default | config/config.yaml | meaning |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for path, kind, unit, default, meaning in _rows(schema, schema.get("$defs", {}), ""):
+        cells = (f"`{path}`", kind, unit, default, _set_by(study, path, kind), meaning)
         lines.append("| " + " | ".join(cell.replace("|", "\\|") if i != 1 else cell
-                                       for i, cell in enumerate(row)) + " |")
+                                       for i, cell in enumerate(cells)) + " |")
     return "\n".join(lines) + "\n"
 
 

@@ -53,7 +53,7 @@ from sealio.hdf5 import (
     write_declared,
     write_scale,
 )
-from sealio.speeds import speed_label, speed_rad_s
+from sealio.speeds import speed_label, speed_rad_s, to_rpm
 
 #: Dimensions, besides speed, that a tabulated dataset may have.
 _TABLE_DIMS = ("coordinate", "mode")
@@ -95,7 +95,7 @@ def _tabulated(h5file: h5py.File) -> list[str]:
 def _check_speed(path: Path, h5file: h5py.File, rpm) -> None:
     stored = float(h5file["speed"][()])
     if not math.isclose(stored, speed_rad_s(rpm), rel_tol=1e-9):
-        raise ValueError(f"{path} holds speed {stored * 30.0 / math.pi:.6g} rpm, "
+        raise ValueError(f"{path} holds speed {to_rpm(stored):.6g} rpm, "
                          f"but its entry in speeds_rpm is {rpm!r}")
 
 

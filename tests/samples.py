@@ -1,4 +1,5 @@
-"""What the tests share: the repository's paths and small real results of the default study.
+"""What the tests share: the repository's paths, small real results of the default study, the
+paper's face and the closed form of the coned face.
 
 `conftest.py` builds the written sample study from these once per test run (fixture `study`).
 """
@@ -14,9 +15,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from scipy.integrate import quad
 from skfem import Functional
 
 from dynamics import shaft_stiffness
+from fem import BoundaryPressures, FaceGeometry
 from sealio import stages
 from sealio.config import load_config
 from sealio.inputs import shaft_inputs
@@ -149,3 +152,42 @@ def load_history(loads, speed, dof):
         return f
 
     return force
+
+
+# -- the paper's face (Table 1 overlap), its fluid and pressures, SI -----------------------------
+
+R_I, R_O = 0.0315, 0.0375  # m
+H0 = 3.43e-6  # m, the nominal gap
+MU = 0.03  # Pa s
+P_I, P_O = 1.0e5, 5.0e5  # Pa, absolute
+CONING = 1.5e-4  # rad
+AMPLITUDE, WAVES = 0.5e-6, 3  # m, waves per revolution: the default study's waviness
+PRESSURES = BoundaryPressures(inner=P_I, outer=P_O)
+PARALLEL = FaceGeometry(R_I, R_O, H0)
+CONED = FaceGeometry(R_I, R_O, H0, coning=CONING)
+WAVY = FaceGeometry(R_I, R_O, H0, coning=CONING, waviness_amplitude=AMPLITUDE,
+                    waviness_count=WAVES)
+
+
+def coned_integral(r, h0=H0, coning=CONING):
+    """I(r) = ∫_{r_i}^{r} ds / (s h(s)³), h = a + b s, by partial fractions (vectorised): the
+    coned face's Reynolds film without cavitation has r h³ dp/dr constant, p = p_i + (p_o − p_i)
+    I(r) / I(r_o)."""
+    a, b = h0 - coning * R_I, coning
+
+    def antiderivative(s):
+        h = a + b * s
+        return np.log(s / h) / a ** 3 + 1.0 / (a ** 2 * h) + 1.0 / (2.0 * a * h ** 2)
+
+    return antiderivative(r) - antiderivative(R_I)
+
+
+def coned_pressure(r, h0=H0):
+    """The coned face's pressure without cavitation (Pa) at radius r (m), gap h0 (m)."""
+    return P_I + (P_O - P_I) * coned_integral(r, h0) / coned_integral(R_O, h0)
+
+
+def coned_load(h0=H0):
+    """Its load ∫ p dA (N), by quadrature."""
+    return quad(lambda r: 2.0 * math.pi * r * coned_pressure(r, h0), R_I, R_O,
+                epsabs=0.0, epsrel=1e-13)[0]

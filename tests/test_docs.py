@@ -2,7 +2,9 @@
 
 import importlib.util
 
-from samples import REPOSITORY, STUDY
+import yaml
+
+from samples import DEFAULT_CONFIG, REPOSITORY, STUDY
 
 spec = importlib.util.spec_from_file_location("render", REPOSITORY / "docs" / "render.py")
 render = importlib.util.module_from_spec(spec)
@@ -20,6 +22,25 @@ def block(name: str) -> str:
 
 def test_the_config_reference_is_the_schema(tmp_path):
     assert block("config-reference") == render.blocks(tmp_path)["config-reference"]
+
+
+def test_the_config_reference_shows_the_default_study_beside_the_schema():
+    rows = {line.split(" | ")[0].strip("| `"): [cell.strip() for cell in line.split(" | ")]
+            for line in block("config-reference").splitlines() if line.startswith("| `")}
+    study = yaml.safe_load(DEFAULT_CONFIG.read_text())
+    # the schema's face is flat; the default study, which every study merges over, is coned
+    assert rows["face.coning"][3] == "`0`"
+    assert float(rows["face.coning"][4].strip("`")) == study["face"]["coning"] == 1.5e-4
+    assert rows["map.batch"][4] == ""  # not set by the study: the schema default applies
+    assert rows["dynamics.loads"][4] == f"{len(study['dynamics']['loads'])} items"
+
+
+def test_the_table_4_of_the_docs_is_its_data():
+    table = block("table-4")
+    assert table == render.table_4()
+    # the ambiguous k_nx4 as the parameters hold it, bold, with the other reading
+    assert "| `k_nx4` | **6.63e7** | N/m |" in table and "2.663e7" in table
+    assert "| k_nx3 | 6.6e5 | N/m |" in table
 
 
 def test_the_result_file_tables_are_the_files_of_a_run(finished):

@@ -6,14 +6,13 @@ The Reynolds (Swift-Stieber) condition creates liquid where the gap diverges: it
 leakages disagree. The mass-conserving (JFO) film balances them and carries less load.
 """
 
-import math
-
 from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
+from sealio.speeds import speed_rad_s
 
 face = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6,
                     coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)
 pressures = BoundaryPressures(inner=1.0e5, outer=5.0e5)  # Pa, absolute
-speed = 2 * math.pi * 1200 / 60  # rad/s
+speed = speed_rad_s(1200)  # rad/s
 
 print(f"{'model':>9} {'W [N]':>8} {'k_e [N/m]':>10} {'Q_in [m3/s]':>12} {'Q_out [m3/s]':>12}")
 for model in ("reynolds", "jfo"):

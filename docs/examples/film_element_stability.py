@@ -8,12 +8,11 @@ ring-to-ring axial mode is held by k_c and lightly damped. A film of negative st
 diverging towards the sealed side) is statically unstable.
 """
 
-import math
-
 from dynamics import (FilmElement, build_model, default_loads, harmonic_response, natural_modes,
                       paper_parameters, paper_shaft, shaft_stiffness)
+from sealio.speeds import speed_rad_s
 
-speed = 2 * math.pi * 1200 / 60
+speed = speed_rad_s(1200)  # rad/s
 shaft = shaft_stiffness(paper_shaft())
 for k_e in (2.5e8, -5.0e8):
     film = FilmElement("series", film_stiffness=k_e, film_damping=2.0e7, contact_stiffness=4.32e8,

@@ -6,10 +6,9 @@ Balance ratio 0.75 and 1.5 bar of spring pressure on the default face; each spee
 the film of the one before.
 """
 
-import math
-
 from fem import (AsperityContact, BoundaryPressures, ClosingForce, FaceGeometry, FilmModel,
                  Fluid, MeshOptions, closing_force)
+from sealio.speeds import speed_rad_s
 
 face = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6,
                     coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)
@@ -23,6 +22,6 @@ print(f"F_close = {force:.1f} N")
 print(f"{'rpm':>6} {'h0 [um]':>8} {'h_min/sigma':>11} {'contact':>8} {'leakage [m3/s]':>15}")
 film = None
 for rpm in (0, 200, 800, 1600, 3000):
-    film = model.balance(2 * math.pi * rpm / 60, force, warm=film)
+    film = model.balance(speed_rad_s(rpm), force, warm=film)
     print(f"{rpm:6d} {film.gap * 1e6:8.3f} {film.gap_to_roughness:11.2f} "
           f"{film.contact_share:8.1%} {film.leakage_inner:15.3g}")

@@ -2,7 +2,6 @@
 cavitating face solved with ``cavitation_model="reynolds"`` on curved P2 triangles."""
 
 import itertools
-import math
 from dataclasses import replace
 
 import numpy as np
@@ -11,19 +10,17 @@ from scipy.sparse import csr_matrix
 from skfem import Basis, BilinearForm, ElementTriP2, LinearForm
 from skfem.helpers import dot, grad
 
-from samples import mirror_permutation
+from samples import PRESSURES, WAVY, mirror_permutation
 
-from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
+from fem import Fluid, MeshOptions, solve_film
 from fem.assembly import assemble_reynolds, film_basis
 from fem.cavitation import solve_bounded
 from fem.mesh import annulus_mesh
 from fem.pressure import solve_pressure
+from sealio.speeds import speed_rad_s
 
-WAVY = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6,
-                    coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0, cavitation_model="reynolds")
-PRESSURES = BoundaryPressures(inner=1.0e5, outer=5.0e5)
-SPEED = 2.0 * math.pi * 1600 / 60
+SPEED = speed_rad_s(1600)
 MESH = MeshOptions(radial=8, circumferential=96, order=2)
 
 

@@ -10,50 +10,26 @@ import pytest
 from scipy.integrate import quad
 from skfem import Basis, ElementTriP1, ElementTriP2
 
-from samples import relative_l2_error
+from samples import (CONED, CONING, H0, MU, P_I, P_O, PARALLEL, PRESSURES, R_I, R_O,
+                     coned_integral, coned_load, coned_pressure, relative_l2_error)
 
-from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
+from fem import BoundaryPressures, Fluid, MeshOptions, solve_film
 from fem.mesh import annulus_mesh
 
-R_I, R_O = 0.0315, 0.0375
-H0 = 3.43e-6
-MU = 0.03
-P_I, P_O = 1.0e5, 5.0e5
-CONING = 1.5e-4
 NO_CAVITATION = Fluid(viscosity=MU, cavitation_pressure=None)
-PRESSURES = BoundaryPressures(inner=P_I, outer=P_O)
 
 
 def parallel_pressure(r):
     return P_I + (P_O - P_I) * np.log(r / R_I) / math.log(R_O / R_I)
 
 
-def coned_integral(r, h0=H0, coning=CONING):
-    """I(r) = ∫_{r_i}^{r} ds / (s h(s)³), h = a + b s, by partial fractions."""
-    a, b = h0 - coning * R_I, coning
-
-    def antiderivative(s):
-        h = a + b * s
-        return np.log(s / h) / a ** 3 + 1.0 / (a ** 2 * h) + 1.0 / (2.0 * a * h ** 2)
-
-    return antiderivative(r) - antiderivative(R_I)
-
-
-def coned_pressure(r, h0=H0):
-    return P_I + (P_O - P_I) * coned_integral(r, h0) / coned_integral(R_O, h0)
-
-
-def coned_load(h0):
-    return quad(lambda r: 2.0 * math.pi * r * coned_pressure(r, h0), R_I, R_O,
-                epsabs=0.0, epsrel=1e-13)[0]
-
-
-def test_coned_antiderivative_matches_quadrature():
+@pytest.mark.parametrize("h0", [H0, 1.0e-6])
+def test_coned_antiderivative_matches_quadrature(h0):
     def h(s):
-        return H0 + CONING * (s - R_I)
+        return h0 + CONING * (s - R_I)
     for r in (R_I + 1e-3, 0.5 * (R_I + R_O), R_O):
         by_quad = quad(lambda s: 1.0 / (s * h(s) ** 3), R_I, r, epsabs=0.0, epsrel=1e-13)[0]
-        assert coned_integral(r) == pytest.approx(by_quad, rel=1e-9)
+        assert coned_integral(r, h0) == pytest.approx(by_quad, abs=0.0, rel=1e-10)
 
 
 def _solve(face, order, radial, circumferential, speed=0.0, fluid=NO_CAVITATION,
@@ -71,9 +47,6 @@ def _l2_error(mesh, order, pressure, exact):
 
 def _slope(sizes, errors):
     return np.polyfit(np.log(sizes), np.log(errors), 1)[0]
-
-
-PARALLEL = FaceGeometry(R_I, R_O, H0)
 
 
 # meshes and relative tolerances, about 3x the errors measured on them (the orders are asserted
@@ -149,7 +122,6 @@ def test_squeeze_film_damping(order, radial, circumferential, tolerance):
     assert result.damping == pytest.approx(squeeze_damping_closed_form(), rel=tolerance)
 
 
-CONED = FaceGeometry(R_I, R_O, H0, coning=CONING)
 
 
 @pytest.mark.parametrize("order, radial, circumferential, tolerance", [

@@ -1,21 +1,23 @@
 """Coefficients of a cavitating film against independent integrals of its pressure field."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 from skfem import Basis, ElementTriP2, Functional
 
+from samples import PRESSURES, WAVY
+
 from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
 from fem.coefficients import combined_stiffness
 from fem.mesh import annulus_mesh
+from sealio.speeds import speed_rad_s
 
 # one wave: the pressure field has no rotational symmetry, so its centre is off the axis
-FACE = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6,
-                    coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=1)
+FACE = replace(WAVY, waviness_count=1)
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0, cavitation_model="reynolds")
-PRESSURES = BoundaryPressures(inner=1.0e5, outer=5.0e5)
-SPEED = 2.0 * math.pi * 1600 / 60
+SPEED = speed_rad_s(1600)
 
 
 def _film(radial):

@@ -11,6 +11,8 @@ import numpy as np
 import pytest
 from scipy.integrate import dblquad, quad
 
+from samples import CONED, CONING, R_I, R_O, WAVY
+
 from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
 from fem.assembly import film_basis
 from fem import ParameterError
@@ -19,7 +21,6 @@ from fem.contact import (PAPER_HERTZ_CONTACT, AsperityContact,
                          contact_pressure, contact_pressure_slope)
 from fem.mesh import annulus_mesh, polar_grid
 
-R_I, R_O = 0.0315, 0.0375
 AREA = math.pi * (R_O ** 2 - R_I ** 2)
 # the values interface.md gives for the project's checks
 CONTACT = AsperityContact(roughness=0.4e-6, asperity_density=1e10, asperity_radius=2e-5,
@@ -177,18 +178,13 @@ def test_parallel_face_carries_area_times_local_pressure():
                                           rel=2e-6)
 
 
-CONING = 1.5e-4
-WAVY = FaceGeometry(R_I, R_O, 3.43e-6, coning=CONING, waviness_amplitude=0.5e-6,
-                    waviness_count=3)
-
-
 def coned_contact_by_quad(gap, coning=CONING):
     return quad(lambda r: 2.0 * math.pi * r * contact_pressure(CONTACT, gap + coning * (r - R_I)),
                 R_I, R_O, epsabs=0.0, epsrel=1e-12)[0]
 
 
 def test_coned_face_contact_converges_to_radial_quadrature():
-    face = FaceGeometry(R_I, R_O, 3.43e-6, coning=CONING)
+    face = CONED
     gap = 0.8e-6
     exact = coned_contact_by_quad(gap)
     errors = []

@@ -9,16 +9,16 @@ import numpy as np
 import pytest
 from scipy.spatial import Delaunay
 
-from fem import AsperityContact, BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
+from samples import PRESSURES, WAVY as FACE
+
+from fem import AsperityContact, Fluid, MeshOptions, solve_film
 from fem.export import mesh_to_meshio, to_meshio, write_fields, write_mesh
 from fem.mesh import annulus_mesh, polar_grid, read_mesh
+from sealio.speeds import speed_rad_s
 
-FACE = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6,
-                    coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0, cavitation_model="reynolds")
 JFO = Fluid(viscosity=0.03, cavitation_pressure=0.0, cavitation_model="jfo")
-PRESSURES = BoundaryPressures(inner=1.0e5, outer=5.0e5)
-SPEED = 2.0 * math.pi * 1600 / 60
+SPEED = speed_rad_s(1600)
 SCALARS = ("load", "stiffness", "damping", "leakage_inner", "leakage_outer", "friction_torque",
            "cavitation_fraction", "contact_stiffness_combined")
 

@@ -6,19 +6,19 @@ import math
 import numpy as np
 import pytest
 
-from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
-from fem.figures import linear_triangles, pressure_map
+from samples import PRESSURES, WAVY
 
-WAVY = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6,
-                    coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)
+from fem import Fluid, MeshOptions, solve_film
+from fem.figures import linear_triangles, pressure_map
+from sealio.speeds import speed_rad_s
 
 
 @pytest.mark.parametrize("model, cell_type, triangles_per_cell", [
     ("reynolds", "triangle6", 4), ("jfo", "quad", 2)])
 def test_the_pressure_map_shows_the_film_and_its_cavitated_zone(model, cell_type,
                                                                 triangles_per_cell):
-    film = solve_film(WAVY, Fluid(0.03, 0.0, model), BoundaryPressures(1.0e5, 5.0e5),
-                      2 * math.pi * 1200 / 60, mesh_options=MeshOptions(4, 48, order=2))
+    film = solve_film(WAVY, Fluid(0.03, 0.0, model), PRESSURES, speed_rad_s(1200),
+                      mesh_options=MeshOptions(4, 48, order=2))
     assert film.cell_type == cell_type
     assert film.cavitation_fraction > 0.05
     figure = pressure_map(film)

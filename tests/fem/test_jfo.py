@@ -14,12 +14,12 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from scipy.integrate import quad
 from skfem import Basis, ElementQuad1, Functional
 
-from samples import mirror_permutation, relative_l2_error
+from samples import (CONED, H0, MU, P_I, P_O, PRESSURES, R_I, R_O, WAVY, coned_integral,
+                     coned_load, coned_pressure, mirror_permutation, relative_l2_error)
 
-from fem import BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions, solve_film
+from fem import FilmModel, Fluid, MeshOptions, solve_film
 from fem import coefficients
 from fem.assembly import assemble_reynolds, film_basis
 from fem.cavitation import solve_bounded
@@ -28,43 +28,12 @@ from fem.mesh import annulus_mesh, polar_grid
 from fem.nested import coarse_levels
 from fem.pressure import solve_pressure
 from fem.transport import film_content_transport
+from sealio.speeds import speed_rad_s
 
-R_I, R_O, H0, MU = 0.0315, 0.0375, 3.43e-6, 0.03
-P_I, P_O = 1.0e5, 5.0e5
-PRESSURES = BoundaryPressures(inner=P_I, outer=P_O)
 FLUID = Fluid(viscosity=MU, cavitation_pressure=0.0, cavitation_model="jfo")
 NO_CAVITATION = Fluid(viscosity=MU, cavitation_pressure=None)
-CONED = FaceGeometry(R_I, R_O, H0, coning=1.5e-4)
-WAVY = FaceGeometry(R_I, R_O, H0, coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)
-SPEED = 2.0 * math.pi * 1200 / 60
+SPEED = speed_rad_s(1200)
 SMALL = MeshOptions(8, 96)
-
-
-def _coned_integral(r, h0=H0):
-    """I(r) = ∫_{r_i}^{r} ds / (s h(s)³), h = a + b s, by partial fractions (vectorised)."""
-    a, b = h0 - CONED.coning * R_I, CONED.coning
-
-    def antiderivative(s):
-        h = a + b * s
-        return np.log(s / h) / a ** 3 + 1.0 / (a ** 2 * h) + 1.0 / (2.0 * a * h ** 2)
-
-    return antiderivative(r) - antiderivative(R_I)
-
-
-def test_coned_antiderivative_matches_quadrature():
-    for r in (R_I + 1e-3, 0.5 * (R_I + R_O), R_O):
-        by_quad = quad(lambda s: 1.0 / (s * (H0 + CONED.coning * (s - R_I)) ** 3), R_I, r,
-                       epsabs=0.0, epsrel=1e-13)[0]
-        assert _coned_integral(r) == pytest.approx(by_quad, rel=1e-10)
-
-
-def _coned_pressure(r, h0=H0):
-    return P_I + (P_O - P_I) * _coned_integral(r, h0) / _coned_integral(R_O, h0)
-
-
-def _coned_load(h0):
-    return quad(lambda r: 2.0 * math.pi * r * _coned_pressure(r, h0), R_I, R_O,
-                epsabs=0.0, epsrel=1e-12)[0]
 
 
 def _mesh(kind, options):
@@ -141,16 +110,16 @@ def test_coned_face_without_cavitation_is_the_reynolds_film(kind):
 def _l2_error(options, pressure):
     """Relative L2 error of the bilinear interpolant of the nodal pressure on the polar grid."""
     basis = Basis(polar_grid(R_I, R_O, options), ElementQuad1(), intorder=6)
-    return relative_l2_error(basis, pressure, _coned_pressure)
+    return relative_l2_error(basis, pressure, coned_pressure)
 
 
 def _coned_errors(options):
     jfo = solve_film(CONED, FLUID, PRESSURES, 150.0, mesh_options=options)
     assert jfo.cell_type == "quad" and jfo.cavitation_fraction == 0.0
-    leakage = 2.0 * math.pi * (P_O - P_I) / (12.0 * MU * _coned_integral(R_O))
+    leakage = 2.0 * math.pi * (P_O - P_I) / (12.0 * MU * coned_integral(R_O))
     step = 1e-3 * H0
-    stiffness = -(_coned_load(H0 + step) - _coned_load(H0 - step)) / (2.0 * step)
-    return np.array([_l2_error(options, jfo.pressure), abs(jfo.load / _coned_load(H0) - 1.0),
+    stiffness = -(coned_load(H0 + step) - coned_load(H0 - step)) / (2.0 * step)
+    return np.array([_l2_error(options, jfo.pressure), abs(jfo.load / coned_load(H0) - 1.0),
                      abs(jfo.leakage_inner / leakage - 1.0),
                      abs(jfo.stiffness / stiffness - 1.0)])
 
@@ -294,7 +263,7 @@ def test_warm_start_gives_the_cold_start_solution_in_fewer_iterations():
     np.testing.assert_allclose(nested.pressure, cold.pressure, rtol=0, atol=1e-9 * P_O)
     np.testing.assert_allclose(nested.film_fraction, cold.film_fraction, rtol=0, atol=1e-12)
     assert nested.active_set_iterations < cold.iterations
-    warm = model.solve(SPEED, warm=model.solve(2.0 * math.pi * 1150 / 60))
+    warm = model.solve(SPEED, warm=model.solve(speed_rad_s(1150)))
     np.testing.assert_allclose(warm.pressure, cold.pressure, rtol=0, atol=1e-9 * P_O)
     np.testing.assert_allclose(warm.film_fraction, cold.film_fraction, rtol=0, atol=1e-12)
     assert warm.active_set_iterations < nested.active_set_iterations

@@ -19,21 +19,19 @@ No value here comes from the code under test: the references are the finer grids
 (successive differences, Richardson extrapolation) and the other discretisation.
 """
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 import pytest
 
-from fem import BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions
-from fem.mesh import annulus_mesh
+from samples import PRESSURES, R_I, R_O, WAVY as FACE
 
-R_I, R_O = 0.0315, 0.0375
-FACE = FaceGeometry(R_I, R_O, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
-                    waviness_count=3)
+from fem import FilmModel, Fluid, MeshOptions
+from fem.mesh import annulus_mesh
+from sealio.speeds import speed_rad_s
+
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0, cavitation_model="jfo")
-PRESSURES = BoundaryPressures(inner=1.0e5, outer=5.0e5)
-SPEED = 2.0 * math.pi * 1200 / 60
+SPEED = speed_rad_s(1200)
 
 RADIAL = (4, 8, 16, 32, 64)  # polar grids radial × 12 radial: 16 cells per wave and more
 

@@ -8,19 +8,15 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
-from fem.mesh import annulus_mesh
+from samples import H0, MU, PRESSURES, R_I, R_O, WAVY
 
-R_I, R_O, H0, MU = 0.0315, 0.0375, 3.43e-6, 0.03
+from fem import FaceGeometry, Fluid, MeshOptions, solve_film
+from fem.mesh import annulus_mesh
+from sealio.speeds import speed_rad_s
+
 FLUID = Fluid(viscosity=MU, cavitation_pressure=0.0, cavitation_model="jfo")
 REYNOLDS = replace(FLUID, cavitation_model="reynolds")
-PRESSURES = BoundaryPressures(inner=1.0e5, outer=5.0e5)
-DEFAULT = FaceGeometry(R_I, R_O, H0, coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)
 WAVY_ONLY = FaceGeometry(R_I, R_O, H0, waviness_amplitude=1.0e-6, waviness_count=3)
-
-
-def rpm(value):
-    return 2.0 * math.pi * value / 60.0
 
 
 def _triangles(options):
@@ -29,9 +25,9 @@ def _triangles(options):
 
 @pytest.mark.parametrize("kind", ["polar", "triangles"])
 @pytest.mark.parametrize("face, speed", [
-    (DEFAULT, rpm(1200)), (DEFAULT, rpm(3000)), (WAVY_ONLY, rpm(1200)),
+    (WAVY, speed_rad_s(1200)), (WAVY, speed_rad_s(3000)), (WAVY_ONLY, speed_rad_s(1200)),
     (FaceGeometry(R_I, R_O, H0, coning=-5e-5, waviness_amplitude=1.0e-6, waviness_count=5),
-     rpm(-800)),
+     speed_rad_s(-800)),
 ])
 def test_inner_and_outer_leakage_balance_in_a_cavitating_film(face, speed, kind):
     options = MeshOptions(8, 120, order=1)
@@ -63,7 +59,7 @@ def test_without_coning_the_leakage_integrates_the_pressure_difference_only():
     leakage = _closed_form()
     sizes, errors = [], []
     for radial in (4, 8, 16, 32):
-        film = solve_film(WAVY_ONLY, FLUID, PRESSURES, rpm(1200),
+        film = solve_film(WAVY_ONLY, FLUID, PRESSURES, speed_rad_s(1200),
                           mesh_options=MeshOptions(radial, 12 * radial))
         assert film.cell_type == "quad"
         assert film.cavitation_fraction > 0.4
@@ -73,7 +69,7 @@ def test_without_coning_the_leakage_integrates_the_pressure_difference_only():
     assert errors[-1] < 1.5e-4
     assert np.polyfit(np.log(sizes), np.log(errors), 1)[0] == pytest.approx(2.0, abs=0.1)
     # the Reynolds condition destroys and creates liquid: its flows are off by more than 10x
-    reynolds = solve_film(WAVY_ONLY, REYNOLDS, PRESSURES, rpm(1200),
+    reynolds = solve_film(WAVY_ONLY, REYNOLDS, PRESSURES, speed_rad_s(1200),
                           mesh_options=MeshOptions(16, 192, order=1))
     assert abs(reynolds.leakage_inner / leakage - 1.0) > 10.0
     assert abs(reynolds.leakage_outer / leakage - 1.0) > 10.0
@@ -86,7 +82,7 @@ def test_without_coning_the_p1_leakage_converges_to_the_closed_form():
     sizes, errors = [], []
     for radial in (4, 8, 16):
         options = MeshOptions(radial, 12 * radial, order=1)
-        film = solve_film(WAVY_ONLY, FLUID, PRESSURES, rpm(1200), mesh_options=options,
+        film = solve_film(WAVY_ONLY, FLUID, PRESSURES, speed_rad_s(1200), mesh_options=options,
                           annulus=_triangles(options))
         assert film.cell_type == "triangle"
         assert film.cavitation_fraction > 0.4

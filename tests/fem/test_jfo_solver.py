@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 from scipy.sparse import csr_matrix
 
-from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions
+from samples import PARALLEL, R_I, R_O, WAVY
+
+from fem import BoundaryPressures, Fluid, MeshOptions
 from fem.assembly import assemble_reynolds, film_basis
 from fem.jfo import solve_complementarity, solve_mass_conserving
 from fem.mesh import annulus_mesh, polar_grid
@@ -151,8 +153,7 @@ def test_linearisations_hold_the_cavitated_set():
 
 @pytest.mark.parametrize("grid", [annulus_mesh, polar_grid])
 def test_non_convergence_raises_with_the_residual(grid):
-    face = FaceGeometry(0.0315, 0.0375, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
-                        waviness_count=3)
+    face = WAVY
     fluid = Fluid(viscosity=0.03, cavitation_pressure=0.0)
     mesh = grid(face.inner_radius, face.outer_radius, MeshOptions(8, 96, order=1))
     system = assemble_reynolds(face, fluid, 2 * math.pi * 20, film_basis(mesh, 1))
@@ -162,7 +163,7 @@ def test_non_convergence_raises_with_the_residual(grid):
 
 
 def test_upwinding_needs_p1():
-    face = FaceGeometry(0.0315, 0.0375, 3.43e-6)
+    face = PARALLEL
     mesh = annulus_mesh(face.inner_radius, face.outer_radius, MeshOptions(2, 24, order=2))
     with pytest.raises(ValueError, match="P1"):
         cell_edges(film_basis(mesh, 2))
@@ -170,9 +171,6 @@ def test_upwinding_needs_p1():
 
 # -- the polar grid: finite volumes ------------------------------------------------------------
 
-R_I, R_O = 0.0315, 0.0375
-WAVY = FaceGeometry(R_I, R_O, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
-                    waviness_count=3)
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0)
 GRID = MeshOptions(4, 24, order=1)
 
@@ -218,8 +216,7 @@ def test_polar_grid_operator_is_the_five_point_stencil_for_a_uniform_conductance
     and symmetrically; rows sum to zero (a constant carries no flux). With h varying over a
     cell the corner rule leaves diagonal couplings of about tan(Δθ/2) Δh³/(48 μ): measured
     below 1e-3 of the largest entry on the wavy face at 24 cells around."""
-    parallel = FaceGeometry(R_I, R_O, 3.43e-6)
-    for face, bound in ((parallel, 1e-13), (WAVY, 1e-3)):
+    for face, bound in ((PARALLEL, 1e-13), (WAVY, 1e-3)):
         system = assemble_reynolds(face, FLUID, 125.0, film_basis(polar_grid(R_I, R_O, GRID)))
         operator, across, step = _split(system.operator)
         largest = np.abs(operator.data).max()

@@ -7,11 +7,12 @@ import numpy as np
 import pytest
 from skfem import Basis, ElementQuad1, ElementTriP1, ElementTriP2, Functional, MeshQuad1, MeshTri1, MeshTri2
 
-from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError, solve_film
+from samples import CONED as FACE, PRESSURES, R_I, R_O, WAVY
+
+from fem import Fluid, MeshOptions, ParameterError, solve_film
 from fem.assembly import film_basis
 from fem.mesh import annulus_mesh, boundary_circles, interpolate_on_grid, polar_grid
 
-R_I, R_O = 0.0315, 0.0375
 
 
 @Functional
@@ -91,9 +92,7 @@ def test_grid_interpolation_reproduces_vertices_and_wraps_around():
     assert between[0] == pytest.approx(expected, rel=1e-13)
 
 
-FACE = FaceGeometry(R_I, R_O, 3.43e-6, coning=1.5e-4)
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=None)
-PRESSURES = BoundaryPressures(1e5, 5e5)
 
 
 @pytest.mark.parametrize("mesh_order, options, cell_type", [
@@ -167,12 +166,10 @@ def test_film_basis_of_the_polar_grid_is_q1_with_the_vertex_rule():
 def test_each_model_solves_on_its_mesh(model, annulus_order, cell_type):
     """The mass-conserving film: the polar grid, or an external triangle annulus on its vertices
     (P2 reduced to P1); the Reynolds film: curved P2 triangles by default."""
-    face = FaceGeometry(R_I, R_O, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
-                        waviness_count=3)
     options = MeshOptions(2, 24)
     annulus = (None if annulus_order is None else
                annulus_mesh(R_I, R_O, MeshOptions(2, 24, order=annulus_order)))
-    result = solve_film(face, Fluid(0.03, 0.0, model), PRESSURES, 100.0, mesh_options=options,
+    result = solve_film(WAVY, Fluid(0.03, 0.0, model), PRESSURES, 100.0, mesh_options=options,
                         annulus=annulus)
     assert result.cell_type == cell_type and result.cavitation_model == model
     vertices = annulus_mesh(R_I, R_O, MeshOptions(2, 24, order=1)).p.T

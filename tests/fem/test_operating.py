@@ -14,24 +14,19 @@ import pytest
 from scipy.integrate import quad
 from scipy.optimize import brentq
 
-from fem import (BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions, ParameterError,
+from samples import CONED, CONING, MU, P_I, P_O, PARALLEL, PRESSURES, R_I, R_O, WAVY, coned_load
+
+from fem import (BoundaryPressures, FilmModel, Fluid, MeshOptions, ParameterError,
                  solve_operating_point)
 from fem.contact import AsperityContact, FaceContact, contact_pressure, contact_pressure_slope
 from fem.operating import (ClosingForce, NoEquilibrium, balance_gap, closing_force,
                            duty_parameter, face_friction_coefficient, gap_bounds)
 
-R_I, R_O = 0.0315, 0.0375
 AREA = math.pi * (R_O ** 2 - R_I ** 2)
-P_I, P_O = 1.0e5, 5.0e5
-MU = 0.03
-CONING = 1.5e-4
-PRESSURES = BoundaryPressures(inner=P_I, outer=P_O)
 CONTACT = AsperityContact(roughness=0.4e-6, asperity_density=1e10, asperity_radius=2e-5,
                           modulus=1e11, friction_coefficient=0.1)
 CLOSING = ClosingForce(balance_ratio=0.75, spring_pressure=1.5e5)
 F_CLOSE = AREA * (P_I + 0.75 * (P_O - P_I) + 1.5e5)
-PARALLEL = FaceGeometry(R_I, R_O, 3.43e-6)
-CONED = FaceGeometry(R_I, R_O, 3.43e-6, coning=CONING)
 LOWER, UPPER = 1e-8, 50e-6
 
 
@@ -68,10 +63,8 @@ def test_closing_force_needs_absolute_pressures():
 
 
 def test_gap_bounds_put_the_smallest_gap_at_smallest_gap():
-    wavy = FaceGeometry(R_I, R_O, 3.43e-6, coning=CONING, waviness_amplitude=0.5e-6,
-                        waviness_count=3)
-    diverging = replace(wavy, coning=-CONING, film_thickness=2e-6)
-    for face in (PARALLEL, wavy, diverging):
+    diverging = replace(WAVY, coning=-CONING, film_thickness=2e-6)
+    for face in (PARALLEL, WAVY, diverging):
         lower, upper = gap_bounds(face, smallest_gap=2e-8, largest_gap=40e-6)
         assert upper == 40e-6
         smallest, _, _ = replace(face, film_thickness=lower).minimum_gap()
@@ -80,7 +73,7 @@ def test_gap_bounds_put_the_smallest_gap_at_smallest_gap():
     assert gap_bounds(diverging)[0] == pytest.approx(1e-8 + CONING * (R_O - R_I) + 0.5e-6,
                                                      abs=0.0, rel=1e-12)
     with pytest.raises(ValueError, match="largest_gap"):
-        gap_bounds(wavy, largest_gap=0.4e-6)
+        gap_bounds(WAVY, largest_gap=0.4e-6)
 
 
 # -- parallel faces: hydrostatic film, contact A p_c(h0) ----------------------------------------
@@ -196,24 +189,6 @@ def test_parallel_faces_balance_on_the_polar_grid_converges_at_second_order():
 
 # -- coned faces: r h³ dp/dr constant, GW over the coned gap ------------------------------------
 
-def coned_integral(r, h0):
-    """I(r) = ∫_{r_i}^{r} ds / (s h(s)³), h = a + b s, by partial fractions."""
-    a, b = h0 - CONING * R_I, CONING
-
-    def antiderivative(s):
-        h = a + b * s
-        return np.log(s / h) / a ** 3 + 1.0 / (a ** 2 * h) + 1.0 / (2.0 * a * h ** 2)
-
-    return antiderivative(r) - antiderivative(R_I)
-
-
-def coned_load(h0):
-    def pressure(r):
-        return P_I + (P_O - P_I) * coned_integral(r, h0) / coned_integral(R_O, h0)
-    return quad(lambda r: 2.0 * math.pi * r * pressure(r), R_I, R_O, epsabs=0.0,
-                epsrel=1e-13)[0]
-
-
 def coned_contact(h0):
     return quad(lambda r: 2.0 * math.pi * r * float(contact_pressure(CONTACT,
                                                                      h0 + CONING * (r - R_I))),
@@ -245,13 +220,6 @@ def _coned_balance(film_model, tolerance=1e-8, start=3.43e-6):
     lower, upper = gap_bounds(CONED)
     point = balance_gap(film, F_CLOSE, start, lower, upper, contact, tolerance=tolerance)
     return point, film, contact
-
-
-def test_coned_antiderivative_matches_quadrature():
-    h0 = 1.0e-6
-    by_quad = quad(lambda s: 1.0 / (s * (h0 + CONING * (s - R_I)) ** 3), R_I, R_O,
-                   epsabs=0.0, epsrel=1e-13)[0]
-    assert coned_integral(R_O, h0) == pytest.approx(by_quad, abs=0.0, rel=1e-10)
 
 
 def test_coned_faces_balance_converges_at_fourth_order():
@@ -524,19 +492,17 @@ def test_the_film_reports_the_asperity_friction_and_the_designers_numbers(model)
 
 # -- the default face: wavy, cavitating, mass-conserving ----------------------------------------
 
-DEFAULT = FaceGeometry(R_I, R_O, 3.43e-6, coning=CONING, waviness_amplitude=0.5e-6,
-                       waviness_count=3)
 SPEED = 2.0 * math.pi * 1200 / 60
 
 
 def _default_model(radial, model="jfo"):
-    return FilmModel(DEFAULT, FLUIDS[model], PRESSURES, MeshOptions(radial, 12 * radial),
+    return FilmModel(WAVY, FLUIDS[model], PRESSURES, MeshOptions(radial, 12 * radial),
                      contact=CONTACT)
 
 
 def test_closing_force_of_the_default_face_is_the_interface_value():
     # F_close = A [p_i + B (p_o − p_i) + p_sp] with B = 0.75, p_sp = 1.5e5 Pa: 715.34 N
-    assert closing_force(CLOSING, DEFAULT, PRESSURES) == pytest.approx(F_CLOSE, abs=0.0,
+    assert closing_force(CLOSING, WAVY, PRESSURES) == pytest.approx(F_CLOSE, abs=0.0,
                                                                        rel=1e-14)
     assert F_CLOSE == pytest.approx(715.34, abs=0.0, rel=1e-5)
 
@@ -566,7 +532,7 @@ def test_default_face_balances_near_2_1_um_and_its_gap_converges_at_second_order
     assert extrapolated == pytest.approx(2.1e-6, abs=0.0, rel=0.03)
     assert abs(gaps[-1] / extrapolated - 1.0) < 1e-3
     # what the designer reads at the finest of these
-    _check_balanced(film, "jfo", FaceContact.on_basis(CONTACT, DEFAULT, model.basis))
+    _check_balanced(film, "jfo", FaceContact.on_basis(CONTACT, WAVY, model.basis))
     assert film.gap_to_roughness == pytest.approx((film.gap - 0.5e-6) / CONTACT.roughness,
                                                   abs=0.0, rel=1e-12)
     assert 3.5 < film.gap_to_roughness < 4.5
@@ -615,10 +581,10 @@ def test_the_reynolds_condition_overstates_the_load_of_the_wavy_face():
     face; at the same closing force its faces balance at about twice the mass-conserving gap
     (measured 4.15 µm on P2 8×96 against 2.08 µm)."""
     jfo = _default_model(8).balance(SPEED, F_CLOSE)
-    reynolds = FilmModel(DEFAULT, FLUIDS["reynolds"], PRESSURES, MeshOptions(8, 96, order=2),
+    reynolds = FilmModel(WAVY, FLUIDS["reynolds"], PRESSURES, MeshOptions(8, 96, order=2),
                          contact=CONTACT).balance(SPEED, F_CLOSE)
     assert reynolds.cell_type == "triangle6"
     assert reynolds.gap > 1.5 * jfo.gap
     # at the mass-conserving gap, the Reynolds film carries more than F_close
-    assert FilmModel(DEFAULT, FLUIDS["reynolds"], PRESSURES, MeshOptions(8, 96, order=2),
+    assert FilmModel(WAVY, FLUIDS["reynolds"], PRESSURES, MeshOptions(8, 96, order=2),
                      contact=CONTACT).solve(SPEED, gap=jfo.gap).opening_force > 1.2 * F_CLOSE

@@ -6,11 +6,12 @@ import math
 
 import pytest
 
-from fem import BoundaryPressures, FaceGeometry, FilmModel, FilmResult, Fluid, MeshOptions, outputs
+from samples import PARALLEL, PRESSURES
 
-FACE = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6)
-MODEL = FilmModel(FACE, Fluid(viscosity=0.03), BoundaryPressures(inner=1.0e5, outer=5.0e5),
-                  MeshOptions(2, 24, order=1))
+from fem import FilmModel, FilmResult, Fluid, MeshOptions, outputs
+from sealio.speeds import speed_rad_s
+
+MODEL = FilmModel(PARALLEL, Fluid(viscosity=0.03), PRESSURES, MeshOptions(2, 24, order=1))
 
 
 def test_a_declared_field_no_family_returns_is_refused(monkeypatch):
@@ -35,7 +36,7 @@ def test_an_undeclared_output_is_refused(monkeypatch):
 
 
 def test_the_result_gives_its_units_a_table_of_its_nodes_and_its_figure():
-    film = MODEL.solve(2.0 * math.pi * 1200.0 / 60.0)
+    film = MODEL.solve(speed_rad_s(1200))
     assert film.speed_rpm == pytest.approx(1200.0, abs=0.0, rel=1e-15)
     assert film.units["load"] == "N" and film.units["pressure"] == "Pa"
     assert list(film.units) == [item.name for item in dataclasses.fields(FilmResult)]
@@ -45,9 +46,9 @@ def test_the_result_gives_its_units_a_table_of_its_nodes_and_its_figure():
                              "cavitated", "contact_pressure"]
     node = len(rows) // 2
     radius = math.hypot(rows[node]["x"], rows[node]["y"])
-    assert FACE.inner_radius - 1e-15 <= radius <= FACE.outer_radius + 1e-15
+    assert PARALLEL.inner_radius - 1e-15 <= radius <= PARALLEL.outer_radius + 1e-15
     # the parallel face: h = h0 at every node
-    assert {row["film_thickness"] for row in rows} == {FACE.film_thickness}
+    assert {row["film_thickness"] for row in rows} == {PARALLEL.film_thickness}
     assert [row["pressure"] for row in rows] == film.pressure.tolist()
     figure = film.plot()
     assert "1200 r/min" in figure.axes[0].get_title()

@@ -7,15 +7,14 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from samples import PARALLEL, PRESSURES, WAVY as FACE
+
 from fem import (AsperityContact, BoundaryPressures, ClosingForce, FaceGeometry, FilmModel,
                  Fluid, HertzContact, MeshOptions, ParameterError, solve_film,
                  solve_operating_point)
 from fem.mesh import annulus_mesh
 
-FACE = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6,
-                    coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0)
-PRESSURES = BoundaryPressures(inner=1.0e5, outer=5.0e5)
 SMALL = MeshOptions(radial=2, circumferential=24, order=1)
 
 
@@ -163,6 +162,12 @@ def test_solve_film_rejects_before_any_work(arguments, name, parameter):
 def test_the_reynolds_film_takes_a_squeeze_rate():
     film = solve_film(FACE, REYNOLDS, PRESSURES, 100.0, mesh_options=SMALL, squeeze_rate=1e-6)
     assert film.cavitation_model == "reynolds"
+    # faces separating at dh/dt > 0 draw liquid in: the load falls, by c_e dh/dt while the
+    # cavitated set stays (the film is then linear in dh/dt; c_e has its closed-form test)
+    still = solve_film(FACE, REYNOLDS, PRESSURES, 100.0, mesh_options=SMALL)
+    assert np.array_equal(film.cavitated, still.cavitated)
+    assert film.load < still.load
+    assert still.load - film.load == pytest.approx(still.damping * 1e-6, abs=0.0, rel=1e-9)
 
 
 @pytest.mark.parametrize("arguments, parameter", [
@@ -201,7 +206,7 @@ def test_annulus_mesh_rejects_radii(inner, outer):
 
 
 def test_an_unresolved_waviness_is_warned_about():
-    face = FaceGeometry(0.0315, 0.0375, 3.43e-6, waviness_amplitude=0.3e-6, waviness_count=12)
+    face = replace(PARALLEL, waviness_amplitude=0.3e-6, waviness_count=12)
     with pytest.warns(UserWarning, match="4 circumferential cells per wave"):
         solve_film(face, Fluid(0.03, None), BoundaryPressures(1e5, 5e5), 100.0,
                    MeshOptions(2, 48, 1))

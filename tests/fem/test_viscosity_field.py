@@ -8,13 +8,12 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError, FilmModel
+from samples import H0, MU, P_I, P_O, PARALLEL, PRESSURES, R_I, R_O, WAVY
 
-R_I, R_O, H0, MU = 0.0315, 0.0375, 3.43e-6, 0.03
-P_I, P_O = 1.0e5, 5.0e5
-SPEED = 2 * math.pi * 1200 / 60
-PARALLEL = FaceGeometry(inner_radius=R_I, outer_radius=R_O, film_thickness=H0)
-PRESSURES = BoundaryPressures(inner=P_I, outer=P_O)
+from fem import Fluid, MeshOptions, ParameterError, FilmModel
+from sealio.speeds import speed_rad_s
+
+SPEED = speed_rad_s(1200)
 FLUIDS = {"reynolds": Fluid(viscosity=MU, cavitation_pressure=None),
           "jfo": Fluid(viscosity=MU, cavitation_pressure=0.0, cavitation_model="jfo")}
 
@@ -37,8 +36,7 @@ def exact_couette_torque():
 
 @pytest.mark.parametrize("model", ["reynolds", "jfo"])
 def test_a_constant_field_is_the_constant_fluid(model):
-    face = FaceGeometry(R_I, R_O, H0, coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)
-    film = FilmModel(face, FLUIDS[model], PRESSURES, MeshOptions(8, 96, order=1))
+    film = FilmModel(WAVY, FLUIDS[model], PRESSURES, MeshOptions(8, 96, order=1))
     plain = film.solve(SPEED)
     field = film.solve(SPEED, viscosity=lambda x, y: np.full_like(x, MU))
     for name in ("load", "stiffness", "damping", "leakage_inner", "friction_torque"):

@@ -18,6 +18,7 @@ from sealio.inputs import film_inputs, shaft_inputs
 from sealio.params import film_params, study_params
 from sealio.sweep import map_speeds, study_variants, sweep_axes
 from sealio.reference import key_units
+from sealio.speeds import speed_rad_s
 from sealio.study_file import SweepAxis
 
 
@@ -205,7 +206,7 @@ def test_a_sweep_is_a_named_dimension_and_each_combination_is_its_own_balance(st
                                 + cfg["closing"]["spring_pressure"])
                 model = FilmModel(inputs.face, inputs.fluid, pressures, inputs.mesh,
                                   inputs.contact)
-                film = model.balance(2 * math.pi * 1200 / 60, force)
+                film = model.balance(speed_rad_s(1200), force)
                 assert float(gap.sel(balance_ratio=ratio, outer=outer)) == pytest.approx(
                     film.gap, rel=1e-4)
         # more closing force, a thinner film

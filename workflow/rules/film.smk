@@ -1,4 +1,5 @@
-# Stage 2: the Reynolds film at one speed, on the mesh of stage 1.
+# Stage 2: the film (mass-conserving by default, or the Reynolds condition) at one speed, on the
+# mesh of stage 1.
 
 
 rule film:

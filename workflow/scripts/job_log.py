@@ -56,13 +56,10 @@ def stop_without_equilibrium(logger: logging.Logger, params: dict):
         sys.exit(1)
 
 
-#: Below this h_min / σ_s the smooth-film Reynolds equation loses validity (flow factors,
-#: Patir & Cheng 1978, are not modelled).
-SMOOTH_FILM_LIMIT = 3.0
-
-
 def log_film(logger: logging.Logger, result) -> None:
     """The film's figures of merit, and warnings where the model is stretched."""
+    from fem.contact import SMOOTH_FILM_LIMIT
+
     logger.info("%d unknowns, %d solver iterations; %s gap h0 = %.6g m after %d balance "
                 "iterations, h_min / sigma = %.3g", result.unknowns, result.active_set_iterations,
                 result.operating_gap, result.gap, result.balance_iterations,
