@@ -9,7 +9,7 @@ from skfem import Basis, ElementTriP2, Functional
 
 from samples import PRESSURES, WAVY
 
-from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
+from fem import Fluid, MeshOptions, solve_film
 from fem.coefficients import combined_stiffness
 from fem.mesh import annulus_mesh
 from sealio.speeds import speed_rad_s
@@ -99,9 +99,8 @@ def test_friction_power_balances_dissipation_and_flow_work(speed):
     # Energy of the film: what the torque puts in, T |omega|, plus the flow work of the liquid
     # entering at p_o and leaving at p_i, is dissipated by shear, mu U^2 / h + h^3 |grad p|^2 / (12 mu).
     # A wrong sign or factor of either torque part, or of a leakage, breaks the balance.
-    face = FaceGeometry(0.0315, 0.0375, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.8e-6,
-                        waviness_count=3)
-    viscosity, pressures = 0.03, BoundaryPressures(1e5, 5e5)
+    face = replace(WAVY, waviness_amplitude=0.8e-6)
+    viscosity, pressures = 0.03, PRESSURES
     options = MeshOptions(8, 96, 2)
     mesh = annulus_mesh(face.inner_radius, face.outer_radius, options)
     result = solve_film(face, Fluid(viscosity, None), pressures, speed, options, annulus=mesh)
