@@ -23,15 +23,65 @@ def opening_force(system: ReynoldsSystem, pressure: np.ndarray) -> float:
     return float(system.area @ pressure)
 
 
+#: The film's generalised coordinates (physics.md section 6): the relative axial gap z (m) and
+#: the relative tilts γ_y, γ_z (rad) of the stationary face to the rotating one, in this order
+#: the rows (forces F, M_y, M_z) and columns of the film's stiffness and damping matrices.
+COORDINATES = ("z", "ay", "az")
+
+#: SI units of the generalised force of each coordinate and of the coordinate itself.
+FORCE_UNITS = {"z": "N", "ay": "N m", "az": "N m"}
+COORDINATE_UNITS = {"z": "m", "ay": "rad", "az": "rad"}
+
+
+def gap_shape(coordinate: str, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """∂h/∂q at the points (x, y) of the face (m), for q = ``coordinate`` of COORDINATES.
+
+    The gap of the tilted face is h = h0(r, θ) + z + r (γ_y sin θ − γ_z cos θ) with θ measured
+    from the face's x axis towards its y axis (the rotation's sense for a positive speed), so
+    that a positive γ_y opens the gap along +y: ∂h/∂z = 1, ∂h/∂γ_y = y, ∂h/∂γ_z = −x. The
+    generalised forces Q_j = ∫ p ∂h/∂q_j dA are the load F and the moments M_y, M_z.
+    """
+    if coordinate == "z":
+        return np.ones(np.shape(x))
+    if coordinate == "ay":
+        return np.array(y, dtype=float)
+    if coordinate == "az":
+        return -np.array(x, dtype=float)
+    raise ValueError(f"coordinate must be one of {COORDINATES}, got {coordinate!r}")
+
+
+def tilt_gap_change(z: float = 0.0, ay: float = 0.0, az: float = 0.0):
+    """The gap change δh(x, y) = z + γ_y y − γ_z x (m) of a relative axial displacement ``z``
+    (m) and tilts ``ay``, ``az`` (rad), for ``fem.assembly.assemble_reynolds(gap_change=)``."""
+    amounts = {"z": z, "ay": ay, "az": az}
+    return lambda x, y: sum(amount * gap_shape(name, x, y)
+                            for name, amount in amounts.items() if amount != 0.0)
+
+
+def _shapes(system: ReynoldsSystem, coordinates) -> list[np.ndarray]:
+    x, y = np.asarray(system.basis.global_coordinates())
+    return [gap_shape(name, x, y) for name in coordinates]
+
+
+def generalized_weights(system: ReynoldsSystem,
+                        coordinates: tuple[str, ...] = COORDINATES) -> np.ndarray:
+    """g_j,i = ∫ φ_i ∂h/∂q_j dA (rows: ``coordinates``), m² per unit of q_j's gap change (z:
+    ``system.area``): Q_j = g_j·p, and the squeeze source of a rate q̇_j is q̇_j g_j."""
+    return np.array([asm(forms.weighted_source, system.basis, weight=shape)
+                     for shape in _shapes(system, coordinates)])
+
+
+def generalized_forces(system: ReynoldsSystem, pressure: np.ndarray) -> np.ndarray:
+    """(F, M_y, M_z) = ∫ p ∂h/∂q dA: N, N m, N m (F = ``opening_force``)."""
+    return generalized_weights(system) @ pressure
+
+
 def center_of_pressure(system: ReynoldsSystem, pressure: np.ndarray) -> np.ndarray:
-    """(∫ p x dA, ∫ p y dA) / W, m; NaN where W = 0, which has no centre."""
-    load = opening_force(system, pressure)
+    """(∫ p x dA, ∫ p y dA) / W = (−M_z, M_y) / F, m; NaN where F = 0, which has no centre."""
+    load, moment_y, moment_z = generalized_forces(system, pressure)
     if load == 0.0:
         return np.full(2, np.nan)
-    field = system.basis.interpolate(pressure)
-    moments = [asm(forms.pressure_moment, system.basis, pressure=field, axis=axis)
-               for axis in (0, 1)]
-    return np.array(moments) / load
+    return np.array([-moment_z, moment_y]) / load
 
 
 #: A stiffness below this fraction of its two parts (conductance, transport), or of the film's
@@ -40,51 +90,95 @@ def center_of_pressure(system: ReynoldsSystem, pressure: np.ndarray) -> np.ndarr
 #: source nor ∂A/∂h0 p on the interior equations; hence the film's scale beside the parts.)
 ROUND_OFF = 1e-9
 
+#: ∂(L θ)/∂q for a gap change of shape ∂h/∂q given at the quadrature points, m²/s per unit q
+#: at every node (``couette_sensitivity``, ``content_sensitivity``).
+TransportSensitivity = Callable[[np.ndarray], np.ndarray]
+
+
+def film_stiffness_matrix(system: ReynoldsSystem, pressure: np.ndarray,
+                          transport_sensitivity: TransportSensitivity,
+                          solve_pressure_change: Callable[[np.ndarray], np.ndarray],
+                          coordinates: tuple[str, ...] = COORDINATES) -> np.ndarray:
+    """K_ij = −∂Q_i/∂q_j over ``coordinates`` (rows Q_i, columns q_j; SI: N/m, N/rad, N m/m,
+    N m/rad), any cavitation model, with the cavitated set held fixed.
+
+    With R = A p − L θ (Reynolds: θ ≡ 1, L θ the Couette flow), a gap change of shape
+    s_j = ∂h/∂q_j gives ∂R/∂q_j = (∂A/∂q_j) p − ∂(L θ)/∂q_j, ∂A/∂q_j the operator of conductance
+    3h² s_j/(12μ), and ``transport_sensitivity`` (s_j ↦ ∂(L θ)/∂q_j at every node, m²/s). With
+    ``solve_pressure_change`` (r ↦ δp on the interior nodes of the linearised film), the pressure
+    change is δp_j = −J⁻¹ ∂R/∂q_j, and K_ij = g_i·J⁻¹ ∂R/∂q_j (g_i: ``generalized_weights``).
+    Each entry is taken part by part, so that one within ROUND_OFF of the parts' size or of the
+    film's own scale W ℓ_i ℓ_j/h̄ (W = ∫ p dA, h̄ the mean gap, ℓ the largest |s| on the face:
+    1 for z, r_o for a tilt) comes out 0: the stiffness of parallel faces, the z–γ coupling of
+    an axisymmetric film. k_e (``film_stiffness``) is the (z, z) entry.
+    """
+    interior = system.interior_dofs
+    shapes = _shapes(system, coordinates)
+    weights = generalized_weights(system, coordinates)[:, interior]
+    levers = np.array([float(np.max(np.abs(shape))) for shape in shapes])
+    film_scale = (abs(opening_force(system, pressure)) / float(np.mean(system.film_thickness))
+                  * np.outer(levers, levers))
+    matrix = np.empty((len(coordinates), len(coordinates)))
+    for column, shape in enumerate(shapes):
+        conductance = asm(forms.conductance_action, system.basis, pressure=pressure,
+                          conductance=system.film_thickness ** 2 * shape
+                          / (4.0 * system.viscosity))
+        conduction, transport = (weights @ solve_pressure_change(part[interior])
+                                 for part in (conductance, transport_sensitivity(shape)))
+        entries = conduction - transport
+        scale = np.abs(conduction) + np.abs(transport) + film_scale[:, column]
+        matrix[:, column] = np.where(np.abs(entries) <= ROUND_OFF * scale, 0.0, entries)
+    return matrix
+
 
 def film_stiffness(system: ReynoldsSystem, pressure: np.ndarray,
                    transport_sensitivity: np.ndarray,
                    solve_pressure_change: Callable[[np.ndarray], np.ndarray]) -> float:
-    """k_e = −∂W/∂h0, N/m, for a uniform change of the gap (∂h/∂h0 = 1), any cavitation model.
-
-    With R = A p − L θ (Reynolds: θ ≡ 1, L θ the Couette flow), ∂R/∂h0 = (∂A/∂h0) p − ∂(L θ)/∂h0,
-    ∂A/∂h0 the operator of conductance 3h²/(12μ). ``transport_sensitivity``: ∂(L θ)/∂h0 at every
-    node, m²/s (Reynolds: the Couette flow of a unit gap; JFO: ∂L θ with the upwinding pattern
-    held). ``solve_pressure_change``: r ↦ δp on the interior nodes of the linearised film with the
-    cavitated set held fixed. k_e = ∫ δp dA of δp solving for ∂R/∂h0, taken part by part so
-    that a stiffness within ROUND_OFF of the parts' size or of W/h̄ (W = ∫ p dA, h̄ the mean
-    gap) — a parallel face — comes out 0.
-    """
-    interior = system.interior_dofs
-    conductance = asm(forms.conductance_action, system.basis, pressure=pressure,
-                      conductance=system.film_thickness ** 2 / (4.0 * system.viscosity))
-    parts = [float(system.area[interior] @ solve_pressure_change(part[interior]))
-             for part in (conductance, transport_sensitivity)]
-    stiffness = parts[0] - parts[1]
-    scale = (abs(parts[0]) + abs(parts[1])
-             + abs(opening_force(system, pressure)) / float(np.mean(system.film_thickness)))
-    return 0.0 if abs(stiffness) <= ROUND_OFF * scale else stiffness
+    """k_e = −∂W/∂h0, N/m, for a uniform change of the gap (∂h/∂h0 = 1), any cavitation model:
+    the (z, z) entry of ``film_stiffness_matrix``, with ``transport_sensitivity`` the
+    ∂(L θ)/∂h0 of a unit gap change at every node, m²/s (Reynolds: ``couette_sensitivity``;
+    JFO: ``content_sensitivity``)."""
+    return float(film_stiffness_matrix(system, pressure, lambda shape: transport_sensitivity,
+                                       solve_pressure_change, ("z",))[0, 0])
 
 
-def couette_sensitivity(system: ReynoldsSystem) -> np.ndarray:
-    """∂(Couette flow)/∂h0 = ∫ (1/2) U·∇φ_i dA, m²/s: the transport sensitivity of a full film."""
-    return asm(forms.couette_flow, system.basis, film_thickness=np.ones_like(system.film_thickness),
+def couette_sensitivity(system: ReynoldsSystem, shape: np.ndarray | None = None) -> np.ndarray:
+    """∂(Couette flow)/∂q = ∫ (s/2) U·∇φ_i dA, m²/s per unit q, for a gap change of shape
+    s = ∂h/∂q at the quadrature points (None: 1, a uniform change of h0): the transport
+    sensitivity of a full film."""
+    return asm(forms.couette_flow, system.basis,
+               film_thickness=np.ones_like(system.film_thickness) if shape is None else shape,
                sliding_velocity=system.sliding_velocity)
 
 
 def content_sensitivity(system: ReynoldsSystem, transport: UpwindedTransport,
-                        film_fraction: np.ndarray) -> np.ndarray:
-    """∂(L θ)/∂h0, m²/s, of the upwinded transport L = T + D (``fem.transport``): T of a unit
-    gap, and D following the upwinding pattern of T."""
-    unit_gap = galerkin_transport(system.basis, np.ones_like(system.film_thickness),
-                                  system.sliding_velocity)
-    return transport.derivative(unit_gap) @ film_fraction
+                        film_fraction: np.ndarray, shape: np.ndarray | None = None
+                        ) -> np.ndarray:
+    """∂(L θ)/∂q, m²/s per unit q, of the upwinded transport L = T + D (``fem.transport``) for
+    a gap change of shape s = ∂h/∂q at the quadrature points (None: 1, a uniform change of h0):
+    T of the gap s, and D following the upwinding pattern of T."""
+    gap = np.ones_like(system.film_thickness) if shape is None else shape
+    return transport.derivative(galerkin_transport(system.basis, gap, system.sliding_velocity)
+                                ) @ film_fraction
+
+
+def film_damping_matrix(system: ReynoldsSystem,
+                        solve_free: Callable[[np.ndarray], np.ndarray],
+                        coordinates: tuple[str, ...] = COORDINATES) -> np.ndarray:
+    """C_ij = −∂Q_i/∂q̇_j over ``coordinates`` (SI: N s/m, N s/rad, N m s/m, N m s/rad): a rate
+    q̇_j is the squeeze source q̇_j g_j (``generalized_weights``), so C_ij = g_iᵀ A_FF⁻¹ g_j,
+    ``solve_free`` the solve on the nodes whose pressure is free (the cavitated set held; JFO:
+    with its content frozen, ``fem.jfo.MassConservingSolution.solve_full_film``). Symmetric.
+    c_e (``squeeze_damping``) is the (z, z) entry."""
+    weights = generalized_weights(system, coordinates)[:, system.interior_dofs]
+    return np.array([[float(row @ solve_free(column)) for column in weights] for row in weights])
 
 
 def squeeze_damping(system: ReynoldsSystem,
                     solve_free: Callable[[np.ndarray], np.ndarray]) -> float:
-    """c_e = −∂W/∂ḣ, N s/m: ∂R/∂ḣ = ∫ v dA, so c_e = aᵀ A_FF⁻¹ a with a = ∫ φ_i dA."""
-    area = system.area[system.interior_dofs]
-    return float(area @ solve_free(area))
+    """c_e = −∂W/∂ḣ, N s/m: ∂R/∂ḣ = ∫ v dA, so c_e = aᵀ A_FF⁻¹ a with a = ∫ φ_i dA, the (z, z)
+    entry of ``film_damping_matrix``."""
+    return float(film_damping_matrix(system, solve_free, ("z",))[0, 0])
 
 
 def leakage(system: ReynoldsSystem, pressure: np.ndarray) -> tuple[float, float]:

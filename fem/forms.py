@@ -42,10 +42,12 @@ def unit_source(v, w):
     return v
 
 
-@Functional
-def pressure_moment(w):
-    """∫ p x_k dA, k = w.axis (0: x, 1: y): the moment of the pressure about an axis."""
-    return w.pressure * w.x[w.axis]
+@LinearForm
+def weighted_source(v, w):
+    """∫ g v dA, g = w.weight: the generalised force per unit nodal pressure of a gap change of
+    shape g = ∂h/∂q (1: the load, ``unit_source``; r sin θ, −r cos θ: the moments of a tilt), and
+    the squeeze source per unit rate q̇."""
+    return w.weight * v
 
 
 @Functional
