@@ -15,6 +15,7 @@ from skfem import asm
 
 from . import forms
 from .assembly import ReynoldsSystem
+from .parameters import ParameterError
 from .transport import UpwindedTransport, galerkin_transport
 
 
@@ -47,7 +48,8 @@ def gap_shape(coordinate: str, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         return np.array(y, dtype=float)
     if coordinate == "az":
         return -np.array(x, dtype=float)
-    raise ValueError(f"coordinate must be one of {COORDINATES}, got {coordinate!r}")
+    raise ParameterError("coordinate", coordinate,
+                         f"coordinate must be one of {COORDINATES}, got {coordinate!r}")
 
 
 def tilt_gap_change(z: float = 0.0, ay: float = 0.0, az: float = 0.0):
@@ -123,8 +125,11 @@ def film_stiffness_matrix(system: ReynoldsSystem, pressure: np.ndarray,
         conductance = asm(forms.conductance_action, system.basis, pressure=pressure,
                           conductance=system.film_thickness ** 2 * shape
                           / (4.0 * system.viscosity))
-        conduction, transport = (weights @ solve_pressure_change(part[interior])
-                                 for part in (conductance, transport_sensitivity(shape)))
+        # one dot product per row, as k_e was always taken (a 3-row product may sum otherwise)
+        conduction, transport = (
+            np.array([row @ change for row in weights])
+            for change in (solve_pressure_change(part[interior])
+                           for part in (conductance, transport_sensitivity(shape))))
         entries = conduction - transport
         scale = np.abs(conduction) + np.abs(transport) + film_scale[:, column]
         matrix[:, column] = np.where(np.abs(entries) <= ROUND_OFF * scale, 0.0, entries)

@@ -46,8 +46,11 @@ _CELL_TYPES = {3: "triangle", 6: "triangle6", 4: "quad"}
 class SolvedFilm:
     """A film solved at one gap: its state, its stiffness (N/m), the solver's iterations and
     residual, and the coefficients that cost a solve or an assembly, evaluated on demand:
-    ``damping()`` c_e (N s/m), ``leakage()`` (inner, outer) (m³/s), ``torque()`` (Couette,
-    pressure) parts of the viscous friction torque (N m). ``timings``: seconds by solver stage."""
+    ``stiffness_matrix()`` and ``damping_matrix()`` the film's 3×3 K and C over the generalised
+    coordinates (z, ay, az) (``fem.coefficients.film_stiffness_matrix``, ``film_damping_matrix``;
+    K[0, 0] is ``stiffness``, C[0, 0] c_e), ``leakage()`` (inner, outer) (m³/s), ``torque()``
+    (Couette, pressure) parts of the viscous friction torque (N m). ``timings``: seconds by
+    solver stage."""
 
     system: ReynoldsSystem
     face: FaceGeometry
@@ -58,7 +61,8 @@ class SolvedFilm:
     stiffness: float
     iterations: int
     residual: float
-    damping: Callable[[], float]
+    stiffness_matrix: Callable[[], np.ndarray]
+    damping_matrix: Callable[[], np.ndarray]
     leakage: Callable[[], tuple[float, float]]
     torque: Callable[[], tuple[float, float]]
     timings: dict = field(default_factory=dict)
@@ -133,12 +137,17 @@ def load_and_contact(film: Film, found: Mapping[str, object]) -> dict:
         "balance_residual": opening - closing,
         "balance_iterations": film.balance_iterations or 0,
         "center_of_pressure": coefficients.center_of_pressure(solved.system, solved.pressure),
+        "film_moment": coefficients.generalized_forces(solved.system, solved.pressure)[1:],
     }
 
 
 def film_coefficients(film: Film, found: Mapping[str, object]) -> dict:
-    """The film's axial stiffness and damping."""
-    return {"stiffness": film.solved.stiffness, "damping": film.solved.damping()}
+    """The film's stiffness and damping: axial (k_e, c_e), and the 3×3 matrices of the load and
+    moments over the axial gap and the tilts, whose (z, z) entries k_e and c_e are."""
+    damping = film.solved.damping_matrix()
+    return {"stiffness": film.solved.stiffness, "damping": float(damping[0, 0]),
+            "film_stiffness_matrix": film.solved.stiffness_matrix(),
+            "film_damping_matrix": damping}
 
 
 def leakage(film: Film, found: Mapping[str, object]) -> dict:

@@ -9,8 +9,14 @@ from __future__ import annotations
 from dataclasses import field
 
 
-def quantity(units: str, description: str, dims: tuple[str, ...] = (), **field_options):
+def quantity(units: str, description: str, dims: tuple[str, ...] = (),
+             entry_units: tuple | None = None, **field_options):
     """A dataclass field with ``metadata`` {"units", "description", "dims"}: `units` as text
-    ("1" dimensionless, "-" labels), a short `description`, one dimension name per array axis."""
-    return field(metadata={"units": units, "description": description, "dims": tuple(dims)},
-                 **field_options)
+    ("1" dimensionless, "-" labels), a short `description`, one dimension name per array axis.
+    `entry_units`: for an array whose entries have different units (a stiffness matrix over
+    coordinates of different kinds), the units of each entry, nested like the array; `units`
+    then says so."""
+    metadata = {"units": units, "description": description, "dims": tuple(dims)}
+    if entry_units is not None:
+        metadata["entry_units"] = entry_units
+    return field(metadata=metadata, **field_options)

@@ -10,9 +10,22 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .coefficients import COORDINATE_UNITS, COORDINATES, FORCE_UNITS
 from .quantities import quantity
 
 NODE = ("node",)
+#: Rows (generalised forces F, M_y, M_z) and columns (coordinates z, ay, az) of the film's
+#: stiffness and damping matrices, labelled by ``fem.coefficients.COORDINATES``.
+MATRIX = ("generalized_force", "generalized_coordinate")
+#: The units the per-entry tables of a mixed-unit array point to.
+PER_ENTRY = "SI per entry (attribute entry_units)"
+
+
+def _entry_units(rate: bool) -> tuple[tuple[str, ...], ...]:
+    """Units of K_ij = -dQ_i/dq_j (rate: C_ij = -dQ_i/d(dq_j/dt)) over (z, ay, az)."""
+    per = " s/" if rate else "/"
+    return tuple(tuple(f"{FORCE_UNITS[force]}{per}{COORDINATE_UNITS[coordinate]}"
+                       for coordinate in COORDINATES) for force in COORDINATES)
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,9 +73,21 @@ class FilmResult:
         "1", "gap steps of the force balance (0: an imposed gap, or a start already balanced)")
     center_of_pressure: np.ndarray = quantity("m", "centre of pressure of the film load",
                                               ("coordinate",))
+    film_moment: np.ndarray = quantity(
+        "N m", "static moments (M_y, M_z) of the film pressure, integrals of p r sin(theta) dA "
+               "and -p r cos(theta) dA (theta from the face's x axis towards y)", ("tilt_axis",))
     stiffness: float = quantity("N/m", "axial film stiffness k_e = -dW/dh0")
     damping: float = quantity(
         "N s/m", "axial squeeze-film damping c_e = -dW/d(dh/dt) (JFO: cavity content frozen)")
+    film_stiffness_matrix: np.ndarray = quantity(
+        PER_ENTRY, "film stiffness K_ij = -dQ_i/dq_j of the load and moments Q = (F, M_y, M_z) "
+                   "over the relative gap and tilts q = (z, ay, az), gap h0 + z + "
+                   "r (ay sin(theta) - az cos(theta)) (JFO: cavitated set held)", MATRIX,
+        entry_units=_entry_units(rate=False))
+    film_damping_matrix: np.ndarray = quantity(
+        PER_ENTRY, "film damping C_ij = -dQ_i/d(dq_j/dt), the squeeze response (JFO: cavity "
+                   "content frozen, the high-frequency limit)", MATRIX,
+        entry_units=_entry_units(rate=True))
     contact_stiffness: float = quantity(
         "N/m", "contact stiffness: k_c in series (hertz_series) or -dF_c/dh0 in parallel (asperity)")
     contact_stiffness_combined: float = quantity(

@@ -11,6 +11,7 @@ from __future__ import annotations
 import time
 import warnings
 from dataclasses import replace
+from functools import partial
 
 import numpy as np
 from skfem import MeshQuad1, MeshTri1, MeshTri2
@@ -151,7 +152,10 @@ class FilmModel:
                                                   coefficients.couette_sensitivity(system),
                                                   solution.solve_free),
             iterations=solution.iterations, residual=solution.residual,
-            damping=lambda: coefficients.squeeze_damping(system, solution.solve_free),
+            stiffness_matrix=lambda: coefficients.film_stiffness_matrix(
+                system, pressure, partial(coefficients.couette_sensitivity, system),
+                solution.solve_free),
+            damping_matrix=lambda: coefficients.film_damping_matrix(system, solution.solve_free),
             leakage=lambda: coefficients.leakage(system, pressure),
             torque=lambda: coefficients.friction_torque(system, speed, pressure))
 
@@ -168,14 +172,25 @@ class FilmModel:
             guess = None if fields is None else tuple(fields)
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess)
         pressure, fraction = solution.pressure, solution.film_fraction
+
+        def pressure_change(residual):
+            return solution.solve_linearised(residual)[0]
+
         return SolvedFilm(
             system, face, speed, pressure, fraction, solution.cavitated,
             stiffness=coefficients.film_stiffness(
                 system, pressure,
                 coefficients.content_sensitivity(system, transport, fraction),
-                lambda residual: solution.solve_linearised(residual)[0]),
+                pressure_change),
             iterations=solution.iterations, residual=solution.complementarity_residual,
-            damping=lambda: coefficients.squeeze_damping(system, solution.solve_full_film),
+            # the stiffness linearises at the solved state with the cavitated set held; the
+            # damping is the squeeze response with the cavity's content frozen (docs/model.md)
+            stiffness_matrix=lambda: coefficients.film_stiffness_matrix(
+                system, pressure,
+                partial(coefficients.content_sensitivity, system, transport, fraction),
+                pressure_change),
+            damping_matrix=lambda: coefficients.film_damping_matrix(system,
+                                                                    solution.solve_full_film),
             leakage=lambda: coefficients.mass_conserving_leakage(system, transport, pressure,
                                                                  fraction),
             torque=lambda: coefficients.friction_torque(system, speed, pressure, fraction))

@@ -6,6 +6,10 @@ Layout (root group; every dataset has ``units`` and ``description``)::
     cells (cell, cell_node)        1      node indices, meshio ordering; attribute cell_type
     pressure, film_thickness, cavitated (node)
     center_of_pressure (coordinate)
+    film_moment (tilt_axis)        N m    static moments M_y, M_z of the film pressure
+    film_stiffness_matrix, film_damping_matrix (generalized_force, generalized_coordinate)
+                                          3×3 over (z, ay, az); SI units per entry in the
+                                          attribute entry_units (N/m, N/rad, N m/m, N m/rad, ...)
     load, stiffness, damping, leakage_inner, leakage_outer, friction_torque, ... (0-d)
     speed (rad/s), speed_rpm (rpm)
     timings/mesh, timings/assembly, timings/solve, timings/coefficients (s)
@@ -20,6 +24,7 @@ import math
 import h5py
 
 from fem import FilmResult
+from fem.coefficients import COORDINATES
 
 from sealio.hdf5 import (atomic_h5, declarations, provenance, read_group, read_provenance,
                          write_array, write_declared, write_scale)
@@ -37,6 +42,12 @@ def write(result, path, params: dict, source=None) -> None:
     with atomic_h5(path) as h5file:
         h5file.attrs.update(provenance(params, source))
         write_scale(h5file, "coordinate", ["x", "y"], "-", "Cartesian axis in the plane of the face")
+        write_scale(h5file, "generalized_force", list(COORDINATES), "-",
+                    "the generalised force of each coordinate: F (z), M_y (ay), M_z (az)")
+        write_scale(h5file, "generalized_coordinate", list(COORDINATES), "-",
+                    "relative axial gap z (m) and tilts ay, az (rad) of the stationary face")
+        write_scale(h5file, "tilt_axis", list(COORDINATES[1:]), "-",
+                    "the tilt whose generalised force a moment is: M_y (ay), M_z (az)")
         for name in declared:
             if name not in _NOT_DATASETS:
                 write_declared(h5file, result, name)

@@ -128,7 +128,8 @@ def write_declared(group: h5py.Group, result, field: str, name: str | None = Non
     name) of `group`, with the units, description and dimensions its declaration gives
     (`description` replaces the declared one where a file needs more context). A complex field
     (netCDF has no complex type) becomes `<name>_amplitude` (its units) and `<name>_phase`
-    (rad)."""
+    (rad). A declaration with per-entry units (``entry_units``) puts them on the dataset as the
+    attribute ``entry_units``, an array of strings shaped like the data."""
     declared = declarations(result)[field]
     name, value = name or field, getattr(result, field)
     description = description or declared["description"]
@@ -138,7 +139,9 @@ def write_declared(group: h5py.Group, result, field: str, name: str | None = Non
         write_array(group, f"{name}_phase", np.angle(value), "rad",
                     f"{description}: phase", declared["dims"])
         return
-    write_array(group, name, value, declared["units"], description, declared["dims"])
+    dataset = write_array(group, name, value, declared["units"], description, declared["dims"])
+    if "entry_units" in declared:
+        dataset.attrs["entry_units"] = np.array(declared["entry_units"], dtype=h5py.string_dtype())
 
 
 def read_declared(group: h5py.Group, result_type, **given):
