@@ -100,9 +100,10 @@ TransportSensitivity = Callable[[np.ndarray], np.ndarray]
 def film_stiffness_matrix(system: ReynoldsSystem, pressure: np.ndarray,
                           transport_sensitivity: TransportSensitivity,
                           solve_pressure_change: Callable[[np.ndarray], np.ndarray],
-                          coordinates: tuple[str, ...] = COORDINATES) -> np.ndarray:
-    """K_ij = −∂Q_i/∂q_j over ``coordinates`` (rows Q_i, columns q_j; SI: N/m, N/rad, N m/m,
-    N m/rad), any cavitation model, with the cavitated set held fixed.
+                          rows: tuple[str, ...] = COORDINATES,
+                          columns: tuple[str, ...] = COORDINATES) -> np.ndarray:
+    """K_ij = −∂Q_i/∂q_j for the forces of ``rows`` and the coordinates of ``columns`` (SI: N/m,
+    N/rad, N m/m, N m/rad), any cavitation model, with the cavitated set held fixed.
 
     With R = A p − L θ (Reynolds: θ ≡ 1, L θ the Couette flow), a gap change of shape
     s_j = ∂h/∂q_j gives ∂R/∂q_j = (∂A/∂q_j) p − ∂(L θ)/∂q_j, ∂A/∂q_j the operator of conductance
@@ -115,17 +116,21 @@ def film_stiffness_matrix(system: ReynoldsSystem, pressure: np.ndarray,
     an axisymmetric film. k_e (``film_stiffness``) is the (z, z) entry.
     """
     interior = system.interior_dofs
-    shapes = _shapes(system, coordinates)
-    weights = generalized_weights(system, coordinates)[:, interior]
-    levers = np.array([float(np.max(np.abs(shape))) for shape in shapes])
+    row_shapes, shapes = _shapes(system, rows), _shapes(system, columns)
+    weights = generalized_weights(system, rows)[:, interior]
+
+    def lever(shape):
+        return float(np.max(np.abs(shape)))
+
     film_scale = (abs(opening_force(system, pressure)) / float(np.mean(system.film_thickness))
-                  * np.outer(levers, levers))
-    matrix = np.empty((len(coordinates), len(coordinates)))
+                  * np.outer([lever(shape) for shape in row_shapes],
+                             [lever(shape) for shape in shapes]))
+    matrix = np.empty((len(rows), len(columns)))
     for column, shape in enumerate(shapes):
         conductance = asm(forms.conductance_action, system.basis, pressure=pressure,
                           conductance=system.film_thickness ** 2 * shape
                           / (4.0 * system.viscosity))
-        # one dot product per row, as k_e was always taken (a 3-row product may sum otherwise)
+        # one dot product per row, as k_e was always taken
         conduction, transport = (
             np.array([row @ change for row in weights])
             for change in (solve_pressure_change(part[interior])
@@ -144,7 +149,7 @@ def film_stiffness(system: ReynoldsSystem, pressure: np.ndarray,
     ∂(L θ)/∂h0 of a unit gap change at every node, m²/s (Reynolds: ``couette_sensitivity``;
     JFO: ``content_sensitivity``)."""
     return float(film_stiffness_matrix(system, pressure, lambda shape: transport_sensitivity,
-                                       solve_pressure_change, ("z",))[0, 0])
+                                       solve_pressure_change, ("z",), ("z",))[0, 0])
 
 
 def couette_sensitivity(system: ReynoldsSystem, shape: np.ndarray | None = None) -> np.ndarray:

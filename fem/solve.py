@@ -146,15 +146,13 @@ class FilmModel:
         pressure, solution = solve_pressure(system, self.fluid, self.pressures, guess)
         cavitated = np.zeros(system.basis.N, dtype=bool)
         cavitated[interior] = solution.active
+        stiffness, stiffness_matrix = _stiffness(
+            system, pressure, partial(coefficients.couette_sensitivity, system),
+            solution.solve_free)
         return SolvedFilm(
             system, face, speed, pressure, np.ones(system.basis.N), cavitated,
-            stiffness=coefficients.film_stiffness(system, pressure,
-                                                  coefficients.couette_sensitivity(system),
-                                                  solution.solve_free),
+            stiffness=stiffness, stiffness_matrix=stiffness_matrix,
             iterations=solution.iterations, residual=solution.residual,
-            stiffness_matrix=lambda: coefficients.film_stiffness_matrix(
-                system, pressure, partial(coefficients.couette_sensitivity, system),
-                solution.solve_free),
             damping_matrix=lambda: coefficients.film_damping_matrix(system, solution.solve_free),
             leakage=lambda: coefficients.leakage(system, pressure),
             torque=lambda: coefficients.friction_torque(system, speed, pressure))
@@ -172,23 +170,16 @@ class FilmModel:
             guess = None if fields is None else tuple(fields)
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess)
         pressure, fraction = solution.pressure, solution.film_fraction
-
-        def pressure_change(residual):
-            return solution.solve_linearised(residual)[0]
-
+        # the stiffness linearises at the solved state with the cavitated set held; the
+        # damping is the squeeze response with the cavity's content frozen (docs/model.md)
+        stiffness, stiffness_matrix = _stiffness(
+            system, pressure,
+            partial(coefficients.content_sensitivity, system, transport, fraction),
+            lambda residual: solution.solve_linearised(residual)[0])
         return SolvedFilm(
             system, face, speed, pressure, fraction, solution.cavitated,
-            stiffness=coefficients.film_stiffness(
-                system, pressure,
-                coefficients.content_sensitivity(system, transport, fraction),
-                pressure_change),
+            stiffness=stiffness, stiffness_matrix=stiffness_matrix,
             iterations=solution.iterations, residual=solution.complementarity_residual,
-            # the stiffness linearises at the solved state with the cavitated set held; the
-            # damping is the squeeze response with the cavity's content frozen (docs/model.md)
-            stiffness_matrix=lambda: coefficients.film_stiffness_matrix(
-                system, pressure,
-                partial(coefficients.content_sensitivity, system, transport, fraction),
-                pressure_change),
             damping_matrix=lambda: coefficients.film_damping_matrix(system,
                                                                     solution.solve_full_film),
             leakage=lambda: coefficients.mass_conserving_leakage(system, transport, pressure,
@@ -261,6 +252,19 @@ class _BalanceSolves:
             self.timings[stage] = self.timings.get(stage, 0.0) + solved.timings[stage]
         self.last = solved
         return solved.load, solved.stiffness
+
+
+def _stiffness(system, pressure, transport_sensitivity, solve_pressure_change):
+    """(k_e, the film's stiffness matrix on demand) of a solved film: the z column is taken
+    with k_e (a balance needs only k_e; the matrix is wanted at the final gap), the tilt columns
+    when the matrix is asked for (``fem.coefficients.film_stiffness_matrix``)."""
+    arguments = (system, pressure, transport_sensitivity, solve_pressure_change)
+    axial = coefficients.film_stiffness_matrix(*arguments, columns=("z",))
+
+    def matrix():
+        return np.hstack((axial, coefficients.film_stiffness_matrix(
+            *arguments, columns=coefficients.COORDINATES[1:])))
+    return float(axial[0, 0]), matrix
 
 
 def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, speed: float,
