@@ -73,6 +73,12 @@ def generalized_weights(system: ReynoldsSystem,
                      for shape in _shapes(system, coordinates)])
 
 
+def _interior_weights(system: ReynoldsSystem, coordinates) -> np.ndarray:
+    # rows contiguous: a dot product of strided rows sums in another order than k_e and c_e
+    # were always taken in, and would change them in the last digit
+    return np.ascontiguousarray(generalized_weights(system, coordinates)[:, system.interior_dofs])
+
+
 def generalized_forces(system: ReynoldsSystem, pressure: np.ndarray) -> np.ndarray:
     """(F, M_y, M_z) = ∫ p ∂h/∂q dA: N, N m, N m (F = ``opening_force``)."""
     return generalized_weights(system) @ pressure
@@ -117,7 +123,7 @@ def film_stiffness_matrix(system: ReynoldsSystem, pressure: np.ndarray,
     """
     interior = system.interior_dofs
     row_shapes, shapes = _shapes(system, rows), _shapes(system, columns)
-    weights = generalized_weights(system, rows)[:, interior]
+    weights = _interior_weights(system, rows)
 
     def lever(shape):
         return float(np.max(np.abs(shape)))
@@ -180,7 +186,7 @@ def film_damping_matrix(system: ReynoldsSystem,
     ``solve_free`` the solve on the nodes whose pressure is free (the cavitated set held; JFO:
     with its content frozen, ``fem.jfo.MassConservingSolution.solve_full_film``). Symmetric.
     c_e (``squeeze_damping``) is the (z, z) entry."""
-    weights = generalized_weights(system, coordinates)[:, system.interior_dofs]
+    weights = _interior_weights(system, coordinates)
     return np.array([[float(row @ solve_free(column)) for column in weights] for row in weights])
 
 
