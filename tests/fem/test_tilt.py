@@ -93,7 +93,7 @@ def test_an_axisymmetric_full_film_converges_to_the_radial_equations(model, case
                 errors[name].append(abs(value / exact[name] - 1.0))
     for name, error in errors.items():
         if error:
-            assert slope(sizes, error) == pytest.approx(order, abs=0.4), (name, error)
+            assert slope(sizes, error) == pytest.approx(order, abs=0.25), (name, error)
             assert error[-1] < (1e-4 if order == 4.0 else 2e-2), (name, error)
 
 

@@ -76,3 +76,37 @@ def test_the_file_gives_back_the_film_result(study):
             assert stored == original, field.name
         else:
             np.testing.assert_array_equal(stored, original, err_msg=field.name)
+
+
+def test_the_tilt_matrices_are_written_with_labelled_dimensions_and_units_per_entry(tmp_path):
+    from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
+
+    face = FaceGeometry(0.0315, 0.0375, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
+                        waviness_count=1)
+    film = solve_film(face, Fluid(0.03, 0.0, "jfo"), BoundaryPressures(1e5, 5e5), 167.5,
+                      MeshOptions(4, 48, order=1))
+    path = tmp_path / "film.h5"
+    film_file.write(film, path, {"face": {}})
+    with xr.open_dataset(path, engine="h5netcdf") as ds:
+        stiffness = ds["film_stiffness_matrix"]
+        assert stiffness.dims == ("generalized_force", "generalized_coordinate")
+        assert list(ds["generalized_force"].values) == ["z", "ay", "az"]
+        assert list(ds["generalized_coordinate"].values) == ["z", "ay", "az"]
+        assert float(stiffness.sel(generalized_force="z", generalized_coordinate="z")) == \
+            film.stiffness
+        assert float(stiffness.sel(generalized_force="az", generalized_coordinate="ay")) == \
+            film.film_stiffness_matrix[2, 1]
+        np.testing.assert_array_equal(ds["film_damping_matrix"].values, film.film_damping_matrix)
+        units = np.asarray(stiffness.attrs["entry_units"])
+        assert units.shape == (3, 3)
+        assert (units[0, 0], units[0, 1], units[1, 0], units[2, 2]) == (
+            "N/m", "N/rad", "N m/m", "N m/rad")
+        damping_units = np.asarray(ds["film_damping_matrix"].attrs["entry_units"])
+        assert (damping_units[0, 0], damping_units[1, 1]) == ("N s/m", "N m s/rad")
+        moment = ds["film_moment"]
+        assert moment.dims == ("tilt_axis",) and list(ds["tilt_axis"].values) == ["ay", "az"]
+        assert moment.attrs["units"] == "N m"
+        np.testing.assert_array_equal(moment.values, film.film_moment)
+        assert np.all(np.abs(film.film_moment) > 0.0)
+    back = film_file.read_result(path)
+    np.testing.assert_array_equal(back.film_stiffness_matrix, film.film_stiffness_matrix)

@@ -1,0 +1,114 @@
+"""Tilt benchmark: what the film's 3×3 stiffness and damping over (z, ay, az) add to a film job.
+
+    python benchmarks/bench_tilt.py                 # the default study's mesh (16 x 192, P2)
+    python benchmarks/bench_tilt.py --repeat 5
+
+Each measurement is a separate process, timed by wall clock from the outside
+(``timing.time_command``), so interpreter start-up and imports count the same for all: the film
+of the default config (balanced gap, asperity contact) at 1600 rpm, the JFO film on its polar grid
+and the Reynolds (Swift–Stieber) film on the P2 mesh, its result written to a film file as the
+workflow's film job does. The baseline is the same process with the tilt coefficients switched
+off: the stiffness back to its (z, z) entry alone at every gap of the balance and the damping to
+c_e (the matrices reported as NaN), i.e. the film job as it was before them. Best of ``--repeat``
+alternating runs each; the limit is 1.30 (issue 16). The process leaves out Snakemake's start-up
+and the ParaView files of the job, which makes the ratio an upper bound of the job's.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from timing import REPOSITORY, time_command
+
+LIMIT = 1.30
+CONFIG = REPOSITORY / "config" / "config.yaml"
+SCHEMA = REPOSITORY / "workflow" / "schemas" / "config.schema.yaml"
+CASES = {"JFO": "jfo", "Reynolds": "reynolds"}
+SPEED_RPM = 1600
+
+
+def _switch_off_tilt() -> None:
+    """The film job without the tilt coefficients: k_e alone at each gap, c_e alone, the other
+    entries NaN."""
+    import numpy as np
+
+    from fem import coefficients, solve
+
+    damping_matrix = coefficients.film_damping_matrix
+
+    def axial_stiffness(system, pressure, transport_sensitivity, solve_pressure_change):
+        stiffness = coefficients.film_stiffness(system, pressure, transport_sensitivity(None),
+                                                solve_pressure_change)
+        return stiffness, lambda: np.full((3, 3), np.nan)
+
+    def axial_damping(system, solve_free):
+        matrix = np.full((3, 3), np.nan)
+        matrix[0, 0] = damping_matrix(system, solve_free, ("z",))[0, 0]
+        return matrix
+
+    solve._stiffness = axial_stiffness
+    coefficients.film_damping_matrix = axial_damping
+
+
+def film_job(cavitation: str, tilt: bool) -> dict:
+    """One film job in this process: solve, result, film file; its stage timings as JSON."""
+    if not tilt:
+        _switch_off_tilt()
+    from sealio import film_file, stages
+    from sealio.config import film_params, load_config
+
+    cfg = load_config(CONFIG, SCHEMA)
+    cfg["fluid"]["cavitation_model"] = cavitation
+    cfg = load_config(cfg, SCHEMA)
+    started = time.perf_counter()
+    film = stages.film_at(cfg, stages.film_model(cfg), SPEED_RPM)
+    with tempfile.TemporaryDirectory() as folder:
+        film_file.write(film, Path(folder) / f"{SPEED_RPM}rpm.h5", film_params(cfg))
+    return {"seconds": time.perf_counter() - started, "timings": film.timings,
+            "unknowns": film.unknowns,
+            "finite_matrices": bool(film.film_stiffness_matrix[1, 1] == film.film_stiffness_matrix[1, 1])}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--job", choices=CASES.values(), help=argparse.SUPPRESS)
+    parser.add_argument("--without-tilt", action="store_true", help=argparse.SUPPRESS)
+    arguments = parser.parse_args()
+    if arguments.job:
+        print(json.dumps(film_job(arguments.job, not arguments.without_tilt)))
+        return
+    print(f"film job at {SPEED_RPM} rpm, default config; best of {arguments.repeat} "
+          f"alternating processes each")
+    print(f"{'case':<10} {'without [s]':>12} {'with [s]':>10} {'ratio':>7} {'limit':>6}  "
+          f"coefficients stage without / with [s]")
+    failed = False
+    for case, cavitation in CASES.items():
+        best = {True: (float("inf"), None), False: (float("inf"), None)}
+        for _ in range(arguments.repeat):
+            for tilt in (False, True):
+                command = [sys.executable, __file__, "--job", cavitation]
+                if not tilt:
+                    command.append("--without-tilt")
+                seconds, output = time_command(command)
+                report = json.loads(output)
+                assert report["finite_matrices"] == tilt, report
+                if seconds < best[tilt][0]:
+                    best[tilt] = (seconds, report)
+        ratio = best[True][0] / best[False][0]
+        failed |= ratio > LIMIT
+        print(f"{case:<10} {best[False][0]:>12.2f} {best[True][0]:>10.2f} {ratio:>7.3f} "
+              f"{LIMIT:>6.2f}  {best[False][1]['timings']['coefficients']:.3f} / "
+              f"{best[True][1]['timings']['coefficients']:.3f} "
+              f"({best[True][1]['unknowns']} unknowns)")
+    if failed:
+        sys.exit(f"the tilt coefficients add more than {LIMIT - 1:.0%} to a film job")
+
+
+if __name__ == "__main__":
+    main()
