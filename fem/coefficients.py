@@ -8,6 +8,7 @@ Reynolds condition is the case θ ≡ 1 with the cavitated nodes at p = p_cav.
 from __future__ import annotations
 
 import math
+import weakref
 from typing import Callable
 
 import numpy as np
@@ -42,14 +43,16 @@ def gap_shape(coordinate: str, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     that a positive γ_y opens the gap along +y: ∂h/∂z = 1, ∂h/∂γ_y = y, ∂h/∂γ_z = −x. The
     generalised forces Q_j = ∫ p ∂h/∂q_j dA are the load F and the moments M_y, M_z.
     """
-    if coordinate == "z":
-        return np.ones(np.shape(x))
-    if coordinate == "ay":
-        return np.array(y, dtype=float)
-    if coordinate == "az":
-        return -np.array(x, dtype=float)
-    raise ParameterError("coordinate", coordinate,
-                         f"coordinate must be one of {COORDINATES}, got {coordinate!r}")
+    row = _index(coordinate)
+    return (np.ones(np.shape(x)), np.array(y, dtype=float), -np.array(x, dtype=float))[row]
+
+
+def _index(coordinate: str) -> int:
+    """The row of ``coordinate`` in COORDINATES; ParameterError ``coordinate`` if none."""
+    if coordinate not in COORDINATES:
+        raise ParameterError("coordinate", coordinate,
+                             f"coordinate must be one of {COORDINATES}, got {coordinate!r}")
+    return COORDINATES.index(coordinate)
 
 
 def tilt_gap_change(z: float = 0.0, ay: float = 0.0, az: float = 0.0):
@@ -65,12 +68,20 @@ def _shapes(system: ReynoldsSystem, coordinates) -> list[np.ndarray]:
     return [gap_shape(name, x, y) for name in coordinates]
 
 
+#: The weights of a basis, by basis: they depend on it alone, so a model assembles them once
+#: for all its speeds and gaps (kept while the basis lives).
+_WEIGHTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
 def generalized_weights(system: ReynoldsSystem,
                         coordinates: tuple[str, ...] = COORDINATES) -> np.ndarray:
     """g_j,i = ∫ φ_i ∂h/∂q_j dA (rows: ``coordinates``), m² per unit of q_j's gap change (z:
     ``system.area``): Q_j = g_j·p, and the squeeze source of a rate q̇_j is q̇_j g_j."""
-    return np.array([asm(forms.weighted_source, system.basis, weight=shape)
-                     for shape in _shapes(system, coordinates)])
+    rows = [_index(name) for name in coordinates]
+    if system.basis not in _WEIGHTS:
+        _WEIGHTS[system.basis] = np.array([asm(forms.weighted_source, system.basis, weight=shape)
+                                           for shape in _shapes(system, COORDINATES)])
+    return _WEIGHTS[system.basis][rows]
 
 
 def _interior_weights(system: ReynoldsSystem, coordinates) -> np.ndarray:
@@ -187,7 +198,8 @@ def film_damping_matrix(system: ReynoldsSystem,
     with its content frozen, ``fem.jfo.MassConservingSolution.solve_full_film``). Symmetric.
     c_e (``squeeze_damping``) is the (z, z) entry."""
     weights = _interior_weights(system, coordinates)
-    return np.array([[float(row @ solve_free(column)) for column in weights] for row in weights])
+    responses = [solve_free(column) for column in weights]
+    return np.array([[float(row @ response) for response in responses] for row in weights])
 
 
 def squeeze_damping(system: ReynoldsSystem,
