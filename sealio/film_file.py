@@ -46,8 +46,8 @@ def write(result, path, params: dict, source=None) -> None:
                     "the generalised force of each coordinate: F (z), M_y (ay), M_z (az)")
         write_scale(h5file, "generalized_coordinate", list(COORDINATES), "-",
                     "relative axial gap z (m) and tilts ay, az (rad) of the stationary face")
-        write_scale(h5file, "tilt_axis", list(COORDINATES[1:]), "-",
-                    "the tilt whose generalised force a moment is: M_y (ay), M_z (az)")
+        write_scale(h5file, "tilt_axis", ["y", "z"], "-",
+                    "axis of the relative tilt and of its moment: M_y (ay), M_z (az)")
         for name in declared:
             if name not in _NOT_DATASETS:
                 write_declared(h5file, result, name)

@@ -104,7 +104,7 @@ def test_the_tilt_matrices_are_written_with_labelled_dimensions_and_units_per_en
         damping_units = np.asarray(ds["film_damping_matrix"].attrs["entry_units"])
         assert (damping_units[0, 0], damping_units[1, 1]) == ("N s/m", "N m s/rad")
         moment = ds["film_moment"]
-        assert moment.dims == ("tilt_axis",) and list(ds["tilt_axis"].values) == ["ay", "az"]
+        assert moment.dims == ("tilt_axis",) and list(ds["tilt_axis"].values) == ["y", "z"]
         assert moment.attrs["units"] == "N m"
         np.testing.assert_array_equal(moment.values, film.film_moment)
         assert np.all(np.abs(film.film_moment) > 0.0)
