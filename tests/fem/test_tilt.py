@@ -220,3 +220,38 @@ def test_an_unknown_coordinate_and_a_tilt_that_closes_the_gap_are_refused():
         assemble_reynolds(face, model.fluid, SPEED, model.basis,
                           gap_change=tilt_gap_change(ay=1e-4))
     assert error.value.parameter == "gap_change"
+
+
+def _couette_defect(model, radial):
+    """max over the interior nodes and both tilts of |Couette flow of the tilt − the other tilt's
+    squeeze source turned|, relative to the largest such source."""
+    from fem.coefficients import couette_sensitivity, generalized_weights
+
+    fluid, options, _, _ = MODELS[model]
+    face = FaceGeometry(R_I, R_O, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
+                        waviness_count=3)
+    system = assemble_reynolds(face, fluid, SPEED,
+                               FilmModel(face, fluid, PRESSURES, options(radial)).basis)
+    interior = system.interior_dofs
+    weights = generalized_weights(system)[:, interior]
+    x, y = np.asarray(system.basis.global_coordinates())
+    defects = [couette_sensitivity(system, gap_shape(tilt, x, y))[interior]
+               - sign * SPEED / 2.0 * weights[other]
+               for tilt, other, sign in (("ay", 2, 1.0), ("az", 1, -1.0))]
+    return np.max(np.abs(defects)) / (SPEED / 2.0 * np.max(np.abs(weights[1:])))
+
+
+def test_the_couette_source_of_a_tilt_is_the_other_tilts_squeeze_source():
+    # By parts in the periodic theta (U.n = 0 on the circles): the integral of
+    # (dh/dq / 2) U.grad(phi) is -(Omega/2) times that of phi d(dh/dq)/dtheta, and
+    # d(r sin theta)/dtheta = r cos theta, d(-r cos theta)/dtheta = r sin theta. So the Couette
+    # flow of a tilt ay is (Omega/2) g_az and that of az is -(Omega/2) g_ay at every node, for
+    # any cavitated set: the Couette part of K_yz is Omega C_yy / 2 whatever the cavity (the JFO
+    # film's content transport breaks it, the Swift-Stieber film's does not). Exact on the polar
+    # grid (its vertex rule sums by parts exactly); on curved P2 a quadrature error, of measured
+    # order 3 at the nodes.
+    assert _couette_defect("jfo", 4) < 1e-13
+    sizes = (2, 4, 8)
+    defects = [_couette_defect("reynolds", n) for n in sizes]
+    assert slope(sizes, defects) == pytest.approx(3.0, abs=0.25)
+    assert defects[-1] < 1e-6
