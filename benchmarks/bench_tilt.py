@@ -63,6 +63,8 @@ def film_job(cavitation: str, tilt: bool) -> dict:
     """One film job in this process: solve, result, film file; its stage timings as JSON."""
     if not tilt:
         _switch_off_tilt()
+    import numpy as np
+
     from sealio import film_file, stages
     from sealio.config import film_params, load_config
 
@@ -73,7 +75,7 @@ def film_job(cavitation: str, tilt: bool) -> dict:
     with tempfile.TemporaryDirectory() as folder:
         film_file.write(film, Path(folder) / f"{SPEED_RPM}rpm.h5", film_params(cfg))
     return {"timings": film.timings, "unknowns": film.unknowns,
-            "finite_matrices": bool(film.film_stiffness_matrix[1, 1] == film.film_stiffness_matrix[1, 1])}
+            "finite_matrices": bool(np.isfinite(film.film_stiffness_matrix[1, 1]))}
 
 
 def main() -> None:

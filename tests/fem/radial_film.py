@@ -80,7 +80,8 @@ class RadialFilm:
         """c = r g0 p0′ = (p_o − p_i) / ∫ dr/(r g0), m³/s (per radian of circumference)."""
         r, _, weights = self._grid()
         conductance = self._gap(r) ** 3 / (12.0 * self.viscosity)
-        return (self.outer_pressure - self.inner_pressure) / float(weights @ (1.0 / (r * conductance)))
+        resistance = float(weights @ (1.0 / (r * conductance)))
+        return (self.outer_pressure - self.inner_pressure) / resistance
 
     def _mode(self, order: int, source: np.ndarray) -> float:
         """Minus the generalised force per unit of a mode-``order`` source s(r) at the points."""
@@ -114,7 +115,8 @@ class RadialFilm:
         r, _, _ = self._grid()
         h0 = self._gap(r)
         # (r/h0)′ = 1/h0 − r β/h0²
-        return self._mode(1, -3.0 * self.flow_constant() / r * (1.0 / h0 - r * self.coning / h0 ** 2))
+        slope = 1.0 / h0 - r * self.coning / h0 ** 2
+        return self._mode(1, -3.0 * self.flow_constant() / r * slope)
 
     def tilt_damping(self) -> float:
         """D = C_yy = C_zz, N m s/rad."""
