@@ -66,7 +66,8 @@ def film_job(cavitation: str, tilt: bool) -> dict:
     import numpy as np
 
     from sealio import film_file, stages
-    from sealio.config import film_params, load_config
+    from sealio.config import load_config
+    from sealio.params import film_params
 
     cfg = load_config(CONFIG, SCHEMA)
     cfg["fluid"]["cavitation_model"] = cavitation

@@ -6,11 +6,13 @@ film file, the study tables and the docs are written from these declarations.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, fields
 
 import numpy as np
 
 from .coefficients import COORDINATE_UNITS, COORDINATES, FORCE_UNITS
+from .contact import SMOOTH_FILM_LIMIT
 from .quantities import quantity
 
 NODE = ("node",)
@@ -111,7 +113,8 @@ class FilmResult:
     duty_parameter: float = quantity(
         "1", "Lebeck's duty parameter G = mu V b / F_open, V = |omega| r_m, b the face width")
     gap_to_roughness: float = quantity(
-        "1", "h_min / sigma_s (asperity contact; the smooth film holds above about 3)")
+        "1", "h_min / sigma_s (asperity contact; the smooth film holds above about "
+             f"{SMOOTH_FILM_LIMIT:g})")
     cavitation_fraction: float = quantity("1", "cavitated area / face area")
     active_set_iterations: int = quantity(
         "1", "factorisations of the cavitation (complementarity) solver at the final gap")
@@ -120,3 +123,31 @@ class FilmResult:
     unknowns: int = quantity("1", "number of pressure unknowns (nodes)")
     timings: dict = quantity("s", "wall-clock time of the solver stages "
                              "(mesh, assembly, solve, coefficients)", default_factory=dict)
+
+    @property
+    def units(self) -> dict[str, str]:
+        """Field name -> units, from the declarations (``film.units["load"] == "N"``)."""
+        return {item.name: item.metadata["units"] for item in fields(self)}
+
+    @property
+    def speed_rpm(self) -> float:
+        """The speed in r/min, for the user's edge (titles, tables)."""
+        return self.speed * 30.0 / math.pi
+
+    def to_table(self) -> list[dict]:
+        """One row per node: its coordinates ``x``, ``y`` (m) and every nodal field (the
+        fields declared with dims ("node",): pressure, film thickness, ...), under the field's
+        name; the units are ``units`` of the same names. The scalars are the fields themselves."""
+        nodal = [item.name for item in fields(self) if item.metadata["dims"] == NODE]
+        columns = {"x": self.points[:, 0], "y": self.points[:, 1],
+                   **{name: np.asarray(getattr(self, name)) for name in nodal}}
+        return [{name: column[node].item() for name, column in columns.items()}
+                for node in range(self.points.shape[0])]
+
+    def plot(self):
+        """The pressure map with the cavitated zone, and the film fraction of a
+        mass-conserving film (`fem.figures.pressure_map`): a matplotlib Figure, neither shown
+        nor saved."""
+        from . import figures
+
+        return figures.pressure_map(self)

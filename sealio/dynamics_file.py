@@ -63,7 +63,7 @@ def write(path, model, modes, response, summary, harmonic, params: dict, source=
     response: the dynamics.TimeResponse from rest, or None where the model is unstable;
     summary: response.summary(...) (its spectrum is stored), None with no response;
     harmonic: dynamics.HarmonicResponse of this speed (its steady amplitudes are stored);
-    params: the config values used (`sealio.config.dynamics_params(cfg)`), recorded as
+    params: the config values used (`sealio.params.dynamics_params(cfg)`), recorded as
     provenance with the git revision of the folder `source`.
     """
     dof = tuple(model.dof)
@@ -103,7 +103,7 @@ def write(path, model, modes, response, summary, harmonic, params: dict, source=
         for name, coordinate, description in STEADY:
             write_array(h5file, name, harmonic.steady_amplitude(coordinate)[0],
                         harmonic.unit(coordinate), description)
-        write_array(h5file, "speed_rpm", response.speed * 30.0 / math.pi, "rpm", "shaft speed")
+        write_array(h5file, "speed_rpm", response.speed_rpm, "rpm", "shaft speed")
         _write_film_element(h5file.create_group("film_element"), model.film)
         _write_spectrum(h5file.create_group("spectrum"), summary.opening_force_spectrum)
 

@@ -53,7 +53,7 @@ from sealio.hdf5 import (
     write_declared,
     write_scale,
 )
-from sealio.inputs import speed_label, speed_rad_s
+from sealio.speeds import speed_label, speed_rad_s, to_rpm
 
 #: Dimensions, besides speed, that a tabulated dataset may have.
 _TABLE_DIMS = ("coordinate", "mode")
@@ -95,7 +95,7 @@ def _tabulated(h5file: h5py.File) -> list[str]:
 def _check_speed(path: Path, h5file: h5py.File, rpm) -> None:
     stored = float(h5file["speed"][()])
     if not math.isclose(stored, speed_rad_s(rpm), rel_tol=1e-9):
-        raise ValueError(f"{path} holds speed {stored * 30.0 / math.pi:.6g} rpm, "
+        raise ValueError(f"{path} holds speed {to_rpm(stored):.6g} rpm, "
                          f"but its entry in speeds_rpm is {rpm!r}")
 
 
@@ -193,7 +193,7 @@ def write(path, speeds_rpm, film_files, dynamics_files, base, params: dict, swee
     `dynamics_files` (paths of the per-speed files, each checked against its speed); base: the
     `sealio.stages.MapResults` of the study's config over the map speeds; sweep: None, or
     (axes, grid): the `SweepAxis` list and index tuple -> MapResults of every combination;
-    params: the config values used (`sealio.config.study_params(cfg)`), recorded as provenance
+    params: the config values used (`sealio.params.study_params(cfg)`), recorded as provenance
     with the git revision of the folder `source`.
     """
     speeds_rpm = list(speeds_rpm)

@@ -1,21 +1,23 @@
 """Coefficients of a cavitating film against independent integrals of its pressure field."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 from skfem import Basis, ElementTriP2, Functional
 
-from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
+from samples import PRESSURES, WAVY
+
+from fem import Fluid, MeshOptions, solve_film
 from fem.coefficients import combined_stiffness
 from fem.mesh import annulus_mesh
+from sealio.speeds import speed_rad_s
 
 # one wave: the pressure field has no rotational symmetry, so its centre is off the axis
-FACE = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6,
-                    coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=1)
+FACE = replace(WAVY, waviness_count=1)
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0, cavitation_model="reynolds")
-PRESSURES = BoundaryPressures(inner=1.0e5, outer=5.0e5)
-SPEED = 2.0 * math.pi * 1600 / 60
+SPEED = speed_rad_s(1600)
 
 
 def _film(radial):
@@ -97,9 +99,8 @@ def test_friction_power_balances_dissipation_and_flow_work(speed):
     # Energy of the film: what the torque puts in, T |omega|, plus the flow work of the liquid
     # entering at p_o and leaving at p_i, is dissipated by shear, mu U^2 / h + h^3 |grad p|^2 / (12 mu).
     # A wrong sign or factor of either torque part, or of a leakage, breaks the balance.
-    face = FaceGeometry(0.0315, 0.0375, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.8e-6,
-                        waviness_count=3)
-    viscosity, pressures = 0.03, BoundaryPressures(1e5, 5e5)
+    face = replace(WAVY, waviness_amplitude=0.8e-6)
+    viscosity, pressures = 0.03, PRESSURES
     options = MeshOptions(8, 96, 2)
     mesh = annulus_mesh(face.inner_radius, face.outer_radius, options)
     result = solve_film(face, Fluid(viscosity, None), pressures, speed, options, annulus=mesh)

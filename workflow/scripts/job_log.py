@@ -44,10 +44,10 @@ def stage(logger: logging.Logger, name: str):
 @contextmanager
 def stop_without_equilibrium(logger: logging.Logger, params: dict):
     """A seal without a balanced gap (fem.NoEquilibrium) ends the job with one line naming the
-    closing keys (`sealio.config.no_equilibrium_message`), not a traceback."""
+    closing keys (`sealio.errors.no_equilibrium_message`), not a traceback."""
     # imported here: the shaft and figure jobs use this module without the film packages
     from fem import NoEquilibrium
-    from sealio.config import no_equilibrium_message
+    from sealio.errors import no_equilibrium_message
 
     try:
         yield
@@ -56,13 +56,10 @@ def stop_without_equilibrium(logger: logging.Logger, params: dict):
         sys.exit(1)
 
 
-#: Below this h_min / σ_s the smooth-film Reynolds equation loses validity (flow factors,
-#: Patir & Cheng 1978, are not modelled).
-SMOOTH_FILM_LIMIT = 3.0
-
-
 def log_film(logger: logging.Logger, result) -> None:
     """The film's figures of merit, and warnings where the model is stretched."""
+    from fem.contact import SMOOTH_FILM_LIMIT
+
     logger.info("%d unknowns, %d solver iterations; %s gap h0 = %.6g m after %d balance "
                 "iterations, h_min / sigma = %.3g", result.unknowns, result.active_set_iterations,
                 result.operating_gap, result.gap, result.balance_iterations,
