@@ -11,7 +11,7 @@ from scipy.integrate import quad
 
 from samples import H0, MU, P_I, P_O, PARALLEL, PRESSURES, R_I, R_O, WAVY
 
-from fem import Fluid, MeshOptions, ParameterError, FilmModel
+from fem import FaceGeometry, FilmModel, Fluid, MeshOptions, ParameterError
 from sealio.speeds import speed_rad_s
 
 SPEED = speed_rad_s(1200)
