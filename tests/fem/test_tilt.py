@@ -121,6 +121,16 @@ def test_an_axisymmetric_full_film_has_the_structure_of_physics_md(model):
     np.testing.assert_allclose(film.film_moment, 0.0, atol=1e-12 * film.load * R_O)
     # k_e and c_e are the (z, z) entries, bit for bit
     assert K[0, 0] == film.stiffness and C[0, 0] == film.damping
+    # the other sense of rotation turns the cross-coupling round and leaves the rest
+    fluid, options, _, _ = MODELS[model]
+    gap, coning = AXISYMMETRIC["coned"]
+    reverse = FilmModel(FaceGeometry(R_I, R_O, gap, coning=coning), fluid, PRESSURES,
+                        options(8)).solve(-SPEED)
+    np.testing.assert_allclose(reverse.film_stiffness_matrix, K * [[1, 1, 1], [1, 1, -1],
+                                                                   [1, -1, 1]],
+                               rtol=1e-9, atol=1e-9 * np.max(np.abs(K)))
+    np.testing.assert_allclose(reverse.film_damping_matrix, C, rtol=1e-9,
+                               atol=1e-12 * np.max(np.abs(C)))
 
 
 def test_flat_faces_have_the_closed_form_angular_damping():
