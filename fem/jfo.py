@@ -1,85 +1,37 @@
 """Mass-conserving cavitation (JFO, Elrod–Adams) as a complementarity problem, on nodal values
 at the vertices (the polar grid's finite volumes, or P1 triangles).
 
-Unknowns per node: the pressure p (Pa) and the film fraction θ (the share of the gap filled with
-liquid, 1 in a full film). With k = h³/(12μ) and w = hU/2 the steady mass balance and Giacopini's
-complementarity conditions (Giacopini, Fowell, Dini & Strozzi 2010) are
+Unknowns per node: the pressure p (Pa) and the film fraction θ (1 in a full film). With the
+Reynolds operator A (``fem.assembly``) and the upwinded transport L of the content θh
+(``fem.transport``), the interior nodes satisfy R(p, θ) = A p − L θ = 0 (m³/s per node) and
+min(p − p_cav, c (1 − θ)) = 0, c a pressure scale (Pa); the nodes on r_i and r_o hold their
+pressure and θ = 1. On a cavitated set C (p = p_cav) and its complement F (θ = 1) the equations
+are linear in (p_F, θ_C), with the mixed matrix J_C = [A_{I,F} | −L_{I,C}], a non-singular
+M-matrix: the discrete problem has exactly one solution.
 
-    ∇·(−k∇p + θ w) = 0,    p − p_cav >= 0,   1 − θ >= 0,   (p − p_cav)(1 − θ) = 0.
-
-Discretisation, in flux form. With the Reynolds operator A_ij = ∫ k ∇φ_j·∇φ_i dA
-(``fem.assembly``) and the upwinded transport L = T + D of the content θh (``fem.transport``),
-
-    R(p, θ) = A p − L θ        (m³/s per node),
-
-and R_i = 0 at every interior node; the nodes on r_i and r_o hold their pressure and θ = 1 (liquid
-supply). 1ᵀA = 1ᵀL = 0 over all nodes, so the residuals of the boundary nodes sum to zero: the
-leakage through r_i equals the leakage through r_o to solver round-off. L·1 = T·1 is the Couette
-right-hand side, so a film that does not cavitate is exactly the P1 Reynolds film. The transient
-term −∂(θh)/∂t is left out: this is the steady film (see ``MassConservingSolution.solve_full_film``
-for the squeeze term of the damping). Vertex values only (``fem.transport``): P2 cannot be kept
-monotone.
-
-Complementarity at an interior node: min(p_i − p_cav, c (1 − θ_i)) = 0, c a pressure scale (Pa).
-On a cavitated set C (p = p_cav, θ unknown) and its complement F (θ = 1, p unknown) the equations
-are linear in the unknowns z = (p_F, θ_C), with the mixed matrix
-
-    J_C = [A_{I,F} | −L_{I,C}]    (rows: the interior nodes I).
-
-Every such matrix is a Z-matrix whose columns sum to >= 0 over I: A has non-positive
-off-diagonal entries on a non-obtuse P1 mesh and on the polar grid (up to couplings of order Δθ
-of its largest entry across the cells' diagonals, `fem.assembly.film_basis`), L non-negative
-ones by the upwinding, and the boundary rows take the rest of the zero column sums. It is a
-non-singular M-matrix as long as the content of every cavitated node can reach a full-film or
-boundary node (downstream, or by the upwind diffusion): a cavity closed on itself would leave its
-θ undetermined, and its factorisation would fail. So every piece of the problem is invertible
-with a positive determinant (the column W
-property of the pair (A, −L)): the discrete problem has exactly one solution for any data
-(Sznajder & Gowda 1995, horizontal LCP), and with J_C⁻¹ >= 0 and non-negative inflow into a cavity,
-0 <= θ <= 1 there.
-
-Solver, and what its convergence rests on:
-
-1. Semismooth Newton on the min function (primal-dual active set): solve J_C z = rhs, then take
-   C = {i: c (1 − θ_i) > p_i − p_cav}. Each iterate satisfies R = 0 exactly; a repeated set is the
-   exact solution. Unlike the obstacle problem (second matrix the identity, where Hintermüller, Ito
-   & Kunisch 2002 prove monotone convergence for M-matrices), the switched columns here carry A + L,
-   which has no sign, so no monotonicity proof is available.
-2. Safeguard: an iterate depends only on its cavitated set, and it is accepted only if it strictly
-   lowers the Fischer–Burmeister merit Ψ = ½‖R/s‖² + ½‖φ‖² (φ below; s_i = c A_ii + |L_ii|, m³/s,
-   puts R in units of c). No set can recur, so this phase ends after finitely many solves, solved
-   or rejected. From the nested warm start it ends solved in 4 to 7 solves per level on the seal
-   faces of the tests; on random problems of the same structure the fallback takes over in a few
-   per cent of the cases (tests/fem/test_jfo_solver.py).
-3. After a rejection, damped Newton on the Fischer–Burmeister equations from the best iterate
-   (De Luca, Facchinei & Kanzow 1996, Math. Programming 75; the FBNS of Woloszynski et al. 2015):
-   φ_i = a_i + b_i − √(a_i² + b_i²), a = (p − p_cav)/c, b = 1 − θ; Ψ is C¹, the Newton direction
-   d has ∇Ψᵀd = −2Ψ, and an Armijo search along it converges to a stationary point of Ψ. A
-   stationary point is a solution, because every element of the generalised Jacobian is
-   non-singular: eliminating the complementarity row of each node leaves a matrix whose columns
-   are non-negative combinations of those of A and −L, again an M-matrix. Locally the convergence
-   is quadratic (R is linear, φ strongly semismooth). The point found is then re-solved exactly
-   on its cavitated set and checked.
-
-Each step is one sparse LU (SuperLU) of an M-matrix with the sparsity of the mesh graph, in a
-symmetric minimum-degree ordering whose diagonal pivots diagonal dominance by columns keeps. The
-factorisation of the final set is kept: the linearised problem with the cavitated set held fixed
-(stiffness) is one back-substitution.
+Solver: semismooth Newton on the min function (primal-dual active set), each iterate accepted
+only if it lowers a Fischer–Burmeister merit, with damped Newton on the Fischer–Burmeister
+equations as the fallback. Consecutive sets differ in a few columns of J_C: one LU serves the
+next sets through low-rank (Sherman–Morrison–Woodbury) corrections while few nodes have switched
+(``_SetSolver``). The discretisation, the uniqueness proof and the convergence argument:
+docs/model.md, "The mass-conserving film: discrete problem and solver".
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from functools import lru_cache
 from typing import Callable
 
 import numpy as np
+from scipy.linalg import lu_factor, lu_solve
 from scipy.sparse import csc_matrix, csr_matrix, diags
 from scipy.sparse.linalg import splu
-from skfem.mesh import Mesh
 
 from .assembly import ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
-from .parameters import BoundaryPressures, FaceGeometry, Fluid, ParameterError
-from .transport import UpwindedTransport, film_content_transport
+from .mesh import nested_dissection, polar_grid
+from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
+from .transport import UpwindedTransport, cell_edges, film_content_transport
 
 # complementarity residual accepted, relative to the pressure scale c (as fem.pressure)
 RELATIVE_TOLERANCE = 1e-9
@@ -91,6 +43,13 @@ _SMALLEST_STEP = 1e-12
 # an element of the generalised Jacobian of φ at the kink a = b = 0
 _KINK_SLOPE = 1.0 - 1.0 / np.sqrt(2.0)
 
+#: A cavitated set is solved with the LU of an earlier set's matrix and a low-rank correction
+#: while it needs at most this many new back-substitutions (one per node switched since that
+#: factorisation) and differs from it in at most SWITCH_LIMIT nodes; else it is factorised. A
+#: back-substitution costs about 1/20 of a factorisation at 1.5e5 nodes, 1/10 at 3e3.
+UPDATE_LIMIT = 8
+SWITCH_LIMIT = 64
+
 
 @dataclass(frozen=True, eq=False)
 class MassConservingSolution:
@@ -98,16 +57,19 @@ class MassConservingSolution:
 
     pressure: p at every node, Pa. film_fraction: θ at every node (1 on the boundary circles).
     cavitated: bool per node, the set C held at p = p_cav (interior nodes only).
-    active_set_iterations: factorisations of the semismooth Newton phase; newton_iterations:
-    those of the Fischer–Burmeister phase and its final exact re-solve (0 if not needed).
+    active_set_iterations: cavitated sets solved by the semismooth Newton phase;
+    newton_iterations: steps of the Fischer–Burmeister phase and its final exact re-solve (0 if
+    not needed). factorisations: sparse LU factorisations the solve took (the other sets were
+    low-rank corrections of one, ``UPDATE_LIMIT``).
     complementarity_residual: max over interior nodes of |min(p − p_cav, c (1 − θ))|, Pa.
     mass_residual: max over interior nodes of |(A p − L θ)_i|, m³/s.
-    solve_linearised: r ↦ (x_p, x_θ), interior vectors: J_C (x_p on F, x_θ on C) = r with x_p = 0
-    on C and x_θ = 0 on F: the linearised film with the cavitated set held fixed (r in m³/s).
-    solve_full_film: r ↦ x, interior vectors: A_FF x_F = r_F and x = 0 on C. It is the
-    instantaneous response of the film to a uniform squeeze ḣ with the content θh of the cavity
-    frozen (the liquid is incompressible, so an opening gap fills the cavity with gas rather than
-    changing θh there at once): A_FF δp_F = −ḣ a_F, c_e = a_Fᵀ A_FF⁻¹ a_F
+    solve_linearised: r ↦ (x_p, x_θ), interior vectors (or arrays of them as columns, shape
+    (interior nodes, k)): J_C (x_p on F, x_θ on C) = r with x_p = 0 on C and x_θ = 0 on F: the
+    linearised film with the cavitated set held fixed (r in m³/s).
+    solve_full_film: r ↦ x, interior vectors (or columns, as above): A_FF x_F = r_F and x = 0 on
+    C. It is the instantaneous response of the film to a uniform squeeze ḣ with the content θh
+    of the cavity frozen (the liquid is incompressible, so an opening gap fills the cavity with
+    gas rather than changing θh there at once): A_FF δp_F = −ḣ a_F, c_e = a_Fᵀ A_FF⁻¹ a_F
     (``fem.coefficients.squeeze_damping``). Factorised on first call.
     """
 
@@ -116,6 +78,7 @@ class MassConservingSolution:
     cavitated: np.ndarray
     active_set_iterations: int
     newton_iterations: int
+    factorisations: int
     complementarity_residual: float
     mass_residual: float
     solve_linearised: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
@@ -123,39 +86,53 @@ class MassConservingSolution:
 
     @property
     def iterations(self) -> int:
-        """All factorisations the solve took."""
+        """All cavitated sets and Newton steps the solve took."""
         return self.active_set_iterations + self.newton_iterations
 
 
-def _factorised(matrix: csr_matrix):
-    # the matrices are structurally symmetric (the mesh graph) and diagonally dominant by
-    # columns, so the diagonal pivots of a symmetric minimum-degree ordering pass the threshold
-    # and the ordering's fill is kept (COLAMD with partial pivoting fills about 2.6 times more)
-    return splu(csc_matrix(matrix), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1,
-                options={"SymmetricMode": True})
-
-
 class _Problem:
-    """The interior equations A_II p − L_II θ = q with the boundary values moved to q."""
+    """The interior equations A_II p − L_II θ = q with the boundary values moved to q, and what a
+    solution over all nodes is made of: the context every phase of the solver shares.
+
+    The interior nodes are numbered in the order of ``interior``; ``ordered``: that order is a
+    fill-reducing one (e.g. ``fem.mesh.nested_dissection``) and every factorisation keeps it,
+    else SuperLU orders each matrix by minimum degree.
+    """
 
     def __init__(self, conductance, transport, interior, boundary_pressure,
-                 cavitation_pressure, pressure_scale):
+                 cavitation_pressure, pressure_scale, ordered):
         conductance, transport = csr_matrix(conductance), csr_matrix(transport)
-        boundary = np.ones(conductance.shape[0], dtype=bool)
+        self.nodes = conductance.shape[0]
+        self.interior = interior
+        self.boundary_pressure = boundary_pressure
+        boundary = np.ones(self.nodes, dtype=bool)
         boundary[interior] = False
         self.conductance = conductance[interior][:, interior]
         self.transport = transport[interior][:, interior]
-        rows = conductance[interior]
         self.source = (transport[interior][:, boundary] @ np.ones(boundary.sum())
-                       - rows[:, boundary] @ boundary_pressure[boundary])
+                       - conductance[interior][:, boundary] @ boundary_pressure[boundary])
         self.bound = cavitation_pressure
         self.scale = pressure_scale
+        self.ordered = ordered
         # m³/s per unit of the scaled residual: the diagonal of either column kind
         self.row_scale = pressure_scale * self.conductance.diagonal() + abs(
             self.transport.diagonal())
         # a node the sliding face carries no content through (none at standstill) cannot hold a
         # cavity: its column of L is zero, and its θ would be undetermined
         self.transported = np.asarray(abs(self.transport).sum(axis=0)).ravel() > 0.0
+        self._columns = (csc_matrix(self.conductance), csc_matrix(self.transport))
+        for matrix in self._columns:
+            matrix.sort_indices()
+        first, second = self._columns
+        # on one basis both have the pattern of the mesh graph: a mixed matrix is then a
+        # weighting of their values, column by column
+        self._shared_pattern = (np.array_equal(first.indptr, second.indptr)
+                                and np.array_equal(first.indices, second.indices))
+        self._column_of_entry = np.repeat(np.arange(first.shape[1]), np.diff(first.indptr))
+
+    @property
+    def size(self) -> int:
+        return self.source.size
 
     def residual(self, pressure, film_fraction):
         return self.conductance @ pressure - self.transport @ film_fraction - self.source
@@ -185,45 +162,138 @@ class _Problem:
         phi = self.fischer_burmeister(pressure, film_fraction)[0]
         return 0.5 * float(scaled @ scaled + phi @ phi)
 
-    def mixed_matrix(self, pressure_weight, content_weight):
+    def mixed_matrix(self, pressure_weight, content_weight) -> csc_matrix:
         """A_II diag(u) − L_II diag(v): the columns of a piece (u, v in {0, 1}) or of a
         Fischer–Burmeister Newton matrix (u, v >= 0)."""
-        return self.conductance @ diags(pressure_weight) - self.transport @ diags(content_weight)
+        conductance, transport = self._columns
+        if not self._shared_pattern:
+            return csc_matrix(conductance @ diags(pressure_weight)
+                              - transport @ diags(content_weight))
+        column = self._column_of_entry
+        values = (conductance.data * pressure_weight[column]
+                  - transport.data * content_weight[column])
+        return csc_matrix((values, conductance.indices, conductance.indptr),
+                          shape=conductance.shape)
+
+    def mixed_product(self, pressure_weight, content_weight, vector):
+        """(A_II diag(u) − L_II diag(v)) x, for x one vector or columns of vectors."""
+        if vector.ndim == 2:
+            pressure_weight, content_weight = pressure_weight[:, None], content_weight[:, None]
+        return (self.conductance @ (pressure_weight * vector)
+                - self.transport @ (content_weight * vector))
+
+    def column_change(self, nodes, joins_full_film):
+        """The columns ±(A_II + L_II)[:, j] by which the mixed matrix of a set changes when the
+        ``nodes`` j switch (+ for a node that joins the full film), dense (size, len(nodes))."""
+        conductance, transport = self._columns
+        change = (conductance[:, nodes] + transport[:, nodes]).toarray()
+        return np.asfortranarray(change * np.where(joins_full_film, 1.0, -1.0))
+
+    def factorised(self, matrix: csc_matrix):
+        # the matrices are structurally symmetric (the mesh graph) and diagonally dominant by
+        # columns, so the diagonal pivots of a symmetric ordering pass the threshold and the
+        # ordering's fill is kept (COLAMD with partial pivoting fills about 2.6 times more)
+        return splu(matrix, permc_spec="NATURAL" if self.ordered else "MMD_AT_PLUS_A",
+                    diag_pivot_thresh=0.1, options={"SymmetricMode": True})
 
 
-class _MixedSolver:
-    """LU of J_C = [A_{I,F} | −L_{I,C}] for one cavitated set C, and the state it gives."""
+class _SetSolver:
+    """J_C⁻¹ for the cavitated sets C the semismooth Newton phase visits.
 
-    def __init__(self, problem: _Problem, cavitated: np.ndarray):
+    Consecutive sets differ in few nodes, and J_C only in their columns. The LU of one set's
+    matrix J_0 (the base) serves a later set C through the Sherman–Morrison–Woodbury formula:
+    J_C = J_0 + U E_Sᵀ, S the nodes whose kind differs from the base's, U = ±(A + L)[:, S]
+    (``_Problem.column_change``), so J_C⁻¹ b = y − Z (I + Z_S)⁻¹ y_S with y = J_0⁻¹ b and
+    Z = J_0⁻¹ U: one back-substitution per switched node, kept for the later sets. Every
+    corrected solve takes one step of iterative refinement on the exact J_C.
+    """
+
+    def __init__(self, problem: _Problem):
+        self.problem = problem
+        self.factorisations = 0
+        self._base = None
+        self._base_cavitated = None
+        self._switch_solutions = {}
+
+    def solve_set(self, cavitated: np.ndarray) -> _SetSolution:
+        """The solution operator and the state of the set ``cavitated``."""
+        switched = (np.flatnonzero(cavitated != self._base_cavitated)
+                    if self._base is not None else None)
+        if switched is not None:
+            new = [node for node in switched if node not in self._switch_solutions]
+            if len(new) > UPDATE_LIMIT or switched.size > SWITCH_LIMIT:
+                switched = None
+        if switched is None:
+            full = ~cavitated
+            self._base = self.problem.factorised(
+                self.problem.mixed_matrix(full.astype(float), cavitated.astype(float)))
+            self._base_cavitated = cavitated.copy()
+            self._switch_solutions = {}
+            self.factorisations += 1
+            switched = np.zeros(0, dtype=int)
+        elif new:
+            solutions = self._base.solve(self.problem.column_change(np.array(new),
+                                                                    ~cavitated[new]))
+            self._switch_solutions.update(zip(new, solutions.T))
+        return _SetSolution(self.problem, cavitated, self._base, switched,
+                            [self._switch_solutions[node] for node in switched])
+
+
+class _SetSolution:
+    """J_C⁻¹ for one cavitated set (an LU, corrected on the ``switched`` nodes by their
+    ``switch_solutions`` Z, see ``_SetSolver``), and the state it gives."""
+
+    def __init__(self, problem: _Problem, cavitated, base, switched, switch_solutions):
+        self.problem = problem
         self.cavitated = cavitated.copy()
-        full = ~cavitated
-        self._lu = _factorised(problem.mixed_matrix(full.astype(float),
-                                                    cavitated.astype(float)))
+        self._full_weight = (~cavitated).astype(float)
+        self._base = base
+        self._switched = switched
+        if switched.size:
+            self._correction = np.column_stack(switch_solutions)
+            self._capacitance = lu_factor(np.eye(switched.size) + self._correction[switched])
         # p = p_cav on C and θ = 1 on F; the unknowns enter through J_C
         known_pressure = np.where(cavitated, problem.bound, 0.0)
-        known_fraction = full.astype(float)
-        unknown = self._lu.solve(-problem.residual(known_pressure, known_fraction))
+        unknown = self.solve(-problem.residual(known_pressure, self._full_weight))
         self.pressure = np.where(cavitated, problem.bound, unknown)
         self.film_fraction = np.where(cavitated, unknown, 1.0)
 
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        """x with J_C x = rhs (a vector, or vectors as columns)."""
+        solution = self._corrected(rhs)
+        if self._switched.size:
+            solution += self._corrected(rhs - self.problem.mixed_product(
+                self._full_weight, self.cavitated.astype(float), solution))
+        return solution
+
+    def _corrected(self, rhs):
+        solution = self._base.solve(np.asfortranarray(rhs))
+        if self._switched.size:
+            solution -= self._correction @ lu_solve(self._capacitance,
+                                                    solution[self._switched])
+        return solution
+
     def __call__(self, residual: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        unknown = self._lu.solve(residual)
-        return np.where(self.cavitated, 0.0, unknown), np.where(self.cavitated, unknown, 0.0)
+        unknown = self.solve(residual)
+        cavitated = self.cavitated if unknown.ndim == 1 else self.cavitated[:, None]
+        return np.where(cavitated, 0.0, unknown), np.where(cavitated, unknown, 0.0)
 
 
 class _FullFilmSolver:
     """A_FF⁻¹ on the full-film set, factorised when first needed."""
 
     def __init__(self, problem: _Problem, cavitated: np.ndarray):
-        self._conductance = problem.conductance
+        self._problem = problem
         self._full = ~cavitated
         self._lu = None
 
     def __call__(self, residual: np.ndarray) -> np.ndarray:
         if self._lu is None:
-            self._lu = _factorised(self._conductance[self._full][:, self._full])
-        solution = np.zeros_like(residual)
-        solution[self._full] = self._lu.solve(residual[self._full])
+            full = self._full
+            self._lu = self._problem.factorised(
+                csc_matrix(self._problem.conductance[full][:, full]))
+        solution = np.zeros_like(residual, dtype=float)
+        solution[self._full] = self._lu.solve(np.asfortranarray(residual[self._full]))
         return solution
 
 
@@ -231,42 +301,44 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           boundary_pressure: np.ndarray, cavitation_pressure: float,
                           pressure_scale: float, tolerance: float,
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
-                          max_iterations: int = 50) -> MassConservingSolution:
+                          max_iterations: int = 50,
+                          ordered: bool = False) -> MassConservingSolution:
     """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (module docstring).
 
     conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
     nodes. boundary_pressure: Pa at every node, read on the non-interior ones (θ = 1 there).
     pressure_scale: c, Pa. tolerance: complementarity residual accepted, Pa.
-    initial_guess: (p, θ) at the interior nodes (e.g. a coarse film interpolated), which sets the
-    first cavitated set; None: start from the full film.
+    initial_guess: (p, θ) at the interior nodes, in the order of ``interior`` (e.g. a coarse
+    film interpolated), which sets the first cavitated set; None: start from the full film.
+    ordered: ``interior`` lists the nodes in a fill-reducing elimination order, which every
+    factorisation keeps (else each is ordered by minimum degree). The interior vectors of the
+    solution's ``solve_linearised`` and ``solve_full_film`` are in the order of ``interior``.
     Raises RuntimeError with the iteration counts and the complementarity residual if neither
-    phase converges within ``max_iterations`` factorisations each.
+    phase converges within ``max_iterations`` iterations each.
     """
     problem = _Problem(conductance, transport, np.asarray(interior), boundary_pressure,
-                       float(cavitation_pressure), float(pressure_scale))
-    size = problem.source.size
-    cavitated = np.zeros(size, dtype=bool)
+                       float(cavitation_pressure), float(pressure_scale), ordered)
+    sets = _SetSolver(problem)
+    cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
         cavitated = problem.cavitated_set(*initial_guess)
     best, best_merit = None, np.inf
     for iteration in range(1, max_iterations + 1):
-        solver = _MixedSolver(problem, cavitated)
-        residual = _max_abs(problem.complementarity(solver.pressure, solver.film_fraction))
+        solved = sets.solve_set(cavitated)
+        residual = _max_abs(problem.complementarity(solved.pressure, solved.film_fraction))
         if residual <= tolerance:
-            return _solution(problem, conductance, interior, boundary_pressure, solver,
-                             iteration, 0)
-        merit = problem.merit(solver.pressure, solver.film_fraction)
+            return _solution(problem, solved, iteration, 0, sets.factorisations)
+        merit = problem.merit(solved.pressure, solved.film_fraction)
         if merit >= best_merit:
             break
-        best, best_merit = solver, merit
-        cavitated = problem.cavitated_set(solver.pressure, solver.film_fraction)
-    return _fischer_burmeister_newton(problem, conductance, interior, boundary_pressure, best,
-                                      iteration, tolerance, max_iterations)
+        best, best_merit = solved, merit
+        cavitated = problem.cavitated_set(solved.pressure, solved.film_fraction)
+    return _fischer_burmeister_newton(problem, sets, best, iteration, tolerance, max_iterations)
 
 
-def _fischer_burmeister_newton(problem, conductance, interior, boundary_pressure, start,
-                               active_set_iterations, tolerance, max_iterations):
-    """Damped Newton on (R/s, φ) = 0 from the state of ``start`` (module docstring, step 3)."""
+def _fischer_burmeister_newton(problem, sets, start, active_set_iterations, tolerance,
+                               max_iterations):
+    """Damped Newton on (R/s, φ) = 0 from the state of ``start`` (docs/model.md, step 3)."""
     pressure, film_fraction = start.pressure, start.film_fraction
     merit = problem.merit(pressure, film_fraction)
     for iteration in range(1, max_iterations + 1):
@@ -274,16 +346,16 @@ def _fischer_burmeister_newton(problem, conductance, interior, boundary_pressure
         mass = problem.scale * _max_abs(problem.residual(pressure, film_fraction)
                                         / problem.row_scale)
         if max(residual, mass) <= tolerance:
-            solver = _MixedSolver(problem, problem.cavitated_set(pressure, film_fraction))
-            certified = _max_abs(problem.complementarity(solver.pressure, solver.film_fraction))
+            solved = sets.solve_set(problem.cavitated_set(pressure, film_fraction))
+            certified = _max_abs(problem.complementarity(solved.pressure, solved.film_fraction))
             if certified > tolerance:
                 raise RuntimeError(
                     f"mass-conserving cavitation: the cavitated set found after "
                     f"{active_set_iterations} active-set and {iteration} Fischer–Burmeister "
                     f"iterations leaves a complementarity residual {certified:.3e} Pa > "
                     f"tolerance {tolerance:.3e} Pa")
-            return _solution(problem, conductance, interior, boundary_pressure, solver,
-                             active_set_iterations, iteration)
+            return _solution(problem, solved, active_set_iterations, iteration,
+                             sets.factorisations + iteration - 1)
         direction = _newton_direction(problem, pressure, film_fraction)
         step = 1.0
         while True:
@@ -315,40 +387,42 @@ def _newton_direction(problem, pressure, film_fraction):
     scale = problem.scale
     phi, slope_a, slope_b = problem.fischer_burmeister(pressure, film_fraction)
     by_pressure = slope_b >= slope_a
-    # δθ = g + m δp on the pressure nodes, δp = e + n δθ on the others
-    g = np.where(by_pressure, phi / np.where(by_pressure, slope_b, 1.0), 0.0)
-    m = np.where(by_pressure, slope_a / (scale * np.where(by_pressure, slope_b, 1.0)), 0.0)
-    e = np.where(by_pressure, 0.0, -scale * phi / np.where(by_pressure, 1.0, slope_a))
-    n = np.where(by_pressure, 0.0, scale * slope_b / np.where(by_pressure, 1.0, slope_a))
-    pressure_weight = np.where(by_pressure, 1.0, n)
-    content_weight = np.where(by_pressure, m, 1.0)
-    rhs = (-problem.residual(pressure, film_fraction) - problem.conductance @ e
-           + problem.transport @ g)
-    unknown = _factorised(problem.mixed_matrix(pressure_weight, content_weight)).solve(rhs)
-    return (np.where(by_pressure, unknown, e + n * unknown),
-            np.where(by_pressure, g + m * unknown, unknown))
+    pressure_slope = np.where(by_pressure, slope_b, 1.0)   # ∂φ/∂b where δp is kept, else 1
+    content_slope = np.where(by_pressure, 1.0, slope_a)    # ∂φ/∂a where δθ is kept, else 1
+    # the φ row solved for the eliminated variable: δθ = fraction_offset + fraction_per_pressure
+    # δp where δp is kept, δp = pressure_offset + pressure_per_fraction δθ where δθ is kept
+    fraction_offset = np.where(by_pressure, phi / pressure_slope, 0.0)
+    fraction_per_pressure = np.where(by_pressure, slope_a / (scale * pressure_slope), 0.0)
+    pressure_offset = np.where(by_pressure, 0.0, -scale * phi / content_slope)
+    pressure_per_fraction = np.where(by_pressure, 0.0, scale * slope_b / content_slope)
+    pressure_weight = np.where(by_pressure, 1.0, pressure_per_fraction)
+    content_weight = np.where(by_pressure, fraction_per_pressure, 1.0)
+    rhs = (-problem.residual(pressure, film_fraction) - problem.conductance @ pressure_offset
+           + problem.transport @ fraction_offset)
+    kept = problem.factorised(problem.mixed_matrix(pressure_weight, content_weight)).solve(rhs)
+    return (np.where(by_pressure, kept, pressure_offset + pressure_per_fraction * kept),
+            np.where(by_pressure, fraction_offset + fraction_per_pressure * kept, kept))
 
 
-def _solution(problem, conductance, interior, boundary_pressure, solver, active_set_iterations,
-              newton_iterations):
-    size = conductance.shape[0]
-    pressure = np.array(boundary_pressure, dtype=float)
-    film_fraction = np.ones(size)
-    cavitated = np.zeros(size, dtype=bool)
-    pressure[interior] = solver.pressure
-    film_fraction[interior] = solver.film_fraction
-    cavitated[interior] = solver.cavitated
+def _solution(problem, solved, active_set_iterations, newton_iterations, factorisations):
+    pressure = np.array(problem.boundary_pressure, dtype=float)
+    film_fraction = np.ones(problem.nodes)
+    cavitated = np.zeros(problem.nodes, dtype=bool)
+    pressure[problem.interior] = solved.pressure
+    film_fraction[problem.interior] = solved.film_fraction
+    cavitated[problem.interior] = solved.cavitated
     return MassConservingSolution(
         pressure=pressure,
         film_fraction=film_fraction,
         cavitated=cavitated,
         active_set_iterations=active_set_iterations,
         newton_iterations=newton_iterations,
-        complementarity_residual=_max_abs(problem.complementarity(solver.pressure,
-                                                                  solver.film_fraction)),
-        mass_residual=_max_abs(problem.residual(solver.pressure, solver.film_fraction)),
-        solve_linearised=solver,
-        solve_full_film=_FullFilmSolver(problem, solver.cavitated),
+        factorisations=factorisations,
+        complementarity_residual=_max_abs(problem.complementarity(solved.pressure,
+                                                                  solved.film_fraction)),
+        mass_residual=_max_abs(problem.residual(solved.pressure, solved.film_fraction)),
+        solve_linearised=solved,
+        solve_full_film=_FullFilmSolver(problem, solved.cavitated),
     )
 
 
@@ -359,14 +433,19 @@ def _max_abs(values: np.ndarray) -> float:
 def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, fluid: Fluid,
                           pressures: BoundaryPressures,
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
-                          max_iterations: int = 50) -> MassConservingSolution:
+                          max_iterations: int = 50,
+                          ordering: np.ndarray | None = None) -> MassConservingSolution:
     """The JFO film of an assembled P1 ``system`` (steady: its squeeze term is not used) with the
     upwinded ``transport`` of its film (``fem.transport.film_content_transport``).
 
     p = pressures.inner / .outer and θ = 1 on the circles; p_cav = fluid.cavitation_pressure
     (required). The pressure scale c is the largest of |p_i|, |p_o|, |p_cav| and 1 Pa, the
     tolerance ``RELATIVE_TOLERANCE`` times c. ``initial_guess``: (p in Pa, θ) at the interior
-    nodes. RuntimeError if the solver does not converge (``solve_complementarity``).
+    nodes. ``ordering``: a fill-reducing elimination order of the interior nodes (positions in
+    ``system.interior_dofs``; ``fem.mesh.nested_dissection`` on the polar grid), computed once
+    per mesh; None: minimum degree at every factorisation. The interior vectors of the solution's
+    linearisations are in the order of ``system.interior_dofs`` either way. RuntimeError if the
+    solver does not converge (``solve_complementarity``).
     """
     if fluid.cavitation_pressure is None:
         raise ParameterError("cavitation_pressure", None,
@@ -376,22 +455,60 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
     boundary_pressure = np.zeros(system.basis.N)
     boundary_pressure[system.inner_dofs] = pressures.inner
     boundary_pressure[system.outer_dofs] = pressures.outer
-    return solve_complementarity(system.operator, transport.matrix, system.interior_dofs,
-                                 boundary_pressure, bound, scale, RELATIVE_TOLERANCE * scale,
-                                 initial_guess, max_iterations)
+    if ordering is None:
+        return solve_complementarity(system.operator, transport.matrix, system.interior_dofs,
+                                     boundary_pressure, bound, scale, RELATIVE_TOLERANCE * scale,
+                                     initial_guess, max_iterations)
+    guess = None if initial_guess is None else tuple(np.asarray(field)[ordering]
+                                                     for field in initial_guess)
+    solution = solve_complementarity(system.operator, transport.matrix,
+                                     system.interior_dofs[ordering], boundary_pressure, bound,
+                                     scale, RELATIVE_TOLERANCE * scale, guess, max_iterations,
+                                     ordered=True)
+    return replace(solution,
+                   solve_linearised=_Reordered(solution.solve_linearised, ordering),
+                   solve_full_film=_Reordered(solution.solve_full_film, ordering))
+
+
+class _Reordered:
+    """An interior solve in the ``ordering`` of its nodes, taking and giving vectors (or
+    columns) in the natural order."""
+
+    def __init__(self, solve, ordering):
+        self._solve, self._ordering = solve, ordering
+
+    def __call__(self, rhs):
+        solved = self._solve(np.asarray(rhs)[self._ordering])
+        return (tuple(self._natural(part) for part in solved) if isinstance(solved, tuple)
+                else self._natural(solved))
+
+    def _natural(self, values):
+        natural = np.empty_like(values)
+        natural[self._ordering] = values
+        return natural
 
 
 def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
                  speed: float, viscosity: ViscosityField | None = None
-                 ) -> Callable[[Mesh, Callable | None], np.ndarray]:
-    """``solve_level`` for ``fem.nested.nested_fields``: the JFO film of one coarse structured
-    level (the polar grid, ``fem.mesh.polar_grid``) with the ``viscosity`` field, returned as
-    (p in Pa, θ) at its vertices, shape (2, vertices)."""
-    def solve_level(mesh, guess):
-        system = assemble_reynolds(face, fluid, float(speed), film_basis(mesh), 0.0, viscosity)
-        transport = film_content_transport(system)
+                 ) -> Callable[[MeshOptions, Callable | None], np.ndarray]:
+    """``solve_level`` for ``fem.nested.nested_fields``: the JFO film of one coarse level's
+    polar grid (``fem.mesh.polar_grid``) with the ``viscosity`` field, returned as (p in Pa, θ)
+    at its vertices, shape (2, vertices)."""
+    def solve_level(level, guess):
+        basis, edges, ordering = _polar_level(face.inner_radius, face.outer_radius, level)
+        system = assemble_reynolds(face, fluid, float(speed), basis, 0.0, viscosity)
+        transport = film_content_transport(system, edges)
         nodes = system.basis.doflocs[:, system.interior_dofs]
         solution = solve_mass_conserving(system, transport, fluid, pressures,
-                                         None if guess is None else tuple(guess(*nodes)))
+                                         None if guess is None else tuple(guess(*nodes)),
+                                         ordering=ordering)
         return np.vstack((solution.pressure, solution.film_fraction))
     return solve_level
+
+
+@lru_cache(maxsize=16)
+def _polar_level(inner_radius: float, outer_radius: float, level: MeshOptions):
+    """The basis, cell edges and elimination order of a coarse level's polar grid: the same for
+    every solve of a face (a balance, a speed map, a thermal iteration), so built once."""
+    basis = film_basis(polar_grid(inner_radius, outer_radius, level))
+    return basis, cell_edges(basis), nested_dissection(level)

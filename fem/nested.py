@@ -14,7 +14,6 @@ from __future__ import annotations
 from typing import Callable
 
 import numpy as np
-from skfem.mesh import Mesh
 
 from .assembly import ViscosityField, assemble_reynolds, film_basis
 from .mesh import annulus_mesh, interpolate_on_grid
@@ -46,7 +45,8 @@ def coarse_pressure(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressur
     """Reynolds pressure (Pa) of the finest coarse level at the points (x, y) (m), at ``speed``
     (rad/s) and ``squeeze_rate`` (m/s) with the ``viscosity`` field, or None if ``options`` is too
     coarse to have a level below it."""
-    def solve_level(mesh, guess):
+    def solve_level(level, guess):
+        mesh = annulus_mesh(face.inner_radius, face.outer_radius, level)
         system = assemble_reynolds(face, fluid, speed, film_basis(mesh, 1), squeeze_rate,
                                    viscosity)
         nodes = system.basis.doflocs[:, system.interior_dofs]
@@ -59,21 +59,19 @@ def coarse_pressure(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressur
 
 
 def nested_fields(face: FaceGeometry, options: MeshOptions,
-                  solve_level: Callable[[Mesh, Callable | None], np.ndarray],
-                  x: np.ndarray, y: np.ndarray, grid=annulus_mesh) -> np.ndarray | None:
+                  solve_level: Callable[[MeshOptions, Callable | None], np.ndarray],
+                  x: np.ndarray, y: np.ndarray) -> np.ndarray | None:
     """Nodal fields of the finest coarse level below ``options`` at the points (x, y) (m), shape
     (fields, points), or None if ``options`` is too coarse to have a level below it.
 
-    ``solve_level(mesh, guess)`` solves one structured level and returns its fields at the
-    vertices, shape (fields, vertices); ``guess`` is None on the coarsest level, else the fields
-    of the level below as a function of the points (x, y). ``grid(inner, outer, level)`` builds
-    the level's mesh on the structured vertices: P1 triangles (``annulus_mesh``) or the polar
-    grid (``fem.mesh.polar_grid``).
+    ``solve_level(level, guess)`` solves the structured mesh of ``level`` (``MeshOptions``; P1
+    triangles of ``annulus_mesh`` or the polar grid ``fem.mesh.polar_grid``, on the same
+    vertices) and returns its fields at the vertices, shape (fields, vertices); ``guess`` is None
+    on the coarsest level, else the fields of the level below as a function of the points (x, y).
     """
     guess = None
     for level in coarse_levels(options):
-        mesh = grid(face.inner_radius, face.outer_radius, level)
-        guess = _fields_interpolant(solve_level(mesh, guess), face, level)
+        guess = _fields_interpolant(solve_level(level, guess), face, level)
     return None if guess is None else guess(x, y)
 
 

@@ -16,7 +16,7 @@ from . import coefficients
 from .assembly import ViscosityField, assemble_reynolds, film_basis
 from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzContact
 from .jfo import level_solver, solve_mass_conserving
-from .mesh import film_mesh, polar_grid
+from .mesh import film_mesh, nested_dissection
 from .nested import coarse_pressure, nested_fields
 from .operating import (NoEquilibrium, balance_gap, duty_parameter, face_friction_coefficient,
                         gap_bounds, mean_radius)
@@ -69,6 +69,8 @@ class FilmModel:
         self.asperities = (FaceContact.on_basis(contact, face, self.basis)
                            if isinstance(contact, AsperityContact) else None)
         self._edges = cell_edges(self.basis) if fluid.mass_conserving else None
+        self._ordering = (nested_dissection(self.options)
+                          if fluid.mass_conserving and annulus is None else None)
         self.mesh_time = time.perf_counter() - started
 
     @property
@@ -159,9 +161,10 @@ class FilmModel:
             fields = nested_fields(face, replace(self.options, order=1),
                                    level_solver(face, self.fluid, self.pressures, speed,
                                                 viscosity),
-                                   *system.basis.doflocs[:, interior], grid=polar_grid)
+                                   *system.basis.doflocs[:, interior])
             guess = None if fields is None else tuple(fields)
-        solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess)
+        solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess,
+                                         ordering=self._ordering)
         pressure, fraction = solution.pressure, solution.film_fraction
         return _Solved(
             system, face, speed, pressure, fraction, solution.cavitated,
