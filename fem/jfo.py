@@ -120,15 +120,8 @@ class _Problem:
         # a node the sliding face carries no content through (none at standstill) cannot hold a
         # cavity: its column of L is zero, and its θ would be undetermined
         self.transported = np.asarray(abs(self.transport).sum(axis=0)).ravel() > 0.0
-        self._columns = (csc_matrix(self.conductance), csc_matrix(self.transport))
-        for matrix in self._columns:
-            matrix.sort_indices()
-        first, second = self._columns
-        # on one basis both have the pattern of the mesh graph: a mixed matrix is then a
-        # weighting of their values, column by column
-        self._shared_pattern = (np.array_equal(first.indptr, second.indptr)
-                                and np.array_equal(first.indices, second.indices))
-        self._column_of_entry = np.repeat(np.arange(first.shape[1]), np.diff(first.indptr))
+        self._pattern, self._values = _common_pattern(self.conductance, self.transport)
+        self._column_of_entry = np.repeat(np.arange(self.size), np.diff(self._pattern.indptr))
 
     @property
     def size(self) -> int:
@@ -165,15 +158,11 @@ class _Problem:
     def mixed_matrix(self, pressure_weight, content_weight) -> csc_matrix:
         """A_II diag(u) − L_II diag(v): the columns of a piece (u, v in {0, 1}) or of a
         Fischer–Burmeister Newton matrix (u, v >= 0)."""
-        conductance, transport = self._columns
-        if not self._shared_pattern:
-            return csc_matrix(conductance @ diags(pressure_weight)
-                              - transport @ diags(content_weight))
         column = self._column_of_entry
-        values = (conductance.data * pressure_weight[column]
-                  - transport.data * content_weight[column])
-        return csc_matrix((values, conductance.indices, conductance.indptr),
-                          shape=conductance.shape)
+        conductance, transport = self._values
+        values = conductance * pressure_weight[column] - transport * content_weight[column]
+        return csc_matrix((values, self._pattern.indices, self._pattern.indptr),
+                          shape=self._pattern.shape)
 
     def mixed_product(self, pressure_weight, content_weight, vector):
         """(A_II diag(u) − L_II diag(v)) x, for x one vector or columns of vectors."""
@@ -185,9 +174,14 @@ class _Problem:
     def column_change(self, nodes, joins_full_film):
         """The columns ±(A_II + L_II)[:, j] by which the mixed matrix of a set changes when the
         ``nodes`` j switch (+ for a node that joins the full film), dense (size, len(nodes))."""
-        conductance, transport = self._columns
-        change = (conductance[:, nodes] + transport[:, nodes]).toarray()
-        return np.asfortranarray(change * np.where(joins_full_film, 1.0, -1.0))
+        change = np.zeros((self.size, len(nodes)), order="F")
+        pattern = self._pattern
+        sign = np.where(joins_full_film, 1.0, -1.0)
+        for position, (node, direction) in enumerate(zip(nodes, sign)):
+            entries = slice(pattern.indptr[node], pattern.indptr[node + 1])
+            change[pattern.indices[entries], position] = direction * (
+                self._values[0][entries] + self._values[1][entries])
+        return change
 
     def factorised(self, matrix: csc_matrix):
         # the matrices are structurally symmetric (the mesh graph) and diagonally dominant by
@@ -195,6 +189,29 @@ class _Problem:
         # ordering's fill is kept (COLAMD with partial pivoting fills about 2.6 times more)
         return splu(matrix, permc_spec="NATURAL" if self.ordered else "MMD_AT_PLUS_A",
                     diag_pivot_thresh=0.1, options={"SymmetricMode": True})
+
+
+def _common_pattern(first: csr_matrix, second: csr_matrix):
+    """The union of the sparsity patterns of two matrices of one shape (CSC, sorted indices) and
+    each matrix's values on it."""
+    first, second = csc_matrix(first), csc_matrix(second)
+    for matrix in (first, second):
+        matrix.eliminate_zeros()
+        matrix.sort_indices()
+    pattern = csc_matrix(abs(first) + abs(second))
+    pattern.sort_indices()
+
+    def keys(matrix):
+        return (np.repeat(np.arange(matrix.shape[1], dtype=np.int64), np.diff(matrix.indptr))
+                * matrix.shape[0] + matrix.indices)
+
+    pattern_keys = keys(pattern)
+    values = []
+    for matrix in (first, second):
+        on_pattern = np.zeros(pattern.nnz)
+        on_pattern[np.searchsorted(pattern_keys, keys(matrix))] = matrix.data
+        values.append(on_pattern)
+    return pattern, values
 
 
 class _SetSolver:
