@@ -3,6 +3,7 @@ assembled operator and right-hand sides (full size, Dirichlet nodes included).""
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 from typing import Callable
 
@@ -12,7 +13,7 @@ from skfem import Basis, ElementQuad1, ElementTriP1, ElementTriP2, MeshQuad1, as
 from skfem.mesh import Mesh
 
 from . import forms
-from .mesh import boundary_circles
+from .mesh import boundary_circles, boundary_vertices, distinct
 from .parameters import FaceGeometry, Fluid, ParameterError
 from .thickness import film_thickness
 
@@ -90,19 +91,27 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
     gap = film_thickness(face, x, y)
     mu = viscosity_at(fluid, viscosity, x, y)
     velocity = speed * np.array([-y, x])
-    inner_facets, outer_facets = boundary_circles(basis.mesh, face.inner_radius,
-                                                  face.outer_radius)
-    inner_dofs = basis.get_dofs(inner_facets).all()
-    outer_dofs = basis.get_dofs(outer_facets).all()
+    conductance = gap ** 3 / (12.0 * mu)
+    if isinstance(basis.elem, ElementQuad1):
+        cells = QuadCells.of(basis)
+        inner_dofs, outer_dofs = cells.boundary(face.inner_radius, face.outer_radius)
+        operator = cells.stiffness(conductance)
+        area = cells.load(np.ones_like(gap), values=True)
+        couette = cells.load(0.5 * gap * velocity)
+    else:
+        inner_facets, outer_facets = boundary_circles(basis.mesh, face.inner_radius,
+                                                      face.outer_radius)
+        inner_dofs = basis.get_dofs(inner_facets).all()
+        outer_dofs = basis.get_dofs(outer_facets).all()
+        operator = asm(forms.film_conductance, basis, conductance=conductance).tocsr()
+        area = asm(forms.unit_source, basis)
+        couette = asm(forms.couette_flow, basis, film_thickness=gap, sliding_velocity=velocity)
     interior = np.ones(basis.N, dtype=bool)
     interior[inner_dofs] = interior[outer_dofs] = False
-    area = asm(forms.unit_source, basis)
     return ReynoldsSystem(
         basis=basis,
-        operator=asm(forms.film_conductance, basis,
-                     conductance=gap ** 3 / (12.0 * mu)).tocsr(),
-        rhs=(asm(forms.couette_flow, basis, film_thickness=gap, sliding_velocity=velocity)
-             - squeeze_rate * area),
+        operator=operator,
+        rhs=couette - squeeze_rate * area,
         area=area,
         film_thickness=gap,
         sliding_velocity=velocity,
@@ -111,6 +120,78 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
         outer_dofs=outer_dofs,
         interior_dofs=np.flatnonzero(interior),
     )
+
+
+class QuadCells:
+    """The forms of the film on the polar grid's Q1 basis (``film_basis``: vertex rule) summed
+    cell by cell with numpy, the same sums as scikit-fem's ``asm`` of ``fem.forms``: what that
+    needs beyond the quadrature data (where each cell's 4 × 4 entries land in the CSR pattern of
+    the node pairs that share a cell, the nodes on the circles) is built once per basis
+    (``QuadCells.of``), so an assembly costs a few array operations (the thermal film assembles
+    tens of times per speed).
+    """
+
+    _of_basis: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+    def __init__(self, basis: Basis):
+        self.basis = basis
+        dofs = basis.element_dofs
+        size, local = basis.N, dofs.shape[0]
+        keys = (np.repeat(dofs, local, axis=0).astype(np.int64) * size
+                + np.tile(dofs, (local, 1))).ravel()
+        pattern = distinct(keys)
+        self._position = np.searchsorted(pattern, keys)
+        self._indices = (pattern % size).astype(np.int32)
+        self._indptr = np.concatenate(([0], np.cumsum(np.bincount(pattern // size,
+                                                                  minlength=size))))
+        self._gradients = np.array([field[0].grad for field in basis.basis])
+        self._values = np.array([np.asarray(field[0]) for field in basis.basis])
+        self._boundary = {}
+
+    @classmethod
+    def of(cls, basis: Basis) -> QuadCells:
+        """The cells of ``basis``, built on first use and kept as long as the basis."""
+        cells = cls._of_basis.get(basis)
+        if cells is None:
+            cells = cls._of_basis[basis] = cls(basis)
+        return cells
+
+    def boundary(self, inner_radius: float, outer_radius: float):
+        """The nodes on the inner and on the outer circle (``fem.mesh.boundary_vertices``)."""
+        key = (inner_radius, outer_radius)
+        if key not in self._boundary:
+            vertices = boundary_vertices(self.basis.mesh, inner_radius, outer_radius)
+            self._boundary[key] = tuple(self.basis.nodal_dofs[0][side] for side in vertices)
+        return self._boundary[key]
+
+    def matrix(self, local: np.ndarray) -> csr_matrix:
+        """Σ over cells of the cell matrices ``local`` (4, 4, cells): (test, trial, cell)."""
+        data = np.bincount(self._position, local.reshape(-1), self._indices.size)
+        return csr_matrix((data, self._indices, self._indptr),
+                          shape=(self.basis.N, self.basis.N))
+
+    def stiffness(self, conductance: np.ndarray) -> csr_matrix:
+        """∫ k ∇φ_j·∇φ_i dA with k at the quadrature points (``forms.film_conductance``)."""
+        weight = conductance * self.basis.dx
+        return self.matrix(np.einsum("ideq,jdeq,eq->ije", self._gradients, self._gradients,
+                                     weight, optimize=True))
+
+    def transport(self, flux: np.ndarray) -> csr_matrix:
+        """∫ φ_j w·∇φ_i dA with the flux w (2, cells, points) at the quadrature points
+        (``forms.content_transport``, w = (h/2) U)."""
+        return self.matrix(np.einsum("ieq,jeq,eq->ije", self._along(flux), self._values,
+                                     self.basis.dx, optimize=True))
+
+    def load(self, field: np.ndarray, values: bool = False) -> np.ndarray:
+        """∫ w·∇φ_i dA for a vector field w (2, cells, points) (``forms.couette_flow``), or with
+        ``values`` ∫ w φ_i dA for a scalar w (``forms.unit_source``: w = 1)."""
+        tested = self._values * field if values else self._along(field)
+        return np.bincount(self.basis.element_dofs.ravel(),
+                           (tested * self.basis.dx).sum(axis=2).ravel(), self.basis.N)
+
+    def _along(self, field: np.ndarray) -> np.ndarray:
+        """w·∇φ_i at the quadrature points, (4, cells, points)."""
+        return np.einsum("ideq,deq->ieq", self._gradients, field)
 
 
 def viscosity_at(fluid: Fluid, viscosity: ViscosityField | None, x: np.ndarray,

@@ -155,7 +155,40 @@ def boundary_circles(mesh: Mesh, inner_radius: float, outer_radius: float
     vertex far from both circles means the mesh is not this face's annulus.
     """
     facets = mesh.boundary_facets()
-    ends = mesh.p[:, mesh.facets[:, facets]]
+    on_inner = _on_inner_circle(mesh.p, mesh.facets[:, facets], inner_radius, outer_radius)
+    return facets[on_inner], facets[~on_inner]
+
+
+def boundary_vertices(mesh: MeshQuad1, inner_radius: float, outer_radius: float
+                      ) -> tuple[np.ndarray, np.ndarray]:
+    """Vertex indices on the inner and on the outer circle of a quadrilateral mesh, as
+    ``boundary_circles`` tells its facets apart, with the same check: from the cell edges that
+    only one cell has, without scikit-fem's facet structures (cheap on a large polar grid)."""
+    corners = mesh.t
+    ends = np.sort(np.stack((corners, np.roll(corners, -1, axis=0))), axis=0).reshape(2, -1)
+    keys, count = distinct(ends[0].astype(np.int64) * mesh.nvertices + ends[1], counts=True)
+    edges = np.vstack(np.divmod(keys[count == 1], mesh.nvertices))
+    on_inner = _on_inner_circle(mesh.p, edges, inner_radius, outer_radius)
+    return distinct(edges[:, on_inner].ravel()), distinct(edges[:, ~on_inner].ravel())
+
+
+def distinct(keys: np.ndarray, counts: bool = False):
+    """The sorted distinct values of an integer array (and how often each occurs): np.unique by
+    a sort, which for int64 keys is many times faster than the hash table np.unique uses."""
+    ordered = np.sort(keys, axis=None)
+    first = np.concatenate(([True], ordered[1:] != ordered[:-1])) if ordered.size else (
+        np.zeros(0, dtype=bool))
+    values = ordered[first]
+    if not counts:
+        return values
+    return values, np.diff(np.append(np.flatnonzero(first), ordered.size))
+
+
+def _on_inner_circle(points: np.ndarray, edges: np.ndarray, inner_radius: float,
+                     outer_radius: float) -> np.ndarray:
+    """Per boundary edge (its end vertices, (2, edges)), whether it lies on the inner circle;
+    ValueError if an end vertex lies on neither circle."""
+    ends = points[:, edges]
     vertex_radius = np.hypot(ends[0], ends[1])
     width = outer_radius - inner_radius
     off_circle = np.minimum(abs(vertex_radius - inner_radius), abs(vertex_radius - outer_radius))
@@ -165,8 +198,7 @@ def boundary_circles(mesh: Mesh, inner_radius: float, outer_radius: float
             f"annulus: boundary vertex at r = {vertex_radius[worst]:.9g} m lies on neither "
             f"circle r = {inner_radius:.9g} m nor r = {outer_radius:.9g} m: the mesh does not "
             f"fit the face")
-    on_inner = vertex_radius.mean(axis=0) < 0.5 * (inner_radius + outer_radius)
-    return facets[on_inner], facets[~on_inner]
+    return vertex_radius.mean(axis=0) < 0.5 * (inner_radius + outer_radius)
 
 
 def interpolate_on_grid(vertex_values: np.ndarray, inner_radius: float, outer_radius: float,

@@ -40,7 +40,8 @@ from scipy.sparse import coo_matrix, csr_matrix
 from skfem import Basis, ElementQuad1, ElementTriP1, asm
 
 from . import forms
-from .assembly import ReynoldsSystem
+from .assembly import QuadCells, ReynoldsSystem
+from .mesh import distinct
 
 # which of 0, −t_ij, −t_ji sets d_ij (branch 0: no diffusion on that edge)
 _FORWARD, _BACKWARD = 1, 2
@@ -69,6 +70,8 @@ class UpwindedTransport:
 def galerkin_transport(basis: Basis, film_thickness: np.ndarray,
                        sliding_velocity: np.ndarray) -> csr_matrix:
     """T_ij = ∫ φ_j (h/2) U·∇φ_i dA with h (m) and U (m/s) given at the quadrature points."""
+    if isinstance(basis.elem, ElementQuad1):
+        return QuadCells.of(basis).transport(0.5 * film_thickness * sliding_velocity)
     return asm(forms.content_transport, basis, film_thickness=film_thickness,
                sliding_velocity=sliding_velocity).tocsr()
 
@@ -82,7 +85,8 @@ def cell_edges(basis: Basis) -> np.ndarray:
     corners = basis.element_dofs
     pairs = np.hstack([np.sort(corners[[i, j]], axis=0)
                        for i in range(corners.shape[0]) for j in range(i + 1, corners.shape[0])])
-    return np.unique(pairs, axis=1)
+    keys = distinct(pairs[0].astype(np.int64) * basis.N + pairs[1])
+    return np.vstack(np.divmod(keys, basis.N))
 
 
 def upwind(galerkin: csr_matrix, edges: np.ndarray) -> UpwindedTransport:
