@@ -46,8 +46,8 @@ _KINK_SLOPE = 1.0 - 1.0 / np.sqrt(2.0)
 #: A cavitated set is solved with the LU of an earlier set's matrix and a low-rank correction
 #: while it needs at most this many new back-substitutions (one per node switched since that
 #: factorisation) and differs from it in at most SWITCH_LIMIT nodes; else it is factorised. A
-#: back-substitution costs about 1/20 of a factorisation at 1.5e5 nodes, 1/10 at 3e3.
-UPDATE_LIMIT = 8
+#: back-substitution costs about 1/20 of a factorisation at 1.5e5 nodes and at 3e3.
+UPDATE_LIMIT = 16
 SWITCH_LIMIT = 64
 
 
