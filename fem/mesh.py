@@ -97,6 +97,20 @@ def _dissected_block(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
             np.concatenate((first[1], second[1], np.arange(width))))
 
 
+def is_polar_grid(mesh: Mesh, inner_radius: float, outer_radius: float,
+                  options: MeshOptions) -> bool:
+    """Whether ``mesh`` is ``polar_grid(inner_radius, outer_radius, options)`` node for node and
+    cell for cell (e.g. read back from the file ``fem.export`` wrote of it), vertices within
+    1e-9 of the outer radius: its structure (``nested_dissection``) then holds."""
+    if not isinstance(mesh, MeshQuad1):
+        return False
+    vertices, _, _, _, corners = _grid(inner_radius, outer_radius, options)
+    cells = np.vstack([corner.ravel() for corner in corners])
+    return (mesh.p.shape == vertices.shape and mesh.t.shape == cells.shape
+            and np.array_equal(mesh.t, cells)
+            and np.allclose(mesh.p, vertices, rtol=0.0, atol=1e-9 * outer_radius))
+
+
 def film_mesh(inner_radius: float, outer_radius: float, options: MeshOptions,
               mass_conserving: bool) -> Mesh:
     """The structured mesh a film is solved on: the polar grid for the mass-conserving film,

@@ -16,7 +16,7 @@ from . import coefficients
 from .assembly import ViscosityField, assemble_reynolds, film_basis
 from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzContact
 from .jfo import level_solver, solve_mass_conserving
-from .mesh import film_mesh, nested_dissection
+from .mesh import film_mesh, is_polar_grid, nested_dissection
 from .nested import coarse_pressure, nested_fields
 from .operating import (NoEquilibrium, balance_gap, duty_parameter, face_friction_coefficient,
                         gap_bounds, mean_radius)
@@ -69,8 +69,10 @@ class FilmModel:
         self.asperities = (FaceContact.on_basis(contact, face, self.basis)
                            if isinstance(contact, AsperityContact) else None)
         self._edges = cell_edges(self.basis) if fluid.mass_conserving else None
-        self._ordering = (nested_dissection(self.options)
-                          if fluid.mass_conserving and annulus is None else None)
+        # the polar grid (built here, or read back from its file) has a fill-reducing order
+        self._ordering = (nested_dissection(self.options) if fluid.mass_conserving and (
+            annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
+                                             self.options)) else None)
         self.mesh_time = time.perf_counter() - started
 
     @property

@@ -11,6 +11,7 @@ from scipy.sparse import csr_matrix
 
 from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions
 from fem.assembly import assemble_reynolds, film_basis
+from fem import jfo
 from fem.jfo import solve_complementarity, solve_mass_conserving
 from fem.mesh import annulus_mesh, polar_grid
 from fem.transport import cell_edges, film_content_transport, upwind
@@ -144,6 +145,57 @@ def test_linearisations_hold_the_cavitated_set():
         expected_full = np.zeros(interior.size)
         expected_full[full] = np.linalg.solve(a_ii[np.ix_(full, full)], residual[full])
         np.testing.assert_allclose(solution.solve_full_film(residual), expected_full,
+                                   atol=1e-10)
+        return
+    raise AssertionError("no problem with a partly cavitated film")
+
+
+def test_updated_set_solves_are_the_dense_solves_of_their_matrices():
+    """A base LU and sets switched from it in a few nodes (each switch a column of A or of −L):
+    the Sherman–Morrison–Woodbury solves against dense solves of each set's own matrix."""
+    rng = np.random.default_rng(3)
+    interior = np.arange(1, NODES - 1)
+    conductance, transport, edges, boundary_pressure = _random_problem(rng)
+    low_order = upwind(csr_matrix(transport), edges).matrix
+    problem = jfo._Problem(csr_matrix(conductance), low_order, interior, boundary_pressure, 0.0,
+                           1.0, ordered=False)
+    sets = jfo._SetSolver(problem)
+    a_ii = conductance[np.ix_(interior, interior)]
+    l_ii = low_order.toarray()[np.ix_(interior, interior)]
+    cavitated = np.zeros(interior.size, dtype=bool)
+    for switch in ([], [2], [2, 5], [5], [0, 3, 6]):
+        cavitated = cavitated.copy()
+        cavitated[switch] = ~cavitated[switch]
+        solved = sets.solve_set(cavitated)
+        matrix = np.where(cavitated, -l_ii, a_ii)
+        rhs = rng.standard_normal((interior.size, 3))
+        np.testing.assert_allclose(solved.solve(rhs), np.linalg.solve(matrix, rhs), atol=1e-12)
+    assert sets.factorisations == 1
+
+
+def test_linearisations_take_columns_of_right_hand_sides():
+    rng = np.random.default_rng(5)
+    interior = np.arange(1, NODES - 1)
+    for _ in range(50):
+        conductance, transport, edges, boundary_pressure = _random_problem(rng)
+        low_order = upwind(csr_matrix(transport), edges).matrix
+        solution = solve_complementarity(csr_matrix(conductance), low_order, interior,
+                                         boundary_pressure, 0.0, 1.0, tolerance=1e-12)
+        cavitated = solution.cavitated[interior]
+        if cavitated.all() or not cavitated.any():
+            continue
+        a_ii = conductance[np.ix_(interior, interior)]
+        matrix = np.where(cavitated, -low_order.toarray()[np.ix_(interior, interior)], a_ii)
+        residuals = rng.standard_normal((interior.size, 3))
+        expected = np.linalg.solve(matrix, residuals)
+        pressure_part, content_part = solution.solve_linearised(residuals)
+        held = cavitated[:, None]
+        np.testing.assert_allclose(pressure_part, np.where(held, 0.0, expected), atol=1e-10)
+        np.testing.assert_allclose(content_part, np.where(held, expected, 0.0), atol=1e-10)
+        full = ~cavitated
+        expected_full = np.zeros_like(residuals)
+        expected_full[full] = np.linalg.solve(a_ii[np.ix_(full, full)], residuals[full])
+        np.testing.assert_allclose(solution.solve_full_film(residuals), expected_full,
                                    atol=1e-10)
         return
     raise AssertionError("no problem with a partly cavitated film")

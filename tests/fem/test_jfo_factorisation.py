@@ -1,0 +1,149 @@
+"""What makes the mass-conserving film cheap, checked against the plain computation it replaces:
+the polar grid assembled cell by cell against scikit-fem's assembly of the same forms, its
+boundary nodes against the facets' (`fem.mesh.boundary_circles`), the nested dissection order
+against SuperLU's own ordering, the low-rank updates of the cavitated sets against a
+factorisation per set (the algebraic checks of both: tests/fem/test_jfo_solver.py)."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.sparse import csr_matrix
+from skfem import asm
+
+from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, jfo
+from fem import forms
+from fem.assembly import QuadCells, assemble_reynolds, film_basis
+from fem.jfo import solve_mass_conserving
+from fem.mesh import (annulus_mesh, boundary_circles, boundary_vertices, distinct,
+                      is_polar_grid, nested_dissection, polar_grid, read_mesh)
+from fem.nested import nested_fields
+from fem.transport import film_content_transport, galerkin_transport
+
+R_I, R_O = 0.0315, 0.0375
+WAVY = FaceGeometry(R_I, R_O, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
+                    waviness_count=3)
+FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0)
+PRESSURES = BoundaryPressures(1e5, 5e5)
+SPEED = 2 * math.pi * 1600 / 60
+
+
+def _radial_viscosity(x, y):
+    return 0.03 * (1.0 + 5.0 * (np.hypot(x, y) - R_I))
+
+
+def test_polar_grid_assembly_is_the_scikit_fem_assembly_of_the_forms():
+    basis = film_basis(polar_grid(R_I, R_O, MeshOptions(6, 48)))
+    system = assemble_reynolds(WAVY, FLUID, SPEED, basis, 1e-4, _radial_viscosity)
+    gap, velocity = system.film_thickness, system.sliding_velocity
+    operator = asm(forms.film_conductance, basis,
+                   conductance=gap ** 3 / (12.0 * _radial_viscosity(*basis.global_coordinates())))
+    area = asm(forms.unit_source, basis)
+    rhs = asm(forms.couette_flow, basis, film_thickness=gap, sliding_velocity=velocity) - 1e-4 * area
+    transport = asm(forms.content_transport, basis, film_thickness=gap, sliding_velocity=velocity)
+    for mine, reference in ((system.operator, operator),
+                            (galerkin_transport(basis, gap, velocity), transport)):
+        scale = abs(reference).max()
+        assert abs(csr_matrix(mine) - reference).max() <= 1e-13 * scale
+    np.testing.assert_allclose(system.area, area, rtol=1e-13)
+    np.testing.assert_allclose(system.rhs, rhs, rtol=0.0, atol=1e-12 * np.abs(rhs).max())
+    # built once per basis
+    assert QuadCells.of(basis) is QuadCells.of(basis)
+
+
+def test_boundary_vertices_are_the_nodes_of_the_boundary_facets():
+    mesh = polar_grid(R_I, R_O, MeshOptions(3, 24))
+    basis = film_basis(mesh)
+    inner, outer = boundary_vertices(mesh, R_I, R_O)
+    facets = boundary_circles(mesh, R_I, R_O)
+    for mine, side in zip((inner, outer), facets):
+        np.testing.assert_array_equal(mine, np.sort(basis.get_dofs(side).all()))
+    with pytest.raises(ValueError, match="lies on neither circle"):
+        boundary_vertices(mesh, R_I, 0.9 * R_O)
+
+
+def test_distinct_is_numpy_unique():
+    keys = np.random.default_rng(1).integers(0, 40, 500)
+    values, counts = distinct(keys, counts=True)
+    expected, expected_counts = np.unique(keys, return_counts=True)
+    np.testing.assert_array_equal(values, expected)
+    np.testing.assert_array_equal(counts, expected_counts)
+
+
+@pytest.mark.parametrize("options", [MeshOptions(2, 12), MeshOptions(5, 40), MeshOptions(16, 192)])
+def test_nested_dissection_orders_every_interior_node_once_with_the_cut_last(options):
+    ordering = nested_dissection(options)
+    rows = options.radial - 1
+    np.testing.assert_array_equal(np.sort(ordering), np.arange(rows * options.circumferential))
+    # the radial line that cuts the ring open goes last: every other separator is eliminated
+    # before it
+    np.testing.assert_array_equal(ordering[-rows:], np.arange(rows) * options.circumferential)
+
+
+def _fine_problem(options=MeshOptions(16, 192, order=1)):
+    """The system of ``options``' polar grid and the guess of its coarse levels (as FilmModel)."""
+    basis = film_basis(polar_grid(R_I, R_O, options))
+    system = assemble_reynolds(WAVY, FLUID, SPEED, basis)
+    transport = film_content_transport(system)
+    nodes = basis.doflocs[:, system.interior_dofs]
+    guess = tuple(nested_fields(WAVY, options, jfo.level_solver(WAVY, FLUID, PRESSURES, SPEED),
+                                *nodes))
+    return system, transport, guess
+
+
+def test_nested_dissection_gives_the_minimum_degree_solution_with_less_fill():
+    options = MeshOptions(16, 192, order=1)
+    system, transport, guess = _fine_problem(options)
+    ordered = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess,
+                                    ordering=nested_dissection(options))
+    plain = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess)
+    np.testing.assert_array_equal(ordered.cavitated, plain.cavitated)
+    np.testing.assert_allclose(ordered.pressure, plain.pressure, rtol=0.0, atol=1e-9 * 5e5)
+    np.testing.assert_allclose(ordered.film_fraction, plain.film_fraction, rtol=0.0, atol=1e-9)
+    # the linearisations come back in the natural order of the interior nodes
+    residual = system.area[system.interior_dofs]
+    for mine, reference in ((ordered.solve_linearised(residual)[0],
+                             plain.solve_linearised(residual)[0]),
+                            (ordered.solve_full_film(residual), plain.solve_full_film(residual))):
+        np.testing.assert_allclose(mine, reference, rtol=1e-9, atol=1e-12 * np.abs(reference).max())
+    # the order's fill beside SuperLU's minimum degree on the final mixed matrix
+    interior = system.interior_dofs[nested_dissection(options)]
+    problem = jfo._Problem(system.operator, transport.matrix, interior, ordered.pressure, 0.0,
+                           5e5, ordered=True)
+    cavitated = ordered.cavitated[interior]
+    matrix = problem.mixed_matrix((~cavitated).astype(float), cavitated.astype(float))
+    dissected = problem.factorised(matrix)
+    problem.ordered = False
+    minimum_degree = problem.factorised(matrix)
+    assert dissected.L.nnz + dissected.U.nnz < minimum_degree.L.nnz + minimum_degree.U.nnz
+
+
+def test_low_rank_updates_give_the_solution_of_a_factorisation_per_set(monkeypatch):
+    system, transport, guess = _fine_problem()
+    updated = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess)
+    monkeypatch.setattr(jfo, "UPDATE_LIMIT", -1)
+    factorised = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess)
+    assert factorised.factorisations == factorised.active_set_iterations
+    # the tail of the semismooth Newton phase moves a few nodes per step: corrections, not LUs
+    assert updated.active_set_iterations == factorised.active_set_iterations
+    assert updated.factorisations <= updated.active_set_iterations - 3
+    np.testing.assert_array_equal(updated.cavitated, factorised.cavitated)
+    np.testing.assert_allclose(updated.pressure, factorised.pressure, rtol=0.0, atol=1e-9 * 5e5)
+    np.testing.assert_allclose(updated.film_fraction, factorised.film_fraction, rtol=0.0,
+                               atol=1e-9)
+    assert updated.mass_residual <= 1e-9 * np.abs(system.rhs).max()
+
+
+def test_a_polar_grid_read_back_keeps_its_order_and_another_mesh_does_not(tmp_path):
+    from fem.export import write_mesh
+
+    options = MeshOptions(4, 24)
+    grid = polar_grid(R_I, R_O, options)
+    path = tmp_path / "face.vtu"
+    write_mesh(grid, path)
+    assert is_polar_grid(read_mesh(path), R_I, R_O, options)
+    assert not is_polar_grid(grid, R_I, R_O, MeshOptions(4, 48))
+    assert not is_polar_grid(annulus_mesh(R_I, R_O, options), R_I, R_O, options)
+    moved = grid.p.copy()
+    moved[:, 30] *= 1.0 + 1e-6
+    assert not is_polar_grid(type(grid)(moved, grid.t), R_I, R_O, options)
