@@ -1,11 +1,16 @@
-"""Film benchmark: the film jobs of one speed against a bare scikit-fem solve of the same size.
+"""Film benchmark: the film jobs of one speed against a bare scikit-fem solve of the same size, and
+the mass-conserving film's solve over the polar grid sizes against one spsolve of each size.
 
     python benchmarks/bench_film.py                                      # small, seconds (CI)
-    python benchmarks/bench_film.py --radial 48 --circumferential 768    # about 1.5e5 unknowns
+    python benchmarks/bench_film.py --radial 48 --circumferential 768 --repeats 3  # 1.5e5 unknowns
+    python benchmarks/bench_film.py sizes --repeats 3     # polar grids 16 x 192 ... 192 x 3072
+    python benchmarks/bench_film.py sizes --grids 250x4000 --repeats 1   # 1e6 nodes, by hand
 
-Each measurement is a separate process, timed by wall clock from the outside
-(``timing.time_command``), so interpreter start-up and imports count the same for all. With
-``--radial R --circumferential C``:
+Each measurement of the first form is a separate process, timed from the outside
+(``timing.measure_command``: wall time, and the CPU time of the process and its children, the
+steadier figure on a shared machine), so interpreter start-up and imports count the same for all;
+with ``--repeats N`` the baseline and the film jobs are run in turn N times and each keeps its
+best. With ``--radial R --circumferential C``:
 
 - baseline: import scikit-fem, build the P2 annulus of R x C cells, assemble the Reynolds operator
   once, solve it once with scipy.sparse.linalg.spsolve ((2R + 1) 2C unknowns);
@@ -18,6 +23,12 @@ Each measurement is a separate process, timed by wall clock from the outside
   results/bench/film/1600rpm.h5`` (its mesh made beforehand, untimed): Snakemake start-up,
   config check, mesh read, solve, HDF5 result and ParaView files written. These are the figures
   the limits apply to; the balanced job's is against the imposed-gap JFO job.
+
+``sizes``: per polar grid, in a fresh process, the build of the mass-conserving ``FilmModel``,
+one imposed-gap solve of the default face at 1600 rpm (the first, and the best of ``--repeats``
+on the same model), and one ``spsolve`` of the Reynolds operator on the same grid's interior
+nodes (best of ``--repeats``), in process, wall and CPU; then the growth exponent k of the solve
+(time ∝ n^k, least squares over the grids of 1e4 nodes and more).
 """
 
 from __future__ import annotations
@@ -30,7 +41,9 @@ import tempfile
 import time
 from pathlib import Path
 
-from timing import run_snakemake, time_command, time_snakemake_target
+import numpy as np
+
+from timing import Timing, measure_command, measure_snakemake, run_snakemake
 
 FACE = dict(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6, coning=1.5e-4,
             waviness_amplitude=0.5e-6, waviness_count=3)
@@ -118,8 +131,9 @@ def film(case: str, radial: int, circumferential: int) -> dict:
             "leakage": result.leakage_inner, "cavitation_fraction": result.cavitation_fraction}
 
 
-def film_job(case: str, radial: int, circumferential: int) -> float:
-    """Wall time (s) of the workflow's film job of `case`, as a whole process."""
+def film_job(case: str, radial: int, circumferential: int, repeats: int) -> list[Timing]:
+    """The ``Timing`` of each of ``repeats`` runs of the workflow's film job of `case`, as a
+    whole process (the result file removed between runs)."""
     with tempfile.TemporaryDirectory(prefix="sealdyn-bench-") as folder:
         workdir = Path(folder)
         study = workdir / "bench.yaml"
@@ -128,39 +142,55 @@ def film_job(case: str, radial: int, circumferential: int) -> float:
             f"study: bench\nspeeds_rpm: [{SPEED_RPM}]\n" + CASES[case][0]
             + f"mesh: {{radial: {cells[0]}, circumferential: {cells[1]}, order: {cells[2]}}}\n")
         run_snakemake(workdir, study, "-j1", targets=("results/bench/mesh/face.vtu",))
-        wall = time_snakemake_target(f"results/bench/film/{SPEED_RPM}rpm.h5", study, workdir)
+        target = f"results/bench/film/{SPEED_RPM}rpm.h5"
+        timings = []
+        for _ in range(repeats):
+            (workdir / target).unlink(missing_ok=True)
+            timings.append(measure_snakemake(workdir, study, "-j1", targets=(target,)))
         written = (workdir / "results/bench/logs/film" / f"{SPEED_RPM}rpm.log").read_text()
         print(f"    film job log ({case}):")
         print("".join(f"      {line}\n" for line in written.splitlines()), end="")
-        return wall
+        return timings
 
 
-def compare(radial: int, circumferential: int) -> None:
+def _best(timings: list[Timing]) -> Timing:
+    return Timing(min(t.wall for t in timings), min(t.cpu for t in timings))
+
+
+def compare(radial: int, circumferential: int, repeats: int) -> None:
     """Time the baseline, the bare solves and the workflow's film jobs; print the table."""
     size = ["--radial", str(radial), "--circumferential", str(circumferential)]
     measured = {}
-    wall, output = time_command([sys.executable, __file__, "baseline", *size])
-    measured["baseline"] = {"wall": wall, **json.loads(output)}
+    timing, output = measure_command([sys.executable, __file__, "baseline", *size])
+    measured["baseline"] = {"timing": timing, **json.loads(output)}
     for case in CASES:
-        wall, output = time_command([sys.executable, __file__, "film", "--case", case, *size])
-        measured[case] = {"wall": wall, **json.loads(output)}
-    jobs = {case: film_job(case, radial, circumferential) for case in CASES}
-    reference = measured["baseline"]["wall"]
+        timing, output = measure_command([sys.executable, __file__, "film", "--case", case,
+                                          *size])
+        measured[case] = {"timing": timing, **json.loads(output)}
+    # the baseline again beside the jobs, in turn, so that the load of the machine is shared
+    baselines, jobs = [measured["baseline"]["timing"]], {case: [] for case in CASES}
+    for _ in range(repeats):
+        baselines.append(measure_command([sys.executable, __file__, "baseline", *size])[0])
+        for case in CASES:
+            jobs[case] += film_job(case, radial, circumferential, 1)
+    reference = _best(baselines)
+    jobs = {case: _best(timings) for case, timings in jobs.items()}
     print(f"P2 mesh {radial} x {circumferential}: {measured['baseline']['unknowns']} unknowns; "
-          f"JFO polar grid {2 * radial} x {2 * circumferential}")
+          f"JFO polar grid {2 * radial} x {2 * circumferential}; best of {repeats}")
+    print(f"{'baseline':>36}: {reference.wall:7.2f} s wall, {reference.cpu:7.2f} s CPU")
     for name, figures in measured.items():
-        line = (f"{name:>26}: {figures['wall']:7.2f} s wall ({figures['in_process']:.2f} s in "
-                f"process), {figures['wall'] / reference:.2f}x baseline")
-        if "timings" in figures:
-            stages = ", ".join(f"{stage} {seconds:.2f}"
-                               for stage, seconds in figures["timings"].items())
-            line += (f"; {figures['unknowns']} unknowns, {figures['iterations']} solver and "
-                     f"{figures['balance_iterations']} balance iterations; stages: {stages}")
-        print(line)
-    for case, wall in jobs.items():
+        if "timings" not in figures:
+            continue
+        stages = ", ".join(f"{stage} {seconds:.2f}"
+                           for stage, seconds in figures["timings"].items())
+        print(f"{name:>36}: {figures['timing'].wall:7.2f} s wall ({figures['in_process']:.2f} s "
+              f"in process); {figures['unknowns']} unknowns, {figures['iterations']} solver and "
+              f"{figures['balance_iterations']} balance iterations; stages: {stages}")
+    for case, timing in jobs.items():
         _, limit, against = CASES[case]
         base = reference if against == "baseline" else jobs[against]
-        print(f"{'film job, ' + case:>36}: {wall:7.2f} s wall, {wall / base:.2f}x {against} "
+        print(f"{'film job, ' + case:>36}: {timing.wall:7.2f} s wall, {timing.cpu:7.2f} s CPU; "
+              f"{timing.wall / base.wall:.2f}x {against} wall, {timing.cpu / base.cpu:.2f}x CPU "
               f"(limit {limit:g}x)")
     for case in CASES:
         figures = measured[case]
@@ -170,20 +200,106 @@ def compare(radial: int, circumferential: int) -> None:
               f"residual {figures['complementarity_residual']:.2e} Pa")
 
 
+#: The polar grids of ``sizes``: 3.3e3 (the default mesh) to 5.9e5 nodes.
+GRIDS = ((16, 192), (24, 384), (48, 768), (96, 1536), (136, 2176), (192, 3072))
+
+
+def _clocks():
+    return time.perf_counter(), time.process_time()
+
+
+def _since(start) -> Timing:
+    wall, cpu = _clocks()
+    return Timing(wall - start[0], cpu - start[1])
+
+
+def jfo_solve(radial: int, circumferential: int, repeats: int) -> dict:
+    """In one process: the mass-conserving FilmModel of the polar grid, its imposed-gap solves of
+    the default face at 1600 rpm, and spsolve of the Reynolds operator on the same interior."""
+    from scipy.sparse.linalg import spsolve
+
+    from fem import BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions
+    from fem.assembly import assemble_reynolds
+
+    face = FaceGeometry(FACE["inner_radius"], FACE["outer_radius"], FACE["film_thickness"],
+                        coning=FACE["coning"], waviness_amplitude=FACE["waviness_amplitude"],
+                        waviness_count=FACE["waviness_count"])
+    fluid = Fluid(viscosity=VISCOSITY, cavitation_pressure=0.0, cavitation_model="jfo")
+    pressures = BoundaryPressures(**PRESSURES)
+    start = _clocks()
+    model = FilmModel(face, fluid, pressures, MeshOptions(radial, circumferential, order=1))
+    build = _since(start)
+    solves = []
+    for _ in range(repeats):
+        start = _clocks()
+        film = model.solve(SPEED)
+        solves.append(_since(start))
+    system = assemble_reynolds(face, fluid, SPEED, model.basis)
+    interior = system.interior_dofs
+    pressure = np.zeros(system.basis.N)
+    pressure[system.inner_dofs], pressure[system.outer_dofs] = pressures.inner, pressures.outer
+    matrix = system.operator[interior][:, interior].tocsc()
+    rhs = (system.rhs - system.operator @ pressure)[interior]
+    plain = []
+    for _ in range(repeats):
+        start = _clocks()
+        spsolve(matrix, rhs)
+        plain.append(_since(start))
+    return {"nodes": int(system.basis.N), "build": build, "first": solves[0],
+            "solve": _best(solves), "spsolve": _best(plain), "load": film.load,
+            "iterations": film.active_set_iterations}
+
+
+def sizes(grids, repeats: int) -> None:
+    """Time ``jfo_solve`` per grid, each in a fresh process; print the table and the exponent."""
+    rows = []
+    for radial, circumferential in grids:
+        _, output = measure_command([sys.executable, __file__, "solve", "--radial", str(radial),
+                                     "--circumferential", str(circumferential), "--repeats",
+                                     str(repeats)])
+        figures = json.loads(output)
+        rows.append(figures)
+        build, first, solve, plain = (Timing(*figures[key])
+                                      for key in ("build", "first", "solve", "spsolve"))
+        print(f"polar grid {radial:4d} x {circumferential:5d}: {figures['nodes']:8d} nodes; "
+              f"FilmModel {build.wall:6.3f} s wall {build.cpu:6.3f} s CPU; solve first "
+              f"{first.wall:7.3f} s, best {solve.wall:7.3f} s wall {solve.cpu:7.3f} s CPU "
+              f"({figures['iterations']} iterations, W {figures['load']:.6g} N); spsolve "
+              f"{plain.wall:7.3f} s wall {plain.cpu:7.3f} s CPU; solve / spsolve "
+              f"{solve.wall / plain.wall:5.2f} wall {solve.cpu / plain.cpu:5.2f} CPU", flush=True)
+    large = [row for row in rows if row["nodes"] >= 1e4]
+    if len(large) >= 2:
+        nodes = np.log([row["nodes"] for row in large])
+        for key in ("solve", "spsolve"):
+            for clock, name in ((0, "wall"), (1, "CPU")):
+                slope = np.polyfit(nodes, np.log([row[key][clock] for row in large]), 1)[0]
+                print(f"growth exponent of {key} ({name}), time ∝ n^k over "
+                      f"{len(large)} grids of 1e4 nodes and more: k = {slope:.2f}")
+
+
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("mode", nargs="?", default="compare", choices=["compare", "baseline",
-                                                                       "film"])
+    parser.add_argument("mode", nargs="?", default="compare",
+                        choices=["compare", "baseline", "film", "sizes", "solve"])
     parser.add_argument("--radial", type=int, default=8)
     parser.add_argument("--circumferential", type=int, default=96)
     parser.add_argument("--case", choices=sorted(CASES), default="JFO, imposed gap")
+    parser.add_argument("--repeats", type=int, default=1)
+    parser.add_argument("--grids", nargs="+", default=[f"{r}x{c}" for r, c in GRIDS],
+                        help="polar grids of sizes, RADIALxCIRCUMFERENTIAL")
     arguments = parser.parse_args(argv)
     if arguments.mode == "compare":
-        compare(arguments.radial, arguments.circumferential)
+        compare(arguments.radial, arguments.circumferential, arguments.repeats)
     elif arguments.mode == "baseline":
         print(json.dumps(baseline(arguments.radial, arguments.circumferential)))
-    else:
+    elif arguments.mode == "film":
         print(json.dumps(film(arguments.case, arguments.radial, arguments.circumferential)))
+    elif arguments.mode == "sizes":
+        sizes([tuple(int(n) for n in grid.split("x")) for grid in arguments.grids],
+              arguments.repeats)
+    else:
+        print(json.dumps(jfo_solve(arguments.radial, arguments.circumferential,
+                                   arguments.repeats)))
 
 
 if __name__ == "__main__":

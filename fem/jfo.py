@@ -31,6 +31,7 @@ from scipy.sparse.linalg import splu
 from .assembly import ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
 from .mesh import nested_dissection, polar_grid
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
+from .pressure import solve_pressure
 from .transport import UpwindedTransport, cell_edges, film_content_transport
 
 # complementarity residual accepted, relative to the pressure scale c (as fem.pressure)
@@ -230,45 +231,52 @@ class _SetSolver:
         self.factorisations = 0
         self._base = None
         self._base_cavitated = None
-        self._switch_solutions = {}
+        self._solutions = None  # Z, a column per node switched since the base (Fortran order)
+        self._column = {}       # node -> its column of Z
 
     def solve_set(self, cavitated: np.ndarray) -> _SetSolution:
         """The solution operator and the state of the set ``cavitated``."""
         switched = (np.flatnonzero(cavitated != self._base_cavitated)
                     if self._base is not None else None)
         if switched is not None:
-            new = [node for node in switched if node not in self._switch_solutions]
-            if len(new) > UPDATE_LIMIT or switched.size > SWITCH_LIMIT:
+            new = [node for node in switched if node not in self._column]
+            if (len(new) > UPDATE_LIMIT or switched.size > SWITCH_LIMIT
+                    or len(self._column) + len(new) > self._solutions.shape[1]):
                 switched = None
         if switched is None:
             full = ~cavitated
             self._base = self.problem.factorised(
                 self.problem.mixed_matrix(full.astype(float), cavitated.astype(float)))
             self._base_cavitated = cavitated.copy()
-            self._switch_solutions = {}
+            # a new array per base: the sets solved on the last one keep theirs
+            self._solutions = np.empty((self.problem.size, SWITCH_LIMIT + UPDATE_LIMIT), order="F")
+            self._column = {}
             self.factorisations += 1
             switched = np.zeros(0, dtype=int)
         elif new:
-            solutions = self._base.solve(self.problem.column_change(np.array(new),
-                                                                    ~cavitated[new]))
-            self._switch_solutions.update(zip(new, solutions.T))
+            first = len(self._column)
+            self._solutions[:, first:first + len(new)] = self._base.solve(
+                self.problem.column_change(np.array(new), ~cavitated[new]))
+            self._column.update((node, first + offset) for offset, node in enumerate(new))
         return _SetSolution(self.problem, cavitated, self._base, switched,
-                            [self._switch_solutions[node] for node in switched])
+                            self._solutions[:, :len(self._column)],
+                            np.array([self._column[node] for node in switched], dtype=int))
 
 
 class _SetSolution:
-    """J_C⁻¹ for one cavitated set (an LU, corrected on the ``switched`` nodes by their
-    ``switch_solutions`` Z, see ``_SetSolver``), and the state it gives."""
+    """J_C⁻¹ for one cavitated set: an LU, corrected on the ``switched`` nodes by their columns
+    ``columns`` of ``solutions`` (Z, see ``_SetSolver``), and the state it gives."""
 
-    def __init__(self, problem: _Problem, cavitated, base, switched, switch_solutions):
+    def __init__(self, problem: _Problem, cavitated, base, switched, solutions, columns):
         self.problem = problem
         self.cavitated = cavitated.copy()
         self._full_weight = (~cavitated).astype(float)
         self._base = base
         self._switched = switched
         if switched.size:
-            self._correction = np.column_stack(switch_solutions)
-            self._capacitance = lu_factor(np.eye(switched.size) + self._correction[switched])
+            self._solutions, self._columns = solutions, columns
+            self._capacitance = lu_factor(np.eye(switched.size)
+                                          + solutions[switched][:, columns])
         # p = p_cav on C and θ = 1 on F; the unknowns enter through J_C
         known_pressure = np.where(cavitated, problem.bound, 0.0)
         unknown = self.solve(-problem.residual(known_pressure, self._full_weight))
@@ -286,8 +294,9 @@ class _SetSolution:
     def _corrected(self, rhs):
         solution = self._base.solve(np.asfortranarray(rhs))
         if self._switched.size:
-            solution -= self._correction @ lu_solve(self._capacitance,
-                                                    solution[self._switched])
+            weights = np.zeros((self._solutions.shape[1],) + solution.shape[1:])
+            weights[self._columns] = lu_solve(self._capacitance, solution[self._switched])
+            solution -= self._solutions @ weights
         return solution
 
     def __call__(self, residual: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -510,14 +519,23 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
                  ) -> Callable[[MeshOptions, Callable | None], np.ndarray]:
     """``solve_level`` for ``fem.nested.nested_fields``: the JFO film of one coarse level's
     polar grid (``fem.mesh.polar_grid``) with the ``viscosity`` field, returned as (p in Pa, θ)
-    at its vertices, shape (2, vertices)."""
+    at its vertices, shape (2, vertices).
+
+    The coarsest level starts from the Reynolds (Swift–Stieber) film of its system, θ = 0 in
+    that film's cavity: from the full film the first semismooth Newton set overshoots and the
+    Fischer–Burmeister phase takes over (11–17 factorisations on the default face), from the
+    Reynolds film the semismooth Newton phase converges in 6–8 sets and 1–6 factorisations.
+    """
     def solve_level(level, guess):
         basis, edges, ordering = _polar_level(face.inner_radius, face.outer_radius, level)
         system = assemble_reynolds(face, fluid, float(speed), basis, 0.0, viscosity)
         transport = film_content_transport(system, edges)
-        nodes = system.basis.doflocs[:, system.interior_dofs]
-        solution = solve_mass_conserving(system, transport, fluid, pressures,
-                                         None if guess is None else tuple(guess(*nodes)),
+        if guess is None:
+            pressure, reynolds = solve_pressure(system, fluid, pressures)
+            start = (pressure[system.interior_dofs], np.where(reynolds.active, 0.0, 1.0))
+        else:
+            start = tuple(guess(*system.basis.doflocs[:, system.interior_dofs]))
+        solution = solve_mass_conserving(system, transport, fluid, pressures, start,
                                          ordering=ordering)
         return np.vstack((solution.pressure, solution.film_fraction))
     return solve_level
