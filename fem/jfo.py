@@ -19,7 +19,7 @@ docs/model.md, "The mass-conserving film: discrete problem and solver".
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from typing import Callable
 
@@ -51,6 +51,14 @@ _KINK_SLOPE = 1.0 - 1.0 / np.sqrt(2.0)
 UPDATE_LIMIT = 16
 SWITCH_LIMIT = 64
 
+#: A solve started from a nearby film reuses that film's final factorisation (of the matrix at
+#: the other gap, speed or viscosity) by iterative refinement on the exact matrix while the
+#: residual falls below REFINED of the right-hand side within REFINEMENT_STEPS steps, each at
+#: least halving it; else it factorises. A Newton step of the force balance moves the matrix by
+#: 1e-3 to 1e-2: 4 to 8 steps, a few back-substitutions instead of a factorisation.
+REFINED = 1e-13
+REFINEMENT_STEPS = 12
+
 
 @dataclass(frozen=True, eq=False)
 class MassConservingSolution:
@@ -72,6 +80,8 @@ class MassConservingSolution:
     of the cavity frozen (the liquid is incompressible, so an opening gap fills the cavity with
     gas rather than changing θh there at once): A_FF δp_F = −ḣ a_F, c_e = a_Fᵀ A_FF⁻¹ a_F
     (``fem.coefficients.squeeze_damping``). Factorised on first call.
+    reusable: the factorisation the solve ended on, in the solver's order of the interior nodes,
+    for a later solve of the same mesh to start from (``solve_complementarity``'s ``reuse``).
     """
 
     pressure: np.ndarray
@@ -84,6 +94,7 @@ class MassConservingSolution:
     mass_residual: float
     solve_linearised: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
     solve_full_film: Callable[[np.ndarray], np.ndarray]
+    reusable: object = field(default=None, repr=False)
 
     @property
     def iterations(self) -> int:
@@ -173,16 +184,27 @@ class _Problem:
                 - self.transport @ (content_weight * vector))
 
     def column_change(self, nodes, joins_full_film):
-        """The columns ±(A_II + L_II)[:, j] by which the mixed matrix of a set changes when the
-        ``nodes`` j switch (+ for a node that joins the full film), dense (size, len(nodes))."""
+        """The columns ±(c A_II + L_II)[:, j] by which the scaled mixed matrix J_C D_C of a set
+        (``unknown_scale``) changes when the ``nodes`` j switch (+ for a node that joins the full
+        film), dense (size, len(nodes))."""
         change = np.zeros((self.size, len(nodes)), order="F")
         pattern = self._pattern
         sign = np.where(joins_full_film, 1.0, -1.0)
         for position, (node, direction) in enumerate(zip(nodes, sign)):
             entries = slice(pattern.indptr[node], pattern.indptr[node + 1])
             change[pattern.indices[entries], position] = direction * (
-                self._values[0][entries] + self._values[1][entries])
+                self.scale * self._values[0][entries] + self._values[1][entries])
         return change
+
+    def unknown_scale(self, cavitated):
+        """D_C: c on the full-film nodes (unknown p), 1 on the cavitated ones (unknown θ), which
+        gives the columns of J_C D_C one size (m³/s): a set's factorisation and its low-rank
+        corrections are of J_C D_C, in the unknowns D_C⁻¹ (p_F, θ_C)."""
+        return np.where(cavitated, 1.0, self.scale)
+
+    def scaled_mixed_matrix(self, cavitated):
+        """J_C D_C (``unknown_scale``)."""
+        return self.mixed_matrix(self.scale * (~cavitated), cavitated.astype(float))
 
     def factorised(self, matrix: csc_matrix):
         # the matrices are structurally symmetric (the mesh graph) and diagonally dominant by
@@ -219,60 +241,95 @@ class _SetSolver:
     """J_C⁻¹ for the cavitated sets C the semismooth Newton phase visits.
 
     Consecutive sets differ in few nodes, and J_C only in their columns. The LU of one set's
-    matrix J_0 (the base) serves a later set C through the Sherman–Morrison–Woodbury formula:
-    J_C = J_0 + U E_Sᵀ, S the nodes whose kind differs from the base's, U = ±(A + L)[:, S]
-    (``_Problem.column_change``), so J_C⁻¹ b = y − Z (I + Z_S)⁻¹ y_S with y = J_0⁻¹ b and
-    Z = J_0⁻¹ U: one back-substitution per switched node, kept for the later sets. Every
-    corrected solve takes one step of iterative refinement on the exact J_C.
+    scaled matrix B = J_0 D_0 (the base; ``_Problem.unknown_scale``) serves a later set C through
+    the Sherman–Morrison–Woodbury formula: J_C D_C = B + U E_Sᵀ, S the nodes whose kind differs
+    from the base's, U = ±(c A + L)[:, S] (``_Problem.column_change``), so (J_C D_C)⁻¹ b =
+    y − Z (I + Z_S)⁻¹ y_S with y = B⁻¹ b and Z = B⁻¹ U: one back-substitution per switched node,
+    kept for the later sets. Every corrected solve takes a step of iterative refinement on the
+    exact J_C. With ``reuse`` (an earlier film's final ``_SetSolution``) the base is that film's
+    operator, the inverse of a nearby matrix, and the solves refine until converged.
     """
 
-    def __init__(self, problem: _Problem):
+    def __init__(self, problem: _Problem, reuse=None):
         self.problem = problem
         self.factorisations = 0
         self._base = None
         self._base_cavitated = None
         self._solutions = None  # Z, a column per node switched since the base (Fortran order)
         self._column = {}       # node -> its column of Z
+        self._exact = True
+        if reuse is not None and reuse.cavitated.size == problem.size:
+            self._start_base(_ReusedBase(reuse), reuse.cavitated, exact=False)
+
+    def _start_base(self, base, cavitated, exact):
+        self._base, self._base_cavitated, self._exact = base, cavitated.copy(), exact
+        # a new array per base: the sets solved on the last one keep theirs
+        self._solutions = np.empty((self.problem.size, SWITCH_LIMIT + UPDATE_LIMIT), order="F")
+        self._column = {}
 
     def solve_set(self, cavitated: np.ndarray) -> _SetSolution:
         """The solution operator and the state of the set ``cavitated``."""
-        switched = (np.flatnonzero(cavitated != self._base_cavitated)
-                    if self._base is not None else None)
-        if switched is not None:
+        if self._base is not None:
+            switched = np.flatnonzero(cavitated != self._base_cavitated)
             new = [node for node in switched if node not in self._column]
-            if (len(new) > UPDATE_LIMIT or switched.size > SWITCH_LIMIT
+            if not (len(new) > UPDATE_LIMIT or switched.size > SWITCH_LIMIT
                     or len(self._column) + len(new) > self._solutions.shape[1]):
-                switched = None
-        if switched is None:
-            full = ~cavitated
-            self._base = self.problem.factorised(
-                self.problem.mixed_matrix(full.astype(float), cavitated.astype(float)))
-            self._base_cavitated = cavitated.copy()
-            # a new array per base: the sets solved on the last one keep theirs
-            self._solutions = np.empty((self.problem.size, SWITCH_LIMIT + UPDATE_LIMIT), order="F")
-            self._column = {}
-            self.factorisations += 1
-            switched = np.zeros(0, dtype=int)
-        elif new:
+                try:
+                    return self._corrected_set(cavitated, switched, new)
+                except _NotRefined:
+                    pass
+        self._start_base(self.problem.factorised(self.problem.scaled_mixed_matrix(cavitated)),
+                         cavitated, exact=True)
+        self.factorisations += 1
+        return self._corrected_set(cavitated, np.zeros(0, dtype=int), [])
+
+    def _corrected_set(self, cavitated, switched, new):
+        if new:
             first = len(self._column)
             self._solutions[:, first:first + len(new)] = self._base.solve(
                 self.problem.column_change(np.array(new), ~cavitated[new]))
             self._column.update((node, first + offset) for offset, node in enumerate(new))
         return _SetSolution(self.problem, cavitated, self._base, switched,
                             self._solutions[:, :len(self._column)],
-                            np.array([self._column[node] for node in switched], dtype=int))
+                            np.array([self._column[node] for node in switched], dtype=int),
+                            self._exact)
+
+
+class _NotRefined(Exception):
+    """Iterative refinement on an inexact base did not reach ``REFINED``."""
+
+
+class _ReusedBase:
+    """An earlier film's final operator as a base: B⁻¹ b = D⁻¹ J⁻¹ b in its unknowns' scale."""
+
+    def __init__(self, solution: _SetSolution):
+        self.solution = solution
+        self._scale = solution.problem.unknown_scale(solution.cavitated)
+
+    def solve(self, rhs):
+        unknown = self.solution.solve(rhs)
+        return unknown / (self._scale if unknown.ndim == 1 else self._scale[:, None])
 
 
 class _SetSolution:
-    """J_C⁻¹ for one cavitated set: an LU, corrected on the ``switched`` nodes by their columns
-    ``columns`` of ``solutions`` (Z, see ``_SetSolver``), and the state it gives."""
+    """J_C⁻¹ for one cavitated set: a base operator (the LU of a set's matrix, exact, or an
+    earlier film's final operator), corrected on the ``switched`` nodes by their ``columns`` of
+    ``solutions`` (Z, see ``_SetSolver``), refined on the exact J_C, and the state it gives.
 
-    def __init__(self, problem: _Problem, cavitated, base, switched, solutions, columns):
+    reusable: the operator a later solve may start from: this one if its base is exact, else
+    that base (so that reuse never nests).
+    """
+
+    def __init__(self, problem: _Problem, cavitated, base, switched, solutions, columns,
+                 exact=True):
         self.problem = problem
         self.cavitated = cavitated.copy()
         self._full_weight = (~cavitated).astype(float)
+        self._scale = problem.unknown_scale(cavitated)
         self._base = base
         self._switched = switched
+        self._exact = exact
+        self.reusable = self if exact else base.solution
         if switched.size:
             self._solutions, self._columns = solutions, columns
             self._capacitance = lu_factor(np.eye(switched.size)
@@ -286,21 +343,45 @@ class _SetSolution:
     def solve(self, rhs: np.ndarray) -> np.ndarray:
         """x with J_C x = rhs (a vector, or vectors as columns)."""
         solution = self._corrected(rhs)
-        if self._switched.size:
-            solution += self._corrected(rhs - self.problem.mixed_product(
-                self._full_weight, self.cavitated.astype(float), solution))
-        return solution
+        if self._exact:
+            if self._switched.size:  # the low-rank correction's round-off
+                solution += self._corrected(self._residual(rhs, solution))
+            return solution
+        scale = np.max(np.abs(rhs), initial=0.0)
+        residual = self._residual(rhs, solution)
+        size = np.max(np.abs(residual), initial=0.0)
+        for _ in range(REFINEMENT_STEPS):
+            if size <= REFINED * scale:
+                return solution
+            solution += self._corrected(residual)
+            residual = self._residual(rhs, solution)
+            size, last = np.max(np.abs(residual)), size
+            if size > 0.5 * last:
+                break
+        if size <= REFINED * scale:
+            return solution
+        raise _NotRefined
+
+    def _residual(self, rhs, solution):
+        return rhs - self.problem.mixed_product(self._full_weight, self.cavitated.astype(float),
+                                                solution)
 
     def _corrected(self, rhs):
+        """D_C (B + U E_Sᵀ)⁻¹ rhs."""
         solution = self._base.solve(np.asfortranarray(rhs))
         if self._switched.size:
             weights = np.zeros((self._solutions.shape[1],) + solution.shape[1:])
             weights[self._columns] = lu_solve(self._capacitance, solution[self._switched])
             solution -= self._solutions @ weights
-        return solution
+        return solution * (self._scale if solution.ndim == 1 else self._scale[:, None])
 
     def __call__(self, residual: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        unknown = self.solve(residual)
+        try:
+            unknown = self.solve(residual)
+        except _NotRefined:  # a right-hand side the reused factorisation does not refine
+            self._base = self.problem.factorised(self.problem.scaled_mixed_matrix(self.cavitated))
+            self._switched, self._exact = np.zeros(0, dtype=int), True
+            unknown = self.solve(residual)
         cavitated = self.cavitated if unknown.ndim == 1 else self.cavitated[:, None]
         return np.where(cavitated, 0.0, unknown), np.where(cavitated, unknown, 0.0)
 
@@ -327,8 +408,8 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           boundary_pressure: np.ndarray, cavitation_pressure: float,
                           pressure_scale: float, tolerance: float,
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
-                          max_iterations: int = 50,
-                          ordered: bool = False) -> MassConservingSolution:
+                          max_iterations: int = 50, ordered: bool = False,
+                          reuse: MassConservingSolution | None = None) -> MassConservingSolution:
     """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (module docstring).
 
     conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
@@ -339,12 +420,16 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     ordered: ``interior`` lists the nodes in a fill-reducing elimination order, which every
     factorisation keeps (else each is ordered by minimum degree). The interior vectors of the
     solution's ``solve_linearised`` and ``solve_full_film`` are in the order of ``interior``.
+    reuse: a solution of a nearby problem on the same nodes in the same order (another gap,
+    speed or viscosity): its final factorisation serves this problem's sets while iterative
+    refinement on the exact matrices converges (``REFINED``), else they are factorised; the
+    solution is the same either way.
     Raises RuntimeError with the iteration counts and the complementarity residual if neither
     phase converges within ``max_iterations`` iterations each.
     """
     problem = _Problem(conductance, transport, np.asarray(interior), boundary_pressure,
                        float(cavitation_pressure), float(pressure_scale), ordered)
-    sets = _SetSolver(problem)
+    sets = _SetSolver(problem, None if reuse is None else reuse.reusable)
     cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
         cavitated = problem.cavitated_set(*initial_guess)
@@ -449,6 +534,7 @@ def _solution(problem, solved, active_set_iterations, newton_iterations, factori
         mass_residual=_max_abs(problem.residual(solved.pressure, solved.film_fraction)),
         solve_linearised=solved,
         solve_full_film=_FullFilmSolver(problem, solved.cavitated),
+        reusable=solved.reusable,
     )
 
 
@@ -460,7 +546,8 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
                           pressures: BoundaryPressures,
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
                           max_iterations: int = 50,
-                          ordering: np.ndarray | None = None) -> MassConservingSolution:
+                          ordering: np.ndarray | None = None,
+                          reuse: MassConservingSolution | None = None) -> MassConservingSolution:
     """The JFO film of an assembled P1 ``system`` (steady: its squeeze term is not used) with the
     upwinded ``transport`` of its film (``fem.transport.film_content_transport``).
 
@@ -470,8 +557,9 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
     nodes. ``ordering``: a fill-reducing elimination order of the interior nodes (positions in
     ``system.interior_dofs``; ``fem.mesh.nested_dissection`` on the polar grid), computed once
     per mesh; None: minimum degree at every factorisation. The interior vectors of the solution's
-    linearisations are in the order of ``system.interior_dofs`` either way. RuntimeError if the
-    solver does not converge (``solve_complementarity``).
+    linearisations are in the order of ``system.interior_dofs`` either way. ``reuse``: a solution
+    of a nearby film on the same mesh and ``ordering`` (``solve_complementarity``). RuntimeError
+    if the solver does not converge (``solve_complementarity``).
     """
     if fluid.cavitation_pressure is None:
         raise ParameterError("cavitation_pressure", None,
@@ -484,13 +572,13 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
     if ordering is None:
         return solve_complementarity(system.operator, transport.matrix, system.interior_dofs,
                                      boundary_pressure, bound, scale, RELATIVE_TOLERANCE * scale,
-                                     initial_guess, max_iterations)
+                                     initial_guess, max_iterations, reuse=reuse)
     guess = None if initial_guess is None else tuple(np.asarray(field)[ordering]
                                                      for field in initial_guess)
     solution = solve_complementarity(system.operator, transport.matrix,
                                      system.interior_dofs[ordering], boundary_pressure, bound,
                                      scale, RELATIVE_TOLERANCE * scale, guess, max_iterations,
-                                     ordered=True)
+                                     ordered=True, reuse=reuse)
     return replace(solution,
                    solve_linearised=_Reordered(solution.solve_linearised, ordering),
                    solve_full_film=_Reordered(solution.solve_full_film, ordering))

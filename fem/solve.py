@@ -73,6 +73,7 @@ class FilmModel:
         self._ordering = (nested_dissection(self.options) if fluid.mass_conserving and (
             annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
                                              self.options)) else None)
+        self._last_film = None
         self.mesh_time = time.perf_counter() - started
 
     @property
@@ -165,8 +166,11 @@ class FilmModel:
                                                 viscosity),
                                    *system.basis.doflocs[:, interior])
             guess = None if fields is None else tuple(fields)
+        # a warm film is a nearby one: the last solve's factorisation serves it while it refines
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess,
-                                         ordering=self._ordering)
+                                         ordering=self._ordering,
+                                         reuse=self._last_film if warm is not None else None)
+        self._last_film = solution
         pressure, fraction = solution.pressure, solution.film_fraction
         return _Solved(
             system, face, speed, pressure, fraction, solution.cavitated,
