@@ -5,6 +5,7 @@ against SuperLU's own ordering, the low-rank updates of the cavitated sets again
 factorisation per set (the algebraic checks of both: tests/fem/test_jfo_solver.py)."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -147,3 +148,38 @@ def test_a_polar_grid_read_back_keeps_its_order_and_another_mesh_does_not(tmp_pa
     moved = grid.p.copy()
     moved[:, 30] *= 1.0 + 1e-6
     assert not is_polar_grid(type(grid)(moved, grid.t), R_I, R_O, options)
+
+
+def test_a_nearby_film_reuses_the_factorisation_and_gives_the_same_solution():
+    options = MeshOptions(16, 192, order=1)
+    ordering = nested_dissection(options)
+    system, transport, guess = _fine_problem(options)
+    first = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess, ordering=ordering)
+    interior = system.interior_dofs
+    warm = (first.pressure[interior], first.film_fraction[interior])
+    # the gap 0.1 % wider: the same cavitated set or nearly, a matrix 0.3 % away
+    basis = system.basis
+    nearby = assemble_reynolds(replace(WAVY, film_thickness=1.001 * WAVY.film_thickness), FLUID,
+                               SPEED, basis)
+    nearby_transport = film_content_transport(nearby)
+    reused = solve_mass_conserving(nearby, nearby_transport, FLUID, PRESSURES, warm,
+                                   ordering=ordering, reuse=first)
+    fresh = solve_mass_conserving(nearby, nearby_transport, FLUID, PRESSURES, warm,
+                                  ordering=ordering)
+    assert reused.factorisations == 0 < fresh.factorisations
+    np.testing.assert_array_equal(reused.cavitated, fresh.cavitated)
+    np.testing.assert_allclose(reused.pressure, fresh.pressure, rtol=0.0, atol=1e-9 * 5e5)
+    np.testing.assert_allclose(reused.film_fraction, fresh.film_fraction, rtol=0.0, atol=1e-9)
+    assert reused.mass_residual <= 1e-12 * np.abs(nearby.rhs).max()
+    residual = nearby.area[interior]
+    np.testing.assert_allclose(reused.solve_linearised(residual)[0],
+                               fresh.solve_linearised(residual)[0], rtol=1e-9,
+                               atol=1e-12 * np.abs(fresh.solve_linearised(residual)[0]).max())
+    # far away (twice the speed) the refinement does not converge: factorised, same solution
+    far = assemble_reynolds(WAVY, FLUID, 2.0 * SPEED, basis)
+    far_transport = film_content_transport(far)
+    refactorised = solve_mass_conserving(far, far_transport, FLUID, PRESSURES, warm,
+                                         ordering=ordering, reuse=first)
+    plain = solve_mass_conserving(far, far_transport, FLUID, PRESSURES, warm, ordering=ordering)
+    assert refactorised.factorisations >= 1
+    np.testing.assert_allclose(refactorised.pressure, plain.pressure, rtol=0.0, atol=1e-9 * 5e5)
