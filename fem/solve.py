@@ -20,7 +20,7 @@ from . import coefficients
 from .assembly import ViscosityField, assemble_reynolds, film_basis
 from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzContact
 from .jfo import level_solver, solve_mass_conserving
-from .mesh import film_mesh, polar_grid
+from .mesh import film_mesh, is_polar_grid, nested_dissection
 from .nested import coarse_pressure, nested_fields
 from .operating import NoEquilibrium, balance_gap, gap_bounds
 from .outputs import Film, SolvedFilm, film_result
@@ -75,6 +75,11 @@ class FilmModel:
         self.asperities = (FaceContact.on_basis(contact, face, self.basis)
                            if isinstance(contact, AsperityContact) else None)
         self._edges = cell_edges(self.basis) if fluid.mass_conserving else None
+        # the polar grid (built here, or read back from its file) has a fill-reducing order
+        self._ordering = (nested_dissection(self.options) if fluid.mass_conserving and (
+            annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
+                                             self.options)) else None)
+        self._last_film = None
         self.mesh_time = time.perf_counter() - started
 
     @property
@@ -164,9 +169,13 @@ class FilmModel:
             fields = nested_fields(face, replace(self.options, order=1),
                                    level_solver(face, self.fluid, self.pressures, speed,
                                                 viscosity),
-                                   *system.basis.doflocs[:, interior], grid=polar_grid)
+                                   *system.basis.doflocs[:, interior])
             guess = None if fields is None else tuple(fields)
-        solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess)
+        # a warm film is a nearby one: the last solve's factorisation serves it while it refines
+        solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess,
+                                         ordering=self._ordering,
+                                         reuse=self._last_film if warm is not None else None)
+        self._last_film = solution
         pressure, fraction = solution.pressure, solution.film_fraction
         return SolvedFilm(
             system, face, speed, pressure, fraction, solution.cavitated,
