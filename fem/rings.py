@@ -1,0 +1,294 @@
+"""Steady heat conduction in the two seal rings, fed by the film's dissipation on the contact strip.
+
+The meridian sections (r, z) of both rings, axisymmetric (the rotating ring is rotor-averaged: it
+turns far faster than heat diffuses), each ring of its own conductivity k_s:
+
+    (1/r) ∂r(r k_s ∂r T) + ∂z(k_s ∂z T) = 0,     weak form  ∫ k_s ∇T·∇v r dr dz (r-weighted).
+
+The rotating ring lies below the contact plane (z ≤ 0), the stationary ring above (z ≥ 0); they
+touch on the contact strip r_i ≤ r ≤ r_o, z = 0 (``fem.rings_mesh``). One temperature field over
+both sections, continuous across the strip, so that both faces are at the film temperature T_f(r);
+the circumferentially averaged film dissipation Φ̄(r) (W/m²) enters as a line source on the strip,
+so the heat into the rotating and the stationary face adds up to Φ̄ at every radius. Boundaries:
+
+- wetted by the sealed liquid (the high-pressure side: each ring's outer cylinder and its face
+  beyond the strip at r > r_o): −k_s ∂T/∂n = h_c (T − T_s), one h_c per ring;
+- every other surface (the bores, the faces inside r_i, the backs): adiabatic.
+
+The problem is linear in the rise θ = T − T_s: θ = K⁻¹ B Φ̄. ``RingConduction`` factorises K once
+per pair of convection coefficients; ``face_response`` returns the dense map from the flux at a
+film's radial nodes to the face temperature there, T_f = T_s + A Φ̄, so that a film ↔ rings
+iteration costs one matrix-vector product. The flux is taken piecewise linear between the given
+radii and integrated exactly against the quadratic trace of the ring mesh on the strip.
+
+Use::
+
+    model = RingsModel(0.0315, 0.0375)                 # paper Table 1 rings, 12 cells on the strip
+    rings = model.conduction(h_rotating, h_stationary)  # W/(m² K); factorised once
+    A = rings.face_response(radii)                     # K per W/m²: T_f = T_s + A @ flux
+    state = rings.solve(radii, flux, sealed_temperature)   # RingTemperature
+    H = rings.uniform_flux_conductance()               # W/K, face → sealed liquid
+
+Heat into each ring is the reaction of that ring alone on the strip nodes (the residual of its own
+rows), so heat into rotating + stationary = ∫ Φ̄ 2πr dr to round-off.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse.linalg import splu
+from skfem import BilinearForm, ElementQuad2, FacetBasis, asm
+from skfem.helpers import dot, grad
+
+from .parameters import ParameterError, check_radii, finite_number, positive_number, whole_number
+from .quantities import quantity
+from .rings_mesh import RINGS, StripTrace, rings_mesh
+
+
+@dataclass(frozen=True)
+class RingSection:
+    """One ring's meridian section and material. Radii and axial ``length``: m; ``conductivity``
+    k_s: W/(m K); ``expansion`` α: 1/K; ``youngs_modulus`` E: Pa; ``poisson_ratio`` ν: 1 (−1 < ν
+    < 1/2). Names as the config's ``rings.rotating`` / ``rings.stationary`` keys."""
+
+    inner_radius: float
+    outer_radius: float
+    length: float
+    conductivity: float
+    expansion: float
+    youngs_modulus: float
+    poisson_ratio: float
+
+    def __post_init__(self):
+        check_radii(self.inner_radius, self.outer_radius)
+        positive_number("length", self.length)
+        positive_number("conductivity", self.conductivity)
+        finite_number("expansion", self.expansion)
+        positive_number("youngs_modulus", self.youngs_modulus)
+        if not -1.0 < finite_number("poisson_ratio", self.poisson_ratio) < 0.5:
+            raise ParameterError("poisson_ratio", self.poisson_ratio,
+                                 f"poisson_ratio must lie between -1 and 0.5, "
+                                 f"got {self.poisson_ratio!r}")
+
+
+#: Paper Table 1 rotating ring, ID 63 / OD 80 mm × 30 mm, carbon-graphite.
+ROTATING_RING = RingSection(inner_radius=0.0315, outer_radius=0.040, length=0.030,
+                            conductivity=10.0, expansion=4.9e-6, youngs_modulus=1.3e10,
+                            poisson_ratio=0.2)
+#: Paper Table 1 stationary ring, ID 60 / OD 75 mm × 10 mm, silicon carbide.
+STATIONARY_RING = RingSection(inner_radius=0.030, outer_radius=0.0375, length=0.010,
+                              conductivity=120.0, expansion=4.3e-6, youngs_modulus=4.1e11,
+                              poisson_ratio=0.15)
+
+
+@BilinearForm
+def ring_conduction(u, v, w):
+    """∫ k_s ∇u·∇v r dr dz, k_s = w.conductivity: axisymmetric conduction (2π left out)."""
+    return w.conductivity * dot(grad(u), grad(v)) * w.x[0]
+
+
+@BilinearForm
+def surface_exchange(u, v, w):
+    """∫ u v r ds on a boundary: the convection per unit h_c (2π left out)."""
+    return u * v * w.x[0]
+
+
+RADIUS = ("radius",)
+
+
+@dataclass(frozen=True, eq=False)
+class RingTemperature:
+    """Steady temperature of both rings for one face flux. Ring nodes are the Q2 nodes of each
+    ring's section (the vertices, edge midpoints and cell centres of meshio "quad9" cells); the
+    strip's nodes belong to both rings."""
+
+    radii: np.ndarray = quantity("m", "radii of the face temperature (the flux's radii)", RADIUS)
+    face_flux: np.ndarray = quantity(
+        "W/m^2", "circumferentially averaged film dissipation entering the faces", RADIUS)
+    face_temperature: np.ndarray = quantity("K", "film (face) temperature T_f", RADIUS)
+    sealed_temperature: float = quantity("K", "sealed liquid temperature T_s")
+    temperature_mean: float = quantity("K", "face temperature, area-weighted over the strip")
+    temperature_max: float = quantity("K", "highest ring temperature (nodal)")
+    heat_generated: float = quantity("W", "heat entering the faces, integral of flux 2 pi r dr")
+    heat_rotating_ring: float = quantity("W", "heat into the rotating ring (to the liquid)")
+    heat_stationary_ring: float = quantity("W", "heat into the stationary ring (to the liquid)")
+    rotating_points: np.ndarray = quantity(
+        "m", "rotating ring nodes (r, z)", ("rotating_node", "coordinate"))
+    rotating_cells: np.ndarray = quantity(
+        "1", "rotating ring quad9 cells, meshio ordering", ("rotating_cell", "cell_node"))
+    rotating_temperature: np.ndarray = quantity(
+        "K", "rotating ring temperature", ("rotating_node",))
+    stationary_points: np.ndarray = quantity(
+        "m", "stationary ring nodes (r, z)", ("stationary_node", "coordinate"))
+    stationary_cells: np.ndarray = quantity(
+        "1", "stationary ring quad9 cells, meshio ordering", ("stationary_cell", "cell_node"))
+    stationary_temperature: np.ndarray = quantity(
+        "K", "stationary ring temperature", ("stationary_node",))
+
+
+class RingsModel:
+    """The two rings meshed once around the contact strip ``inner_radius`` … ``outer_radius``
+    (m, the face annulus): ``cells`` equal Q2 cells across the strip, no larger elsewhere.
+
+    ``rotating``, ``stationary``: RingSection; each must cover the strip (inner radius ≤ r_i,
+    outer radius ≥ r_o), else a ParameterError naming e.g. ``rotating.inner_radius``."""
+
+    def __init__(self, inner_radius: float, outer_radius: float,
+                 rotating: RingSection = ROTATING_RING,
+                 stationary: RingSection = STATIONARY_RING, cells: int = 12):
+        self.inner_radius, self.outer_radius = check_radii(inner_radius, outer_radius)
+        self.sections = {"rotating": rotating, "stationary": stationary}
+        for ring, section in self.sections.items():
+            if not isinstance(section, RingSection):
+                raise ParameterError(ring, section, f"{ring} must be a RingSection, "
+                                                    f"got {section!r}")
+            if section.inner_radius > self.inner_radius:
+                raise ParameterError(
+                    f"{ring}.inner_radius", section.inner_radius,
+                    f"{ring}.inner_radius {section.inner_radius!r} m is outside the contact "
+                    f"strip's inner radius {self.inner_radius!r} m: the ring must cover the strip")
+            if section.outer_radius < self.outer_radius:
+                raise ParameterError(
+                    f"{ring}.outer_radius", section.outer_radius,
+                    f"{ring}.outer_radius {section.outer_radius!r} m is inside the contact "
+                    f"strip's outer radius {self.outer_radius!r} m: the ring must cover the strip")
+        self.cells = whole_number("cells", cells, minimum=1)
+        self.rings = rings_mesh(self.inner_radius, self.outer_radius, rotating, stationary,
+                                self.cells)
+        self.basis = self.rings.basis()
+        self.trace = StripTrace(self.rings, self.basis)
+        self.conductivity = {
+            ring: asm(ring_conduction, self.rings.basis(ring=ring),
+                      conductivity=self.sections[ring].conductivity) for ring in RINGS}
+        self.exchange = {
+            ring: asm(surface_exchange, FacetBasis(self.rings.mesh, ElementQuad2(), intorder=4,
+                                                   facets=self.rings.convection_facets[ring]))
+            for ring in RINGS}
+        self.nodes, self.quad9 = {}, {}
+        for ring in RINGS:
+            dofs = self.basis.element_dofs[:, self.rings.cells[ring]]
+            self.nodes[ring] = np.unique(dofs)
+            self.quad9[ring] = np.searchsorted(self.nodes[ring], dofs).T
+
+    def points(self, ring: str) -> np.ndarray:
+        """(node, 2) coordinates (r, z) in m of one ring's Q2 nodes."""
+        return self.basis.doflocs[:, self.nodes[ring]].T
+
+    def conduction(self, convection_rotating: float,
+                   convection_stationary: float) -> "RingConduction":
+        """The conduction problem with h_c (W/(m² K), ≥ 0, not both 0) on each ring's wetted
+        surfaces, assembled and factorised."""
+        return RingConduction(self, convection_rotating, convection_stationary)
+
+    def check_radii(self, radii) -> np.ndarray:
+        """``radii`` (m) as a float array, or a ParameterError: increasing, from r_i to r_o."""
+        radii = np.asarray(radii, dtype=float)
+        tolerance = 1e-9 * (self.outer_radius - self.inner_radius)
+        if (radii.ndim != 1 or radii.size < 2 or not np.all(np.isfinite(radii))
+                or np.any(np.diff(radii) <= 0.0)
+                or abs(radii[0] - self.inner_radius) > tolerance
+                or abs(radii[-1] - self.outer_radius) > tolerance):
+            raise ParameterError(
+                "radii", radii,
+                f"radii must increase from the strip's inner radius {self.inner_radius!r} m to "
+                f"its outer radius {self.outer_radius!r} m, got {radii!r}")
+        return np.clip(radii, self.inner_radius, self.outer_radius)
+
+    def flux_load(self, radii: np.ndarray):
+        """(B, g): B (dofs × radii) the load of a flux piecewise linear between ``radii`` with
+        unit value at one of them, ∫ φ_j ψ_i r dr (2π left out); g (radii) its heat 2π ∫ φ_j r dr
+        in W per W/m²."""
+        points, weights = self.trace.quadrature(radii)
+        hats = _hat_functions(radii, points)
+        weighted = hats * (weights * points)[:, None]
+        return self.trace.evaluation(points).T @ weighted, 2 * math.pi * weighted.sum(axis=0)
+
+
+def _hat_functions(radii: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(points × radii) values of the piecewise-linear hat functions on ``radii``."""
+    interval = np.clip(np.searchsorted(radii, points) - 1, 0, radii.size - 2)
+    s = (points - radii[interval]) / (radii[interval + 1] - radii[interval])
+    hats = np.zeros((points.size, radii.size))
+    rows = np.arange(points.size)
+    hats[rows, interval] = 1.0 - s
+    hats[rows, interval + 1] = s
+    return hats
+
+
+class RingConduction:
+    """The rings' conduction at given convection coefficients, factorised (see the module)."""
+
+    def __init__(self, model: RingsModel, convection_rotating: float,
+                 convection_stationary: float):
+        self.model = model
+        self.convection = {}
+        for ring, value in zip(RINGS, (convection_rotating, convection_stationary)):
+            name = f"convection_{ring}"
+            if finite_number(name, value) < 0.0:
+                raise ParameterError(name, value, f"{name} must be >= 0, got {value!r}")
+            self.convection[ring] = float(value)
+        if not any(self.convection.values()):
+            raise ParameterError(
+                "convection_rotating", convection_rotating,
+                "convection_rotating and convection_stationary are both 0: the rings lose no "
+                "heat and have no steady temperature")
+        #: each ring's own rows (conduction + convection): its reaction on the strip
+        self.ring_matrices = {ring: (model.conductivity[ring]
+                                     + self.convection[ring] * model.exchange[ring]).tocsr()
+                              for ring in RINGS}
+        self.matrix = (self.ring_matrices["rotating"] + self.ring_matrices["stationary"]).tocsc()
+        self.factor = splu(self.matrix)
+
+    def rise(self, load: np.ndarray) -> np.ndarray:
+        """θ = T − T_s (K) at the dofs for a load vector (or columns of them), by back-substitution."""
+        return self.factor.solve(np.asarray(load, dtype=float))
+
+    def face_response(self, radii) -> np.ndarray:
+        """A (radii × radii), K per W/m²: T_f(radii) = T_s + A @ flux(radii), the flux piecewise
+        linear between ``radii`` (m, increasing from r_i to r_o)."""
+        radii = self.model.check_radii(radii)
+        load, _ = self.model.flux_load(radii)
+        return self.model.trace.evaluation(radii) @ self.rise(load)
+
+    def solve(self, radii, flux, sealed_temperature: float) -> RingTemperature:
+        """The rings' temperature for the face ``flux`` (W/m², at ``radii``, piecewise linear
+        between them) with the sealed liquid at ``sealed_temperature`` (K)."""
+        model = self.model
+        radii = model.check_radii(radii)
+        flux = np.asarray(flux, dtype=float)
+        if flux.shape != radii.shape or not np.all(np.isfinite(flux)):
+            raise ParameterError("flux", flux, f"flux must hold one finite value per radius "
+                                               f"({radii.size}), got {flux!r}")
+        sealed = positive_number("sealed_temperature", sealed_temperature)
+        load, heat = model.flux_load(radii)
+        theta = self.rise(load @ flux)
+        return self._temperature(radii, flux, sealed, theta, float(heat @ flux))
+
+    def _temperature(self, radii, flux, sealed, theta, heat) -> RingTemperature:
+        model, trace = self.model, self.model.trace
+        strip = trace.dofs
+        reaction = {ring: 2 * math.pi * float(np.sum((self.ring_matrices[ring] @ theta)[strip]))
+                    for ring in RINGS}
+        points, weights = trace.quadrature()
+        area = math.pi * (model.outer_radius ** 2 - model.inner_radius ** 2)
+        mean = 2 * math.pi * float((weights * points) @ (trace.evaluation(points) @ theta)) / area
+        fields = {}
+        for ring in RINGS:
+            fields[f"{ring}_points"] = model.points(ring)
+            fields[f"{ring}_cells"] = model.quad9[ring]
+            fields[f"{ring}_temperature"] = sealed + theta[model.nodes[ring]]
+        return RingTemperature(
+            radii=radii, face_flux=flux, face_temperature=sealed + trace.evaluation(radii) @ theta,
+            sealed_temperature=sealed, temperature_mean=sealed + mean,
+            temperature_max=sealed + float(theta.max()), heat_generated=heat,
+            heat_rotating_ring=reaction["rotating"], heat_stationary_ring=reaction["stationary"],
+            **fields)
+
+    def uniform_flux_conductance(self) -> float:
+        """H (W/K): the heat of a uniform face flux over the area-weighted mean rise of the face
+        temperature it causes (face → sealed liquid; the global model's ``conductance: auto``)."""
+        state = self.solve([self.model.inner_radius, self.model.outer_radius], [1.0, 1.0], 1.0)
+        return state.heat_generated / (state.temperature_mean - 1.0)

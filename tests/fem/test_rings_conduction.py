@@ -1,0 +1,268 @@
+"""Ring heat conduction: the r-weighted forms against closed forms (hollow cylinder with a radial
+flux, slab with a face flux and convection, a harmonic field with side convection; measured
+orders), and the two-ring model's heat balance, reactions, face response and inputs."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.sparse.linalg import spsolve
+from scipy.special import j0, j1
+from skfem import Basis, ElementQuad2, FacetBasis, Functional, LinearForm, MeshQuad, asm
+
+from fem import ParameterError
+from fem.rings import (ROTATING_RING, STATIONARY_RING, RingSection, RingsModel, ring_conduction,
+                       surface_exchange)
+
+R_I, R_O, T_S = 0.0315, 0.0375, 313.15
+
+
+@LinearForm
+def boundary_source(v, w):
+    """∫ g v r ds: a given boundary heat input g (W/m²)."""
+    return w.source * v * w.x[0]
+
+
+
+
+def _rectangle(r, z, conductivity, sides):
+    """(basis, θ): the Q2 solution on the rectangle r × z (grid lines, m) of conductivity k,
+    with on each listed side ("inner", "outer", "bottom", "top") a pair (h, g(r, z)):
+    −k ∂θ/∂n = h θ − g; the other sides adiabatic."""
+    mesh = MeshQuad.init_tensor(r, z).with_boundaries({
+        "inner": lambda x: np.isclose(x[0], r[0]), "outer": lambda x: np.isclose(x[0], r[-1]),
+        "bottom": lambda x: np.isclose(x[1], z[0]), "top": lambda x: np.isclose(x[1], z[-1])})
+    basis = Basis(mesh, ElementQuad2(), intorder=6)
+    matrix = asm(ring_conduction, basis, conductivity=conductivity)
+    load = np.zeros(basis.N)
+    for side, (h, source) in sides.items():
+        facets = FacetBasis(mesh, ElementQuad2(), facets=mesh.boundaries[side], intorder=6)
+        matrix = matrix + h * asm(surface_exchange, facets)
+        r_q, z_q = facets.global_coordinates()
+        load += asm(boundary_source, facets, source=source(r_q, z_q))
+    return basis, spsolve(matrix.tocsc(), load)
+
+
+def _error(basis, field, exact):
+    """Relative L2 error, r-weighted, of the nodal ``field`` against ``exact(r, z)``."""
+
+    @Functional
+    def squared_error(w):
+        return (w.field - exact(*w.x)) ** 2 * w.x[0]
+
+    @Functional
+    def squared(w):
+        return exact(*w.x) ** 2 * w.x[0]
+
+    error = squared_error.assemble(basis, field=basis.interpolate(field))
+    return math.sqrt(error / squared.assemble(basis))
+
+
+def _slope(sizes, errors):
+    return np.polyfit(np.log(sizes), np.log(errors), 1)[0]
+
+
+def _zero(r, z):
+    return 0.0 * r
+
+
+def test_hollow_cylinder_with_a_radial_flux_has_the_logarithmic_profile_third_order():
+    # flux q into the bore r = a, convection h at r = b, adiabatic ends:
+    # θ(r) = q a / (h b) + (q a / k) ln(b / r)
+    a, b, length, k, h, q = 0.01, 0.04, 0.01, 10.0, 1500.0, 2e4
+
+    def exact(r, z):
+        return q * a / (h * b) + q * a / k * np.log(b / r)
+
+    sizes, errors = [], []
+    for cells in (4, 8, 16):
+        basis, theta = _rectangle(np.linspace(a, b, cells + 1), np.linspace(0, length, 3), k, {
+            "inner": (0.0, lambda r, z: q + 0 * r), "outer": (h, _zero)})
+        sizes.append(1.0 / cells)
+        errors.append(_error(basis, theta, exact))
+    # measured: 1.1e-3, 1.6e-4, 2.0e-5 (slope 2.9, tending to 3 for Q2)
+    assert errors[-1] < 3e-5
+    assert 2.7 < _slope(sizes, errors) < 3.3
+
+
+def test_slab_with_face_flux_and_convection_is_linear_to_round_off():
+    # flux q into the face z = 0, convection h at the back z = −L, adiabatic cylinders:
+    # θ(z) = q / h + q (z + L) / k, in the Q2 space exactly
+    length, k, h, q = 0.03, 10.0, 1600.0, 1e5
+    basis, theta = _rectangle(np.linspace(R_I, 0.040, 4), np.linspace(-length, 0.0, 4), k, {
+        "top": (0.0, lambda r, z: q + 0 * r), "bottom": (h, _zero)})
+    exact = q / h + q * (basis.doflocs[1] + length) / k
+    np.testing.assert_allclose(theta, exact, rtol=1e-11)
+
+
+def test_harmonic_field_with_face_flux_and_side_convection_third_order():
+    # θ = T0 e^(β z) J0(β r) solves the axisymmetric Laplace equation; the face flux, the side
+    # convection's liquid temperature and the bore and back fluxes are its own data
+    a, b, length, k, h, beta, scale = R_I, 0.040, 0.02, 10.0, 1500.0, 150.0, 20.0
+
+    def exact(r, z):
+        return scale * np.exp(beta * z) * j0(beta * r)
+
+    def d_r(r, z):
+        return -scale * beta * np.exp(beta * z) * j1(beta * r)
+
+    def d_z(r, z):
+        return beta * exact(r, z)
+
+    sides = {"top": (0.0, lambda r, z: k * d_z(r, z)),
+             "bottom": (0.0, lambda r, z: -k * d_z(r, z)),
+             "inner": (0.0, lambda r, z: -k * d_r(r, z)),
+             "outer": (h, lambda r, z: h * exact(r, z) + k * d_r(r, z))}
+    sizes, errors = [], []
+    for cells in (2, 4, 8):
+        basis, theta = _rectangle(np.linspace(a, b, cells + 1),
+                                  np.linspace(-length, 0.0, 2 * cells + 1), k, sides)
+        sizes.append(1.0 / cells)
+        errors.append(_error(basis, theta, exact))
+    # measured: 4.1e-3, 5.3e-4, 6.7e-5 (slope 3.0)
+    assert errors[-1] < 1e-4
+    assert 2.8 < _slope(sizes, errors) < 3.3
+
+
+RADII = np.linspace(R_I, R_O, 17)
+HEAT_FLUX = 1e5 * (1.0 + 2.0 * (RADII - R_I) / (R_O - R_I)) ** 2   # W/m², hotter outside
+
+
+@pytest.fixture(scope="module")
+def model():
+    return RingsModel(R_I, R_O, cells=6)
+
+
+@pytest.fixture(scope="module")
+def rings(model):
+    return model.conduction(1600.0, 1100.0)
+
+
+def test_heat_into_the_two_rings_is_the_face_heat_to_round_off(rings):
+    state = rings.solve(RADII, HEAT_FLUX, T_S)
+    # the flux piecewise linear between RADII: 2π ∫ Φ r dr segment by segment, exactly
+    r0, r1, f0, f1 = RADII[:-1], RADII[1:], HEAT_FLUX[:-1], HEAT_FLUX[1:]
+    exact = 2 * math.pi * np.sum((r1 - r0) * (f0 * (2 * r0 + r1) + f1 * (r0 + 2 * r1)) / 6)
+    assert state.heat_generated == pytest.approx(exact, rel=1e-13)
+    total = state.heat_rotating_ring + state.heat_stationary_ring
+    assert total == pytest.approx(state.heat_generated, rel=1e-10)
+    assert state.heat_rotating_ring > 0 and state.heat_stationary_ring > 0
+
+
+def test_each_rings_reaction_is_what_its_wetted_surfaces_give_to_the_liquid(model, rings):
+    state = rings.solve(RADII, HEAT_FLUX, T_S)
+    for ring in ("rotating", "stationary"):
+        facets = FacetBasis(model.rings.mesh, ElementQuad2(), intorder=6,
+                            facets=model.rings.convection_facets[ring])
+        field = np.zeros(model.basis.N)
+        field[model.nodes[ring]] = getattr(state, f"{ring}_temperature") - T_S
+
+        @Functional
+        def convected(w):
+            return rings.convection[ring] * w.rise * w.x[0]
+
+        loss = 2 * math.pi * convected.assemble(facets, rise=facets.interpolate(field))
+        assert getattr(state, f"heat_{ring}_ring") == pytest.approx(loss, rel=1e-9)
+
+
+def test_an_adiabatic_rotating_ring_passes_all_heat_to_the_stationary_ring(model):
+    state = model.conduction(0.0, 1000.0).solve(RADII, HEAT_FLUX, T_S)
+    assert abs(state.heat_rotating_ring) < 1e-10 * state.heat_generated
+    assert state.heat_stationary_ring == pytest.approx(state.heat_generated, rel=1e-10)
+
+
+def test_face_response_matrix_reproduces_the_solve(rings):
+    state = rings.solve(RADII, HEAT_FLUX, T_S)
+    response = rings.face_response(RADII)
+    assert response.shape == (RADII.size, RADII.size)
+    np.testing.assert_allclose(T_S + response @ HEAT_FLUX, state.face_temperature, rtol=1e-13)
+    # a liquid 10 K warmer shifts every ring temperature by 10 K, and nothing else
+    warmer = rings.solve(RADII, HEAT_FLUX, T_S + 10.0)
+    np.testing.assert_allclose(warmer.face_temperature - state.face_temperature, 10.0,
+                               rtol=1e-11)
+    assert warmer.heat_generated == state.heat_generated
+
+
+def test_the_flux_between_radii_is_piecewise_linear_exactly(rings):
+    # the same linear flux given at 2 and at 9 unevenly spaced radii: one problem
+    coarse = np.array([R_I, R_O])
+    fine = R_I + (R_O - R_I) * np.sort(np.r_[0.0, 1.0, np.random.default_rng(1).random(7)])
+
+    def flux(r):
+        return 5e4 + 3e7 * (r - R_I)
+
+    two = rings.solve(coarse, flux(coarse), T_S)
+    nine = rings.solve(fine, flux(fine), T_S)
+    np.testing.assert_allclose(nine.rotating_temperature, two.rotating_temperature, rtol=1e-12)
+    assert nine.heat_generated == pytest.approx(two.heat_generated, rel=1e-13)
+
+
+def test_uniform_flux_conductance_is_heat_over_mean_rise(rings):
+    state = rings.solve(RADII, np.full(RADII.size, 2e5), T_S)
+    conductance = rings.uniform_flux_conductance()
+    assert conductance == pytest.approx(
+        state.heat_generated / (state.temperature_mean - T_S), rel=1e-12)
+    assert state.temperature_max >= state.face_temperature.max()
+
+
+def test_ring_mesh_cells_are_meshio_quad9(model):
+    for ring in ("rotating", "stationary"):
+        points, cells = model.points(ring), model.quad9[ring]
+        corners = points[cells[:, :4]]
+        np.testing.assert_allclose(points[cells[:, 4:8]],
+                                   0.5 * (corners + np.roll(corners, -1, axis=1)), atol=1e-15)
+        np.testing.assert_allclose(points[cells[:, 8]], corners.mean(axis=1), atol=1e-15)
+        section = {"rotating": ROTATING_RING, "stationary": STATIONARY_RING}[ring]
+        r, z = points.T
+        assert r.min() == section.inner_radius and r.max() == section.outer_radius
+        assert np.ptp(z) == pytest.approx(section.length, rel=1e-14)
+        # counterclockwise in (r, z)
+        d1, d2 = corners[:, 1] - corners[:, 0], corners[:, 3] - corners[:, 0]
+        assert np.all(d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0] > 0)
+
+
+@pytest.mark.parametrize("field, value", [
+    ("inner_radius", -0.01), ("outer_radius", -0.02), ("length", 0.0), ("conductivity", -10.0),
+    ("expansion", math.nan), ("youngs_modulus", 0.0), ("poisson_ratio", 0.5),
+    ("poisson_ratio", "0.2")])
+def test_bad_ring_section_names_the_field(field, value):
+    values = {"inner_radius": 0.0315, "outer_radius": 0.040, "length": 0.03,
+              "conductivity": 10.0, "expansion": 4.9e-6, "youngs_modulus": 1.3e10,
+              "poisson_ratio": 0.2, field: value}
+    with pytest.raises(ParameterError) as error:
+        RingSection(**values)
+    assert error.value.parameter == field
+
+
+@pytest.mark.parametrize("ring, field, value", [
+    ("rotating", "inner_radius", 0.032), ("stationary", "outer_radius", 0.037)])
+def test_rings_that_do_not_cover_the_strip_are_refused(ring, field, value):
+    sections = {"rotating": ROTATING_RING, "stationary": STATIONARY_RING}
+    values = {**sections[ring].__dict__, field: value}
+    sections[ring] = RingSection(**values)
+    with pytest.raises(ParameterError, match=f"{ring}.{field}") as error:
+        RingsModel(R_I, R_O, **sections, cells=2)
+    assert error.value.parameter == f"{ring}.{field}"
+    assert error.value.value == value
+
+
+def test_bad_conduction_inputs_name_the_argument(model):
+    with pytest.raises(ParameterError) as error:
+        model.conduction(-1.0, 1000.0)
+    assert error.value.parameter == "convection_rotating"
+    with pytest.raises(ParameterError, match="both 0"):
+        model.conduction(0.0, 0.0)
+    with pytest.raises(ParameterError) as error:
+        RingsModel(R_I, R_O, cells=0)
+    assert error.value.parameter == "cells"
+    rings = model.conduction(1000.0, 1000.0)
+    for radii in ([R_I], [R_I, 0.036], [0.032, R_O], [R_I, 0.034, 0.033, R_O]):
+        with pytest.raises(ParameterError) as error:
+            rings.face_response(radii)
+        assert error.value.parameter == "radii"
+    with pytest.raises(ParameterError) as error:
+        rings.solve(RADII, HEAT_FLUX[:-1], T_S)
+    assert error.value.parameter == "flux"
+    with pytest.raises(ParameterError) as error:
+        rings.solve(RADII, HEAT_FLUX, -5.0)
+    assert error.value.parameter == "sealed_temperature"
