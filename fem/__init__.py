@@ -21,6 +21,7 @@ Modules, in the order a solve uses them:
 - ``export``       the only file I/O: meshio conversion, XDMF/VTU fields, reading a mesh file
 - ``rings``        heat conduction in the two seal rings fed by the face flux (RingsModel)
 - ``rings_mesh``   the rings' meridian sections as one Q2 mesh, the contact strip's trace
+- ``rings_elasticity`` the rings' axisymmetric thermoelasticity (thermal coning)
 - ``convection``   Becker's correlation for the ring → sealed liquid convection
 """
 
@@ -29,12 +30,12 @@ from .convection import becker_convection
 from .operating import ClosingForce, NoEquilibrium, closing_force
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
 from .result import FilmResult
-from .rings import (ROTATING_RING, STATIONARY_RING, RingConduction, RingSection, RingsModel,
-                    RingTemperature)
+from .rings import (ROTATING_RING, STATIONARY_RING, RingConduction, RingDeformation, RingSection,
+                    RingsModel, RingTemperature)
 from .solve import FilmModel, solve_film, solve_operating_point
 
 __all__ = ["FaceGeometry", "Fluid", "BoundaryPressures", "MeshOptions", "HertzContact",
            "AsperityContact", "ClosingForce", "closing_force", "FilmModel", "solve_film",
            "solve_operating_point", "FilmResult", "ParameterError", "NoEquilibrium"]
 __all__ += ["RingSection", "ROTATING_RING", "STATIONARY_RING", "RingsModel", "RingConduction",
-            "RingTemperature", "becker_convection"]
+            "RingTemperature", "RingDeformation", "becker_convection"]

@@ -28,6 +28,8 @@ Use::
     A = rings.face_response(radii)                     # K per W/m²: T_f = T_s + A @ flux
     state = rings.solve(radii, flux, sealed_temperature)   # RingTemperature
     H = rings.uniform_flux_conductance()               # W/K, face → sealed liquid
+    S, c = rings.deformation_response(radii)           # m and rad per W/m²: δ = S @ flux
+    shape = model.deformation(state)                   # RingDeformation (fem.rings_elasticity)
 
 Heat into each ring is the reaction of that ring alone on the strip nodes (the residual of its own
 rows), so heat into rotating + stationary = ∫ Φ̄ 2πr dr to round-off.
@@ -45,6 +47,7 @@ from skfem.helpers import dot, grad
 
 from .parameters import ParameterError, check_radii, finite_number, positive_number, whole_number
 from .quantities import quantity
+from .rings_elasticity import RingElasticity
 from .rings_mesh import RINGS, StripTrace, rings_mesh
 
 
@@ -129,6 +132,25 @@ class RingTemperature:
         "K", "stationary ring temperature", ("stationary_node",))
 
 
+@dataclass(frozen=True, eq=False)
+class RingDeformation:
+    """The rings' thermoelastic displacement (stress-free at the sealed liquid's temperature, each
+    ring's back at zero mean axial displacement) and what it does to the gap. Ring nodes as in
+    RingTemperature. The face separation δ(r) = u_z,stationary(r, 0) − u_z,rotating(r, 0): the
+    stationary ring lies above the contact plane, so δ > 0 opens the gap."""
+
+    radii: np.ndarray = quantity("m", "radii of the face separation", RADIUS)
+    face_separation: np.ndarray = quantity(
+        "m", "relative axial displacement of the faces, > 0 opening the gap", RADIUS)
+    coning_change: float = quantity(
+        "rad", "least-squares slope of the face separation over the strip, > 0 opening "
+               "towards r_o")
+    rotating_displacement: np.ndarray = quantity(
+        "m", "rotating ring displacement (u_r, u_z)", ("rotating_node", "component"))
+    stationary_displacement: np.ndarray = quantity(
+        "m", "stationary ring displacement (u_r, u_z)", ("stationary_node", "component"))
+
+
 class RingsModel:
     """The two rings meshed once around the contact strip ``inner_radius`` … ``outer_radius``
     (m, the face annulus): ``cells`` equal Q2 cells across the strip, no larger elsewhere.
@@ -172,6 +194,46 @@ class RingsModel:
             dofs = self.basis.element_dofs[:, self.rings.cells[ring]]
             self.nodes[ring] = np.unique(dofs)
             self.quad9[ring] = np.searchsorted(self.nodes[ring], dofs).T
+        self._elasticity = {}
+        points, weights = self.trace.quadrature()
+        offset = points - 0.5 * (self.inner_radius + self.outer_radius)
+        #: the least-squares slope over the strip of a field at the dofs: slope @ field
+        self.slope = (weights * offset) @ self.trace.evaluation(points) / (weights @ offset ** 2)
+
+    def elasticity(self, ring: str) -> RingElasticity:
+        """One ring's thermoelastic stiffness, assembled and factorised on first use."""
+        if ring not in self._elasticity:
+            self._elasticity[ring] = RingElasticity(self.rings, ring, self.sections[ring])
+        return self._elasticity[ring]
+
+    def separation(self, rise: np.ndarray) -> dict:
+        """Displacements (vector dofs, m) of each ring and the face separation δ at the scalar
+        dofs (m, where both faces have nodes: the strip) for a rise θ at the scalar dofs (K,
+        columns allowed)."""
+        displacement = {ring: self.elasticity(ring).displacement(rise) for ring in RINGS}
+        return displacement, displacement["stationary"][1::2] - displacement["rotating"][1::2]
+
+    def deformation(self, temperature: RingTemperature) -> RingDeformation:
+        """The thermoelastic deformation of both rings at ``temperature``, at its radii."""
+        rise = np.zeros(self.basis.N)
+        for ring in RINGS:
+            rise[self.nodes[ring]] = (getattr(temperature, f"{ring}_temperature")
+                                      - temperature.sealed_temperature)
+        return self.deformation_of(rise, temperature.radii)
+
+    def deformation_of(self, rise, radii) -> RingDeformation:
+        """The deformation for a rise θ = T − T_s (K): an array at the Q2 dofs of the mesh
+        (``basis.doflocs``), or a function θ(r, z) of arrays in m interpolated there; the face
+        separation at ``radii`` (m, increasing from r_i to r_o)."""
+        radii = self.check_radii(radii)
+        if callable(rise):
+            rise = rise(*self.basis.doflocs)
+        displacement, separation = self.separation(np.asarray(rise, dtype=float))
+        fields = {f"{ring}_displacement": displacement[ring].reshape(-1, 2)[self.nodes[ring]]
+                  for ring in RINGS}
+        return RingDeformation(radii=radii,
+                               face_separation=self.trace.evaluation(radii) @ separation,
+                               coning_change=float(self.slope @ separation), **fields)
 
     def points(self, ring: str) -> np.ndarray:
         """(node, 2) coordinates (r, z) in m of one ring's Q2 nodes."""
@@ -252,6 +314,15 @@ class RingConduction:
         radii = self.model.check_radii(radii)
         load, _ = self.model.flux_load(radii)
         return self.model.trace.evaluation(radii) @ self.rise(load)
+
+    def deformation_response(self, radii) -> tuple[np.ndarray, np.ndarray]:
+        """(S, c): S (radii × radii, m per W/m²) the face separation δ(radii) = S @ flux and c
+        (radii, rad per W/m²) the coning change c @ flux of the thermoelastic rings, for a flux
+        piecewise linear between ``radii``."""
+        radii = self.model.check_radii(radii)
+        load, _ = self.model.flux_load(radii)
+        _, separation = self.model.separation(self.rise(load))
+        return self.model.trace.evaluation(radii) @ separation, self.model.slope @ separation
 
     def solve(self, radii, flux, sealed_temperature: float) -> RingTemperature:
         """The rings' temperature for the face ``flux`` (W/m², at ``radii``, piecewise linear

@@ -266,3 +266,14 @@ def test_bad_conduction_inputs_name_the_argument(model):
     with pytest.raises(ParameterError) as error:
         rings.solve(RADII, HEAT_FLUX, -5.0)
     assert error.value.parameter == "sealed_temperature"
+
+
+def test_two_ring_model_converges_at_first_order_set_by_the_strip_corners():
+    # where the strip ends the rings meet in re-entrant corners (T ~ ρ^0.52): the mean face
+    # temperature converges at about first order on uniform meshes, measured from successive
+    # refinements (the differences of 3→6→12 cells on the strip: 0.40, 0.21 K; 12→24: 0.12 K)
+    means = [RingsModel(R_I, R_O, cells=cells).conduction(1600.0, 1100.0)
+             .solve(RADII, HEAT_FLUX, T_S).temperature_mean for cells in (3, 6, 12)]
+    order = math.log2(abs(means[1] - means[0]) / abs(means[2] - means[1]))
+    assert 0.7 < order < 1.5
+    assert abs(means[2] - means[1]) < 0.01 * (means[2] - T_S)
