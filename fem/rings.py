@@ -1,4 +1,5 @@
-"""Steady heat conduction in the two seal rings, fed by the film's dissipation on the contact strip.
+"""Steady heat conduction in the two seal rings, fed by the film's dissipation on the contact
+strip, and their thermoelastic deformation (``fem.rings_elasticity``).
 
 The meridian sections (r, z) of both rings, axisymmetric (the rotating ring is rotor-averaged: it
 turns far faster than heat diffuses), each ring of its own conductivity k_s:
@@ -19,7 +20,8 @@ The problem is linear in the rise θ = T − T_s: θ = K⁻¹ B Φ̄. ``RingCond
 per pair of convection coefficients; ``face_response`` returns the dense map from the flux at a
 film's radial nodes to the face temperature there, T_f = T_s + A Φ̄, so that a film ↔ rings
 iteration costs one matrix-vector product. The flux is taken piecewise linear between the given
-radii and integrated exactly against the quadratic trace of the ring mesh on the strip.
+radii (constant from r_i to the first and from the last to r_o) and integrated exactly against
+the quadratic trace of the ring mesh on the strip.
 
 Use::
 
@@ -33,6 +35,11 @@ Use::
 
 Heat into each ring is the reaction of that ring alone on the strip nodes (the residual of its own
 rows), so heat into rotating + stationary = ∫ Φ̄ 2πr dr to round-off.
+
+The face separation δ(r) = u_z,stationary − u_z,rotating on the strip opens the gap when positive;
+its constant part depends on the backs being held (zero mean axial displacement), which the
+balanced gap absorbs: a film adds δ(r) − δ(r_i) to h(r). Its least-squares slope is the coning
+change (rad, > 0 opening towards r_o like ``FaceGeometry.coning``).
 """
 
 from __future__ import annotations
@@ -170,12 +177,12 @@ class RingsModel:
             if section.inner_radius > self.inner_radius:
                 raise ParameterError(
                     f"{ring}.inner_radius", section.inner_radius,
-                    f"{ring}.inner_radius {section.inner_radius!r} m is outside the contact "
+                    f"{ring}.inner_radius {section.inner_radius!r} m is above the contact "
                     f"strip's inner radius {self.inner_radius!r} m: the ring must cover the strip")
             if section.outer_radius < self.outer_radius:
                 raise ParameterError(
                     f"{ring}.outer_radius", section.outer_radius,
-                    f"{ring}.outer_radius {section.outer_radius!r} m is inside the contact "
+                    f"{ring}.outer_radius {section.outer_radius!r} m is below the contact "
                     f"strip's outer radius {self.outer_radius!r} m: the ring must cover the strip")
         self.cells = whole_number("cells", cells, minimum=1)
         self.rings = rings_mesh(self.inner_radius, self.outer_radius, rotating, stationary,
@@ -206,7 +213,7 @@ class RingsModel:
             self._elasticity[ring] = RingElasticity(self.rings, ring, self.sections[ring])
         return self._elasticity[ring]
 
-    def separation(self, rise: np.ndarray) -> dict:
+    def separation(self, rise: np.ndarray) -> tuple[dict, np.ndarray]:
         """Displacements (vector dofs, m) of each ring and the face separation δ at the scalar
         dofs (m, where both faces have nodes: the strip) for a rise θ at the scalar dofs (K,
         columns allowed)."""
@@ -224,11 +231,13 @@ class RingsModel:
     def deformation_of(self, rise, radii) -> RingDeformation:
         """The deformation for a rise θ = T − T_s (K): an array at the Q2 dofs of the mesh
         (``basis.doflocs``), or a function θ(r, z) of arrays in m interpolated there; the face
-        separation at ``radii`` (m, increasing from r_i to r_o)."""
+        separation at ``radii`` (m, increasing, on the strip)."""
         radii = self.check_radii(radii)
-        if callable(rise):
-            rise = rise(*self.basis.doflocs)
-        displacement, separation = self.separation(np.asarray(rise, dtype=float))
+        rise = np.asarray(rise(*self.basis.doflocs) if callable(rise) else rise, dtype=float)
+        if rise.shape != (self.basis.N,) or not np.all(np.isfinite(rise)):
+            raise ParameterError("rise", rise, f"rise must hold one finite value (K) per dof "
+                                               f"({self.basis.N}), got shape {rise.shape}")
+        displacement, separation = self.separation(rise)
         fields = {f"{ring}_displacement": displacement[ring].reshape(-1, 2)[self.nodes[ring]]
                   for ring in RINGS}
         return RingDeformation(radii=radii,
@@ -246,17 +255,17 @@ class RingsModel:
         return RingConduction(self, convection_rotating, convection_stationary)
 
     def check_radii(self, radii) -> np.ndarray:
-        """``radii`` (m) as a float array, or a ParameterError: increasing, from r_i to r_o."""
+        """``radii`` (m) as a float array, or a ParameterError: increasing, on the strip."""
         radii = np.asarray(radii, dtype=float)
         tolerance = 1e-9 * (self.outer_radius - self.inner_radius)
-        if (radii.ndim != 1 or radii.size < 2 or not np.all(np.isfinite(radii))
+        if (radii.ndim != 1 or radii.size < 1 or not np.all(np.isfinite(radii))
                 or np.any(np.diff(radii) <= 0.0)
-                or abs(radii[0] - self.inner_radius) > tolerance
-                or abs(radii[-1] - self.outer_radius) > tolerance):
+                or radii[0] < self.inner_radius - tolerance
+                or radii[-1] > self.outer_radius + tolerance):
             raise ParameterError(
                 "radii", radii,
-                f"radii must increase from the strip's inner radius {self.inner_radius!r} m to "
-                f"its outer radius {self.outer_radius!r} m, got {radii!r}")
+                f"radii must increase within the contact strip {self.inner_radius!r} … "
+                f"{self.outer_radius!r} m, got {radii!r}")
         return np.clip(radii, self.inner_radius, self.outer_radius)
 
     def flux_load(self, radii: np.ndarray):
@@ -270,9 +279,12 @@ class RingsModel:
 
 
 def _hat_functions(radii: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """(points × radii) values of the piecewise-linear hat functions on ``radii``."""
+    """(points × radii) values of the piecewise-linear hat functions on ``radii``, constant
+    beyond the first and the last radius."""
+    if radii.size == 1:
+        return np.ones((points.size, 1))
     interval = np.clip(np.searchsorted(radii, points) - 1, 0, radii.size - 2)
-    s = (points - radii[interval]) / (radii[interval + 1] - radii[interval])
+    s = np.clip((points - radii[interval]) / (radii[interval + 1] - radii[interval]), 0.0, 1.0)
     hats = np.zeros((points.size, radii.size))
     rows = np.arange(points.size)
     hats[rows, interval] = 1.0 - s
@@ -305,12 +317,13 @@ class RingConduction:
         self.factor = splu(self.matrix)
 
     def rise(self, load: np.ndarray) -> np.ndarray:
-        """θ = T − T_s (K) at the dofs for a load vector (or columns of them), by back-substitution."""
+        """θ = T − T_s (K) at the dofs for a load vector (or columns of them): one
+        back-substitution."""
         return self.factor.solve(np.asarray(load, dtype=float))
 
     def face_response(self, radii) -> np.ndarray:
         """A (radii × radii), K per W/m²: T_f(radii) = T_s + A @ flux(radii), the flux piecewise
-        linear between ``radii`` (m, increasing from r_i to r_o)."""
+        linear between ``radii`` (m, increasing, on the strip; constant beyond the ends)."""
         radii = self.model.check_radii(radii)
         load, _ = self.model.flux_load(radii)
         return self.model.trace.evaluation(radii) @ self.rise(load)
@@ -361,5 +374,5 @@ class RingConduction:
     def uniform_flux_conductance(self) -> float:
         """H (W/K): the heat of a uniform face flux over the area-weighted mean rise of the face
         temperature it causes (face → sealed liquid; the global model's ``conductance: auto``)."""
-        state = self.solve([self.model.inner_radius, self.model.outer_radius], [1.0, 1.0], 1.0)
+        state = self.solve([self.model.inner_radius], [1.0], 1.0)
         return state.heat_generated / (state.temperature_mean - 1.0)

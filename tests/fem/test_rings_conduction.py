@@ -183,6 +183,22 @@ def test_face_response_matrix_reproduces_the_solve(rings):
     assert warmer.heat_generated == state.heat_generated
 
 
+def test_the_flux_is_constant_beyond_the_first_and_last_radius(rings):
+    uniform = rings.solve([0.034], [3e5], T_S)
+    inside = rings.solve([0.033, 0.035, 0.036], [3e5, 3e5, 3e5], T_S)
+    assert uniform.heat_generated == pytest.approx(3e5 * math.pi * (R_O ** 2 - R_I ** 2),
+                                                   rel=1e-13)
+    assert inside.heat_generated == pytest.approx(uniform.heat_generated, rel=1e-13)
+    np.testing.assert_allclose(inside.stationary_temperature, uniform.stationary_temperature,
+                               rtol=1e-12)
+    # a step in the flux: 2π ∫ r dr of each constant end and of the linear ramp, exactly
+    step = rings.solve([0.033, 0.036], [1e5, 4e5], T_S)
+    a, b = 0.033, 0.036
+    ramp = 2 * math.pi * (b - a) * (1e5 * (2 * a + b) + 4e5 * (a + 2 * b)) / 6
+    ends = math.pi * (1e5 * (a ** 2 - R_I ** 2) + 4e5 * (R_O ** 2 - b ** 2))
+    assert step.heat_generated == pytest.approx(ramp + ends, rel=1e-13)
+
+
 def test_the_flux_between_radii_is_piecewise_linear_exactly(rings):
     # the same linear flux given at 2 and at 9 unevenly spaced radii: one problem
     coarse = np.array([R_I, R_O])
@@ -256,7 +272,7 @@ def test_bad_conduction_inputs_name_the_argument(model):
         RingsModel(R_I, R_O, cells=0)
     assert error.value.parameter == "cells"
     rings = model.conduction(1000.0, 1000.0)
-    for radii in ([R_I], [R_I, 0.036], [0.032, R_O], [R_I, 0.034, 0.033, R_O]):
+    for radii in ([], [0.030, R_O], [R_I, 0.038], [R_I, 0.034, 0.033, R_O], [[R_I, R_O]]):
         with pytest.raises(ParameterError) as error:
             rings.face_response(radii)
         assert error.value.parameter == "radii"

@@ -10,7 +10,7 @@ import pytest
 from skfem import (Basis, ElementQuad2, ElementVector, Functional, LinearForm, MeshQuad, asm,
                    condense, solve)
 
-from fem import ROTATING_RING, STATIONARY_RING, RingSection, RingsModel
+from fem import ParameterError, ROTATING_RING, STATIONARY_RING, RingSection, RingsModel
 from fem.rings_elasticity import axisymmetric_elasticity, lame_constants, thermal_expansion
 
 R_I, R_O, T_S = 0.0315, 0.0375, 313.15
@@ -170,3 +170,12 @@ def test_the_deformation_response_is_the_deformation_of_the_solve(model):
     rise = rings.rise(model.flux_load(RADII)[0] @ flux)
     direct = model.deformation_of(rise, RADII)
     np.testing.assert_allclose(direct.face_separation, shape.face_separation, rtol=1e-12)
+
+
+def test_a_rise_of_the_wrong_size_is_refused(model):
+    with pytest.raises(ParameterError) as error:
+        model.deformation_of(np.zeros(7), RADII)
+    assert error.value.parameter == "rise"
+    with pytest.raises(ParameterError) as error:
+        model.deformation_of(lambda r, z: 0 * r, [R_O, R_I])
+    assert error.value.parameter == "radii"
