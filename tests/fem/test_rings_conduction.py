@@ -293,3 +293,54 @@ def test_two_ring_model_converges_at_first_order_set_by_the_strip_corners():
     order = math.log2(abs(means[1] - means[0]) / abs(means[2] - means[1]))
     assert 0.7 < order < 1.5
     assert abs(means[2] - means[1]) < 0.01 * (means[2] - T_S)
+
+
+def test_thin_rings_conduct_as_two_fins_in_parallel():
+    # rings as wide as the strip, 1 mm thick: each is a fin with an adiabatic tip (its back),
+    # losing heat from its outer cylinder, G = sqrt(h P k A) tanh(m L), m = sqrt(h P / (k A)),
+    # P = 2π b, A = π (b² − a²); in parallel at the face, H = G_rot + G_stat. The fin neglects the
+    # radial temperature drop across the wall (Biot h t / k = 0.03 and 0.008 here), which the
+    # section resolves: measured 0.36 % below the fins on every mesh of 2 to 8 strip cells
+    a, b = 0.034, 0.035
+    rotating = RingSection(a, b, 0.030, 50.0, 4.9e-6, 1.3e10, 0.2)
+    stationary = RingSection(a, b, 0.010, 120.0, 4.3e-6, 4.1e11, 0.15)
+    convection = {"rotating": 1500.0, "stationary": 1000.0}
+
+    def fin(section, h):
+        perimeter, area = 2 * math.pi * b, math.pi * (b ** 2 - a ** 2)
+        m = math.sqrt(h * perimeter / (section.conductivity * area))
+        return (math.sqrt(h * perimeter * section.conductivity * area)
+                * math.tanh(m * section.length))
+
+    fins = {"rotating": fin(rotating, convection["rotating"]),
+            "stationary": fin(stationary, convection["stationary"])}
+    rings = RingsModel(a, b, rotating=rotating, stationary=stationary,
+                       cells=2).conduction(*convection.values())
+    conductance = rings.uniform_flux_conductance()
+    assert conductance == pytest.approx(sum(fins.values()), rel=0.01)
+    assert conductance < sum(fins.values())
+    state = rings.solve([a], [1e5], T_S)
+    share = fins["rotating"] / sum(fins.values())
+    assert state.heat_rotating_ring / state.heat_generated == pytest.approx(share, abs=0.005)
+
+
+def test_faces_beyond_the_strip_are_separate_boundaries():
+    # both rings overhang the strip on both sides: the faces share only the strip's nodes, and
+    # beyond r_o both faces are wetted (the sealed side), inside r_i both adiabatic
+    rotating = RingSection(0.030, 0.040, 0.020, 10.0, 4.9e-6, 1.3e10, 0.2)
+    stationary = RingSection(0.029, 0.039, 0.010, 120.0, 4.3e-6, 4.1e11, 0.15)
+    model = RingsModel(R_I, R_O, rotating=rotating, stationary=stationary, cells=6)
+    mesh = model.rings.mesh
+    shared = np.intersect1d(model.nodes["rotating"], model.nodes["stationary"])
+    np.testing.assert_array_equal(np.sort(model.trace.dofs), shared)
+    for ring, section in (("rotating", rotating), ("stationary", stationary)):
+        ends = mesh.p[:, mesh.facets[:, model.rings.convection_facets[ring]]]
+        r_mid, z_mid = ends.mean(axis=1)
+        on_cylinder = np.isclose(r_mid, section.outer_radius)
+        assert np.all(on_cylinder | (np.isclose(z_mid, 0.0, atol=1e-12) & (r_mid > R_O)))
+        lengths = np.hypot(*(ends[:, 1] - ends[:, 0]))
+        assert lengths.sum() == pytest.approx(section.length + section.outer_radius - R_O,
+                                              rel=1e-12)
+    state = model.conduction(1600.0, 1100.0).solve(RADII, HEAT_FLUX, T_S)
+    assert (state.heat_rotating_ring + state.heat_stationary_ring
+            == pytest.approx(state.heat_generated, rel=1e-10))
