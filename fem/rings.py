@@ -25,7 +25,7 @@ the quadratic trace of the ring mesh on the strip.
 
 Use::
 
-    model = RingsModel(0.0315, 0.0375)                 # paper Table 1 rings, 12 cells on the strip
+    model = RingsModel(0.0315, 0.0375)                 # paper Table 1 rings, 8 cells on the strip
     rings = model.conduction(h_rotating, h_stationary)  # W/(m² K); factorised once
     A = rings.face_response(radii)                     # K per W/m²: T_f = T_s + A @ flux
     state = rings.solve(radii, flux, sealed_temperature)   # RingTemperature
@@ -49,13 +49,13 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse.linalg import splu
-from skfem import BilinearForm, ElementQuad2, FacetBasis, asm
+from skfem import BilinearForm, asm
 from skfem.helpers import dot, grad
 
 from .parameters import ParameterError, check_radii, finite_number, positive_number, whole_number
 from .quantities import quantity
 from .rings_elasticity import RingElasticity
-from .rings_mesh import RINGS, StripTrace, rings_mesh
+from .rings_mesh import RINGS, StripTrace, edge_integrals, rings_mesh
 
 
 @dataclass(frozen=True)
@@ -100,12 +100,6 @@ def ring_conduction(u, v, w):
     return w.conductivity * dot(grad(u), grad(v)) * w.x[0]
 
 
-@BilinearForm
-def surface_exchange(u, v, w):
-    """∫ u v r ds on a boundary: the convection per unit h_c (2π left out)."""
-    return u * v * w.x[0]
-
-
 RADIUS = ("radius",)
 
 
@@ -121,7 +115,8 @@ class RingTemperature:
     face_temperature: np.ndarray = quantity("K", "film (face) temperature T_f", RADIUS)
     sealed_temperature: float = quantity("K", "sealed liquid temperature T_s")
     temperature_mean: float = quantity("K", "face temperature, area-weighted over the strip")
-    temperature_max: float = quantity("K", "highest ring temperature (nodal)")
+    temperature_max: float = quantity(
+        "K", "highest ring temperature: at the ring nodes and the face temperature's radii")
     heat_generated: float = quantity("W", "heat entering the faces, integral of flux 2 pi r dr")
     heat_rotating_ring: float = quantity("W", "heat into the rotating ring (to the liquid)")
     heat_stationary_ring: float = quantity("W", "heat into the stationary ring (to the liquid)")
@@ -160,14 +155,16 @@ class RingDeformation:
 
 class RingsModel:
     """The two rings meshed once around the contact strip ``inner_radius`` … ``outer_radius``
-    (m, the face annulus): ``cells`` equal Q2 cells across the strip, no larger elsewhere.
+    (m, the face annulus): ``cells`` equal Q2 cells across the strip, no larger elsewhere, halved
+    ``corner_levels`` times towards the strip's ends (``fem.rings_mesh``).
 
     ``rotating``, ``stationary``: RingSection; each must cover the strip (inner radius ≤ r_i,
     outer radius ≥ r_o), else a ParameterError naming e.g. ``rotating.inner_radius``."""
 
     def __init__(self, inner_radius: float, outer_radius: float,
                  rotating: RingSection = ROTATING_RING,
-                 stationary: RingSection = STATIONARY_RING, cells: int = 12):
+                 stationary: RingSection = STATIONARY_RING, cells: int = 8,
+                 corner_levels: int = 6):
         self.inner_radius, self.outer_radius = check_radii(inner_radius, outer_radius)
         self.sections = {"rotating": rotating, "stationary": stationary}
         for ring, section in self.sections.items():
@@ -185,16 +182,17 @@ class RingsModel:
                     f"{ring}.outer_radius {section.outer_radius!r} m is below the contact "
                     f"strip's outer radius {self.outer_radius!r} m: the ring must cover the strip")
         self.cells = whole_number("cells", cells, minimum=1)
+        self.corner_levels = whole_number("corner_levels", corner_levels, minimum=0)
         self.rings = rings_mesh(self.inner_radius, self.outer_radius, rotating, stationary,
-                                self.cells)
+                                self.cells, self.corner_levels)
         self.basis = self.rings.basis()
         self.trace = StripTrace(self.rings, self.basis)
         self.conductivity = {
             ring: asm(ring_conduction, self.rings.basis(ring=ring),
                       conductivity=self.sections[ring].conductivity) for ring in RINGS}
         self.exchange = {
-            ring: asm(surface_exchange, FacetBasis(self.rings.mesh, ElementQuad2(), intorder=4,
-                                                   facets=self.rings.convection_facets[ring]))
+            ring: edge_integrals(self.rings.mesh, self.basis,
+                                 self.rings.convection_facets[ring])[0]
             for ring in RINGS}
         self.nodes, self.quad9 = {}, {}
         for ring in RINGS:
@@ -359,15 +357,17 @@ class RingConduction:
         points, weights = trace.quadrature()
         area = math.pi * (model.outer_radius ** 2 - model.inner_radius ** 2)
         mean = 2 * math.pi * float((weights * points) @ (trace.evaluation(points) @ theta)) / area
+        face = sealed + trace.evaluation(radii) @ theta
         fields = {}
         for ring in RINGS:
             fields[f"{ring}_points"] = model.points(ring)
             fields[f"{ring}_cells"] = model.quad9[ring]
             fields[f"{ring}_temperature"] = sealed + theta[model.nodes[ring]]
         return RingTemperature(
-            radii=radii, face_flux=flux, face_temperature=sealed + trace.evaluation(radii) @ theta,
+            radii=radii, face_flux=flux, face_temperature=face,
             sealed_temperature=sealed, temperature_mean=sealed + mean,
-            temperature_max=sealed + float(theta.max()), heat_generated=heat,
+            temperature_max=max(sealed + float(theta.max()), float(face.max())),
+            heat_generated=heat,
             heat_rotating_ring=reaction["rotating"], heat_stationary_ring=reaction["stationary"],
             **fields)
 

@@ -17,8 +17,10 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.sparse.linalg import splu
-from skfem import BilinearForm, ElementQuad2, ElementVector, FacetBasis, LinearForm, asm
+from skfem import BilinearForm, ElementQuad2, ElementVector, asm
 from skfem.helpers import grad
+
+from .rings_mesh import edge_integrals
 
 
 def strains(u, radius):
@@ -46,12 +48,6 @@ def thermal_expansion(theta, v, w):
     return w.thermal_modulus * theta * (ev[0] + ev[1] + ev[2]) * radius
 
 
-@LinearForm
-def radius_weight(v, w):
-    """∫ v r ds."""
-    return v * w.x[0]
-
-
 def lame_constants(youngs_modulus: float, poisson_ratio: float) -> tuple[float, float]:
     """(λ, μ) in Pa."""
     shear = youngs_modulus / (2.0 * (1.0 + poisson_ratio))
@@ -71,8 +67,7 @@ class RingElasticity:
         stiffness = asm(axisymmetric_elasticity, vector, lame_first=lame, shear_modulus=shear)
         self.coupling = asm(thermal_expansion, scalar, vector,
                             thermal_modulus=(3.0 * lame + 2.0 * shear) * section.expansion)
-        back = FacetBasis(rings.mesh, ElementQuad2(), intorder=4, facets=rings.back_facets[ring])
-        weight = asm(radius_weight, back)
+        weight = edge_integrals(rings.mesh, scalar, rings.back_facets[ring])[1]
         #: the r-weighted mean over the back of a scalar field at the dofs: back_mean @ field
         self.back_mean = weight / weight.sum()
         dofs = np.unique(vector.element_dofs)

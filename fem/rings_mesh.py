@@ -7,10 +7,17 @@ the two grids share their nodes on the contact strip r_i ≤ r ≤ r_o, z = 0, a
 the temperature is one continuous field over the union, continuous across the strip (both faces
 at the film temperature), while beyond the strip the faces are separate boundaries.
 
-``StripTrace`` is the trace of the biquadratic (Q2) space on the strip: on each strip edge the
-1D quadratic Lagrange polynomial through the edge's two vertex dofs and its midpoint dof. The
-film's face flux and face temperature are handled on it exactly (a film's radial nodes need not
-be mesh nodes).
+Where the strip ends, at r_i and r_o, the two sections meet in re-entrant corners (T ~ ρ^0.52):
+the grid lines are halved ``corner_levels`` times towards them (in r on both sides of r_i and r_o,
+in z on both sides of the contact plane), which takes the error of a uniform mesh's first order
+down by about an order of magnitude at a doubling of the nodes.
+
+On a straight edge the biquadratic (Q2) space's trace is the 1D quadratic Lagrange polynomial
+through the edge's two vertex dofs and its midpoint dof: boundary integrals are done on it exactly
+(``edge_integrals``: no inversion of the cell mapping, which skfem's FacetBasis does by a Newton
+iteration that cannot reach its tolerance on cells much smaller than their distance from the
+axis). ``StripTrace`` is that trace on the contact strip: the film's face flux and face
+temperature are handled on it exactly (a film's radial nodes need not be mesh nodes).
 """
 
 from __future__ import annotations
@@ -50,38 +57,39 @@ class RingsMesh:
             return Basis(self.mesh, element, intorder=4)
         return Basis(self.mesh, element, intorder=4, elements=self.cells[ring])
 
-    def ring_vertices(self, ring: str) -> np.ndarray:
-        """Indices of the mesh vertices of one ring (sorted)."""
-        return np.unique(self.mesh.t[:, self.cells[ring]])
 
-
-def _divisions(start: float, stop: float, size: float) -> np.ndarray:
-    """Points from start to stop (inclusive) at a spacing of at most ``size``, uniform."""
-    count = max(1, math.ceil((stop - start) / size - 1e-9))
-    return np.linspace(start, stop, count + 1)
-
-
-def _grid_lines(breakpoints, size: float) -> np.ndarray:
+def _grid_lines(breakpoints, size: float, corners, levels: int) -> np.ndarray:
+    """Grid lines through ``breakpoints`` at a spacing of at most ``size``, uniform between
+    them, plus lines at ``size`` / 2^k (k = 1 … levels) on both sides of each corner."""
     points = sorted(set(breakpoints))
-    return np.unique(np.concatenate([_divisions(a, b, size) for a, b in zip(points, points[1:])]))
+    lines = [np.linspace(a, b, max(1, math.ceil((b - a) / size - 1e-9)) + 1)
+             for a, b in zip(points, points[1:])]
+    lines = np.unique(np.concatenate(lines))
+    smallest = size / 2 ** levels
+    for offset in size / 2.0 ** np.arange(1, levels + 1):
+        for line in np.concatenate([np.asarray(corners) - offset, np.asarray(corners) + offset]):
+            if lines[0] < line < lines[-1] and np.min(np.abs(lines - line)) > 0.5 * smallest:
+                lines = np.sort(np.append(lines, line))
+    return lines
 
 
-def rings_mesh(inner_radius: float, outer_radius: float, rotating, stationary,
-               cells: int) -> RingsMesh:
-    """The two rings meshed with ``cells`` equal cells across the contact strip r_i … r_o (m)
-    and cells of at most the same size elsewhere. ``rotating``, ``stationary``: RingSection
-    (validated by the caller, radii covering the strip)."""
+def rings_mesh(inner_radius: float, outer_radius: float, rotating, stationary, cells: int,
+               corner_levels: int) -> RingsMesh:
+    """The two rings meshed with ``cells`` equal cells across the contact strip r_i … r_o (m),
+    cells of at most the same size elsewhere, halved ``corner_levels`` times towards the strip's
+    ends. ``rotating``, ``stationary``: RingSection (validated by the caller, covering the strip)."""
     size = (outer_radius - inner_radius) / cells
     radial = _grid_lines([inner_radius, outer_radius, rotating.inner_radius,
                           rotating.outer_radius, stationary.inner_radius,
-                          stationary.outer_radius], size)
-    tolerance = 1e-9 * size
+                          stationary.outer_radius], size, [inner_radius, outer_radius],
+                         corner_levels)
+    tolerance = 1e-9 * size / 2 ** corner_levels
     points, quads, owner = [], [], []
     strip_node: dict[int, int] = {}   # radial grid line → the rotating face's node on it
     offset = 0
     for k, (section, axial) in enumerate((
-            (rotating, _divisions(-rotating.length, 0.0, size)),
-            (stationary, _divisions(0.0, stationary.length, size)))):
+            (rotating, _grid_lines([-rotating.length, 0.0], size, [0.0], corner_levels)),
+            (stationary, _grid_lines([0.0, stationary.length], size, [0.0], corner_levels)))):
         lines = np.flatnonzero((radial >= section.inner_radius - tolerance)
                                & (radial <= section.outer_radius + tolerance))
         line, height = np.meshgrid(lines, axial, indexing="ij")
@@ -131,21 +139,55 @@ def cells_on_strip(radial, inner_radius, outer_radius, tolerance) -> int:
     return int(np.count_nonzero(inside)) - 1
 
 
+def _edge_shapes(s: np.ndarray) -> np.ndarray:
+    """(3, points): the quadratic Lagrange shapes at s ∈ [0, 1] of an edge's start vertex,
+    midpoint and stop vertex."""
+    return np.vstack([(1 - s) * (1 - 2 * s), 4 * s * (1 - s), s * (2 * s - 1)])
+
+
+def _edge_dofs(mesh: MeshQuad, basis: Basis, facets: np.ndarray):
+    """(dofs (3, edges): start vertex, midpoint, stop vertex; their vertex coordinates (2, 2,
+    edges): start, stop)."""
+    start, stop = mesh.facets[:, facets]
+    dofs = np.vstack([basis.nodal_dofs[0, start], basis.facet_dofs[0, facets],
+                      basis.nodal_dofs[0, stop]])
+    return dofs, np.stack([mesh.p[:, start], mesh.p[:, stop]])
+
+
+#: 3-point Gauss on [0, 1]: exact to degree 5 (two quadratic traces and the weight r)
+GAUSS_POINTS = 0.5 * (1.0 + np.polynomial.legendre.leggauss(3)[0])
+GAUSS_WEIGHTS = 0.5 * np.polynomial.legendre.leggauss(3)[1]
+
+
+def edge_integrals(mesh: MeshQuad, basis: Basis, facets: np.ndarray):
+    """(M, w) over the straight edges ``facets`` of ``mesh`` (coordinates (r, z)): M_ij =
+    ∫ ψ_i ψ_j r ds (sparse, dofs × dofs) and w_i = ∫ ψ_i r ds (dofs) of the Q2 ``basis``,
+    exactly (2π left out)."""
+    dofs, (start, stop) = _edge_dofs(mesh, basis, facets)
+    length = np.hypot(*(stop - start))
+    shapes = _edge_shapes(GAUSS_POINTS)                               # (3, points)
+    radius = start[0][:, None] + (stop[0] - start[0])[:, None] * GAUSS_POINTS   # (edges, points)
+    weight = length[:, None] * GAUSS_WEIGHTS * radius                 # (edges, points)
+    local = np.einsum("ep,ip,jp->eij", weight, shapes, shapes)
+    rows = np.repeat(dofs.T, 3, axis=1).ravel()
+    columns = np.tile(dofs.T, (1, 3)).ravel()
+    mass = csr_matrix((local.ravel(), (rows, columns)), shape=(basis.N, basis.N))
+    return mass, np.bincount(dofs.T.ravel(), weights=(weight @ shapes.T).ravel(),
+                             minlength=basis.N)
+
+
 class StripTrace:
     """The Q2 temperature's trace on the contact strip: on strip edge e = [a, b] with midpoint m,
     the quadratic through the dofs at a, m, b. ``radii`` holds the 2n + 1 trace nodes by
     increasing r, ``dofs`` their global dofs of ``basis``."""
 
     def __init__(self, rings: RingsMesh, basis: Basis):
-        mesh, facets = rings.mesh, rings.strip_facets
-        r_ends = mesh.p[0, mesh.facets[:, facets]]
-        low = np.argmin(r_ends, axis=0)
-        columns = np.arange(facets.size)
-        start = mesh.facets[low, facets]
-        stop = mesh.facets[1 - low, facets]
-        self.edges = np.vstack([r_ends[low, columns], r_ends[1 - low, columns]])
-        nodal, middle = basis.nodal_dofs[0], basis.facet_dofs[0]
-        self.edge_dofs = np.vstack([nodal[start], middle[facets], nodal[stop]])
+        dofs, (start, stop) = _edge_dofs(rings.mesh, basis, rings.strip_facets)
+        flip = start[0] > stop[0]
+        dofs[:, flip] = dofs[::-1, flip]
+        self.edges = np.vstack([np.where(flip, stop[0], start[0]),
+                                np.where(flip, start[0], stop[0])])
+        self.edge_dofs = dofs
         self.radii = np.append(np.vstack([self.edges[0], self.edges.mean(axis=0)]).T.ravel(),
                                self.edges[1, -1])
         self.dofs = np.append(self.edge_dofs[:2].T.ravel(), self.edge_dofs[2, -1])
@@ -155,8 +197,7 @@ class StripTrace:
         """(edge index, 3 shape values) of the trace at ``radii`` (m, within the strip)."""
         a, b = self.edges
         edge = np.clip(np.searchsorted(b, radii), 0, b.size - 1)
-        s = (radii - a[edge]) / (b[edge] - a[edge])
-        return edge, np.vstack([(1 - s) * (1 - 2 * s), 4 * s * (1 - s), s * (2 * s - 1)])
+        return edge, _edge_shapes((radii - a[edge]) / (b[edge] - a[edge]))
 
     def evaluation(self, radii: np.ndarray) -> csr_matrix:
         """E (len(radii) × dofs, sparse): the trace at ``radii`` is E @ field."""
@@ -169,8 +210,6 @@ class StripTrace:
         """Gauss points and weights (3 per piece) on the strip, pieces split at the trace's edges
         and at ``breakpoints``: exact for piecewise polynomials of degree ≤ 5 between those."""
         cuts = np.unique(np.concatenate([self.edges[0], self.edges[1, -1:], breakpoints]))
-        nodes, weights = np.polynomial.legendre.leggauss(3)
-        half = 0.5 * np.diff(cuts)
-        centre = 0.5 * (cuts[1:] + cuts[:-1])
-        points = (centre[:, None] + half[:, None] * nodes).ravel()
-        return points, (half[:, None] * weights).ravel()
+        width = np.diff(cuts)
+        points = (cuts[:-1, None] + width[:, None] * GAUSS_POINTS).ravel()
+        return points, (width[:, None] * GAUSS_WEIGHTS).ravel()

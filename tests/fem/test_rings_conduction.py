@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 from scipy.sparse.linalg import spsolve
 from scipy.special import j0, j1
-from skfem import Basis, ElementQuad2, FacetBasis, Functional, LinearForm, MeshQuad, asm
+from skfem import (Basis, BilinearForm, ElementQuad2, FacetBasis, Functional, LinearForm,
+                   MeshQuad, asm)
 
 from fem import ParameterError
-from fem.rings import (ROTATING_RING, STATIONARY_RING, RingSection, RingsModel, ring_conduction,
-                       surface_exchange)
+from fem.rings import ROTATING_RING, STATIONARY_RING, RingSection, RingsModel, ring_conduction
+from fem.rings_mesh import edge_integrals
 
 R_I, R_O, T_S = 0.0315, 0.0375, 313.15
 
@@ -23,6 +24,23 @@ def boundary_source(v, w):
     return w.source * v * w.x[0]
 
 
+@BilinearForm
+def boundary_exchange(u, v, w):
+    return u * v * w.x[0]
+
+
+def test_edge_integrals_are_skfems_facet_integrals():
+    mesh = MeshQuad.init_tensor(np.linspace(0.03, 0.04, 4), np.linspace(-0.01, 0.0, 3))
+    basis = Basis(mesh, ElementQuad2())
+    facets = mesh.boundary_facets()
+    mass, weight = edge_integrals(mesh, basis, facets)
+    facet_basis = FacetBasis(mesh, ElementQuad2(), facets=facets, intorder=6)
+    expected = asm(boundary_exchange, facet_basis).toarray()
+    np.testing.assert_allclose(mass.toarray(), expected, atol=1e-14 * np.abs(expected).max())
+    np.testing.assert_allclose(weight, expected.sum(axis=1), rtol=1e-12, atol=1e-18)
+    # ∫ r ds over the boundary of the rectangle
+    perimeter = 0.01 * (0.03 + 0.04) + 2 * (0.04 ** 2 - 0.03 ** 2) / 2
+    assert weight.sum() == pytest.approx(perimeter, rel=1e-14)
 
 
 def _rectangle(r, z, conductivity, sides):
@@ -37,7 +55,7 @@ def _rectangle(r, z, conductivity, sides):
     load = np.zeros(basis.N)
     for side, (h, source) in sides.items():
         facets = FacetBasis(mesh, ElementQuad2(), facets=mesh.boundaries[side], intorder=6)
-        matrix = matrix + h * asm(surface_exchange, facets)
+        matrix = matrix + h * edge_integrals(mesh, basis, mesh.boundaries[side])[0]
         r_q, z_q = facets.global_coordinates()
         load += asm(boundary_source, facets, source=source(r_q, z_q))
     return basis, spsolve(matrix.tocsc(), load)
@@ -271,6 +289,9 @@ def test_bad_conduction_inputs_name_the_argument(model):
     with pytest.raises(ParameterError) as error:
         RingsModel(R_I, R_O, cells=0)
     assert error.value.parameter == "cells"
+    with pytest.raises(ParameterError) as error:
+        RingsModel(R_I, R_O, corner_levels=-1)
+    assert error.value.parameter == "corner_levels"
     rings = model.conduction(1000.0, 1000.0)
     for radii in ([], [0.030, R_O], [R_I, 0.038], [R_I, 0.034, 0.033, R_O], [[R_I, R_O]]):
         with pytest.raises(ParameterError) as error:
@@ -284,15 +305,29 @@ def test_bad_conduction_inputs_name_the_argument(model):
     assert error.value.parameter == "sealed_temperature"
 
 
+def _mean_face_temperature(cells, corner_levels):
+    rings = RingsModel(R_I, R_O, cells=cells, corner_levels=corner_levels)
+    return rings.conduction(1600.0, 1100.0).solve(RADII, HEAT_FLUX, T_S).temperature_mean
+
+
 def test_two_ring_model_converges_at_first_order_set_by_the_strip_corners():
-    # where the strip ends the rings meet in re-entrant corners (T ~ ρ^0.52): the mean face
-    # temperature converges at about first order on uniform meshes, measured from successive
-    # refinements (the differences of 3→6→12 cells on the strip: 0.40, 0.21 K; 12→24: 0.12 K)
-    means = [RingsModel(R_I, R_O, cells=cells).conduction(1600.0, 1100.0)
-             .solve(RADII, HEAT_FLUX, T_S).temperature_mean for cells in (3, 6, 12)]
+    # where the strip ends the rings meet in re-entrant corners (T ~ ρ^0.52): on uniform meshes
+    # the mean face temperature converges at about first order, measured from successive
+    # refinements (3 → 6 → 12 → 24 cells on the strip: differences 0.60, 0.33, 0.18 K)
+    means = [_mean_face_temperature(cells, 0) for cells in (3, 6, 12)]
     order = math.log2(abs(means[1] - means[0]) / abs(means[2] - means[1]))
     assert 0.7 < order < 1.5
-    assert abs(means[2] - means[1]) < 0.01 * (means[2] - T_S)
+
+
+def test_corner_grading_takes_the_error_down_by_more_than_an_order_of_magnitude():
+    # the same refinement on meshes halved 6 times towards the corners (the default): the
+    # differences 0.016, 0.008 K (2 → 4 → 8 cells) against 0.33 K (6 → 12 uniform cells,
+    # 5481 nodes; graded 8 cells: 7969 nodes)
+    uniform = abs(_mean_face_temperature(12, 0) - _mean_face_temperature(6, 0))
+    default = _mean_face_temperature(8, 6)
+    graded = abs(default - _mean_face_temperature(4, 6))
+    assert graded < uniform / 20
+    assert graded < 2e-4 * (default - T_S)
 
 
 def test_thin_rings_conduct_as_two_fins_in_parallel():

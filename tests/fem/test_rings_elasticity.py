@@ -20,7 +20,7 @@ RADII = np.linspace(R_I, R_O, 13)
 
 @pytest.fixture(scope="module")
 def model():
-    return RingsModel(R_I, R_O, cells=4)
+    return RingsModel(R_I, R_O, cells=4, corner_levels=1)
 
 
 # manufactured: u_r = sin(a r) cos(b z), u_z = cos(a r) sin(b z), θ = T0 sin(a r) sin(b z) on a
@@ -133,7 +133,8 @@ def test_a_linear_axial_gradient_rotates_the_section_by_the_closed_form(rotating
     # the section of a free ring with ΔT_z over its length L turns by α ΔT_z r̄ / L; a linear
     # temperature is stress-free, so this holds for a thick section as exactly as for a thin
     # one (the face's u_z = −α G r²/2 + c, its least-squares slope over the strip −α G r̄)
-    model = RingsModel(inner, outer, rotating=rotating, stationary=stationary, cells=3)
+    model = RingsModel(inner, outer, rotating=rotating, stationary=stationary, cells=3,
+                       corner_levels=0)
     across = 40.0                                       # K over the rotating ring's length
     gradient = across / rotating.length
     shape = model.deformation_of(lambda r, z: gradient * z, np.linspace(inner, outer, 5))
