@@ -120,8 +120,8 @@ def rings_mesh(inner_radius: float, outer_radius: float, rotating, stationary, c
     strip = np.flatnonzero(~boundary)
     strip = strip[(np.abs(z_mid[strip]) <= tolerance)]
     strip = strip[np.argsort(r_mid[strip])]
-    if strip.size != cells_on_strip(radial, inner_radius, outer_radius, tolerance):
-        raise AssertionError("the two ring meshes must share exactly the strip's edges")
+    on_strip = (radial >= inner_radius - tolerance) & (radial <= outer_radius + tolerance)
+    assert strip.size == np.count_nonzero(on_strip) - 1, "the rings share exactly the strip"
     convection, back = {}, {}
     for k, (ring, section) in enumerate(zip(RINGS, (rotating, stationary))):
         own = boundary & (owner[first] == k)
@@ -131,12 +131,6 @@ def rings_mesh(inner_radius: float, outer_radius: float, rotating, stationary, c
         back_z = -section.length if ring == "rotating" else section.length
         back[ring] = np.flatnonzero(own & (np.abs(z_mid - back_z) <= tolerance))
     return RingsMesh(mesh, cells, strip, convection, back)
-
-
-def cells_on_strip(radial, inner_radius, outer_radius, tolerance) -> int:
-    """How many radial grid intervals lie on the strip."""
-    inside = (radial >= inner_radius - tolerance) & (radial <= outer_radius + tolerance)
-    return int(np.count_nonzero(inside)) - 1
 
 
 def _edge_shapes(s: np.ndarray) -> np.ndarray:
