@@ -180,3 +180,11 @@ def test_a_rise_of_the_wrong_size_is_refused(model):
     with pytest.raises(ParameterError) as error:
         model.deformation_of(lambda r, z: 0 * r, [R_O, R_I])
     assert error.value.parameter == "radii"
+
+
+def test_lame_constants_of_steel():
+    # E = 210 GPa, ν = 0.3: λ = E ν / ((1 + ν)(1 − 2ν)) = 121.15 GPa,
+    # μ = E / (2 (1 + ν)) = 80.77 GPa
+    lame, shear = lame_constants(210e9, 0.3)
+    assert lame == pytest.approx(121.1538e9, rel=1e-6)
+    assert shear == pytest.approx(80.76923e9, rel=1e-6)
