@@ -165,6 +165,12 @@ def test_heat_into_the_two_rings_is_the_face_heat_to_round_off(rings):
     total = state.heat_rotating_ring + state.heat_stationary_ring
     assert total == pytest.approx(state.heat_generated, rel=1e-10)
     assert state.heat_rotating_ring > 0 and state.heat_stationary_ring > 0
+    # and node by node on the strip: the two faces' reactions add up to the flux's load there
+    load = rings.model.flux_load(RADII)[0] @ HEAT_FLUX
+    rise = rings.rise(load)
+    strip = rings.model.trace.dofs
+    reactions = sum(rings.ring_matrices[ring] @ rise for ring in ("rotating", "stationary"))
+    np.testing.assert_allclose(reactions[strip], load[strip], rtol=0, atol=1e-10 * load.max())
 
 
 def test_each_rings_reaction_is_what_its_wetted_surfaces_give_to_the_liquid(model, rings):
