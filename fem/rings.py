@@ -46,6 +46,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from scipy.sparse.linalg import splu
@@ -55,7 +56,7 @@ from skfem.helpers import dot, grad
 from .parameters import ParameterError, check_radii, finite_number, positive_number, whole_number
 from .quantities import quantity
 from .rings_elasticity import RingElasticity
-from .rings_mesh import RINGS, StripTrace, edge_integrals, rings_mesh
+from .rings_mesh import RINGS, StripTrace, back_substitution, edge_integrals, rings_mesh
 
 
 @dataclass(frozen=True)
@@ -211,6 +212,14 @@ class RingsModel:
             self._elasticity[ring] = RingElasticity(self.rings, ring, self.sections[ring])
         return self._elasticity[ring]
 
+    @cached_property
+    def separation_influence(self) -> np.ndarray:
+        """(dofs × strip trace nodes): the face separation δ (m) at the strip's dofs is
+        separation_influence.T @ θ for a rise θ at the dofs (K); elastic solves once per model."""
+        dofs = self.trace.dofs
+        return (self.elasticity("stationary").face_influence(dofs)
+                - self.elasticity("rotating").face_influence(dofs))
+
     def separation(self, rise: np.ndarray) -> tuple[dict, np.ndarray]:
         """Displacements (vector dofs, m) of each ring and the face separation δ at the scalar
         dofs (m, where both faces have nodes: the strip) for a rise θ at the scalar dofs (K,
@@ -316,24 +325,45 @@ class RingConduction:
 
     def rise(self, load: np.ndarray) -> np.ndarray:
         """θ = T − T_s (K) at the dofs for a load vector (or columns of them): one
-        back-substitution."""
-        return self.factor.solve(np.asarray(load, dtype=float))
+        back-substitution each."""
+        return back_substitution(self.factor, load)
+
+    @cached_property
+    def strip_rise(self) -> np.ndarray:
+        """(dofs × strip trace nodes) the rise θ (K) for a unit load at each of the strip's
+        dofs: every face flux loads only those, so the responses below cost these few
+        back-substitutions once, whatever the radii."""
+        dofs = self.model.trace.dofs
+        unit = np.zeros((self.model.basis.N, dofs.size))
+        unit[dofs, np.arange(dofs.size)] = 1.0
+        return self.rise(unit)
+
+    @cached_property
+    def strip_separation(self) -> np.ndarray:
+        """(strip trace nodes × strip trace nodes) the face separation δ (m) at the strip's
+        dofs for a unit load at each of them (the rings' thermoelasticity)."""
+        return self.model.separation_influence.T @ self.strip_rise
+
+    def _strip_load(self, radii):
+        radii = self.model.check_radii(radii)
+        return radii, self.model.flux_load(radii)[0][self.model.trace.dofs]
 
     def face_response(self, radii) -> np.ndarray:
         """A (radii × radii), K per W/m²: T_f(radii) = T_s + A @ flux(radii), the flux piecewise
         linear between ``radii`` (m, increasing, on the strip; constant beyond the ends)."""
-        radii = self.model.check_radii(radii)
-        load, _ = self.model.flux_load(radii)
-        return self.model.trace.evaluation(radii) @ self.rise(load)
+        radii, load = self._strip_load(radii)
+        strip = self.model.trace.dofs
+        return self.model.trace.evaluation(radii)[:, strip] @ self.strip_rise[strip] @ load
 
     def deformation_response(self, radii) -> tuple[np.ndarray, np.ndarray]:
         """(S, c): S (radii × radii, m per W/m²) the face separation δ(radii) = S @ flux and c
         (radii, rad per W/m²) the coning change c @ flux of the thermoelastic rings, for a flux
         piecewise linear between ``radii``."""
-        radii = self.model.check_radii(radii)
-        load, _ = self.model.flux_load(radii)
-        _, separation = self.model.separation(self.rise(load))
-        return self.model.trace.evaluation(radii) @ separation, self.model.slope @ separation
+        radii, load = self._strip_load(radii)
+        strip = self.model.trace.dofs
+        separation = self.strip_separation @ load
+        return (self.model.trace.evaluation(radii)[:, strip] @ separation,
+                self.model.slope[strip] @ separation)
 
     def solve(self, radii, flux, sealed_temperature: float) -> RingTemperature:
         """The rings' temperature for the face ``flux`` (W/m², at ``radii``, piecewise linear

@@ -20,7 +20,7 @@ from scipy.sparse.linalg import splu
 from skfem import BilinearForm, ElementQuad2, ElementVector, asm
 from skfem.helpers import grad
 
-from .rings_mesh import edge_integrals
+from .rings_mesh import back_substitution, edge_integrals
 
 
 def strains(u, radius):
@@ -82,6 +82,20 @@ class RingElasticity:
         columns (several rises at once)."""
         load = self.coupling @ rise
         displacement = np.zeros((self.size,) + load.shape[1:])
-        displacement[self.free] = self.factor.solve(load[self.free])
+        displacement[self.free] = back_substitution(self.factor, load[self.free])
         displacement[1::2] -= self.back_mean @ displacement[1::2]
         return displacement
+
+    def face_influence(self, dofs: np.ndarray) -> np.ndarray:
+        """Lᵀ (scalar dofs × len(dofs)): the axial displacement u_z (m) at the scalar ``dofs``
+        (back mean removed) is L @ θ for a rise θ at the scalar dofs (K). By the adjoint: one
+        solve per output dof, none per rise (the stiffness is symmetric)."""
+        columns = np.arange(len(dofs))
+        # row j of L: (e_j − back mean) · u_z, u_z = K⁻¹ coupling θ
+        selection = -np.repeat(self.back_mean[:, None], len(dofs), axis=1)
+        selection[dofs, columns] += 1.0
+        source = np.zeros((self.size, len(dofs)))
+        source[1::2] = selection
+        adjoint = np.zeros_like(source)
+        adjoint[self.free] = back_substitution(self.factor, source[self.free])
+        return self.coupling.T @ adjoint

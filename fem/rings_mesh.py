@@ -18,6 +18,7 @@ through the edge's two vertex dofs and its midpoint dof: boundary integrals are 
 iteration that cannot reach its tolerance on cells much smaller than their distance from the
 axis). ``StripTrace`` is that trace on the contact strip: the film's face flux and face
 temperature are handled on it exactly (a film's radial nodes need not be mesh nodes).
+``back_substitution`` is the solve with a SuperLU factor both ring problems use.
 """
 
 from __future__ import annotations
@@ -207,3 +208,12 @@ class StripTrace:
         width = np.diff(cuts)
         points = (cuts[:-1, None] + width[:, None] * GAUSS_POINTS).ravel()
         return points, (width[:, None] * GAUSS_WEIGHTS).ravel()
+
+
+def back_substitution(factor, load: np.ndarray) -> np.ndarray:
+    """factor⁻¹ load, column by column: SuperLU's many-column solve was measured 2–4× slower
+    than its single-column solves in a loop (scipy 1.17, 2 busy cores)."""
+    load = np.asarray(load, dtype=float)
+    if load.ndim == 1:
+        return factor.solve(load)
+    return np.column_stack([factor.solve(np.ascontiguousarray(column)) for column in load.T])
