@@ -321,7 +321,8 @@ class RingConduction:
                                      + self.convection[ring] * model.exchange[ring]).tocsr()
                               for ring in RINGS}
         self.matrix = (self.ring_matrices["rotating"] + self.ring_matrices["stationary"]).tocsc()
-        self.factor = splu(self.matrix)
+        # symmetric: a symmetric fill-reducing ordering (half the fill of the default COLAMD)
+        self.factor = splu(self.matrix, permc_spec="MMD_AT_PLUS_A")
 
     def rise(self, load: np.ndarray) -> np.ndarray:
         """θ = T − T_s (K) at the dofs for a load vector (or columns of them): one

@@ -75,7 +75,8 @@ class RingElasticity:
         pinned = 2 * int(np.flatnonzero(weight)[0]) + 1
         self.free = dofs[dofs != pinned]
         self.size = vector.N
-        self.factor = splu(stiffness[self.free][:, self.free].tocsc())
+        # symmetric: a symmetric fill-reducing ordering (half the fill of the default COLAMD)
+        self.factor = splu(stiffness[self.free][:, self.free].tocsc(), permc_spec="MMD_AT_PLUS_A")
 
     def displacement(self, rise: np.ndarray) -> np.ndarray:
         """(u_r, u_z) interleaved at the vector dofs (m) for θ at the scalar dofs (K); θ may have

@@ -78,7 +78,8 @@ def rings_mesh(inner_radius: float, outer_radius: float, rotating, stationary, c
                corner_levels: int) -> RingsMesh:
     """The two rings meshed with ``cells`` equal cells across the contact strip r_i … r_o (m),
     cells of at most the same size elsewhere, halved ``corner_levels`` times towards the strip's
-    ends. ``rotating``, ``stationary``: RingSection (validated by the caller, covering the strip)."""
+    ends. ``rotating``, ``stationary``: RingSection (validated by the caller, covering the
+    strip)."""
     size = (outer_radius - inner_radius) / cells
     radial = _grid_lines([inner_radius, outer_radius, rotating.inner_radius,
                           rotating.outer_radius, stationary.inner_radius,
