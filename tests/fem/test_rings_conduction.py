@@ -204,7 +204,7 @@ def test_face_response_matrix_reproduces_the_solve(rings):
     warmer = rings.solve(RADII, HEAT_FLUX, T_S + 10.0)
     np.testing.assert_allclose(warmer.face_temperature - state.face_temperature, 10.0,
                                rtol=1e-11)
-    assert warmer.heat_generated == state.heat_generated
+    assert warmer.heat_generated == pytest.approx(state.heat_generated, rel=1e-14)
 
 
 def test_the_flux_is_constant_beyond_the_first_and_last_radius(rings):
