@@ -14,8 +14,9 @@ sealed liquid's temperature T_s and leaves at the film's: ρ c_p Q (T_exit − T
 
 The face temperature T_f(r) (radial only: the rotating ring turns far faster than heat diffuses)
 sets μ(T_f(r)), which sets the film, its gap and its heat: a fixed point on the temperatures at
-the heat path's radii, solved by Anderson-accelerated Picard iteration (plain Picard locks into a
-two-state cycle at 3000 r/min on the default seal), each film warm-started from the last, until
+the heat path's radii, solved by Picard iteration relaxed by a fitted scalar model of the heat's
+viscosity dependence (``ThermalFilm._step``; plain Picard locks into a two-state cycle at
+3000 r/min on the default seal), each film warm-started from the last, until
 the temperature changes by less than ``TEMPERATURE_TOLERANCE``. No fixed point below
 ``LARGEST_RISE`` above T_s (the heat grows faster with T than the rings remove it) is a thermal
 runaway: a ``fem.operating.NoEquilibrium`` with remedy "thermal".
@@ -33,8 +34,10 @@ from dataclasses import dataclass, replace
 from typing import Callable
 
 import numpy as np
+from scipy.optimize import brentq
 
 from . import contact as asperity
+from .convection import becker_convection
 from .operating import NoEquilibrium
 from .parameters import ParameterError, finite_number, positive_number
 from .quantities import quantity
@@ -51,10 +54,6 @@ LARGEST_RISE = 500.0
 
 #: Thermal iterations before the seal is called without a thermal equilibrium.
 MAX_THERMAL_ITERATIONS = 60
-
-#: Anderson acceleration: the last this many residual differences, and the Picard mixing.
-ANDERSON_DEPTH = 5
-MIXING = 0.7
 
 #: Relative gap step of the quasi-static stiffness (central difference at h0 (1 ± step)).
 QUASI_STATIC_STEP = 1e-2
@@ -218,20 +217,19 @@ def leakage_sink(radii: np.ndarray, temperature: np.ndarray, sealed_temperature:
 class GlobalConductance:
     """One face temperature: T = T_s + (heat into the rings) / H at every radius.
 
-    radii: the two edges of the face, m. conductance: H, W/K. rotating_share: the share of the
-    heat the rotating ring takes (from the rings model with ``auto``; None: not known).
+    conductance: H, W/K. rotating_share: the share of the heat the rotating ring takes (from
+    the rings' response to a uniform flux with ``auto``; None: not known).
     """
 
-    def __init__(self, inner_radius: float, outer_radius: float, conductance: float,
-                 sealed_temperature: float, rotating_share: float | None = None):
-        self.radii = np.array([inner_radius, outer_radius])
+    def __init__(self, conductance: float, sealed_temperature: float,
+                 rotating_share: float | None = None):
         self.conductance = positive_number("conductance", conductance)
         self.sealed_temperature = sealed_temperature
         self.rotating_share = rotating_share
 
     def face_temperature(self, loads: np.ndarray) -> np.ndarray:
-        """T_f (K) at ``radii`` for heat loads (W) into the rings there."""
-        return np.full(len(self.radii),
+        """T_f (K) at the loads' radii for heat loads (W) into the rings there."""
+        return np.full(len(loads),
                        self.sealed_temperature + float(np.sum(loads)) / self.conductance)
 
     def ring_heat(self, loads: np.ndarray) -> tuple[float, float]:
@@ -241,27 +239,41 @@ class GlobalConductance:
         return share * total, (1.0 - share) * total
 
 
-class Anderson:
-    """Anderson acceleration (type II) of the fixed point x = g(x), with Picard mixing β:
-    x⁺ = x + β f − (ΔX + β ΔF) γ, γ the least-squares fit of f by the last residual differences
-    ΔF (f = g(x) − x)."""
+def radial_mass(radii: np.ndarray) -> np.ndarray:
+    """M_kl = ∫ ψ_k ψ_l 2πr dr of the hat functions of ``radii`` (m), m²: loads = M flux."""
+    r0, r1 = radii[:-1], radii[1:]
+    width = (r1 - r0) * 2.0 * math.pi / 12.0
+    mass = np.zeros((len(radii), len(radii)))
+    cells = np.arange(len(radii) - 1)
+    np.add.at(mass, (cells, cells), width * (3.0 * r0 + r1))
+    np.add.at(mass, (cells + 1, cells + 1), width * (r0 + 3.0 * r1))
+    np.add.at(mass, (cells, cells + 1), width * (r0 + r1))
+    np.add.at(mass, (cells + 1, cells), width * (r0 + r1))
+    return mass
 
-    def __init__(self, depth: int = ANDERSON_DEPTH, mixing: float = MIXING):
-        self.depth, self.mixing = depth, mixing
-        self.points: list[np.ndarray] = []
-        self.residuals: list[np.ndarray] = []
 
-    def step(self, point: np.ndarray, residual: np.ndarray) -> np.ndarray:
-        self.points.append(point.copy())
-        self.residuals.append(residual.copy())
-        del self.points[:-self.depth - 1], self.residuals[:-self.depth - 1]
-        step = point + self.mixing * residual
-        if len(self.points) > 1:
-            delta_x = np.diff(np.array(self.points), axis=0).T
-            delta_f = np.diff(np.array(self.residuals), axis=0).T
-            gamma = np.linalg.lstsq(delta_f, residual, rcond=None)[0]
-            step = step - (delta_x + self.mixing * delta_f) @ gamma
-        return step
+class RingsPath:
+    """The rings' conduction (``fem.rings.RingConduction``) as the heat path: the loads (W) on
+    the hat functions of ``radii`` are the flux (W/m², piecewise linear) whose loads they are
+    (solving the radial mass matrix: the heat is kept exactly), and T_f = T_s + A flux."""
+
+    def __init__(self, conduction, radii: np.ndarray, sealed_temperature: float):
+        self.conduction, self.radii = conduction, np.asarray(radii, dtype=float)
+        self.sealed_temperature = sealed_temperature
+        self.mass = radial_mass(self.radii)
+        self.response = np.linalg.solve(self.mass.T, conduction.face_response(self.radii).T).T
+
+    def face_temperature(self, loads: np.ndarray) -> np.ndarray:
+        return self.sealed_temperature + self.response @ loads
+
+    def rings(self, loads: np.ndarray):
+        """The rings' temperature (``fem.rings.RingTemperature``) for the loads (W)."""
+        return self.conduction.solve(self.radii, np.linalg.solve(self.mass, loads),
+                                     self.sealed_temperature)
+
+    def ring_heat(self, loads: np.ndarray) -> tuple[float, float]:
+        state = self.rings(loads)
+        return state.heat_rotating_ring, state.heat_stationary_ring
 
 
 @dataclass(eq=False)
@@ -285,79 +297,123 @@ class ThermalState:
     thermal_iterations: int = quantity("1", "film solves of the thermal fixed point")
 
 
-def heat_path(options: ThermalOptions, face, liquid: Liquid, rings=None):
-    """The heat path of ``options``: a ``GlobalConductance`` for "global" (H given, or from the
-    ``rings`` model's uniform-flux conductance with "auto"), the ``rings`` model for "rings"."""
-    if options.model == "global":
-        if options.conductance == "auto":
-            if rings is None:
-                raise ParameterError("conductance", "auto",
-                                     "conductance 'auto' needs the rings (their sections)")
-            conductance, share = rings.uniform_flux_conductance()
-            return GlobalConductance(face.inner_radius, face.outer_radius, conductance,
-                                     options.sealed_temperature, share)
-        return GlobalConductance(face.inner_radius, face.outer_radius, options.conductance,
-                                 options.sealed_temperature)
-    if options.model == "rings":
-        if rings is None:
-            raise ParameterError("model", "rings", "model 'rings' needs the rings model")
-        return rings
-    raise ParameterError("model", options.model, "the isothermal film has no heat path")
-
-
 class ThermalFilm:
     """The film of a ``fem.FilmModel`` at its thermal equilibrium.
 
-    model: the film (its fluid's viscosity is not used where the law applies); law: μ(T)
-    (``fem.viscosity``); liquid: ρ, c_p; options: ``ThermalOptions`` (model "global" or
-    "rings"); path: the heat path (``heat_path``).
+    model: the film; law: μ(T) (``fem.viscosity``; the fluid's own viscosity is not read);
+    liquid: ρ, c_p, k_f; options: ``ThermalOptions`` (model "global" or "rings"); rings: the
+    ``fem.rings.RingsModel`` of the two rings (needed by "rings" and by conductance "auto").
+    ``balance`` and ``solve`` return (FilmResult, ThermalState, RingTemperature or None).
     """
 
     def __init__(self, model, law: ViscosityLaw, liquid: Liquid, options: ThermalOptions,
-                 path):
+                 rings=None):
         if options.model == "isothermal":
             raise ParameterError("model", options.model,
                                  "ThermalFilm needs model 'global' or 'rings'")
-        self.model, self.law, self.liquid, self.options, self.path = (model, law, liquid,
-                                                                      options, path)
+        if rings is None and (options.model == "rings" or options.conductance == "auto"):
+            raise ParameterError("rings", None, f"thermal model {options.model!r} with "
+                                 f"conductance {options.conductance!r} needs the rings model")
+        self.model, self.law, self.liquid, self.options, self.rings = (model, law, liquid,
+                                                                       options, rings)
+        self.radii = np.linspace(model.face.inner_radius, model.face.outer_radius,
+                                 2 * model.options.radial + 1)
+        self._paths = {}
+
+    def convection(self, speed: float) -> tuple[float, float]:
+        """(h_c rotating, h_c stationary), W/(m² K): as given, or Becker's correlation at
+        ``speed`` (rad/s) in the liquid at the sealed temperature, on each ring's own outer
+        diameter (the stationary ring in the liquid the rotor swirls)."""
+        values = []
+        for ring, value in (("rotating", self.options.convection_rotating),
+                            ("stationary", self.options.convection_stationary)):
+            if value == "becker":
+                sealed = self.options.sealed_temperature
+                value = becker_convection(
+                    speed, 2.0 * self.rings.sections[ring].outer_radius,
+                    float(self.law(sealed)) / self.liquid.density, self.liquid.density,
+                    self.liquid.specific_heat, self.liquid.thermal_conductivity)
+            values.append(float(value))
+        return values[0], values[1]
+
+    def path(self, speed: float):
+        """The heat path at ``speed`` (rad/s): ``GlobalConductance`` or ``RingsPath``."""
+        key = abs(speed)
+        if key not in self._paths:
+            self._paths[key] = self._path(speed)
+        return self._paths[key]
+
+    def _path(self, speed):
+        sealed = self.options.sealed_temperature
+        if self.options.model == "global" and self.options.conductance != "auto":
+            return GlobalConductance(self.options.conductance, sealed)
+        conduction = self.rings.conduction(*self.convection(speed))
+        if self.options.model == "rings":
+            return RingsPath(conduction, self.radii, sealed)
+        uniform = conduction.solve(self.radii[[0, -1]], [1.0, 1.0], sealed)
+        return GlobalConductance(
+            uniform.heat_generated / (uniform.temperature_mean - sealed), sealed,
+            uniform.heat_rotating_ring / uniform.heat_generated)
 
     def viscosity_field(self, temperature: np.ndarray) -> Callable:
-        """μ(x, y) = μ(T_f(r)) for face temperatures at the path's radii (K)."""
-        radii = self.path.radii
+        """μ(x, y) = μ(T_f(r)) for face temperatures (K) at ``radii``."""
+        radii = self.radii
         return lambda x, y: self.law(np.interp(np.hypot(x, y), radii, temperature))
 
     def balance(self, speed: float, closing_force: float, warm=None):
-        """(film, state) at the gap balanced at the thermal equilibrium, ``speed`` in rad/s,
-        ``closing_force`` in N; ``warm``: (film, state) of this model, e.g. the last speed's.
-        The state's quasi_static_stiffness is −dW/dh0 of the imposed-gap equilibria at
+        """(film, state, rings) at the gap balanced at the thermal equilibrium, ``speed`` in
+        rad/s, ``closing_force`` in N; ``warm``: (film, state) of this model, e.g. the last
+        speed's. The state's quasi_static_stiffness is −dW/dh0 of the imposed-gap equilibria at
         h0 (1 ± QUASI_STATIC_STEP) (central difference)."""
         def film_at(temperature, last):
             return self.model.balance(speed, closing_force, warm=last,
                                       viscosity=self.viscosity_field(temperature))
-        film, state = self._equilibrium(film_at, warm)
+        film, state, rings = self._equilibrium(speed, film_at, warm)
         loads = []
         for sign in (1.0, -1.0):
-            imposed, _ = self.solve(speed, film.gap * (1.0 + sign * QUASI_STATIC_STEP),
-                                    warm=(film, state))
+            imposed, _, _ = self.solve(speed, film.gap * (1.0 + sign * QUASI_STATIC_STEP),
+                                       warm=(film, state))
             loads.append(imposed.load)
         state.quasi_static_stiffness = (loads[1] - loads[0]) / (2.0 * QUASI_STATIC_STEP
                                                                  * film.gap)
-        return film, state
+        return film, state, rings
 
     def solve(self, speed: float, gap: float | None = None, warm=None):
-        """(film, state) at the imposed ``gap`` (m; default face.film_thickness) at the thermal
-        equilibrium; ``warm`` as in ``balance``."""
+        """(film, state, rings) at the imposed ``gap`` (m; default face.film_thickness) at the
+        thermal equilibrium; ``warm`` as in ``balance``."""
         def film_at(temperature, last):
             return self.model.solve(speed, gap, warm=last,
                                     viscosity=self.viscosity_field(temperature))
-        return self._equilibrium(film_at, warm)
+        return self._equilibrium(speed, film_at, warm)
 
-    def _fixed_point(self, film_at, temperature, film):
-        """Iterate T → film(μ(T)) → heat → rings → T until converged: (film, T_next, loads,
-        sink, heat, iterations)."""
+    def _equilibrium(self, speed, film_at, warm):
         sealed = self.options.sealed_temperature
-        radii = self.path.radii
-        accelerate = Anderson()
+        if warm is None:
+            temperature, film = np.full(len(self.radii), sealed), None
+        else:
+            film, state = warm[0], warm[1]
+            temperature = np.interp(self.radii, np.hypot(*film.points.T[:2]),
+                                    state.temperature)
+        if speed == 0.0:  # no sliding, no heat: the faces sit at the sealed temperature
+            temperature = np.full(len(self.radii), sealed)
+            film = film_at(temperature, film)
+            heat = film_heat(self.model, film, self.viscosity_field(temperature))
+            return film, self._state(film, temperature, np.zeros(len(self.radii)),
+                                     np.zeros(len(self.radii)), heat, 1, None), None
+        path = self.path(speed)
+        film, temperature, loads, sink, heat, iterations = self._fixed_point(
+            path, film_at, temperature, film)
+        note = self.law.out_of_range(temperature)
+        if note is not None:
+            warnings.warn(note, stacklevel=3)
+        rings = path.rings(loads) if isinstance(path, RingsPath) else None
+        return film, self._state(film, temperature, loads, sink, heat, iterations, rings), rings
+
+    def _fixed_point(self, path, film_at, temperature, film):
+        """Iterate T → film(μ(T)) → heat → path → T until converged: (film, T_next, loads,
+        sink, heat, iterations). Each step is ``_step``."""
+        sealed = self.options.sealed_temperature
+        history = []
         for iteration in range(1, MAX_THERMAL_ITERATIONS + 1):
             try:
                 film = film_at(temperature, film)
@@ -366,53 +422,65 @@ class ThermalFilm:
                     raise self._runaway(temperature, film, f"the film fails: {error}") from None
                 raise
             heat = film_heat(self.model, film, self.viscosity_field(temperature))
-            sink = leakage_sink(radii, temperature, sealed,
+            sink = leakage_sink(self.radii, temperature, sealed,
                                 self.liquid.heat_capacity * film.leakage_inner)
-            loads = heat.radial_loads(radii) - sink
-            following = self.path.face_temperature(loads)
-            change = following - temperature
-            if np.max(np.abs(change)) <= TEMPERATURE_TOLERANCE:
+            loads = heat.radial_loads(self.radii) - sink
+            following = path.face_temperature(loads)
+            if np.max(np.abs(following - temperature)) <= TEMPERATURE_TOLERANCE:
                 return film, following, loads, sink, heat, iteration
-            temperature = accelerate.step(temperature, change)
-            if temperature.max() > sealed + LARGEST_RISE:
-                raise self._runaway(temperature, film, "the face temperature passes "
-                                    f"T_s + {LARGEST_RISE:g} K")
-            # below T_s no viscosity law is asked for: the faces are heated, never cooled
-            temperature = np.maximum(temperature, sealed)
+            history.append((float(self.law(np.mean(temperature))),
+                            float(np.mean(following)) - sealed))
+            temperature = self._step(following, history)
         raise self._runaway(temperature, film, f"no thermal equilibrium in "
                             f"{MAX_THERMAL_ITERATIONS} iterations")
 
+    def _step(self, following, history) -> np.ndarray:
+        """The next temperatures: the rise the path gives, ``following`` − T_s, rescaled to the
+        root of the scalar model rise(T) = R_k (μ(T)/μ_k)^n, R_k the mean rise the path gives
+        at the mean viscosity μ_k of this iterate, n fitted through the last two iterates
+        (a secant on ln rise against ln μ; 1 at the first: the shear heat at a fixed gap).
+        Plain Picard (T = following) overshoots by the slope of that model, −2 and more at
+        3000 r/min, and cycles; the model's root absorbs the steep viscosity law."""
+        sealed = self.options.sealed_temperature
+        viscosity, rise = history[-1]
+        if rise <= 0.0:
+            return np.full_like(following, sealed)
+        exponent = 1.0
+        if len(history) > 1 and history[-2][0] != viscosity and history[-2][1] > 0.0:
+            exponent = math.log(rise / history[-2][1]) / math.log(viscosity / history[-2][0])
+            exponent = min(max(exponent, 0.0), 2.0)
+
+        def excess(t):
+            return t - sealed - rise * (float(self.law(t)) / viscosity) ** exponent
+
+        hottest = sealed + LARGEST_RISE
+        if excess(hottest) < 0.0:
+            raise self._runaway(following, None, "the heat, extrapolated, outgrows the rings' "
+                                f"removal up to T_s + {LARGEST_RISE:g} K")
+        target = brentq(excess, sealed, hottest, xtol=1e-3 * TEMPERATURE_TOLERANCE)
+        return sealed + (following - sealed) * (target - sealed) / rise
+
     def _runaway(self, temperature, film, reason) -> NoEquilibrium:
-        heat = "" if film is None else f" (last film: {film.friction_power:.4g} W at h0 = " \
-                                       f"{film.gap:.4g} m)"
+        last = ("" if film is None else
+                f" (last film: {film.friction_power:.4g} W at h0 = {film.gap:.4g} m)")
         return NoEquilibrium(
-            f"thermal runaway: {reason}, face up to {float(np.max(temperature)):.6g} K{heat}: "
+            f"thermal runaway: {reason}, face up to {float(np.max(temperature)):.6g} K{last}: "
             "the film makes heat faster than the rings remove it; raise the conductance or the "
             "convection, or cool the sealed liquid", remedy="thermal")
 
-    def _equilibrium(self, film_at, warm):
-        sealed = self.options.sealed_temperature
-        radii = self.path.radii
-        if warm is None:
-            temperature, film = np.full(len(radii), sealed), None
-        else:
-            film, state = warm
-            temperature = np.interp(radii, np.hypot(*film.points.T[:2]), state.temperature)
-        film, temperature, loads, sink, heat, iterations = self._fixed_point(
-            film_at, temperature, film)
-        note = self.law.out_of_range(temperature)
-        if note is not None:
-            warnings.warn(note, stacklevel=3)
-        return film, self._state(film, temperature, loads, sink, heat, iterations)
-
-    def _state(self, film, temperature, loads, sink, heat, iterations) -> ThermalState:
+    def _state(self, film, temperature, loads, sink, heat, iterations, rings) -> ThermalState:
         radius = np.hypot(film.points[:, 0], film.points[:, 1])
-        nodal = np.interp(radius, self.path.radii, temperature)
-        rotating, stationary = self.path.ring_heat(loads)
+        nodal = np.interp(radius, self.radii, temperature)
+        if rings is not None:
+            rotating, stationary = rings.heat_rotating_ring, rings.heat_stationary_ring
+        elif iterations and np.any(loads):
+            rotating, stationary = self.path(film.speed).ring_heat(loads)
+        else:
+            rotating = stationary = 0.0
         return ThermalState(
             temperature=nodal, viscosity=np.asarray(self.law(nodal), dtype=float),
             temperature_max=float(np.max(temperature)),
-            temperature_mean=strip_mean(self.path.radii, temperature),
+            temperature_mean=strip_mean(self.radii, temperature),
             heat_generated=heat.total, heat_rotating_ring=rotating,
             heat_stationary_ring=stationary, heat_leakage=float(np.sum(sink)),
             coning_change=0.0, quasi_static_stiffness=math.nan,

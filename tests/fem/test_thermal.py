@@ -10,8 +10,9 @@ from scipy.optimize import brentq
 from fem import (AsperityContact, BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions,
                  NoEquilibrium, ParameterError)
 from fem.contact import contact_pressure
-from fem.thermal import (Anderson, GlobalConductance, Liquid, ThermalFilm, ThermalOptions,
+from fem.thermal import (Liquid, ThermalFilm, ThermalOptions,
                          film_heat, hat_loads, leakage_sink, strip_mean)
+from fem.rings import RingsModel
 from fem.viscosity import WaltherViscosity
 
 VG32 = WaltherViscosity(3.2e-5, 5.4e-6, 870.0)
@@ -38,9 +39,8 @@ def test_global_on_flat_faces_against_the_scalar_heat_balance():
 
     exact = brentq(imbalance, SEALED, SEALED + 300.0, xtol=1e-10)
     model = flat_film(gap)
-    path = GlobalConductance(ri, ro, conductance, SEALED)
-    film, state = ThermalFilm(model, VG32, liquid, ThermalOptions("global", conductance=15.0),
-                              path).solve(speed)
+    film, state, _ = ThermalFilm(model, VG32, liquid,
+                                 ThermalOptions("global", conductance=15.0)).solve(speed)
     assert exact - SEALED == pytest.approx(60.0, abs=30.0)   # a real rise, not a trivial one
     # the curved P2 face integrates r^2 to about 1e-6; the iteration stops within 1e-4 K
     assert state.temperature_max == pytest.approx(exact, abs=2e-3)
@@ -109,21 +109,9 @@ def test_leakage_sink_sums_to_the_heat_carried_out(flow):
     assert sink.sum() == pytest.approx(abs(flow) * (exit_temperature - 300.0), rel=1e-14)
 
 
-def test_anderson_converges_where_plain_picard_cycles():
-    # g(x) = 3 - 2x: Picard x -> g(x) cycles away from x* = 1 (|g'| = 2)
-    x, accelerate = np.array([0.0]), Anderson()
-    for _ in range(10):
-        residual = (3.0 - 2.0 * x) - x
-        if abs(residual[0]) < 1e-12:
-            break
-        x = accelerate.step(x, residual)
-    assert x[0] == pytest.approx(1.0, abs=1e-12)
-
-
 def test_a_seal_that_cannot_shed_its_heat_is_a_thermal_runaway():
     model = flat_film(mesh=MeshOptions(2, 24, 2))
-    path = GlobalConductance(0.0315, 0.0375, 0.05, SEALED)
-    film = ThermalFilm(model, VG32, Liquid(), ThermalOptions("global", conductance=0.05), path)
+    film = ThermalFilm(model, VG32, Liquid(), ThermalOptions("global", conductance=0.05))
     with pytest.raises(NoEquilibrium) as error:
         film.solve(2 * math.pi * 3000 / 60)
     assert error.value.remedy == "thermal"
@@ -150,3 +138,65 @@ def test_liquid_bad_input(name):
     with pytest.raises(ParameterError) as error:
         Liquid(**{name: -1.0})
     assert error.value.parameter == name
+
+
+DEFAULT_FACE = FaceGeometry(0.0315, 0.0375, 2.5e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
+                            waviness_count=3)
+GW = AsperityContact(3e-7, 6.667e9, 2e-5, 2.45e10, 0.1)
+FIXED_CONVECTION = ThermalOptions("rings", convection_rotating=1500.0,
+                                  convection_stationary=1000.0)
+
+
+@pytest.fixture(scope="module")
+def default_seal_at_3000():
+    """The default seal (JFO, asperity contact, default mesh: at 8 x 96 cells the isothermal
+    torque is 7 % low) at an imposed 2.5 um, 3000 r/min, fixed convection 1500 / 1000
+    W/(m^2 K): isothermal and with the rings."""
+    model = FilmModel(DEFAULT_FACE, Fluid(0.03), PRESSURES, MeshOptions(), GW)  # today's mu
+    speed = 2 * math.pi * 3000 / 60
+    isothermal = model.solve(speed)
+    thermal = ThermalFilm(model, VG32, Liquid(), FIXED_CONVECTION,
+                          RingsModel(0.0315, 0.0375)).solve(speed)
+    return isothermal, thermal
+
+
+def test_the_default_seal_against_the_issues_independent_estimate(default_seal_at_3000):
+    """Issue 15's hand estimate of the whole chain: the face ~56 K above the sealed oil, ~250 W
+    where the isothermal film makes 1.41 kW, the leakage ~6 times the isothermal one. The
+    estimate is by hand (a few per cent): 5 % on the rise and the heat, 1 on the leakage ratio."""
+    isothermal, (film, state, rings) = default_seal_at_3000
+    assert isothermal.friction_power == pytest.approx(1410.0, rel=0.02)
+    assert state.temperature_mean - SEALED == pytest.approx(56.0, rel=0.05)
+    assert state.heat_generated == pytest.approx(250.0, rel=0.05)
+    assert film.leakage_inner / isothermal.leakage_inner == pytest.approx(6.0, abs=1.0)
+
+
+def test_rings_energy_is_conserved(default_seal_at_3000):
+    """Made in the film = into the rotating ring + into the stationary ring (each its own
+    reaction on the strip) + carried away by the leakage, to 1e-8."""
+    _, (film, state, rings) = default_seal_at_3000
+    assert state.heat_leakage > 0.0
+    assert state.heat_generated == pytest.approx(
+        state.heat_rotating_ring + state.heat_stationary_ring + state.heat_leakage, rel=1e-8)
+    assert state.heat_leakage == pytest.approx(
+        Liquid().heat_capacity * film.leakage_inner * (state.temperature[
+            np.argmin(np.hypot(*film.points.T))] - SEALED), rel=1e-4)
+    assert np.max(rings.face_temperature) == pytest.approx(state.temperature_max, abs=1e-9)
+
+
+def test_global_with_auto_conductance_against_the_rings_mean_temperature():
+    """Flat faces (a flux within 30 % of uniform over the strip): the global model with H from
+    the rings' uniform-flux response and the rings model agree on the mean face temperature
+    within 0.5 % of the rise (measured: 0.05 %)."""
+    model = flat_film(mesh=MeshOptions(4, 48, 2))
+    rings = RingsModel(0.0315, 0.0375)
+    speed = 2 * math.pi * 3000 / 60
+    options = {"convection_rotating": 1500.0, "convection_stationary": 1000.0}
+    mean = {}
+    for kind in ("global", "rings"):
+        _, state, _ = ThermalFilm(model, VG32, Liquid(), ThermalOptions(kind, **options),
+                                  rings).solve(speed)
+        mean[kind] = state.temperature_mean - SEALED
+        assert state.heat_generated == pytest.approx(
+            state.heat_rotating_ring + state.heat_stationary_ring + state.heat_leakage, rel=1e-8)
+    assert mean["global"] == pytest.approx(mean["rings"], rel=5e-3)
