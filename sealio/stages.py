@@ -15,7 +15,8 @@ from dynamics import (CampbellTable, HarmonicResponse, LinearModel, Modes, Respo
                       TimeResponse, build_model, campbell_from_modes, harmonic_response,
                       natural_modes, simulate)
 from fem import FilmModel, FilmResult, NoEquilibrium
-from sealio.inputs import dynamics_inputs, film_inputs, speed_rad_s
+from sealio.inputs import dynamics_inputs, film_inputs
+from sealio.speeds import speed_rad_s
 
 
 def film_model(cfg: dict, annulus=None) -> FilmModel:
@@ -31,7 +32,7 @@ def film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = None) ->
     started from `warm` (a film of the same model, e.g. the previous speed's) when given.
     Raises fem.NoEquilibrium for a seal without a balanced gap."""
     inputs = film_inputs(cfg)
-    if inputs.gap != "balanced":
+    if inputs.operating_gap != "balanced":
         return model.solve(speed_rad_s(rpm), warm=warm, closing_force=inputs.closing_force)
     try:
         return model.balance(speed_rad_s(rpm), inputs.closing_force, warm=warm)
@@ -64,14 +65,10 @@ class Dynamics(NamedTuple):
     harmonic: HarmonicResponse
 
 
-def linear_model(cfg: dict, film, shaft_stiffness) -> LinearModel:
-    """The 11-DOF model with the film element of `film` (a FilmResult, or the film file's
-    content as one; the config's dynamics.axial_film_* overrides applied) and the 2x2 lateral
-    `shaft_stiffness` (N/m)."""
-    return _model(dynamics_inputs(cfg), film, shaft_stiffness)
-
-
 def _model(inputs, film, shaft_stiffness) -> LinearModel:
+    """The 11-DOF model of `inputs` (`sealio.inputs.DynamicsInputs`) with the film element of
+    `film` (a FilmResult, or the film file's content as one; the config's dynamics.axial_film_*
+    overrides applied) and the 2x2 lateral `shaft_stiffness` (N/m)."""
     return build_model(inputs.parameters, shaft_stiffness, inputs.overrides.element(film))
 
 
