@@ -27,7 +27,8 @@ def mesh_to_meshio(mesh: Mesh) -> meshio.Mesh:
 
 def to_meshio(result: FilmResult) -> meshio.Mesh:
     """The solved film as a meshio mesh with point data ``pressure`` (Pa), ``film_thickness`` (m),
-    ``film_fraction`` (1), ``contact_pressure`` (Pa) and ``cavitated`` (0/1)."""
+    ``film_fraction`` (1), ``contact_pressure`` (Pa), ``cavitated`` (0/1), ``temperature`` (K)
+    and ``viscosity`` (Pa s)."""
     return meshio.Mesh(
         result.points,
         [(result.cell_type, result.cells)],
@@ -37,6 +38,8 @@ def to_meshio(result: FilmResult) -> meshio.Mesh:
             "film_fraction": result.film_fraction,
             "contact_pressure": result.contact_pressure,
             "cavitated": result.cavitated.astype(np.int8),
+            "temperature": result.temperature,
+            "viscosity": result.viscosity,
         },
     )
 

@@ -176,9 +176,23 @@ def solver_report(film: Film, found: Mapping[str, object]) -> dict:
             "unknowns": int(film.solved.system.basis.N)}
 
 
+def temperature(film: Film, found: Mapping[str, object]) -> dict:
+    """The film's temperature and heat balance: not known to a film solved on its own (nan;
+    ``fem.thermal`` fills them at the thermal equilibrium), but the heat it makes."""
+    nodes = film.model.basis.N
+    return {
+        "temperature": np.full(nodes, math.nan), "viscosity": np.full(nodes, math.nan),
+        "temperature_max": math.nan, "temperature_mean": math.nan, "heat_generated": math.nan,
+        "heat_rotating_ring": math.nan, "heat_stationary_ring": math.nan,
+        "heat_leakage": math.nan, "coning_change": 0.0, "quasi_static_stiffness": math.nan,
+        "thermal_iterations": 0,
+    }
+
+
 #: The output families, in the order they run (a family reads what those before it returned).
 FAMILIES: tuple[Callable[[Film, Mapping[str, object]], dict], ...] = (
-    film_on_mesh, load_and_contact, film_coefficients, leakage, friction, solver_report)
+    film_on_mesh, load_and_contact, film_coefficients, leakage, friction, solver_report,
+    temperature)
 
 #: The field `film_result` fills itself.
 _OWN_FIELDS = frozenset({"timings"})

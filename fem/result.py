@@ -94,6 +94,24 @@ class FilmResult:
     complementarity_residual: float = quantity(
         "Pa", "max violation of the complementarity conditions")
     unknowns: int = quantity("1", "number of pressure unknowns (nodes)")
+    temperature: np.ndarray = quantity(
+        "K", "face (film) temperature T_f(r) (nan: a film solved without a temperature)", NODE)
+    viscosity: np.ndarray = quantity("Pa s", "film viscosity mu(T_f) (nan: as temperature)",
+                                     NODE)
+    temperature_max: float = quantity("K", "highest face temperature")
+    temperature_mean: float = quantity("K", "face temperature, area-weighted over the strip")
+    heat_generated: float = quantity(
+        "W", "heat made in the film, integral of Phi dA (viscous + asperity)")
+    heat_rotating_ring: float = quantity("W", "heat into the rotating ring (nan: not known)")
+    heat_stationary_ring: float = quantity("W", "heat into the stationary ring (nan: not known)")
+    heat_leakage: float = quantity(
+        "W", "heat carried away by the leakage, rho c_p Q (T_exit - T_s)")
+    coning_change: float = quantity(
+        "rad", "coning change from the rings' thermal deformation (0 without it)")
+    quasi_static_stiffness: float = quantity(
+        "N/m", "-dW/dh0 with the temperature following the gap (nan: not computed)")
+    thermal_iterations: int = quantity(
+        "1", "film solves of the thermal fixed point (0: no thermal model)")
     timings: dict = quantity("s", "wall-clock time of the solver stages "
                              "(mesh, assembly, solve, coefficients)", default_factory=dict)
 

@@ -23,7 +23,7 @@ runaway: a ``fem.operating.NoEquilibrium`` with remedy "thermal".
 
 The dynamic coefficients of the film are those of the last film, at the equilibrium temperature
 held fixed (thermal time constants are seconds, vibration periods milliseconds);
-``ThermalState.quasi_static_stiffness`` is −dW/dh0 with the temperature following the gap.
+``FilmResult.quasi_static_stiffness`` is −dW/dh0 with the temperature following the gap.
 """
 
 from __future__ import annotations
@@ -40,8 +40,7 @@ from . import contact as asperity
 from .convection import becker_convection
 from .operating import NoEquilibrium
 from .parameters import ParameterError, finite_number, positive_number
-from .quantities import quantity
-from .result import NODE, FilmResult
+from .result import FilmResult
 from .thickness import film_thickness
 from .viscosity import ViscosityLaw
 
@@ -276,25 +275,16 @@ class RingsPath:
         return state.heat_rotating_ring, state.heat_stationary_ring
 
 
-@dataclass(eq=False)
-class ThermalState:
-    """The film's temperature and heat balance (declared once: the film file writes these)."""
-
-    temperature: np.ndarray = quantity("K", "face temperature T_f(r) at the film's nodes", NODE)
-    viscosity: np.ndarray = quantity("Pa s", "film viscosity mu(T_f) at the nodes", NODE)
-    temperature_max: float = quantity("K", "highest face temperature")
-    temperature_mean: float = quantity("K", "area-weighted mean face temperature over the strip")
-    heat_generated: float = quantity(
-        "W", "heat made in the film, integral of Phi dA (viscous + asperity)")
-    heat_rotating_ring: float = quantity("W", "heat into the rotating ring (nan: not split)")
-    heat_stationary_ring: float = quantity("W", "heat into the stationary ring (nan: not split)")
-    heat_leakage: float = quantity(
-        "W", "heat carried away by the leakage, rho c_p Q (T_exit - T_s)")
-    coning_change: float = quantity(
-        "rad", "coning change from the rings' thermal deformation (0 without it)")
-    quasi_static_stiffness: float = quantity(
-        "N/m", "-dW/dh0 with the temperature following the gap (nan: isothermal)")
-    thermal_iterations: int = quantity("1", "film solves of the thermal fixed point")
+def isothermal(model, film: FilmResult, sealed_temperature: float) -> FilmResult:
+    """``film`` (solved on ``model`` with ``fluid.viscosity``) with the thermal fields of the
+    isothermal film: at the sealed temperature everywhere, its heat all into the rings (split
+    not known), none carried by the leakage."""
+    nodes = len(film.points)
+    return replace(film, temperature=np.full(nodes, float(sealed_temperature)),
+                   viscosity=np.full(nodes, model.fluid.viscosity),
+                   temperature_max=float(sealed_temperature),
+                   temperature_mean=float(sealed_temperature),
+                   heat_generated=film_heat(model, film).total, heat_leakage=0.0)
 
 
 class ThermalFilm:
@@ -303,7 +293,8 @@ class ThermalFilm:
     model: the film; law: μ(T) (``fem.viscosity``; the fluid's own viscosity is not read);
     liquid: ρ, c_p, k_f; options: ``ThermalOptions`` (model "global" or "rings"); rings: the
     ``fem.rings.RingsModel`` of the two rings (needed by "rings" and by conductance "auto").
-    ``balance`` and ``solve`` return (FilmResult, ThermalState, RingTemperature or None).
+    ``balance`` and ``solve`` return (FilmResult with its thermal fields, the rings'
+    ``fem.rings.RingTemperature`` or None).
     """
 
     def __init__(self, model, law: ViscosityLaw, liquid: Liquid, options: ThermalOptions,
@@ -360,27 +351,23 @@ class ThermalFilm:
         radii = self.radii
         return lambda x, y: self.law(np.interp(np.hypot(x, y), radii, temperature))
 
-    def balance(self, speed: float, closing_force: float, warm=None):
-        """(film, state, rings) at the gap balanced at the thermal equilibrium, ``speed`` in
-        rad/s, ``closing_force`` in N; ``warm``: (film, state) of this model, e.g. the last
-        speed's. The state's quasi_static_stiffness is −dW/dh0 of the imposed-gap equilibria at
-        h0 (1 ± QUASI_STATIC_STEP) (central difference)."""
+    def balance(self, speed: float, closing_force: float, warm: FilmResult | None = None):
+        """(film, rings) at the gap balanced at the thermal equilibrium, ``speed`` in rad/s,
+        ``closing_force`` in N; ``warm``: a thermal film of this model (e.g. the last speed's),
+        whose gap and temperature start the iteration. The film's quasi_static_stiffness is
+        −dW/dh0 of the imposed-gap equilibria at h0 (1 ± QUASI_STATIC_STEP)."""
         def film_at(temperature, last):
             return self.model.balance(speed, closing_force, warm=last,
                                       viscosity=self.viscosity_field(temperature))
-        film, state, rings = self._equilibrium(speed, film_at, warm)
-        loads = []
-        for sign in (1.0, -1.0):
-            imposed, _, _ = self.solve(speed, film.gap * (1.0 + sign * QUASI_STATIC_STEP),
-                                       warm=(film, state))
-            loads.append(imposed.load)
-        state.quasi_static_stiffness = (loads[1] - loads[0]) / (2.0 * QUASI_STATIC_STEP
-                                                                 * film.gap)
-        return film, state, rings
+        film, rings = self._equilibrium(speed, film_at, warm)
+        loads = [self.solve(speed, film.gap * (1.0 + sign * QUASI_STATIC_STEP), warm=film)[0].load
+                 for sign in (1.0, -1.0)]
+        return replace(film, quasi_static_stiffness=(loads[1] - loads[0])
+                       / (2.0 * QUASI_STATIC_STEP * film.gap)), rings
 
-    def solve(self, speed: float, gap: float | None = None, warm=None):
-        """(film, state, rings) at the imposed ``gap`` (m; default face.film_thickness) at the
-        thermal equilibrium; ``warm`` as in ``balance``."""
+    def solve(self, speed: float, gap: float | None = None, warm: FilmResult | None = None):
+        """(film, rings) at the imposed ``gap`` (m; default face.film_thickness) at the thermal
+        equilibrium; ``warm`` as in ``balance``."""
         def film_at(temperature, last):
             return self.model.solve(speed, gap, warm=last,
                                     viscosity=self.viscosity_field(temperature))
@@ -388,26 +375,23 @@ class ThermalFilm:
 
     def _equilibrium(self, speed, film_at, warm):
         sealed = self.options.sealed_temperature
-        if warm is None:
-            temperature, film = np.full(len(self.radii), sealed), None
-        else:
-            film, state = warm[0], warm[1]
-            temperature = np.interp(self.radii, np.hypot(*film.points.T[:2]),
-                                    state.temperature)
+        temperature = np.full(len(self.radii), sealed)
+        if warm is not None and np.all(np.isfinite(warm.temperature)):
+            temperature = np.interp(self.radii, np.hypot(*warm.points.T[:2]), warm.temperature)
         if speed == 0.0:  # no sliding, no heat: the faces sit at the sealed temperature
             temperature = np.full(len(self.radii), sealed)
-            film = film_at(temperature, film)
+            film = film_at(temperature, warm)
             heat = film_heat(self.model, film, self.viscosity_field(temperature))
-            return film, self._state(film, temperature, np.zeros(len(self.radii)),
-                                     np.zeros(len(self.radii)), heat, 1, None), None
+            none = np.zeros(len(self.radii))
+            return self._thermal(film, temperature, none, none, heat, 1, None), None
         path = self.path(speed)
         film, temperature, loads, sink, heat, iterations = self._fixed_point(
-            path, film_at, temperature, film)
+            path, film_at, temperature, warm)
         note = self.law.out_of_range(temperature)
         if note is not None:
             warnings.warn(note, stacklevel=3)
         rings = path.rings(loads) if isinstance(path, RingsPath) else None
-        return film, self._state(film, temperature, loads, sink, heat, iterations, rings), rings
+        return self._thermal(film, temperature, loads, sink, heat, iterations, rings), rings
 
     def _fixed_point(self, path, film_at, temperature, film):
         """Iterate T → film(μ(T)) → heat → path → T until converged: (film, T_next, loads,
@@ -468,22 +452,22 @@ class ThermalFilm:
             "the film makes heat faster than the rings remove it; raise the conductance or the "
             "convection, or cool the sealed liquid", remedy="thermal")
 
-    def _state(self, film, temperature, loads, sink, heat, iterations, rings) -> ThermalState:
-        radius = np.hypot(film.points[:, 0], film.points[:, 1])
-        nodal = np.interp(radius, self.radii, temperature)
+    def _thermal(self, film, temperature, loads, sink, heat, iterations, rings) -> FilmResult:
+        """``film`` with its thermal fields."""
+        nodal = np.interp(np.hypot(film.points[:, 0], film.points[:, 1]), self.radii,
+                          temperature)
         if rings is not None:
             rotating, stationary = rings.heat_rotating_ring, rings.heat_stationary_ring
-        elif iterations and np.any(loads):
+        elif np.any(loads):
             rotating, stationary = self.path(film.speed).ring_heat(loads)
         else:
             rotating = stationary = 0.0
-        return ThermalState(
-            temperature=nodal, viscosity=np.asarray(self.law(nodal), dtype=float),
+        return replace(
+            film, temperature=nodal, viscosity=np.asarray(self.law(nodal), dtype=float),
             temperature_max=float(np.max(temperature)),
             temperature_mean=strip_mean(self.radii, temperature),
             heat_generated=heat.total, heat_rotating_ring=rotating,
             heat_stationary_ring=stationary, heat_leakage=float(np.sum(sink)),
-            coning_change=0.0, quasi_static_stiffness=math.nan,
             thermal_iterations=iterations)
 
 

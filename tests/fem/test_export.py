@@ -36,7 +36,8 @@ def mass_conserving_film():
 
 CONTACT = AsperityContact(roughness=0.4e-6, asperity_density=1e10, asperity_radius=2e-5,
                           modulus=1e11, friction_coefficient=0.1)
-FIELDS = {"pressure", "film_thickness", "film_fraction", "contact_pressure", "cavitated"}
+FIELDS = {"pressure", "film_thickness", "film_fraction", "contact_pressure", "cavitated",
+          "temperature", "viscosity"}
 
 
 @pytest.mark.parametrize("which, cell_type", [("film", "triangle6"),
@@ -57,7 +58,7 @@ def test_fields_read_back_with_their_point_data(request, which, cell_type, tmp_p
     np.testing.assert_array_equal(back.point_data["cavitated"].astype(bool), film.cavitated)
 
 
-def test_to_meshio_has_the_five_fields(film, mass_conserving_film):
+def test_to_meshio_has_the_seven_fields(film, mass_conserving_film):
     for result, cell_type in ((film, "triangle6"), (mass_conserving_film, "quad")):
         converted = to_meshio(result)
         assert set(converted.point_data) == FIELDS

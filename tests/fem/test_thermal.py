@@ -39,18 +39,18 @@ def test_global_on_flat_faces_against_the_scalar_heat_balance():
 
     exact = brentq(imbalance, SEALED, SEALED + 300.0, xtol=1e-10)
     model = flat_film(gap)
-    film, state, _ = ThermalFilm(model, VG32, liquid,
+    film, _ = ThermalFilm(model, VG32, liquid,
                                  ThermalOptions("global", conductance=15.0)).solve(speed)
     assert exact - SEALED == pytest.approx(60.0, abs=30.0)   # a real rise, not a trivial one
     # the curved P2 face integrates r^2 to about 1e-6; the iteration stops within 1e-4 K
-    assert state.temperature_max == pytest.approx(exact, abs=2e-3)
-    np.testing.assert_allclose(state.temperature, exact, atol=2e-3)
-    np.testing.assert_allclose(state.viscosity, VG32(state.temperature), rtol=1e-12)
+    assert film.temperature_max == pytest.approx(exact, abs=2e-3)
+    np.testing.assert_allclose(film.temperature, exact, atol=2e-3)
+    np.testing.assert_allclose(film.viscosity, VG32(film.temperature), rtol=1e-12)
     # energy: made = into the rings + carried by the leakage
-    into_rings = conductance * (state.temperature_max - SEALED)
-    assert state.heat_generated == pytest.approx(into_rings + state.heat_leakage, rel=1e-8)
-    assert state.heat_leakage == pytest.approx(
-        liquid.heat_capacity * film.leakage_inner * (state.temperature_max - SEALED), rel=1e-6)
+    into_rings = conductance * (film.temperature_max - SEALED)
+    assert film.heat_generated == pytest.approx(into_rings + film.heat_leakage, rel=1e-8)
+    assert film.heat_leakage == pytest.approx(
+        liquid.heat_capacity * film.leakage_inner * (film.temperature_max - SEALED), rel=1e-6)
 
 
 def test_film_heat_equals_friction_power_plus_the_pressure_work_discretely():
@@ -164,24 +164,26 @@ def test_the_default_seal_against_the_issues_independent_estimate(default_seal_a
     """Issue 15's hand estimate of the whole chain: the face ~56 K above the sealed oil, ~250 W
     where the isothermal film makes 1.41 kW, the leakage ~6 times the isothermal one. The
     estimate is by hand (a few per cent): 5 % on the rise and the heat, 1 on the leakage ratio."""
-    isothermal, (film, state, rings) = default_seal_at_3000
+    isothermal, (film, rings) = default_seal_at_3000
+
     assert isothermal.friction_power == pytest.approx(1410.0, rel=0.02)
-    assert state.temperature_mean - SEALED == pytest.approx(56.0, rel=0.05)
-    assert state.heat_generated == pytest.approx(250.0, rel=0.05)
+    assert film.temperature_mean - SEALED == pytest.approx(56.0, rel=0.05)
+    assert film.heat_generated == pytest.approx(250.0, rel=0.05)
     assert film.leakage_inner / isothermal.leakage_inner == pytest.approx(6.0, abs=1.0)
 
 
 def test_rings_energy_is_conserved(default_seal_at_3000):
     """Made in the film = into the rotating ring + into the stationary ring (each its own
     reaction on the strip) + carried away by the leakage, to 1e-8."""
-    _, (film, state, rings) = default_seal_at_3000
-    assert state.heat_leakage > 0.0
-    assert state.heat_generated == pytest.approx(
-        state.heat_rotating_ring + state.heat_stationary_ring + state.heat_leakage, rel=1e-8)
-    assert state.heat_leakage == pytest.approx(
-        Liquid().heat_capacity * film.leakage_inner * (state.temperature[
+    _, (film, rings) = default_seal_at_3000
+
+    assert film.heat_leakage > 0.0
+    assert film.heat_generated == pytest.approx(
+        film.heat_rotating_ring + film.heat_stationary_ring + film.heat_leakage, rel=1e-8)
+    assert film.heat_leakage == pytest.approx(
+        Liquid().heat_capacity * film.leakage_inner * (film.temperature[
             np.argmin(np.hypot(*film.points.T))] - SEALED), rel=1e-4)
-    assert np.max(rings.face_temperature) == pytest.approx(state.temperature_max, abs=1e-9)
+    assert np.max(rings.face_temperature) == pytest.approx(film.temperature_max, abs=1e-9)
 
 
 def test_global_with_auto_conductance_against_the_rings_mean_temperature():
@@ -194,7 +196,7 @@ def test_global_with_auto_conductance_against_the_rings_mean_temperature():
     options = {"convection_rotating": 1500.0, "convection_stationary": 1000.0}
     mean = {}
     for kind in ("global", "rings"):
-        _, state, _ = ThermalFilm(model, VG32, Liquid(), ThermalOptions(kind, **options),
+        state, _ = ThermalFilm(model, VG32, Liquid(), ThermalOptions(kind, **options),
                                   rings).solve(speed)
         mean[kind] = state.temperature_mean - SEALED
         assert state.heat_generated == pytest.approx(
