@@ -28,7 +28,7 @@ import yaml
 from sealio.checks import (check_finite, check_map_size, check_mesh_file, check_run_size,
                            check_sample_rate, check_whole_speeds)
 from sealio.errors import YAML_NUMBER_HINT, ConfigError, key_path
-from sealio.inputs import dynamics_inputs, film_inputs, shaft_inputs
+from sealio.inputs import dynamics_inputs, film_inputs, shaft_inputs, thermal_inputs
 from sealio.sweep import check_sweep_keys, sweep_axes, sweep_variant
 
 
@@ -175,6 +175,7 @@ def validate_config(cfg: dict, schema) -> dict:
     check_mesh_file(cfg)
     check_run_size(cfg)
     film_inputs(cfg)
+    thermal_inputs(cfg)
     shaft_inputs(cfg)
     check_sample_rate(cfg, dynamics_inputs(cfg).loads)
     _check_sweep(cfg, schema)

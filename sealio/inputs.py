@@ -11,12 +11,16 @@ of the field the message names.
 from __future__ import annotations
 
 import dataclasses
+import functools
 from typing import NamedTuple
 
 from dynamics import Load, SealParameters, ShaftParameters, default_loads, paper_parameters
 from fem import (AsperityContact, BoundaryPressures, ClosingForce, FaceGeometry, Fluid,
                  HertzContact, MeshOptions, closing_force)
 from fem.parameters import check_cavitation_bound
+from fem.rings import RingSection, RingsModel
+from fem.thermal import Liquid, ThermalOptions
+from fem.viscosity import ConstantViscosity, ViscosityLaw, VogelViscosity, WaltherViscosity
 from sealio.errors import ConfigError, key_path
 from sealio.film_element import FilmOverrides
 from sealio.speeds import speed_rad_s
@@ -105,9 +109,93 @@ def _field_names(cls) -> tuple[str, ...]:
     return tuple(field.name for field in dataclasses.fields(cls))
 
 
+#: The keys of the fluid section that describe its heat and its viscosity law, not `fem.Fluid`.
+_LIQUID_KEYS = ("viscosity_law", "walther", "vogel", "density", "specific_heat",
+                "thermal_conductivity")
+
+
+class ThermalInputs(NamedTuple):
+    """What the film's temperature needs: the viscosity law, the liquid's heat properties, the
+    thermal options and the two rings' sections."""
+
+    law: ViscosityLaw
+    liquid: Liquid
+    options: ThermalOptions
+    rotating: RingSection
+    stationary: RingSection
+
+
 def fluid_inputs(cfg: dict) -> Fluid:
-    """The fluid and its cavitation model."""
-    return _build(Fluid, cfg, "fluid")
+    """The fluid and its cavitation model; with a viscosity law other than constant its
+    viscosity is the law's at thermal.sealed_temperature (the isothermal film's)."""
+    fluid = _build(Fluid, cfg, "fluid", _LIQUID_KEYS)
+    if cfg["fluid"].get("viscosity_law", "constant") == "constant":
+        return fluid
+    return dataclasses.replace(fluid, viscosity=float(
+        viscosity_law(cfg)(cfg["thermal"]["sealed_temperature"])))
+
+
+def viscosity_law(cfg: dict) -> ViscosityLaw:
+    """The law of fluid.viscosity_law: constant (fluid.viscosity), walther (fluid.walther and
+    fluid.density), vogel (fluid.vogel); checked at thermal.sealed_temperature."""
+    fluid = cfg["fluid"]
+    law = fluid.get("viscosity_law", "constant")
+    if law == "constant":
+        built = _construct(ConstantViscosity, {"viscosity": fluid["viscosity"]},
+                           {"viscosity": ("fluid", "viscosity")})
+    elif law == "walther":
+        values = {**fluid["walther"], "density": fluid["density"]}
+        paths = {key: ("fluid", "walther", key) for key in fluid["walther"]}
+        built = _construct(WaltherViscosity, values, {**paths, "density": ("fluid", "density")})
+    else:
+        built = _construct(VogelViscosity, dict(fluid["vogel"]),
+                           {key: ("fluid", "vogel", key) for key in fluid["vogel"]})
+    sealed = cfg["thermal"]["sealed_temperature"]
+    try:
+        built(sealed)
+    except ValueError as error:
+        raise ConfigError("fluid.vogel.c", fluid["vogel"]["c"],
+                          f"{error} (thermal.sealed_temperature = {sealed!r} K)") from None
+    return built
+
+
+def thermal_inputs(cfg: dict) -> ThermalInputs:
+    """The viscosity law, the liquid (fluid.density, specific_heat, thermal_conductivity), the
+    thermal section and the rings' sections (rings.rotating, rings.stationary), checked against
+    the contact strip they must cover."""
+    fluid = cfg["fluid"]
+    liquid = _construct(Liquid, {key: fluid[key] for key in _field_names(Liquid)},
+                        {key: ("fluid", key) for key in _field_names(Liquid)})
+    options = _build(ThermalOptions, cfg, "thermal")
+    sections = []
+    for ring in ("rotating", "stationary"):
+        values = dict(cfg["rings"][ring])
+        sections.append(_construct(RingSection, values,
+                                   {key: ("rings", ring, key) for key in values}))
+    face = cfg["face"]
+    for ring, section in zip(("rotating", "stationary"), sections):
+        if section.inner_radius > face["inner_radius"]:
+            raise ConfigError(f"rings.{ring}.inner_radius", section.inner_radius,
+                              f"the ring must cover the contact strip: its bore is outside "
+                              f"face.inner_radius = {face['inner_radius']!r} m")
+        if section.outer_radius < face["outer_radius"]:
+            raise ConfigError(f"rings.{ring}.outer_radius", section.outer_radius,
+                              f"the ring must cover the contact strip: its outer radius is "
+                              f"inside face.outer_radius = {face['outer_radius']!r} m")
+    return ThermalInputs(viscosity_law(cfg), liquid, options, *sections)
+
+
+def rings_model(cfg: dict) -> RingsModel:
+    """The two rings around the config's contact strip (``fem.rings.RingsModel``)."""
+    inputs = thermal_inputs(cfg)
+    face = cfg["face"]
+    return _rings(face["inner_radius"], face["outer_radius"], inputs.rotating, inputs.stationary)
+
+
+@functools.lru_cache(maxsize=4)
+def _rings(inner_radius, outer_radius, rotating, stationary) -> RingsModel:
+    # meshed once per job for all its speeds (sections are frozen, hence hashable)
+    return RingsModel(inner_radius, outer_radius, rotating, stationary)
 
 
 def contact_inputs(cfg: dict) -> HertzContact | AsperityContact:

@@ -8,11 +8,13 @@ import copy
 from sealio.inputs import fluid_inputs
 
 #: The config sections a film reads.
-FILM_SECTIONS = ("face", "fluid", "pressure", "contact", "mesh", "operating", "closing")
+FILM_SECTIONS = ("face", "fluid", "pressure", "contact", "mesh", "operating", "closing",
+                 "thermal", "rings")
 
 
 def film_params(cfg: dict) -> dict:
-    """The keys a film job reads: face, fluid, pressure, contact, mesh, operating, closing."""
+    """The keys a film job reads: face, fluid, pressure, contact, mesh, operating, closing,
+    thermal, rings."""
     return copy.deepcopy({key: cfg[key] for key in FILM_SECTIONS})
 
 

@@ -7,6 +7,7 @@ reads or writes a file.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import NamedTuple
 
 import numpy as np
@@ -15,7 +16,8 @@ from dynamics import (CampbellTable, HarmonicResponse, LinearModel, Modes, Respo
                       TimeResponse, build_model, campbell_from_modes, harmonic_response,
                       natural_modes, simulate)
 from fem import FilmModel, FilmResult, NoEquilibrium
-from sealio.inputs import dynamics_inputs, film_inputs
+from fem.thermal import ThermalFilm, isothermal
+from sealio.inputs import dynamics_inputs, film_inputs, rings_model, thermal_inputs
 from sealio.speeds import speed_rad_s
 
 
@@ -28,14 +30,33 @@ def film_model(cfg: dict, annulus=None) -> FilmModel:
 
 
 def film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = None) -> FilmResult:
-    """The film at `rpm`: at the balanced gap (operating.gap: balanced) or the imposed one,
-    started from `warm` (a film of the same model, e.g. the previous speed's) when given.
-    Raises fem.NoEquilibrium for a seal without a balanced gap."""
-    inputs = film_inputs(cfg)
-    if inputs.operating_gap != "balanced":
-        return model.solve(speed_rad_s(rpm), warm=warm, closing_force=inputs.closing_force)
+    """The film at `rpm`: at the balanced gap (operating.gap: balanced) or the imposed one, at
+    the temperature of thermal.model, started from `warm` (a film of the same model, e.g. the
+    previous speed's) when given. Raises fem.NoEquilibrium for a seal without a balanced gap
+    or without a thermal equilibrium."""
+    return thermal_film_at(cfg, model, rpm, warm)[0]
+
+
+def thermal_film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = None):
+    """(film, rings) at `rpm` as `film_at` gives the film; rings: the rings' temperature
+    (`fem.rings.RingTemperature`) of thermal.model rings, else None."""
+    inputs, thermal = film_inputs(cfg), thermal_inputs(cfg)
+    speed = speed_rad_s(rpm)
+    balanced = inputs.operating_gap == "balanced"
     try:
-        return model.balance(speed_rad_s(rpm), inputs.closing_force, warm=warm)
+        if thermal.options.model == "isothermal":
+            film = (model.balance(speed, inputs.closing_force, warm=warm) if balanced else
+                    model.solve(speed, warm=warm, closing_force=inputs.closing_force))
+            return isothermal(model, film, thermal.options.sealed_temperature), None
+        needs_rings = (thermal.options.model == "rings"
+                       or thermal.options.conductance == "auto")
+        solver = ThermalFilm(model, thermal.law, thermal.liquid, thermal.options,
+                             rings_model(cfg) if needs_rings else None)
+        if balanced:
+            return solver.balance(speed, inputs.closing_force, warm=warm)
+        film, rings = solver.solve(speed, warm=warm)
+        return replace(film, closing_force=inputs.closing_force,
+                       balance_residual=film.opening_force - inputs.closing_force), rings
     except NoEquilibrium as error:
         raise NoEquilibrium(f"no equilibrium at {rpm:g} rpm: {error}", error.remedy) from None
 

@@ -80,8 +80,9 @@ dynamics:
     assert cfg["face"]["film_thickness"] == 1e-6
     assert cfg["pressure"] == {"inner": 1e5, "outer": 1e5}
     assert cfg["speeds_rpm"] == [800.0, 1200.0, 1600]
-    assert cfg["fluid"] == {"viscosity": 0.03, "cavitation_pressure": 1000.0,
-                            "cavitation_model": "jfo"}
+    assert {key: cfg["fluid"][key] for key in ("viscosity", "cavitation_pressure",
+                                               "cavitation_model")} == {
+        "viscosity": 0.03, "cavitation_pressure": 1000.0, "cavitation_model": "jfo"}
     assert cfg["dynamics"]["sample_rate"] == 20000.0
     assert cfg["mesh"]["radial"] == 16 and isinstance(cfg["mesh"]["radial"], int)
     assert cfg["dynamics"]["loads"][0]["amplitude"] == 189.3

@@ -111,6 +111,101 @@ properties:
           jfo: mass-conserving (Jakobsson-Floberg-Olsson / Elrod-Adams: pressure and film
           fraction, leakage that balances); reynolds: the Swift-Stieber condition p >= p_cav alone,
           which creates and destroys liquid in the cavitated zone
+      viscosity_law:
+        enum: [constant, walther, vogel]
+        default: constant
+        description: >
+          the viscosity against temperature: constant (fluid.viscosity at every temperature),
+          walther (ASTM D341 through fluid.walther's two datasheet points, mu = density nu),
+          vogel (mu = a exp(b / (T - c)), fluid.vogel); the isothermal film takes the law at
+          thermal.sealed_temperature
+      walther:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "ASTM D341 datasheet points (ISO VG 32 by default); viscosity_law: walther"
+        properties:
+          kinematic_viscosity_40C: {$ref: "#/$defs/positive", default: 3.2e-5, units: m^2/s, description: kinematic viscosity at 313.15 K}
+          kinematic_viscosity_100C: {$ref: "#/$defs/positive", default: 5.4e-6, units: m^2/s, description: "kinematic viscosity at 373.15 K (smaller than at 40 C)"}
+      vogel:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "mu = a exp(b / (T - c)), an oil fit by default; viscosity_law: vogel"
+        properties:
+          a: {$ref: "#/$defs/positive", default: 6.48e-5, units: Pa s, description: Vogel prefactor}
+          b: {$ref: "#/$defs/positive", default: 842.6, units: K, description: Vogel temperature scale}
+          c: {$ref: "#/$defs/non_negative", default: 173.8, units: K, description: "Vogel temperature offset (the law needs T > c)"}
+      density: {$ref: "#/$defs/positive", default: 870.0, units: kg/m^3, description: "liquid density (ISO VG 32)"}
+      specific_heat: {$ref: "#/$defs/positive", default: 1950.0, units: J/(kg K), description: liquid specific heat}
+      thermal_conductivity: {$ref: "#/$defs/positive", default: 0.13, units: W/(m K), description: liquid thermal conductivity (Becker's correlation)}
+  thermal:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: the film's temperature (docs/model.md "The film at its temperature")
+    properties:
+      model:
+        enum: [isothermal, global, rings]
+        default: isothermal
+        description: >
+          isothermal: the film at sealed_temperature; global: one face temperature from the heat
+          balance with the conductance face -> sealed liquid; rings: steady conduction in both
+          rings' meridian sections (rings.*), the face temperature T_f(r) and mu(T_f(r))
+      sealed_temperature: {$ref: "#/$defs/positive", default: 313.15, units: K, description: "temperature of the sealed liquid (and of the isothermal film)"}
+      conductance:
+        oneOf: [{$ref: "#/$defs/positive"}, {const: auto}]
+        default: auto
+        units: W/K
+        description: "conductance face -> sealed liquid of the global model; auto: the rings' response to a uniform face flux"
+      convection:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          rotating:
+            oneOf: [{$ref: "#/$defs/non_negative"}, {const: becker}]
+            default: becker
+            units: W/(m^2 K)
+            description: "h_c on the rotating ring's wetted surfaces; becker: Becker's (1963) rotating-cylinder correlation in the liquid at sealed_temperature"
+          stationary:
+            oneOf: [{$ref: "#/$defs/non_negative"}, {const: becker}]
+            default: becker
+            units: W/(m^2 K)
+            description: "h_c on the stationary ring's wetted surfaces; becker: the same correlation on its own outer diameter at the shaft speed (the liquid the rotor swirls)"
+      deformation: {type: boolean, default: false, description: "thermal coning: the rings' thermoelastic displacement joins the gap (model rings)"}
+  rings:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: the two rings' meridian sections and materials (paper Table 1; thermal model rings or conductance auto)
+    properties:
+      rotating:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "the rotating ring: carbon-graphite, ID 63 / OD 80 mm x 30 mm"
+        properties:
+          inner_radius: {$ref: "#/$defs/positive", default: 0.0315, units: m, description: bore radius}
+          outer_radius: {$ref: "#/$defs/positive", default: 0.040, units: m, description: outer radius}
+          length: {$ref: "#/$defs/positive", default: 0.030, units: m, description: axial length}
+          conductivity: {$ref: "#/$defs/positive", default: 10.0, units: W/(m K), description: "thermal conductivity k_s"}
+          expansion: {type: number, default: 4.9e-6, units: 1/K, description: "thermal expansion coefficient alpha"}
+          youngs_modulus: {$ref: "#/$defs/positive", default: 1.3e+10, units: Pa, description: "Young's modulus"}
+          poisson_ratio: {type: number, default: 0.2, units: "1", description: "Poisson ratio (-1 to 0.5)"}
+      stationary:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "the stationary ring: silicon carbide, ID 60 / OD 75 mm x 10 mm"
+        properties:
+          inner_radius: {$ref: "#/$defs/positive", default: 0.030, units: m, description: bore radius}
+          outer_radius: {$ref: "#/$defs/positive", default: 0.0375, units: m, description: outer radius}
+          length: {$ref: "#/$defs/positive", default: 0.010, units: m, description: axial length}
+          conductivity: {$ref: "#/$defs/positive", default: 120.0, units: W/(m K), description: "thermal conductivity k_s"}
+          expansion: {type: number, default: 4.3e-6, units: 1/K, description: "thermal expansion coefficient alpha"}
+          youngs_modulus: {$ref: "#/$defs/positive", default: 4.1e+11, units: Pa, description: "Young's modulus"}
+          poisson_ratio: {type: number, default: 0.15, units: "1", description: "Poisson ratio (-1 to 0.5)"}
   pressure:
     type: object
     additionalProperties: false
