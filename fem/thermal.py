@@ -28,15 +28,17 @@ held fixed (thermal time constants are seconds, vibration periods milliseconds);
 
 from __future__ import annotations
 
+import copy
 import math
 import warnings
 from dataclasses import dataclass, replace
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import numpy as np
 from scipy.optimize import brentq
 
 from . import contact as asperity
+from .contact import FaceContact
 from .convection import becker_convection
 from .operating import NoEquilibrium
 from .parameters import ParameterError, finite_number, positive_number
@@ -53,6 +55,10 @@ LARGEST_RISE = 500.0
 
 #: Thermal iterations before the seal is called without a thermal equilibrium.
 MAX_THERMAL_ITERATIONS = 60
+
+#: m: with thermal coning, the iteration also waits until the coning change moves the gap at
+#: r_o by less than this (the force balance's own resolution is ~1e-8 of the gap, 2e-14 m).
+GAP_TOLERANCE = 1e-12
 
 #: Relative gap step of the quasi-static stiffness (central difference at h0 (1 ± step)).
 QUASI_STATIC_STEP = 1e-2
@@ -251,6 +257,14 @@ def radial_mass(radii: np.ndarray) -> np.ndarray:
     return mass
 
 
+class RingsState(NamedTuple):
+    """The rings at the thermal equilibrium: their temperature (``fem.rings.RingTemperature``)
+    and, with thermal coning, their deformation (``fem.rings.RingDeformation``, else None)."""
+
+    temperature: object
+    deformation: object
+
+
 class RingsPath:
     """The rings' conduction (``fem.rings.RingConduction``) as the heat path: the loads (W) on
     the hat functions of ``radii`` are the flux (W/m², piecewise linear) whose loads they are
@@ -261,6 +275,7 @@ class RingsPath:
         self.sealed_temperature = sealed_temperature
         self.mass = radial_mass(self.radii)
         self.response = np.linalg.solve(self.mass.T, conduction.face_response(self.radii).T).T
+        self._coning = None
 
     def face_temperature(self, loads: np.ndarray) -> np.ndarray:
         return self.sealed_temperature + self.response @ loads
@@ -269,6 +284,13 @@ class RingsPath:
         """The rings' temperature (``fem.rings.RingTemperature``) for the loads (W)."""
         return self.conduction.solve(self.radii, np.linalg.solve(self.mass, loads),
                                      self.sealed_temperature)
+
+    def coning_change(self, loads: np.ndarray) -> float:
+        """The rings' thermoelastic coning change (rad) for the loads (W)."""
+        if self._coning is None:
+            self._coning = np.linalg.solve(self.mass.T,
+                                           self.conduction.deformation_response(self.radii)[1])
+        return float(self._coning @ loads)
 
     def ring_heat(self, loads: np.ndarray) -> tuple[float, float]:
         state = self.rings(loads)
@@ -354,11 +376,12 @@ class ThermalFilm:
     def balance(self, speed: float, closing_force: float, warm: FilmResult | None = None):
         """(film, rings) at the gap balanced at the thermal equilibrium, ``speed`` in rad/s,
         ``closing_force`` in N; ``warm``: a thermal film of this model (e.g. the last speed's),
-        whose gap and temperature start the iteration. The film's quasi_static_stiffness is
-        −dW/dh0 of the imposed-gap equilibria at h0 (1 ± QUASI_STATIC_STEP)."""
-        def film_at(temperature, last):
-            return self.model.balance(speed, closing_force, warm=last,
-                                      viscosity=self.viscosity_field(temperature))
+        whose gap, temperature and coning change start the iteration. The film's
+        quasi_static_stiffness is −dW/dh0 of the imposed-gap equilibria at h0 (1 ±
+        QUASI_STATIC_STEP), the temperature (and the thermal coning) following the gap."""
+        def film_at(model, temperature, last):
+            return model.balance(speed, closing_force, warm=last,
+                                 viscosity=self.viscosity_field(temperature))
         film, rings = self._equilibrium(speed, film_at, warm)
         loads = [self.solve(speed, film.gap * (1.0 + sign * QUASI_STATIC_STEP), warm=film)[0].load
                  for sign in (1.0, -1.0)]
@@ -368,53 +391,78 @@ class ThermalFilm:
     def solve(self, speed: float, gap: float | None = None, warm: FilmResult | None = None):
         """(film, rings) at the imposed ``gap`` (m; default face.film_thickness) at the thermal
         equilibrium; ``warm`` as in ``balance``."""
-        def film_at(temperature, last):
-            return self.model.solve(speed, gap, warm=last,
-                                    viscosity=self.viscosity_field(temperature))
+        def film_at(model, temperature, last):
+            return model.solve(speed, gap, warm=last,
+                               viscosity=self.viscosity_field(temperature))
         return self._equilibrium(speed, film_at, warm)
+
+    def coned(self, coning_change: float):
+        """The film model with the face's coning changed by ``coning_change`` (rad): the same
+        mesh and basis, the face (and its asperity contact) of the new coning."""
+        if coning_change == 0.0:
+            return self.model
+        model = copy.copy(self.model)
+        model.face = replace(self.model.face, coning=self.model.face.coning + coning_change)
+        if self.model.asperities is not None:
+            model.asperities = FaceContact.on_basis(model.contact, model.face, model.basis)
+        return model
 
     def _equilibrium(self, speed, film_at, warm):
         sealed = self.options.sealed_temperature
-        temperature = np.full(len(self.radii), sealed)
+        temperature, coning = np.full(len(self.radii), sealed), 0.0
         if warm is not None and np.all(np.isfinite(warm.temperature)):
             temperature = np.interp(self.radii, np.hypot(*warm.points.T[:2]), warm.temperature)
+            coning = float(warm.coning_change) if self.options.deformation else 0.0
         if speed == 0.0:  # no sliding, no heat: the faces sit at the sealed temperature
             temperature = np.full(len(self.radii), sealed)
-            film = film_at(temperature, warm)
+            film = film_at(self.model, temperature, warm)
             heat = film_heat(self.model, film, self.viscosity_field(temperature))
             none = np.zeros(len(self.radii))
-            return self._thermal(film, temperature, none, none, heat, 1, None), None
+            return self._thermal(film, temperature, none, none, heat, 1, None, 0.0), None
         path = self.path(speed)
-        film, temperature, loads, sink, heat, iterations = self._fixed_point(
-            path, film_at, temperature, warm)
+        film, temperature, loads, sink, heat, iterations, coning = self._fixed_point(
+            path, film_at, temperature, coning, warm)
         note = self.law.out_of_range(temperature)
         if note is not None:
             warnings.warn(note, stacklevel=3)
-        rings = path.rings(loads) if isinstance(path, RingsPath) else None
-        return self._thermal(film, temperature, loads, sink, heat, iterations, rings), rings
+        rings = None
+        if isinstance(path, RingsPath):
+            state = path.rings(loads)
+            rings = RingsState(state, self.rings.deformation(state)
+                               if self.options.deformation else None)
+        return (self._thermal(film, temperature, loads, sink, heat, iterations, rings, coning),
+                rings)
 
-    def _fixed_point(self, path, film_at, temperature, film):
-        """Iterate T → film(μ(T)) → heat → path → T until converged: (film, T_next, loads,
-        sink, heat, iterations). Each step is ``_step``."""
+    def _fixed_point(self, path, film_at, temperature, coning, film):
+        """Iterate T → film(μ(T), coning) → heat → path → T (and the coning change) until
+        converged: (film, T_next, loads, sink, heat, iterations, coning change). Each step is
+        ``_step``; the coning change, linear in the heat, is scaled as the rise is."""
         sealed = self.options.sealed_temperature
+        width = self.radii[-1] - self.radii[0]
         history = []
         for iteration in range(1, MAX_THERMAL_ITERATIONS + 1):
+            model = self.coned(coning)
             try:
-                film = film_at(temperature, film)
+                film = film_at(model, temperature, film)
             except NoEquilibrium as error:
                 if temperature.max() > sealed + 0.5 * LARGEST_RISE:
                     raise self._runaway(temperature, film, f"the film fails: {error}") from None
                 raise
-            heat = film_heat(self.model, film, self.viscosity_field(temperature))
+            heat = film_heat(model, film, self.viscosity_field(temperature))
             sink = leakage_sink(self.radii, temperature, sealed,
                                 self.liquid.heat_capacity * film.leakage_inner)
             loads = heat.radial_loads(self.radii) - sink
             following = path.face_temperature(loads)
-            if np.max(np.abs(following - temperature)) <= TEMPERATURE_TOLERANCE:
-                return film, following, loads, sink, heat, iteration
+            following_coning = path.coning_change(loads) if self.options.deformation else 0.0
+            if (np.max(np.abs(following - temperature)) <= TEMPERATURE_TOLERANCE
+                    and abs(following_coning - coning) * width <= GAP_TOLERANCE):
+                return film, following, loads, sink, heat, iteration, coning
             history.append((float(self.law(np.mean(temperature))),
                             float(np.mean(following)) - sealed))
             temperature = self._step(following, history)
+            rise = history[-1][1]
+            coning = (following_coning * (float(np.mean(temperature)) - sealed) / rise
+                      if rise > 0.0 else 0.0)
         raise self._runaway(temperature, film, f"no thermal equilibrium in "
                             f"{MAX_THERMAL_ITERATIONS} iterations")
 
@@ -452,12 +500,14 @@ class ThermalFilm:
             "the film makes heat faster than the rings remove it; raise the conductance or the "
             "convection, or cool the sealed liquid", remedy="thermal")
 
-    def _thermal(self, film, temperature, loads, sink, heat, iterations, rings) -> FilmResult:
+    def _thermal(self, film, temperature, loads, sink, heat, iterations, rings,
+                 coning) -> FilmResult:
         """``film`` with its thermal fields."""
         nodal = np.interp(np.hypot(film.points[:, 0], film.points[:, 1]), self.radii,
                           temperature)
         if rings is not None:
-            rotating, stationary = rings.heat_rotating_ring, rings.heat_stationary_ring
+            rotating = rings.temperature.heat_rotating_ring
+            stationary = rings.temperature.heat_stationary_ring
         elif np.any(loads):
             rotating, stationary = self.path(film.speed).ring_heat(loads)
         else:
@@ -468,7 +518,7 @@ class ThermalFilm:
             temperature_mean=strip_mean(self.radii, temperature),
             heat_generated=heat.total, heat_rotating_ring=rotating,
             heat_stationary_ring=stationary, heat_leakage=float(np.sum(sink)),
-            thermal_iterations=iterations)
+            coning_change=coning, thermal_iterations=iterations)
 
 
 def strip_mean(radii: np.ndarray, temperature: np.ndarray) -> float:

@@ -33,6 +33,8 @@ COLUMNS = (
     ("Q_out", "film", "leakage_outer"),
     ("torque", "film", "friction_torque"),
     ("cavitated", "film", "cavitation_fraction"),
+    ("T_max", "film", "temperature_max"),
+    ("heat", "film", "heat_generated"),
     ("F_open amp", "dynamics", "opening_force_amplitude"),
     ("steady amp", "dynamics", "steady_opening_force_amplitude"),
 )

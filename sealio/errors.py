@@ -32,8 +32,14 @@ def key_path(parts) -> str:
 
 
 def no_equilibrium_message(error: ValueError, cfg: dict) -> str:
-    """One line for a seal without an equilibrium (``fem.NoEquilibrium``): the closing keys and
-    their values, and what the solver found (its speed, and which way to change the keys)."""
+    """One line for a seal without an equilibrium (``fem.NoEquilibrium``): the keys to change
+    and their values (the closing keys; the thermal keys for a thermal runaway, remedy
+    "thermal"), and what the solver found (its speed, and which way to change the keys)."""
+    if getattr(error, "remedy", None) == "thermal":
+        thermal = cfg["thermal"]
+        return (f"config keys thermal.model = {thermal['model']!r}, thermal.conductance = "
+                f"{thermal['conductance']!r}, thermal.convection = {thermal['convection']!r}, "
+                f"thermal.sealed_temperature = {thermal['sealed_temperature']!r}: {error}")
     closing = cfg["closing"]
     return (f"config keys closing.balance_ratio = {closing['balance_ratio']!r}, "
             f"closing.spring_pressure = {closing['spring_pressure']!r}: {error}")

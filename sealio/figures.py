@@ -92,12 +92,13 @@ def harmonic_bode(study_path) -> Figure:
 
 def operating_curve(study_path) -> Figure:
     """The seal's operating curve over the map speeds: gap and h_min/σ, leakage, friction
-    torque by part, and the share of the load the asperities carry with the axial stiffness."""
+    torque by part, the share of the load the asperities carry with the axial stiffness, the
+    face temperature (highest and mean) with the heat made and its ways out."""
     with h5py.File(study_path, "r") as file:
         table = {name: file["operating"][name][()] for name in file["operating"]}
     rpm = table["speed"]
-    figure = Figure(figsize=(10.0, 7.0), layout="constrained")
-    (gap, leak), (torque, share) = figure.subplots(2, 2, sharex=True)
+    figure = Figure(figsize=(10.0, 10.0), layout="constrained")
+    (gap, leak), (torque, share), (temperature, heat) = figure.subplots(3, 2, sharex=True)
     gap.plot(rpm, table["gap"] * 1e6, label="h0")
     gap.plot(rpm, table["minimum_gap"] * 1e6, "--", label="h_min")
     gap.set_ylabel("gap [µm]")
@@ -127,12 +128,29 @@ def operating_curve(study_path) -> Figure:
                        label="|k_nx3|")
     stiffness.set_ylabel("axial stiffness [N/m]")
     stiffness.legend(loc="center right", fontsize="small")
-    for ax in (torque, share):
+    _temperature_panels(rpm, table, temperature, heat)
+    for ax in (temperature, heat):
         ax.set_xlabel("shaft speed [r/min]")
-    for ax in (gap, leak, torque, share):
+    for ax in (gap, leak, torque, share, temperature, heat):
         ax.grid(True, alpha=0.3)
     figure.suptitle("Operating curve")
     return figure
+
+
+def _temperature_panels(rpm, table, temperature, heat) -> None:
+    """The face temperature over speed (°C), and the heat the film makes with where it goes."""
+    temperature.plot(rpm, table["temperature_max"] - 273.15, label="highest")
+    temperature.plot(rpm, table["temperature_mean"] - 273.15, "--", label="mean over the strip")
+    temperature.set_ylabel("face temperature [°C]")
+    temperature.legend(fontsize="small")
+    temperature.set_title("film temperature (thermal.model)", loc="left", fontsize="medium")
+    heat.plot(rpm, table["heat_generated"], color="black", label="made in the film")
+    heat.plot(rpm, table["heat_rotating_ring"], "--", label="into the rotating ring")
+    heat.plot(rpm, table["heat_stationary_ring"], ":", label="into the stationary ring")
+    heat.set_ylabel("heat [W]")
+    heat.legend(fontsize="small")
+    heat.set_title(f"heat (leakage carries {np.nanmax(table['heat_leakage']):.2g} W at most)",
+                   loc="left", fontsize="medium")
 
 
 #: The swept quantities an envelope figure shows: (dataset, label, scale to the axis unit).

@@ -64,7 +64,7 @@ _GROUPS = ("film", "dynamics", "operating", "campbell", "harmonic")
 #: The film scalars and map quantities a sweep tabulates: (name, where it comes from).
 SWEPT = ("gap", "load", "contact_load", "contact_share", "stiffness", "damping",
          "contact_stiffness_combined", "leakage_inner", "friction_torque", "friction_coefficient",
-         "cavitation_fraction", "gap_to_roughness")
+         "cavitation_fraction", "gap_to_roughness", "temperature_max", "heat_generated")
 
 
 class SweepAxis(NamedTuple):
