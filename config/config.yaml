@@ -1,5 +1,6 @@
 # Default study: the paper's seal (Tables 1-4) with a coned, wavy face: at each speed the gap
-# where the mass-conserving film and the asperity contact carry the closing force, the film
+# where the mass-conserving film and the asperity contact carry the closing force at the film's
+# own temperature (ISO VG 32, heat through both rings, thermal coning), the film
 # element of the 11-DOF model, a stability map over 0-3000 r/min. SI units; speeds in rpm.
 # Every key and its default: docs/configuration.md.
 study: example
@@ -16,9 +17,26 @@ face:                          # the contact annulus between the rings (Table 1 
     amplitude: 0.5e-6          # m
     count: 3                   # waves per revolution
 fluid:
-  viscosity: 0.03              # Pa s
+  viscosity: 0.03              # Pa s: the constant law's (viscosity_law: constant)
   cavitation_pressure: 0.0     # Pa (absolute); null switches cavitation off
   cavitation_model: jfo        # mass-conserving (JFO / Elrod-Adams) | reynolds (Swift-Stieber)
+  viscosity_law: walther       # constant | walther (ASTM D341 from the datasheet) | vogel
+  walther:                     # ISO VG 32
+    kinematic_viscosity_40C: 3.2e-5    # m^2/s at 313.15 K
+    kinematic_viscosity_100C: 5.4e-6   # m^2/s at 373.15 K
+  density: 870.0               # kg/m^3
+  specific_heat: 1950.0        # J/(kg K)
+  thermal_conductivity: 0.13   # W/(m K)
+thermal:                       # the seal at its temperature (docs/model.md)
+  model: rings                 # isothermal | global | rings: conduction in both rings' sections
+  sealed_temperature: 313.15   # K, the sealed oil
+  convection: {rotating: becker, stationary: becker}   # W/(m^2 K) or becker (Becker 1963)
+  deformation: true            # thermal coning: the rings' thermoelastic coning joins the gap
+rings:                         # paper Table 1 sections; materials: carbon-graphite / SiC
+  rotating: {inner_radius: 0.0315, outer_radius: 0.040, length: 0.030, conductivity: 10.0,
+             expansion: 4.9e-6, youngs_modulus: 1.3e+10, poisson_ratio: 0.2}
+  stationary: {inner_radius: 0.030, outer_radius: 0.0375, length: 0.010, conductivity: 120.0,
+               expansion: 4.3e-6, youngs_modulus: 4.1e+11, poisson_ratio: 0.15}
 pressure:
   inner: 1.0e+5                # Pa (absolute) at r = inner_radius
   outer: 5.0e+5                # Pa (absolute) at r = outer_radius

@@ -13,6 +13,10 @@ map:
 # the axial stiffness and damping are the paper's own (below).
 fluid:
   cavitation_model: reynolds
+  viscosity_law: constant      # the paper's film: 0.03 Pa s, isothermal
+thermal:
+  model: isothermal
+  deformation: false
 operating:
   gap: imposed
 contact:

@@ -1,5 +1,7 @@
 # Tiny study for the tests: two speeds, a map of five, a coarse mesh, 0.2 s at 2 kHz. Merged over
-# config/config.yaml (the Snakefile's default study): only the keys below differ from it.
+# config/config.yaml (the Snakefile's default study): only the keys below differ from it; the
+# film is the default's thermal one (rings and thermal coning: on the coarse mesh it costs
+# milliseconds, and the workflow tests then run every thermal output).
 study: test
 speeds_rpm: [800, 1600]
 map:

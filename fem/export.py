@@ -44,6 +44,39 @@ def to_meshio(result: FilmResult) -> meshio.Mesh:
     )
 
 
+def rings_to_meshio(rings) -> meshio.Mesh:
+    """The two ring sections of a ``fem.thermal.RingsState`` as one meshio mesh in the (r, z)
+    plane (x = r, y = z; quad9 cells, the strip's nodes once per ring), with point data
+    ``temperature`` (K) and, with thermal deformation, ``displacement`` (u_r, u_z, 0; m), and
+    cell data ``ring`` (0 rotating, 1 stationary)."""
+    temperature, deformation = rings.temperature, rings.deformation
+    points, cells, fields, displacement, ring_of_cell = [], [], [], [], []
+    offset = 0
+    for index, ring in enumerate(("rotating", "stationary")):
+        nodes = getattr(temperature, f"{ring}_points")
+        points.append(nodes)
+        cells.append(getattr(temperature, f"{ring}_cells") + offset)
+        fields.append(getattr(temperature, f"{ring}_temperature"))
+        if deformation is not None:
+            displacement.append(getattr(deformation, f"{ring}_displacement"))
+        ring_of_cell.append(np.full(len(cells[-1]), index))
+        offset += len(nodes)
+    point_data = {"temperature": np.concatenate(fields)}
+    if deformation is not None:
+        planar = np.concatenate(displacement)
+        point_data["displacement"] = np.column_stack([planar, np.zeros(len(planar))])
+    return meshio.Mesh(np.column_stack([np.concatenate(points), np.zeros(offset)]),
+                       [("quad9", np.concatenate(cells))], point_data=point_data,
+                       cell_data={"ring": [np.concatenate(ring_of_cell)]})
+
+
+def write_rings(rings, path) -> Path:
+    """Write the ring sections (``rings_to_meshio``) to ``path`` (.vtu or .xdmf)."""
+    path = _checked_suffix(path)
+    rings_to_meshio(rings).write(path)
+    return path
+
+
 def write_fields(result: FilmResult, path) -> Path:
     """Write the film to ``path`` (``.vtu`` or ``.xdmf``); returns the path."""
     path = _checked_suffix(path)

@@ -9,6 +9,8 @@ Layout (root group; every dataset has ``units`` and ``description``)::
     load, stiffness, damping, leakage_inner, leakage_outer, friction_torque, ... (0-d)
     speed (rad/s), speed_rpm (rpm)
     timings/mesh, timings/assembly, timings/solve, timings/coefficients (s)
+    rings/ (thermal.model rings)   each ring's nodes (r, z), quad9 cells, temperature, and
+                                   with thermal coning its displacement and the face separation
 
 Open it with ``xarray.open_dataset(path, engine="h5netcdf")`` (and ``group="timings"``).
 """
@@ -28,11 +30,14 @@ from sealio.hdf5 import (atomic_h5, declarations, provenance, read_group, read_p
 _NOT_DATASETS = ("cell_type", "timings")
 
 
-def write(result, path, params: dict, source=None) -> None:
+def write(result, path, params: dict, source=None, rings=None) -> None:
     """Write a `fem.FilmResult` to `path` atomically: every declared field under its own name
     (units, description and dimensions from `fem.FilmResult`'s declarations), with `params` (the
     config values used, e.g. `sealio.params.film_params(cfg)`) and the git revision of the
-    folder `source` (the workflow that ran) as provenance."""
+    folder `source` (the workflow that ran) as provenance. `rings` (a `fem.thermal.RingsState`,
+    thermal.model rings): group ``rings`` with each ring's mesh and temperature, and its
+    displacement with thermal coning (every field of `fem.rings.RingTemperature` and
+    `fem.rings.RingDeformation` as declared there)."""
     declared = declarations(result)
     with atomic_h5(path) as h5file:
         h5file.attrs.update(provenance(params, source))
@@ -41,12 +46,27 @@ def write(result, path, params: dict, source=None) -> None:
             if name not in _NOT_DATASETS:
                 write_declared(h5file, result, name)
         h5file["cells"].attrs["cell_type"] = result.cell_type
+        if rings is not None:
+            _write_rings(h5file.create_group("rings"), rings)
         write_array(h5file, "speed_rpm", result.speed * 30.0 / math.pi, "rpm", "shaft speed")
         timings = h5file.create_group("timings")
         timings.attrs["description"] = declared["timings"]["description"]
         for stage, seconds in result.timings.items():
             write_array(timings, stage, seconds, declared["timings"]["units"],
                         f"wall-clock time of the {stage} stage")
+
+
+def _write_rings(group, rings) -> None:
+    group.attrs["description"] = ("the rings' meridian sections (r, z) at the thermal "
+                                  "equilibrium: temperature and thermoelastic displacement")
+    write_scale(group, "coordinate", ["r", "z"], "-", "axis of the meridian section")
+    write_scale(group, "component", ["r", "z"], "-", "displacement component")
+    for name in declarations(rings.temperature):
+        write_declared(group, rings.temperature, name)
+    if rings.deformation is not None:
+        for name in declarations(rings.deformation):
+            if name != "radii":  # the temperature's radii
+                write_declared(group, rings.deformation, name)
 
 
 def read(path) -> dict:

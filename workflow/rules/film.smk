@@ -2,8 +2,9 @@
 
 
 rule film:
-    """Film pressure, load, stiffness, damping, leakage and friction at `rpm`, plus its fields for
-    ParaView (the XDMF keeps its heavy data in the .h5 of the same stem beside it)."""
+    """Film pressure, load, stiffness, damping, leakage, friction and temperature at `rpm`, plus
+    its fields for ParaView (the XDMF keeps its heavy data in the .h5 of the same stem beside it)
+    and, with thermal.model rings, the ring sections."""
     input:
         mesh=MESH_FILE,
     output:
@@ -11,6 +12,8 @@ rule film:
         vtu=update(PARAVIEW_VTU),
         xdmf=update(PARAVIEW_XDMF),
         xdmf_data=update(PARAVIEW_XDMF_DATA),
+        **({"rings_vtu": update(PARAVIEW_RINGS)} if config["thermal"]["model"] == "rings"
+           else {}),
     params:
         code=FILM_CODE,
         film=film_params(config),

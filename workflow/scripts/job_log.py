@@ -72,6 +72,14 @@ def log_film(logger: logging.Logger, result) -> None:
                 result.load, result.contact_load, result.opening_force, result.closing_force,
                 result.stiffness, result.damping, result.contact_stiffness_combined,
                 result.leakage_inner, result.leakage_outer, result.cavitation_fraction)
+    if result.thermal_iterations:
+        logger.info("face temperature max %.6g K, mean %.6g K; heat %.6g W: rotating ring "
+                    "%.6g W, stationary ring %.6g W, leakage %.3g W; coning change %.3g rad; "
+                    "k_e with the temperature following %.6g N/m; %d thermal iterations",
+                    result.temperature_max, result.temperature_mean, result.heat_generated,
+                    result.heat_rotating_ring, result.heat_stationary_ring, result.heat_leakage,
+                    result.coning_change, result.quasi_static_stiffness,
+                    result.thermal_iterations)
     if result.stiffness < 0.0:
         logger.warning("the film has a negative axial stiffness (k_e = %.6g N/m): the faces "
                        "diverge; the dynamics reports the static instability", result.stiffness)

@@ -3,15 +3,16 @@
 Reads the study's face mesh back (`fem.mesh.read_mesh`) so that every speed solves on the same
 nodes, finds the gap from the force balance or takes the imposed one (`fem.FilmModel`), and
 writes the result (`sealio.film_file.write`, atomic) and the fields (`fem.export.write_fields`,
-.vtu and .xdmf with its .h5). A seal without an equilibrium stops the job with one line naming
-the closing keys.
+.vtu and .xdmf with its .h5; with thermal.model rings the ring sections, `fem.export.write_rings`).
+A seal without an equilibrium stops the job with one line naming the closing keys (the thermal
+keys for a thermal runaway).
 """
 
-from fem.export import write_fields
+from fem.export import write_fields, write_rings
 from fem.mesh import read_mesh
 from sealio import film_file
 from sealio.inputs import film_inputs
-from sealio.stages import film_at, film_model
+from sealio.stages import film_model, thermal_film_at
 
 from job_log import job_logger, log_film, stage, stop_without_equilibrium
 from sealio.atomic import staged_outputs
@@ -29,13 +30,16 @@ cavitation = ("none (fluid.cavitation_pressure null)" if inputs.fluid.cavitation
 log.info("%s gap, cavitation %s, contact %s", inputs.operating_gap, cavitation, type(inputs.contact).__name__)
 with stage(log, f"solve the film at {rpm} rpm"):
     with stop_without_equilibrium(log, params):
-        result = film_at(params, film_model(params, annulus), rpm)
+        result, rings = thermal_film_at(params, film_model(params, annulus), rpm)
 log_film(log, result)
 
 output = snakemake.output
 with stage(log, "write the film file and the ParaView fields"):
-    with staged_outputs(output.vtu, output.xdmf, output.xdmf_data) as (vtu, xdmf, _xdmf_data):
-        write_fields(result, vtu)
-        write_fields(result, xdmf)
+    ring_files = (output.rings_vtu,) if rings is not None else ()
+    with staged_outputs(output.vtu, output.xdmf, output.xdmf_data, *ring_files) as staged:
+        write_fields(result, staged[0])
+        write_fields(result, staged[1])
+        if rings is not None:
+            write_rings(rings, staged[3])
         film_file.write(result, output.film, {**params, "speed_rpm": rpm},
-                        source=snakemake.scriptdir)
+                        source=snakemake.scriptdir, rings=rings)
