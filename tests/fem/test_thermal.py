@@ -202,3 +202,18 @@ def test_global_with_auto_conductance_against_the_rings_mean_temperature():
         assert state.heat_generated == pytest.approx(
             state.heat_rotating_ring + state.heat_stationary_ring + state.heat_leakage, rel=1e-8)
     assert mean["global"] == pytest.approx(mean["rings"], rel=5e-3)
+
+
+def test_quasi_static_stiffness_of_a_hydrostatic_film_is_its_frozen_stiffness():
+    """A coned, axisymmetric full film carries the hydrostatic load, which does not depend on
+    mu: the temperature following the gap changes nothing, so the quasi-static stiffness (a
+    central difference of two thermal equilibria) equals the film's k_e to the difference's
+    O(step^2) = 1e-4; on the wavy default face the hydrodynamic load softens with the heat."""
+    face = FaceGeometry(0.0315, 0.0375, 2.0e-6, coning=1.5e-4)
+    model = FilmModel(face, Fluid(0.03, None), PRESSURES, MeshOptions(4, 24, 2))
+    solver = ThermalFilm(model, VG32, Liquid(), ThermalOptions("global", conductance=15.0))
+    speed = 2 * math.pi * 3000 / 60
+    closing = model.solve(speed).load
+    film, _ = solver.balance(speed, closing)
+    assert film.temperature_max - SEALED > 20.0
+    assert film.quasi_static_stiffness == pytest.approx(film.stiffness, rel=3e-4)
