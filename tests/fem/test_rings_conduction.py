@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 from scipy.sparse.linalg import spsolve
 from scipy.special import j0, j1
-from skfem import Basis, ElementQuad2, FacetBasis, Functional, LinearForm, MeshQuad, asm
+from skfem import (Basis, BilinearForm, ElementQuad2, FacetBasis, Functional, LinearForm,
+                   MeshQuad, asm)
 
 from fem import ParameterError
-from fem.rings import (ROTATING_RING, STATIONARY_RING, RingSection, RingsModel, ring_conduction,
-                       surface_exchange)
+from fem.rings import ROTATING_RING, STATIONARY_RING, RingSection, RingsModel, ring_conduction
+from fem.rings_mesh import edge_integrals
 
 R_I, R_O, T_S = 0.0315, 0.0375, 313.15
 
@@ -23,6 +24,23 @@ def boundary_source(v, w):
     return w.source * v * w.x[0]
 
 
+@BilinearForm
+def boundary_exchange(u, v, w):
+    return u * v * w.x[0]
+
+
+def test_edge_integrals_are_skfems_facet_integrals():
+    mesh = MeshQuad.init_tensor(np.linspace(0.03, 0.04, 4), np.linspace(-0.01, 0.0, 3))
+    basis = Basis(mesh, ElementQuad2())
+    facets = mesh.boundary_facets()
+    mass, weight = edge_integrals(mesh, basis, facets)
+    facet_basis = FacetBasis(mesh, ElementQuad2(), facets=facets, intorder=6)
+    expected = asm(boundary_exchange, facet_basis).toarray()
+    np.testing.assert_allclose(mass.toarray(), expected, atol=1e-14 * np.abs(expected).max())
+    np.testing.assert_allclose(weight, expected.sum(axis=1), rtol=1e-12, atol=1e-18)
+    # ∫ r ds over the boundary of the rectangle
+    perimeter = 0.01 * (0.03 + 0.04) + 2 * (0.04 ** 2 - 0.03 ** 2) / 2
+    assert weight.sum() == pytest.approx(perimeter, rel=1e-14)
 
 
 def _rectangle(r, z, conductivity, sides):
@@ -37,7 +55,7 @@ def _rectangle(r, z, conductivity, sides):
     load = np.zeros(basis.N)
     for side, (h, source) in sides.items():
         facets = FacetBasis(mesh, ElementQuad2(), facets=mesh.boundaries[side], intorder=6)
-        matrix = matrix + h * asm(surface_exchange, facets)
+        matrix = matrix + h * edge_integrals(mesh, basis, mesh.boundaries[side])[0]
         r_q, z_q = facets.global_coordinates()
         load += asm(boundary_source, facets, source=source(r_q, z_q))
     return basis, spsolve(matrix.tocsc(), load)
@@ -147,6 +165,12 @@ def test_heat_into_the_two_rings_is_the_face_heat_to_round_off(rings):
     total = state.heat_rotating_ring + state.heat_stationary_ring
     assert total == pytest.approx(state.heat_generated, rel=1e-10)
     assert state.heat_rotating_ring > 0 and state.heat_stationary_ring > 0
+    # and node by node on the strip: the two faces' reactions add up to the flux's load there
+    load = rings.model.flux_load(RADII)[0] @ HEAT_FLUX
+    rise = rings.rise(load)
+    strip = rings.model.trace.dofs
+    reactions = sum(rings.ring_matrices[ring] @ rise for ring in ("rotating", "stationary"))
+    np.testing.assert_allclose(reactions[strip], load[strip], rtol=0, atol=1e-10 * load.max())
 
 
 def test_each_rings_reaction_is_what_its_wetted_surfaces_give_to_the_liquid(model, rings):
@@ -181,6 +205,22 @@ def test_face_response_matrix_reproduces_the_solve(rings):
     np.testing.assert_allclose(warmer.face_temperature - state.face_temperature, 10.0,
                                rtol=1e-11)
     assert warmer.heat_generated == state.heat_generated
+
+
+def test_the_flux_is_constant_beyond_the_first_and_last_radius(rings):
+    uniform = rings.solve([0.034], [3e5], T_S)
+    inside = rings.solve([0.033, 0.035, 0.036], [3e5, 3e5, 3e5], T_S)
+    assert uniform.heat_generated == pytest.approx(3e5 * math.pi * (R_O ** 2 - R_I ** 2),
+                                                   rel=1e-13)
+    assert inside.heat_generated == pytest.approx(uniform.heat_generated, rel=1e-13)
+    np.testing.assert_allclose(inside.stationary_temperature, uniform.stationary_temperature,
+                               rtol=1e-12)
+    # a step in the flux: 2π ∫ r dr of each constant end and of the linear ramp, exactly
+    step = rings.solve([0.033, 0.036], [1e5, 4e5], T_S)
+    a, b = 0.033, 0.036
+    ramp = 2 * math.pi * (b - a) * (1e5 * (2 * a + b) + 4e5 * (a + 2 * b)) / 6
+    ends = math.pi * (1e5 * (a ** 2 - R_I ** 2) + 4e5 * (R_O ** 2 - b ** 2))
+    assert step.heat_generated == pytest.approx(ramp + ends, rel=1e-13)
 
 
 def test_the_flux_between_radii_is_piecewise_linear_exactly(rings):
@@ -255,8 +295,11 @@ def test_bad_conduction_inputs_name_the_argument(model):
     with pytest.raises(ParameterError) as error:
         RingsModel(R_I, R_O, cells=0)
     assert error.value.parameter == "cells"
+    with pytest.raises(ParameterError) as error:
+        RingsModel(R_I, R_O, corner_levels=-1)
+    assert error.value.parameter == "corner_levels"
     rings = model.conduction(1000.0, 1000.0)
-    for radii in ([R_I], [R_I, 0.036], [0.032, R_O], [R_I, 0.034, 0.033, R_O]):
+    for radii in ([], [0.030, R_O], [R_I, 0.038], [R_I, 0.034, 0.033, R_O], [[R_I, R_O]]):
         with pytest.raises(ParameterError) as error:
             rings.face_response(radii)
         assert error.value.parameter == "radii"
@@ -268,12 +311,77 @@ def test_bad_conduction_inputs_name_the_argument(model):
     assert error.value.parameter == "sealed_temperature"
 
 
+def _mean_face_temperature(cells, corner_levels):
+    rings = RingsModel(R_I, R_O, cells=cells, corner_levels=corner_levels)
+    return rings.conduction(1600.0, 1100.0).solve(RADII, HEAT_FLUX, T_S).temperature_mean
+
+
 def test_two_ring_model_converges_at_first_order_set_by_the_strip_corners():
-    # where the strip ends the rings meet in re-entrant corners (T ~ ρ^0.52): the mean face
-    # temperature converges at about first order on uniform meshes, measured from successive
-    # refinements (the differences of 3→6→12 cells on the strip: 0.40, 0.21 K; 12→24: 0.12 K)
-    means = [RingsModel(R_I, R_O, cells=cells).conduction(1600.0, 1100.0)
-             .solve(RADII, HEAT_FLUX, T_S).temperature_mean for cells in (3, 6, 12)]
+    # where the strip ends the rings meet in re-entrant corners (T ~ ρ^0.52): on uniform meshes
+    # the mean face temperature converges at about first order, measured from successive
+    # refinements (3 → 6 → 12 → 24 cells on the strip: differences 0.60, 0.33, 0.18 K)
+    means = [_mean_face_temperature(cells, 0) for cells in (3, 6, 12)]
     order = math.log2(abs(means[1] - means[0]) / abs(means[2] - means[1]))
     assert 0.7 < order < 1.5
-    assert abs(means[2] - means[1]) < 0.01 * (means[2] - T_S)
+
+
+def test_corner_grading_takes_the_error_down_by_more_than_an_order_of_magnitude():
+    # the same refinement on meshes halved 6 times towards the corners (the default): the
+    # differences 0.016, 0.008 K (2 → 4 → 8 cells) against 0.33 K (6 → 12 uniform cells,
+    # 5481 nodes; graded 8 cells: 7969 nodes)
+    uniform = abs(_mean_face_temperature(12, 0) - _mean_face_temperature(6, 0))
+    default = _mean_face_temperature(8, 6)
+    graded = abs(default - _mean_face_temperature(4, 6))
+    assert graded < uniform / 20
+    assert graded < 2e-4 * (default - T_S)
+
+
+def test_thin_rings_conduct_as_two_fins_in_parallel():
+    # rings as wide as the strip, 1 mm thick: each is a fin with an adiabatic tip (its back),
+    # losing heat from its outer cylinder, G = sqrt(h P k A) tanh(m L), m = sqrt(h P / (k A)),
+    # P = 2π b, A = π (b² − a²); in parallel at the face, H = G_rot + G_stat. The fin neglects the
+    # radial temperature drop across the wall (Biot h t / k = 0.03 and 0.008 here), which the
+    # section resolves: measured 0.36 % below the fins on every mesh of 2 to 8 strip cells
+    a, b = 0.034, 0.035
+    rotating = RingSection(a, b, 0.030, 50.0, 4.9e-6, 1.3e10, 0.2)
+    stationary = RingSection(a, b, 0.010, 120.0, 4.3e-6, 4.1e11, 0.15)
+    convection = {"rotating": 1500.0, "stationary": 1000.0}
+
+    def fin(section, h):
+        perimeter, area = 2 * math.pi * b, math.pi * (b ** 2 - a ** 2)
+        m = math.sqrt(h * perimeter / (section.conductivity * area))
+        return (math.sqrt(h * perimeter * section.conductivity * area)
+                * math.tanh(m * section.length))
+
+    fins = {"rotating": fin(rotating, convection["rotating"]),
+            "stationary": fin(stationary, convection["stationary"])}
+    rings = RingsModel(a, b, rotating=rotating, stationary=stationary,
+                       cells=2).conduction(*convection.values())
+    conductance = rings.uniform_flux_conductance()
+    assert conductance == pytest.approx(sum(fins.values()), rel=0.01)
+    assert conductance < sum(fins.values())
+    state = rings.solve([a], [1e5], T_S)
+    share = fins["rotating"] / sum(fins.values())
+    assert state.heat_rotating_ring / state.heat_generated == pytest.approx(share, abs=0.005)
+
+
+def test_faces_beyond_the_strip_are_separate_boundaries():
+    # both rings overhang the strip on both sides: the faces share only the strip's nodes, and
+    # beyond r_o both faces are wetted (the sealed side), inside r_i both adiabatic
+    rotating = RingSection(0.030, 0.040, 0.020, 10.0, 4.9e-6, 1.3e10, 0.2)
+    stationary = RingSection(0.029, 0.039, 0.010, 120.0, 4.3e-6, 4.1e11, 0.15)
+    model = RingsModel(R_I, R_O, rotating=rotating, stationary=stationary, cells=6)
+    mesh = model.rings.mesh
+    shared = np.intersect1d(model.nodes["rotating"], model.nodes["stationary"])
+    np.testing.assert_array_equal(np.sort(model.trace.dofs), shared)
+    for ring, section in (("rotating", rotating), ("stationary", stationary)):
+        ends = mesh.p[:, mesh.facets[:, model.rings.convection_facets[ring]]]
+        r_mid, z_mid = ends.mean(axis=1)
+        on_cylinder = np.isclose(r_mid, section.outer_radius)
+        assert np.all(on_cylinder | (np.isclose(z_mid, 0.0, atol=1e-12) & (r_mid > R_O)))
+        lengths = np.hypot(*(ends[:, 1] - ends[:, 0]))
+        assert lengths.sum() == pytest.approx(section.length + section.outer_radius - R_O,
+                                              rel=1e-12)
+    state = model.conduction(1600.0, 1100.0).solve(RADII, HEAT_FLUX, T_S)
+    assert (state.heat_rotating_ring + state.heat_stationary_ring
+            == pytest.approx(state.heat_generated, rel=1e-10))

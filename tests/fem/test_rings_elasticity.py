@@ -10,7 +10,7 @@ import pytest
 from skfem import (Basis, ElementQuad2, ElementVector, Functional, LinearForm, MeshQuad, asm,
                    condense, solve)
 
-from fem import ROTATING_RING, STATIONARY_RING, RingSection, RingsModel
+from fem import ParameterError, ROTATING_RING, STATIONARY_RING, RingSection, RingsModel
 from fem.rings_elasticity import axisymmetric_elasticity, lame_constants, thermal_expansion
 
 R_I, R_O, T_S = 0.0315, 0.0375, 313.15
@@ -20,7 +20,7 @@ RADII = np.linspace(R_I, R_O, 13)
 
 @pytest.fixture(scope="module")
 def model():
-    return RingsModel(R_I, R_O, cells=4)
+    return RingsModel(R_I, R_O, cells=4, corner_levels=1)
 
 
 # manufactured: u_r = sin(a r) cos(b z), u_z = cos(a r) sin(b z), θ = T0 sin(a r) sin(b z) on a
@@ -133,7 +133,8 @@ def test_a_linear_axial_gradient_rotates_the_section_by_the_closed_form(rotating
     # the section of a free ring with ΔT_z over its length L turns by α ΔT_z r̄ / L; a linear
     # temperature is stress-free, so this holds for a thick section as exactly as for a thin
     # one (the face's u_z = −α G r²/2 + c, its least-squares slope over the strip −α G r̄)
-    model = RingsModel(inner, outer, rotating=rotating, stationary=stationary, cells=3)
+    model = RingsModel(inner, outer, rotating=rotating, stationary=stationary, cells=3,
+                       corner_levels=0)
     across = 40.0                                       # K over the rotating ring's length
     gradient = across / rotating.length
     shape = model.deformation_of(lambda r, z: gradient * z, np.linspace(inner, outer, 5))
@@ -170,3 +171,20 @@ def test_the_deformation_response_is_the_deformation_of_the_solve(model):
     rise = rings.rise(model.flux_load(RADII)[0] @ flux)
     direct = model.deformation_of(rise, RADII)
     np.testing.assert_allclose(direct.face_separation, shape.face_separation, rtol=1e-12)
+
+
+def test_a_rise_of_the_wrong_size_is_refused(model):
+    with pytest.raises(ParameterError) as error:
+        model.deformation_of(np.zeros(7), RADII)
+    assert error.value.parameter == "rise"
+    with pytest.raises(ParameterError) as error:
+        model.deformation_of(lambda r, z: 0 * r, [R_O, R_I])
+    assert error.value.parameter == "radii"
+
+
+def test_lame_constants_of_steel():
+    # E = 210 GPa, ν = 0.3: λ = E ν / ((1 + ν)(1 − 2ν)) = 121.15 GPa,
+    # μ = E / (2 (1 + ν)) = 80.77 GPa
+    lame, shear = lame_constants(210e9, 0.3)
+    assert lame == pytest.approx(121.1538e9, rel=1e-6)
+    assert shear == pytest.approx(80.76923e9, rel=1e-6)
