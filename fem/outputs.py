@@ -91,15 +91,21 @@ def film_on_mesh(film: Film, found: Mapping[str, object]) -> dict:
     basis = solved.system.basis
     points = basis.doflocs.T.copy()
     cells = basis.element_dofs.T.copy()
+    gap = film_thickness(solved.face, points[:, 0], points[:, 1])
+    change = film.model.gap_change
+    if change is not None:
+        gap = gap + change(points[:, 0], points[:, 1])
     return {
         "speed": solved.speed, "points": points, "cells": cells,
         "cell_type": _CELL_TYPES[cells.shape[1]],
         "cavitation_model": film.model.cavitation_model,
         "operating_gap": "imposed" if film.balance_iterations is None else "balanced",
         "pressure": solved.pressure,
-        "film_thickness": film_thickness(solved.face, points[:, 0], points[:, 1]),
+        "film_thickness": gap,
         "film_fraction": solved.film_fraction, "cavitated": solved.cavitated,
-        "gap": solved.face.film_thickness, "minimum_gap": solved.face.minimum_gap()[0],
+        "gap": solved.face.film_thickness,
+        "minimum_gap": (solved.face.minimum_gap()[0] if change is None
+                        else float(np.min(gap))),
         "cavitation_fraction": coefficients.cavitation_fraction(solved.system, solved.cavitated),
     }
 
@@ -118,7 +124,8 @@ def load_and_contact(film: Film, found: Mapping[str, object]) -> dict:
     else:
         gap = solved.gap
         load, stiffness = model.asperities(gap)
-        minimum = gap - model.face.film_thickness + model.face.minimum_gap()[0]
+        minimum = (gap - model.face.film_thickness + model.face.minimum_gap()[0]
+                   if model.gap_change is None else found["minimum_gap"])
         contact = {
             "contact_model": "asperity", "contact_load": load, "contact_stiffness": stiffness,
             "contact_stiffness_combined": solved.stiffness + stiffness,

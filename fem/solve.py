@@ -8,6 +8,7 @@ recipe: the docstring of `fem.outputs`).
 
 from __future__ import annotations
 
+import copy
 import time
 import warnings
 from dataclasses import replace
@@ -17,17 +18,18 @@ from skfem import MeshQuad1, MeshTri1, MeshTri2
 from skfem.mesh import Mesh
 
 from . import coefficients
-from .assembly import ViscosityField, assemble_reynolds, film_basis
+from .assembly import GapChange, ViscosityField, assemble_reynolds, film_basis
 from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzContact
 from .jfo import level_solver, solve_mass_conserving
 from .mesh import film_mesh, polar_grid
 from .nested import coarse_pressure, nested_fields
-from .operating import NoEquilibrium, balance_gap, gap_bounds
+from .operating import SMALLEST_GAP, NoEquilibrium, balance_gap, gap_bounds
 from .outputs import Film, SolvedFilm, film_result
 from .parameters import (BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError,
                          check_cavitation_bound, finite_number, positive_number)
 from .pressure import solve_pressure
 from .result import FilmResult
+from .thickness import film_thickness
 from .transport import cell_edges, film_content_transport
 
 #: A film starts the next solve of a balance (instead of the coarse levels) when the gap moves by
@@ -75,7 +77,36 @@ class FilmModel:
         self.asperities = (FaceContact.on_basis(contact, face, self.basis)
                            if isinstance(contact, AsperityContact) else None)
         self._edges = cell_edges(self.basis) if fluid.mass_conserving else None
+        self.gap_change: GapChange | None = None
         self.mesh_time = time.perf_counter() - started
+
+    def with_gap_change(self, gap_change: GapChange | None) -> FilmModel:
+        """This film (the same mesh and basis) with ``gap_change`` δh(x, y) (m, e.g. the rings'
+        thermal deformation) added to the face's gap everywhere: in the Reynolds system, the
+        asperity contact's local gap, the nodal film thickness, the minimum gap and the lower
+        bound of the force balance's h0 (``fem.assembly.GapChange``; None: the face's own)."""
+        changed = copy.copy(self)
+        changed.gap_change = gap_change
+        if self.asperities is not None:
+            plain = FaceContact.on_basis(self.contact, self.face, self.basis)
+            if gap_change is not None:
+                x, y = np.asarray(self.basis.global_coordinates())
+                plain = replace(plain, gap_shape=plain.gap_shape + gap_change(x, y),
+                                node_gap_shape=plain.node_gap_shape
+                                + gap_change(*self.basis.doflocs))
+            changed.asperities = plain
+        return changed
+
+    def gap_bounds(self) -> tuple[float, float]:
+        """(lower, upper) for h0, m (``fem.operating.gap_bounds``), the lower one where the
+        smallest local gap, the gap change included (at the quadrature points), is
+        ``fem.operating.SMALLEST_GAP``."""
+        lower, upper = gap_bounds(self.face)
+        if self.gap_change is None:
+            return lower, upper
+        x, y = np.asarray(self.basis.global_coordinates())
+        shape = film_thickness(self.face, x, y) - self.face.film_thickness + self.gap_change(x, y)
+        return max(lower, SMALLEST_GAP - float(np.min(shape))), upper
 
     @property
     def cavitation_model(self) -> str:
@@ -124,7 +155,8 @@ class FilmModel:
         face = self.face if gap is None else replace(self.face, film_thickness=gap)
         timings = {"mesh": self.mesh_time}
         started = time.perf_counter()
-        system = assemble_reynolds(face, self.fluid, speed, self.basis, squeeze_rate, viscosity)
+        system = assemble_reynolds(face, self.fluid, speed, self.basis, squeeze_rate, viscosity,
+                                   self.gap_change)
         timings["assembly"] = time.perf_counter() - started
         started = time.perf_counter()
         solver = self._mass_conserving if self.fluid.mass_conserving else self._reynolds
@@ -196,7 +228,7 @@ class FilmModel:
         """
         speed = finite_number("speed", speed)
         closing_force = positive_number("closing_force", closing_force)
-        lower, upper = gap_bounds(self.face)
+        lower, upper = self.gap_bounds()
         solves = _BalanceSolves(self, speed, warm, viscosity)
         if start is None:
             start = (warm.gap if warm is not None
@@ -218,7 +250,7 @@ class FilmModel:
             return self.face.film_thickness
         coarse = FilmModel(self.face, self.fluid, self.pressures,
                            replace(self.options, radial=radial, circumferential=circumferential),
-                           self.contact)
+                           self.contact).with_gap_change(self.gap_change)
         try:
             return coarse.balance(speed, closing_force, start=self.face.film_thickness,
                                   viscosity=viscosity).gap

@@ -28,7 +28,6 @@ held fixed (thermal time constants are seconds, vibration periods milliseconds);
 
 from __future__ import annotations
 
-import copy
 import math
 import warnings
 from dataclasses import dataclass, replace
@@ -38,7 +37,6 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import contact as asperity
-from .contact import FaceContact
 from .convection import becker_convection
 from .operating import NoEquilibrium
 from .parameters import ParameterError, finite_number, positive_number
@@ -56,8 +54,8 @@ LARGEST_RISE = 500.0
 #: Thermal iterations before the seal is called without a thermal equilibrium.
 MAX_THERMAL_ITERATIONS = 60
 
-#: m: with thermal coning, the iteration also waits until the coning change moves the gap at
-#: r_o by less than this (the force balance's own resolution is ~1e-8 of the gap, 2e-14 m).
+#: m: with thermal coning, the iteration also waits until the face separation changes by less
+#: than this anywhere (the force balance's own resolution is ~1e-8 of the gap, 2e-14 m).
 GAP_TOLERANCE = 1e-12
 
 #: Relative gap step of the quasi-static stiffness (central difference at h0 (1 ± step)).
@@ -285,12 +283,22 @@ class RingsPath:
         return self.conduction.solve(self.radii, np.linalg.solve(self.mass, loads),
                                      self.sealed_temperature)
 
+    def _deformation(self):
+        if self._coning is None:  # the elasticity is solved only with thermal coning
+            separation, coning = self.conduction.deformation_response(self.radii)
+            separation = separation - separation[:1]  # δ(r) − δ(r_i): h0 stays the gap at r_i
+            self._separation = np.linalg.solve(self.mass.T, separation.T).T
+            self._coning = np.linalg.solve(self.mass.T, coning)
+        return self._separation, self._coning
+
     def coning_change(self, loads: np.ndarray) -> float:
-        """The rings' thermoelastic coning change (rad) for the loads (W)."""
-        if self._coning is None:
-            self._coning = np.linalg.solve(self.mass.T,
-                                           self.conduction.deformation_response(self.radii)[1])
-        return float(self._coning @ loads)
+        """The rings' thermoelastic coning change (rad, the least-squares slope of the face
+        separation) for the loads (W)."""
+        return float(self._deformation()[1] @ loads)
+
+    def separation(self, loads: np.ndarray) -> np.ndarray:
+        """The face separation δ(r) − δ(r_i) (m) at ``radii`` for the loads (W): > 0 opens."""
+        return self._deformation()[0] @ loads
 
     def ring_heat(self, loads: np.ndarray) -> tuple[float, float]:
         state = self.rings(loads)
@@ -396,23 +404,22 @@ class ThermalFilm:
                                viscosity=self.viscosity_field(temperature))
         return self._equilibrium(speed, film_at, warm)
 
-    def coned(self, coning_change: float):
-        """The film model with the face's coning changed by ``coning_change`` (rad): the same
-        mesh and basis, the face (and its asperity contact) of the new coning."""
-        if coning_change == 0.0:
+    def deformed(self, separation: np.ndarray):
+        """The film model with the rings' face separation δ(r) − δ(r_i) (m, at ``radii``,
+        piecewise linear between them) added to the gap (``FilmModel.with_gap_change``)."""
+        if not np.any(separation):
             return self.model
-        model = copy.copy(self.model)
-        model.face = replace(self.model.face, coning=self.model.face.coning + coning_change)
-        if self.model.asperities is not None:
-            model.asperities = FaceContact.on_basis(model.contact, model.face, model.basis)
-        return model
+        radii = self.radii
+        return self.model.with_gap_change(
+            lambda x, y: np.interp(np.hypot(x, y), radii, separation))
 
     def _equilibrium(self, speed, film_at, warm):
         sealed = self.options.sealed_temperature
-        temperature, coning = np.full(len(self.radii), sealed), 0.0
+        temperature, separation = np.full(len(self.radii), sealed), np.zeros(len(self.radii))
         if warm is not None and np.all(np.isfinite(warm.temperature)):
             temperature = np.interp(self.radii, np.hypot(*warm.points.T[:2]), warm.temperature)
-            coning = float(warm.coning_change) if self.options.deformation else 0.0
+            if self.options.deformation:  # the warm film's coning: a start of the separation
+                separation = float(warm.coning_change) * (self.radii - self.radii[0])
         if speed == 0.0:  # no sliding, no heat: the faces sit at the sealed temperature
             temperature = np.full(len(self.radii), sealed)
             film = film_at(self.model, temperature, warm)
@@ -421,7 +428,7 @@ class ThermalFilm:
             return self._thermal(film, temperature, none, none, heat, 1, None, 0.0), None
         path = self.path(speed)
         film, temperature, loads, sink, heat, iterations, coning = self._fixed_point(
-            path, film_at, temperature, coning, warm)
+            path, film_at, temperature, separation, warm)
         note = self.law.out_of_range(temperature)
         if note is not None:
             warnings.warn(note, stacklevel=3)
@@ -433,15 +440,14 @@ class ThermalFilm:
         return (self._thermal(film, temperature, loads, sink, heat, iterations, rings, coning),
                 rings)
 
-    def _fixed_point(self, path, film_at, temperature, coning, film):
-        """Iterate T → film(μ(T), coning) → heat → path → T (and the coning change) until
-        converged: (film, T_next, loads, sink, heat, iterations, coning change). Each step is
-        ``_step``; the coning change, linear in the heat, is scaled as the rise is."""
+    def _fixed_point(self, path, film_at, temperature, separation, film):
+        """Iterate T → film(μ(T), δ) → heat → path → T (and the face separation δ) until
+        converged: (film, T_next, loads, sink, heat, iterations, coning change of δ). Each step
+        is ``_step``; δ, linear in the heat, is scaled as the rise is."""
         sealed = self.options.sealed_temperature
-        width = self.radii[-1] - self.radii[0]
         history = []
         for iteration in range(1, MAX_THERMAL_ITERATIONS + 1):
-            model = self.coned(coning)
+            model = self.deformed(separation)
             try:
                 film = film_at(model, temperature, film)
             except NoEquilibrium as error:
@@ -453,16 +459,19 @@ class ThermalFilm:
                                 self.liquid.heat_capacity * film.leakage_inner)
             loads = heat.radial_loads(self.radii) - sink
             following = path.face_temperature(loads)
-            following_coning = path.coning_change(loads) if self.options.deformation else 0.0
+            following_separation = separation
+            if self.options.deformation:
+                following_separation = path.separation(loads)
             if (np.max(np.abs(following - temperature)) <= TEMPERATURE_TOLERANCE
-                    and abs(following_coning - coning) * width <= GAP_TOLERANCE):
+                    and np.max(np.abs(following_separation - separation)) <= GAP_TOLERANCE):
+                coning = path.coning_change(loads) if self.options.deformation else 0.0
                 return film, following, loads, sink, heat, iteration, coning
             history.append((float(self.law(np.mean(temperature))),
                             float(np.mean(following)) - sealed))
             temperature = self._step(following, history)
             rise = history[-1][1]
-            coning = (following_coning * (float(np.mean(temperature)) - sealed) / rise
-                      if rise > 0.0 else 0.0)
+            scale = (float(np.mean(temperature)) - sealed) / rise if rise > 0.0 else 0.0
+            separation = following_separation * scale
         raise self._runaway(temperature, film, f"no thermal equilibrium in "
                             f"{MAX_THERMAL_ITERATIONS} iterations")
 

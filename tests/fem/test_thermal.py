@@ -2,6 +2,7 @@
 leakage's share, the fixed point with the global conductance, and its errors."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -217,3 +218,24 @@ def test_quasi_static_stiffness_of_a_hydrostatic_film_is_its_frozen_stiffness():
     film, _ = solver.balance(speed, closing)
     assert film.temperature_max - SEALED > 20.0
     assert film.quasi_static_stiffness == pytest.approx(film.stiffness, rel=3e-4)
+
+
+def test_a_gap_change_threads_through_the_film_as_a_coning_would():
+    """FilmModel.with_gap_change(beta' (r - r_i)) against the face of coning beta + beta' on the
+    same mesh: the Reynolds system, the asperity contact, the nodal gap, the minimum gap and the
+    balance's gap bounds all see it (balanced gap, load, contact load, stiffness, leakage)."""
+    extra = -2.0e-4  # closes towards r_o: the minimum gap moves from r_i to r_o
+    face = FaceGeometry(0.0315, 0.0375, 2.0e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
+                        waviness_count=3)
+    coned = replace(face, coning=face.coning + extra)
+    mesh = MeshOptions(4, 48)
+    changed = FilmModel(face, Fluid(0.03), PRESSURES, mesh, GW).with_gap_change(
+        lambda x, y: extra * (np.hypot(x, y) - 0.0315))
+    reference = FilmModel(coned, Fluid(0.03), PRESSURES, mesh, GW)
+    assert changed.gap_bounds() == pytest.approx(reference.gap_bounds(), rel=1e-9)
+    speed, closing = 2 * math.pi * 1600 / 60, 715.0
+    one, two = changed.balance(speed, closing), reference.balance(speed, closing)
+    for name in ("gap", "load", "contact_load", "stiffness", "leakage_inner", "minimum_gap",
+                 "friction_torque"):
+        assert getattr(one, name) == pytest.approx(getattr(two, name), rel=1e-6), name
+    np.testing.assert_allclose(one.film_thickness, two.film_thickness, rtol=1e-6)

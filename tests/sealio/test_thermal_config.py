@@ -81,7 +81,8 @@ def test_isothermal_constant_law_reproduces_the_film_exactly(gap):
     field by field and bit for bit; the thermal fields then say T_s, mu and no leakage heat."""
     cfg = small_config()
     cfg["operating"]["gap"] = gap
-    cfg["thermal"]["model"] = "isothermal"
+    cfg["thermal"].update(model="isothermal", deformation=False)
+    cfg["fluid"]["viscosity_law"] = "constant"
     model = stages.film_model(cfg)
     film = stages.film_at(cfg, model, 1600)
     speed = 2 * math.pi * 1600 / 60
