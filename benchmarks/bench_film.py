@@ -13,7 +13,9 @@ Each measurement is a separate process, timed by wall clock from the outside
   JSON): the default config face (coning 1.5e-4, waviness 0.5 µm × 3, p_cav = 0) at 1600 rpm,
   the full coefficient set: the mass-conserving film (JFO) on the polar grid of 2R x 2C cells
   (the same (2R + 1) 2C nodes), at the imposed gap and at the balanced one; the Reynolds film on
-  the P2 mesh, cavitating and not;
+  the P2 mesh, cavitating and not (all isothermal at 0.03 Pa s); the balanced JFO film at its
+  thermal equilibrium (ISO VG 32): the global model, the rings, the rings with thermal coning,
+  each against the isothermal balanced job (issue 15: global <= 1.5x, rings <= 2.5x);
 - film job, ...: the workflow's film job of the same cases as a whole process, ``snakemake -j1
   results/bench/film/1600rpm.h5`` (its mesh made beforehand, untimed): Snakemake start-up,
   config check, mesh read, solve, HDF5 result and ParaView files written. These are the figures
@@ -38,17 +40,29 @@ VISCOSITY = 0.03  # Pa s
 PRESSURES = dict(inner=1.0e5, outer=5.0e5)  # Pa
 SPEED_RPM = 1600
 SPEED = 2.0 * math.pi * SPEED_RPM / 60  # rad/s
+#: The isothermal film at 0.03 Pa s (the default study is thermal).
+ISOTHERMAL = ("thermal: {model: isothermal, deformation: false}\n")
+#: The thermal films: ISO VG 32 (Walther), one face temperature (global, conductance from the
+#: rings) or the rings' conduction, with and without thermal coning.
+THERMAL = "fluid: {cavitation_model: jfo, viscosity_law: walther}\noperating: {gap: balanced}\n"
 #: The cases: (config lines of the study, the limit of its job's wall time, what it is a ratio
 #: to: "baseline" or another case). The mesh line is added per case (JFO: 2R x 2C).
 CASES = {
-    "JFO, imposed gap": ("fluid: {cavitation_model: jfo}\noperating: {gap: imposed}\n", 4.0,
-                         "baseline"),
-    "JFO, balanced gap": ("fluid: {cavitation_model: jfo}\noperating: {gap: balanced}\n", 3.0,
+    "JFO, imposed gap": ("fluid: {cavitation_model: jfo, viscosity_law: constant}\n"
+                         "operating: {gap: imposed}\n" + ISOTHERMAL, 4.0, "baseline"),
+    "JFO, balanced gap": ("fluid: {cavitation_model: jfo, viscosity_law: constant}\n"
+                          "operating: {gap: balanced}\n" + ISOTHERMAL, 3.0,
                           "JFO, imposed gap"),
-    "Reynolds, cavitating": ("fluid: {cavitation_model: reynolds}\noperating: {gap: imposed}\n",
-                             8.0, "baseline"),
-    "Reynolds, no cavitation": ("fluid: {cavitation_pressure: null}\noperating: {gap: imposed}\n",
-                                2.0, "baseline"),
+    "Reynolds, cavitating": ("fluid: {cavitation_model: reynolds, viscosity_law: constant}\n"
+                             "operating: {gap: imposed}\n" + ISOTHERMAL, 8.0, "baseline"),
+    "Reynolds, no cavitation": ("fluid: {cavitation_pressure: null, viscosity_law: constant}\n"
+                                "operating: {gap: imposed}\n" + ISOTHERMAL, 2.0, "baseline"),
+    "JFO, balanced, global": (THERMAL + "thermal: {model: global, deformation: false}\n", 1.5,
+                              "JFO, balanced gap"),
+    "JFO, balanced, rings": (THERMAL + "thermal: {model: rings, deformation: false}\n", 2.5,
+                             "JFO, balanced gap"),
+    "JFO, balanced, rings + coning": (THERMAL + "thermal: {model: rings, deformation: true}\n",
+                                      2.5, "JFO, balanced gap"),
 }
 
 

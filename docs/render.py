@@ -1,7 +1,8 @@
 """Fill the generated blocks of the README and the docs from the schema and the result files.
 
     snakemake -j2 && snakemake -j2 --configfile config/paper.yaml    # the two studies
-    python docs/render.py                     # results/example and results/paper
+    snakemake -j2 --configfile config/isothermal.yaml   # the default study held isothermal
+    python docs/render.py                     # results/example, results/paper, results/isothermal
     python docs/render.py --check             # exit 1 if a doc is not what rendering gives
 
 A block is the text between ``<!-- BEGIN name -->`` and ``<!-- END name -->`` in README.md or a
@@ -118,6 +119,43 @@ def operating_table(study: Path) -> str:
     return "\n".join(rows) + "\n"
 
 
+#: The speeds (rpm) and quantities of the isothermal-against-thermal table: (dataset, header,
+#: scale, format); temperatures in °C.
+THERMAL_SPEEDS = (800, 1200, 1600, 3000)
+THERMAL_COLUMNS = (("gap", "h0 [µm]", 1e6, ".3g"),
+                   ("leakage_inner", "leakage [mL/min]", 6.0e7, ".3g"),
+                   ("friction_torque", "torque [N m]", 1.0, ".3g"),
+                   ("stiffness", "k_e [N/m]", 1.0, ".3g"),
+                   ("temperature_max", "T_max [°C]", 1.0, ".1f"))
+
+
+def thermal_table(thermal: Path, isothermal: Path) -> str:
+    """The operating curves of the isothermal and the thermal study side by side at
+    THERMAL_SPEEDS: each quantity as isothermal / thermal."""
+    curves = []
+    for study in (isothermal, thermal):
+        with h5py.File(study / "study.h5", "r") as file:
+            group = file["operating"]
+            curves.append({name: group[name][()]
+                           for name in ("speed", *(column[0] for column in THERMAL_COLUMNS))})
+    rows = ["| speed [r/min] | " + " | ".join(f"{header} iso / thermal"
+                                              for _, header, _, _ in THERMAL_COLUMNS) + " |",
+            "|" + "---|" * (len(THERMAL_COLUMNS) + 1)]
+    for speed in THERMAL_SPEEDS:
+        hits = [np.flatnonzero(np.isclose(curve["speed"], speed)) for curve in curves]
+        if all(hit.size for hit in hits):
+            cells = []
+            for name, _, scale, style in THERMAL_COLUMNS:
+                values = [curve[name][hit[0]] for curve, hit in zip(curves, hits)]
+                if name == "temperature_max":
+                    values = [value - 273.15 for value in values]
+                else:
+                    values = [value * scale for value in values]
+                cells.append(" / ".join(f"{value:{style}}" for value in values))
+            rows.append(f"| {speed:g} | " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
+
+
 def resonance_note(study: Path) -> str:
     """Where the Campbell table of a study flags a near-resonance, mode by mode and order."""
     with h5py.File(study / "study.h5", "r") as file:
@@ -138,7 +176,8 @@ def resonance_note(study: Path) -> str:
 
 def cavitation_table() -> str:
     """Reynolds (Swift–Stieber) against mass-conserving cavitation on the default face at its
-    imposed 3.43 µm and 1200 r/min, both on the default mesh (the JFO film on the polar grid)."""
+    imposed 3.43 µm and 1200 r/min, isothermal at 0.03 Pa s, both on the default mesh (the JFO
+    film on the polar grid)."""
     import yaml
 
     from sealio import stages
@@ -148,8 +187,10 @@ def cavitation_table() -> str:
     rows = ["| cavitation model | W [N] | k_e [N/m] | leakage in / out [m³/s] | cavitated [1] | "
             "friction torque [N m] |", "| --- | --- | --- | --- | --- | --- |"]
     for model in ("reynolds", "jfo"):
-        cfg = {**base, "fluid": {**base["fluid"], "cavitation_model": model},
-               "operating": {"gap": "imposed"}}
+        cfg = {**base, "fluid": {**base["fluid"], "cavitation_model": model,
+                                 "viscosity_law": "constant"},
+               "operating": {"gap": "imposed"},
+               "thermal": {"model": "isothermal", "deformation": False}}
         cfg = load_config(cfg, SCHEMA)
         film = stages.film_at(cfg, stages.film_model(cfg), 1200)
         rows.append(f"| {model} | {film.load:.4g} | {film.stiffness:.3g} | "
@@ -172,7 +213,8 @@ def station_table() -> str:
     return "\n".join(rows) + "\n"
 
 
-def blocks(study: Path, paper: Path | None = None) -> dict[str, str]:
+def blocks(study: Path, paper: Path | None = None,
+           isothermal: Path | None = None) -> dict[str, str]:
     """Block name -> its Markdown, for every block whose sources exist."""
     rendered = {"config-reference": config_reference(SCHEMA)}
     rpm = _first_speed(study)
@@ -184,6 +226,9 @@ def blocks(study: Path, paper: Path | None = None) -> dict[str, str]:
         rendered["summary"] = summary_table(study / "study.h5", style="markdown")
         rendered["default-resonance"] = resonance_note(study)
         rendered["operating-curve"] = operating_table(study)
+    if (isothermal is not None and (isothermal / "study.h5").is_file()
+            and (study / "study.h5").is_file()):
+        rendered["thermal-comparison"] = thermal_table(study, isothermal)
     if paper is not None and (paper / "study.h5").is_file():
         rendered["paper-table"] = paper_table(paper)
         rendered["paper-summary"] = summary_table(paper / "study.h5", style="markdown")
@@ -208,9 +253,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--study", type=Path, default=REPOSITORY / "results" / "example")
     parser.add_argument("--paper", type=Path, default=REPOSITORY / "results" / "paper")
+    parser.add_argument("--isothermal", type=Path, default=REPOSITORY / "results" / "isothermal",
+                        help="the default study held isothermal (config/isothermal.yaml)")
     parser.add_argument("--check", action="store_true", help="only report out-of-date docs")
     args = parser.parse_args(argv)
-    rendered = {**blocks(args.study, args.paper), **computed_blocks()}
+    rendered = {**blocks(args.study, args.paper, args.isothermal), **computed_blocks()}
     if not args.check:
         (DOCS / "figures").mkdir(exist_ok=True)
         for name in FIGURES:
