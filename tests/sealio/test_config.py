@@ -336,7 +336,9 @@ def test_builders_give_the_package_inputs():
     face, fluid, pressures, mesh, contact, closing, closing_force, gap = film_inputs(cfg)
     assert (face.inner_radius, face.outer_radius, face.film_thickness) == (0.0315, 0.0375, 3.43e-6)
     assert (face.coning, face.waviness_amplitude, face.waviness_count) == (1.5e-4, 0.5e-6, 3)
-    assert (fluid.viscosity, fluid.cavitation_pressure) == (0.03, 0.0)
+    # the default's Walther law (ISO VG 32) at the sealed 313.15 K: rho nu40
+    assert (fluid.viscosity, fluid.cavitation_pressure) == (pytest.approx(870.0 * 3.2e-5,
+                                                                          rel=1e-12), 0.0)
     assert fluid.cavitation_model == "jfo" and fluid.mass_conserving
     assert (pressures.inner, pressures.outer) == (1e5, 5e5)
     assert (mesh.radial, mesh.circumferential, mesh.order) == (16, 192, 2)

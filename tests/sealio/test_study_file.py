@@ -174,6 +174,8 @@ def test_the_map_groups_over_the_map_speeds(study):
 def test_a_sweep_is_a_named_dimension_and_each_combination_is_its_own_balance(study, tmp_path):
     cfg = copy.deepcopy(study.cfg)
     cfg["sweep"] = {"closing.balance_ratio": [0.7, 0.8], "pressure.outer": [4.0e5, 5.0e5]}
+    # isothermal: the check below balances each combination's film at the fluid's viscosity
+    cfg["thermal"].update(model="isothermal", deformation=False)
     cfg = validate_config(cfg, SCHEMA)
     axes = [SweepAxis(key, name, values, key_units(SCHEMA, key))
             for key, name, values in sweep_axes(cfg)]
