@@ -42,7 +42,7 @@ def test_the_result_gives_its_units_a_table_of_its_nodes_and_its_figure():
     rows = film.to_table()
     assert len(rows) == film.unknowns == len(film.points)
     assert list(rows[0]) == ["x", "y", "pressure", "film_thickness", "film_fraction",
-                             "cavitated", "contact_pressure"]
+                             "cavitated", "contact_pressure", "temperature", "viscosity"]
     node = len(rows) // 2
     radius = math.hypot(rows[node]["x"], rows[node]["y"])
     assert FACE.inner_radius - 1e-15 <= radius <= FACE.outer_radius + 1e-15
