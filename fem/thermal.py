@@ -171,8 +171,9 @@ def hat_loads(radii: np.ndarray, radius: np.ndarray, weights: np.ndarray) -> np.
 
 
 def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> FilmHeat:
-    """Φ dA of a solved ``film`` of ``model`` (a ``fem.FilmModel``) at the quadrature points of
-    its basis, with the viscosity field the film was solved with (None: ``fluid.viscosity``).
+    """Φ dA of a solved ``film`` of ``model`` (a ``fem.FilmModel``, its gap change included) at
+    the quadrature points of its basis, with the viscosity field the film was solved with (None:
+    ``fluid.viscosity``).
 
     The parts use the same quadrature as the film's operator and torque: on the Reynolds film
     ∫ Φ_viscous dA = ω T_viscous + p_o Q_o − p_i Q_i holds to round-off (pᵀ(A p − b) summed
@@ -185,6 +186,8 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
     radius = np.hypot(x, y)
     face = replace(model.face, film_thickness=film.gap)
     gap = film_thickness(face, x, y)
+    if model.gap_change is not None:
+        gap = gap + model.gap_change(x, y)
     mu = (np.full(x.shape, model.fluid.viscosity) if viscosity is None
           else np.broadcast_to(np.asarray(viscosity(x, y), dtype=float), x.shape))
     weights = np.asarray(basis.dx)

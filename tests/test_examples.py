@@ -13,6 +13,7 @@ EXAMPLES = {
     "operating_point.py": ["F_close = 715.3 N", "3000"],
     "film_element_stability.py": ["stable at 1200 r/min", "statically unstable at 1200 r/min",
                                   "steady opening-force fluctuation"],
+    "thermal_film.py": ["T_max", "into the rotating ring"],
 }
 
 

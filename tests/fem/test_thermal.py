@@ -239,3 +239,6 @@ def test_a_gap_change_threads_through_the_film_as_a_coning_would():
                  "friction_torque"):
         assert getattr(one, name) == pytest.approx(getattr(two, name), rel=1e-6), name
     np.testing.assert_allclose(one.film_thickness, two.film_thickness, rtol=1e-6)
+    # and the heat the film makes
+    assert film_heat(changed, one).total == pytest.approx(film_heat(reference, two).total,
+                                                          rel=1e-6)

@@ -63,3 +63,10 @@ def test_a_thermal_runaway_names_the_thermal_keys():
     assert message.startswith("config keys thermal.model = 'rings', thermal.conductance = ")
     assert "thermal.convection" in message and "\n" not in message
     assert "closing.balance_ratio" in no_equilibrium_message(NoEquilibrium("x", "raise"), cfg)
+
+
+def test_the_thermal_films_heat_is_its_friction_power(thermal_film):
+    """With thermal coning the heat is made in the deformed gap: it is the friction power the
+    torque gives (the leakage's pressure work and the asperities' r against r_m aside: 1 %)."""
+    _, film, _ = thermal_film
+    assert film.heat_generated == pytest.approx(film.friction_power, rel=1e-2)
