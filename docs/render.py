@@ -156,6 +156,35 @@ def thermal_table(thermal: Path, isothermal: Path) -> str:
     return "\n".join(rows) + "\n"
 
 
+#: The thermal study's heat balance and its film's two stiffnesses at THERMAL_SPEEDS.
+HEAT_COLUMNS = (("temperature_mean", "T_mean [°C]", 1.0, ".1f"),
+                ("heat_generated", "heat [W]", 1.0, ".4g"),
+                ("heat_rotating_ring", "rotating ring [W]", 1.0, ".4g"),
+                ("heat_stationary_ring", "stationary ring [W]", 1.0, ".4g"),
+                ("heat_leakage", "leakage [W]", 1.0, ".2g"),
+                ("coning_change", "coning change [rad]", 1.0, ".2e"),
+                ("stiffness", "k_e frozen [N/m]", 1.0, ".3g"),
+                ("quasi_static_stiffness", "k quasi-static [N/m]", 1.0, ".3g"))
+
+
+def heat_table(study: Path) -> str:
+    """The heat balance of a thermal study at THERMAL_SPEEDS (its operating group)."""
+    with h5py.File(study / "study.h5", "r") as file:
+        group = file["operating"]
+        rpm = group["speed"][()]
+        data = {name: group[name][()] for name, *_ in HEAT_COLUMNS}
+    rows = ["| speed [r/min] | " + " | ".join(header for _, header, _, _ in HEAT_COLUMNS) + " |",
+            "|" + "---|" * (len(HEAT_COLUMNS) + 1)]
+    for speed in THERMAL_SPEEDS:
+        hits = np.flatnonzero(np.isclose(rpm, speed))
+        if hits.size:
+            i = hits[0]
+            cells = [f"{(data[name][i] - 273.15) if name == 'temperature_mean' else data[name][i] * scale:{style}}"
+                     for name, _, scale, style in HEAT_COLUMNS]
+            rows.append(f"| {speed:g} | " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
+
+
 def resonance_note(study: Path) -> str:
     """Where the Campbell table of a study flags a near-resonance, mode by mode and order."""
     with h5py.File(study / "study.h5", "r") as file:
@@ -226,6 +255,7 @@ def blocks(study: Path, paper: Path | None = None,
         rendered["summary"] = summary_table(study / "study.h5", style="markdown")
         rendered["default-resonance"] = resonance_note(study)
         rendered["operating-curve"] = operating_table(study)
+        rendered["thermal-heat"] = heat_table(study)
     if (isothermal is not None and (isothermal / "study.h5").is_file()
             and (study / "study.h5").is_file()):
         rendered["thermal-comparison"] = thermal_table(study, isothermal)
