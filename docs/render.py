@@ -179,8 +179,8 @@ def heat_table(study: Path) -> str:
         hits = np.flatnonzero(np.isclose(rpm, speed))
         if hits.size:
             i = hits[0]
-            values = [data[name][i] - 273.15 if name == "temperature_mean" else data[name][i] * scale
-                      for name, _, scale, _ in HEAT_COLUMNS]
+            values = [data[name][i] - 273.15 if name == "temperature_mean"
+                      else data[name][i] * scale for name, _, scale, _ in HEAT_COLUMNS]
             cells = [f"{value:{style}}" for value, (*_, style) in zip(values, HEAT_COLUMNS)]
             rows.append(f"| {speed:g} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"

@@ -184,7 +184,8 @@ def test_rings_energy_is_conserved(default_seal_at_3000):
     assert film.heat_leakage == pytest.approx(
         Liquid().heat_capacity * film.leakage_inner * (film.temperature[
             np.argmin(np.hypot(*film.points.T))] - SEALED), rel=1e-4)
-    assert np.max(rings.temperature.face_temperature) == pytest.approx(film.temperature_max, abs=1e-9)
+    assert np.max(rings.temperature.face_temperature) == pytest.approx(film.temperature_max,
+                                                                       abs=1e-9)
 
 
 def test_global_with_auto_conductance_against_the_rings_mean_temperature():
