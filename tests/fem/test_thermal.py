@@ -1,0 +1,245 @@
+"""The thermal film (fem.thermal): the heat the film makes, its transfer to the heat path, the
+leakage's share, the fixed point with the global conductance, and its errors."""
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from fem import (AsperityContact, BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions,
+                 NoEquilibrium, ParameterError)
+from fem.contact import contact_pressure
+from fem.thermal import (Liquid, ThermalFilm, ThermalOptions,
+                         film_heat, hat_loads, leakage_sink, strip_mean)
+from fem.rings import RingsModel
+from fem.viscosity import WaltherViscosity
+
+VG32 = WaltherViscosity(3.2e-5, 5.4e-6, 870.0)
+PRESSURES = BoundaryPressures(1.0e5, 5.0e5)
+SEALED = 313.15
+
+
+def flat_film(gap=2.5e-6, mesh=MeshOptions(6, 48, 2)):
+    face = FaceGeometry(0.0315, 0.0375, gap)
+    return FilmModel(face, Fluid(VG32(SEALED), cavitation_pressure=None), PRESSURES, mesh)
+
+
+def test_global_on_flat_faces_against_the_scalar_heat_balance():
+    """P(T) = mu(T) w^2 pi (r_o^4 - r_i^4)/(2h) + (p_o - p_i) Q(T) = (H + rho c_p Q) (T - T_s),
+    Q = pi (p_o - p_i) h^3 / (6 mu ln(r_o/r_i)): the root by brentq."""
+    gap, speed, conductance, liquid = 2.5e-6, 2 * math.pi * 3000 / 60, 15.0, Liquid()
+    ri, ro, dp = 0.0315, 0.0375, PRESSURES.outer - PRESSURES.inner
+
+    def imbalance(t):
+        mu = VG32(t)
+        flow = math.pi * dp * gap ** 3 / (6 * mu * math.log(ro / ri))
+        heat = mu * speed ** 2 * math.pi * (ro ** 4 - ri ** 4) / (2 * gap) + dp * flow
+        return heat - (conductance + liquid.heat_capacity * flow) * (t - SEALED)
+
+    exact = brentq(imbalance, SEALED, SEALED + 300.0, xtol=1e-10)
+    model = flat_film(gap)
+    film, _ = ThermalFilm(model, VG32, liquid,
+                                 ThermalOptions("global", conductance=15.0)).solve(speed)
+    assert exact - SEALED == pytest.approx(60.0, abs=30.0)   # a real rise, not a trivial one
+    # the curved P2 face integrates r^2 to about 1e-6; the iteration stops within 1e-4 K
+    assert film.temperature_max == pytest.approx(exact, abs=2e-3)
+    np.testing.assert_allclose(film.temperature, exact, atol=2e-3)
+    np.testing.assert_allclose(film.viscosity, VG32(film.temperature), rtol=1e-12)
+    # energy: made = into the rings + carried by the leakage
+    into_rings = conductance * (film.temperature_max - SEALED)
+    assert film.heat_generated == pytest.approx(into_rings + film.heat_leakage, rel=1e-8)
+    assert film.heat_leakage == pytest.approx(
+        liquid.heat_capacity * film.leakage_inner * (film.temperature_max - SEALED), rel=1e-6)
+
+
+def test_film_heat_equals_friction_power_plus_the_pressure_work_discretely():
+    """On the Reynolds film (cavitating, p_cav = 0) int Phi dA = w T + p_o Q_o - p_i Q_i to
+    round-off; the pressure work is ~1e-3 of the heat, so the identity sees it."""
+    face = FaceGeometry(0.0315, 0.0375, 2.0e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
+                        waviness_count=3)
+    model = FilmModel(face, Fluid(0.03, 0.0, "reynolds"), PRESSURES, MeshOptions(4, 48, 2))
+    speed = 2 * math.pi * 1600 / 60
+    film = model.solve(speed)
+    heat = film_heat(model, film)
+    viscous_torque = film.friction_torque_couette + film.friction_torque_pressure
+    work = PRESSURES.outer * film.leakage_outer - PRESSURES.inner * film.leakage_inner
+    assert abs(work) > 1e-6 * heat.total
+    assert heat.couette + heat.poiseuille == pytest.approx(speed * viscous_torque + work,
+                                                           rel=1e-11)
+    assert heat.contact == 0.0
+
+
+def test_asperity_heat_is_the_friction_of_the_contact_pressure():
+    face = FaceGeometry(0.0315, 0.0375, 0.6e-6)
+    contact = AsperityContact(3e-7, 6.667e9, 2e-5, 2.45e10, 0.1)
+    model = FilmModel(face, Fluid(0.03, None), PRESSURES, MeshOptions(2, 24, 2), contact)
+    speed = 100.0
+    heat = film_heat(model, model.solve(speed))
+    # parallel faces: p_c uniform, f p_c w int r dA = f p_c w 2 pi (r_o^3 - r_i^3) / 3; the
+    # curved P2 cells integrate r to about 1e-6
+    exact = 0.1 * contact_pressure(contact, 0.6e-6) * speed * 2 * math.pi * (
+        0.0375 ** 3 - 0.0315 ** 3) / 3
+    assert heat.contact == pytest.approx(exact, rel=2e-5)
+
+
+def test_hat_loads_conserve_and_reproduce_a_linear_distribution():
+    radii = np.array([1.0, 1.5, 3.0])
+    points = np.array([1.0, 1.2, 2.0, 3.0])
+    weights = np.array([1.0, 2.0, 3.0, 4.0])
+    loads = hat_loads(radii, points, weights)
+    assert loads.sum() == pytest.approx(weights.sum(), rel=1e-15)
+    # the first moment is kept too (hats reproduce linear functions)
+    assert loads @ radii == pytest.approx(weights @ points, rel=1e-14)
+
+
+def test_strip_mean_of_a_linear_temperature():
+    radii = np.linspace(0.0315, 0.0375, 7)
+    temperature = 300.0 + 1000.0 * (radii - 0.0315)
+    exact = 300.0 + 1000.0 * ((2 / 3 * (0.0375 ** 3 - 0.0315 ** 3)
+                               / (0.0375 ** 2 - 0.0315 ** 2)) - 0.0315)
+    assert strip_mean(radii, temperature) == pytest.approx(exact, rel=1e-14)
+
+
+@pytest.mark.parametrize("flow", [2.0, -2.0])
+def test_leakage_sink_sums_to_the_heat_carried_out(flow):
+    temperature = np.array([330.0, 325.0, 320.0])
+    sink = leakage_sink(np.array([1.0, 2.0, 3.0]), temperature, 300.0, flow)
+    exit_temperature = temperature[0] if flow > 0 else temperature[-1]
+    assert sink.sum() == pytest.approx(abs(flow) * (exit_temperature - 300.0), rel=1e-14)
+
+
+def test_a_seal_that_cannot_shed_its_heat_is_a_thermal_runaway():
+    model = flat_film(mesh=MeshOptions(2, 24, 2))
+    film = ThermalFilm(model, VG32, Liquid(), ThermalOptions("global", conductance=0.05))
+    with pytest.raises(NoEquilibrium) as error:
+        film.solve(2 * math.pi * 3000 / 60)
+    assert error.value.remedy == "thermal"
+    assert "conductance" in str(error.value) and "\n" not in str(error.value)
+
+
+@pytest.mark.parametrize("arguments, parameter", [
+    ({"model": "adiabatic"}, "model"),
+    ({"conductance": -1.0}, "conductance"),
+    ({"conductance": "lots"}, "conductance"),
+    ({"convection_rotating": -5.0}, "convection_rotating"),
+    ({"convection_stationary": "newton"}, "convection_stationary"),
+    ({"sealed_temperature": 0.0}, "sealed_temperature"),
+    ({"model": "global", "deformation": True}, "deformation"),
+])
+def test_thermal_options_bad_input(arguments, parameter):
+    with pytest.raises(ParameterError) as error:
+        ThermalOptions(**arguments)
+    assert error.value.parameter == parameter
+
+
+@pytest.mark.parametrize("name", ["density", "specific_heat", "thermal_conductivity"])
+def test_liquid_bad_input(name):
+    with pytest.raises(ParameterError) as error:
+        Liquid(**{name: -1.0})
+    assert error.value.parameter == name
+
+
+DEFAULT_FACE = FaceGeometry(0.0315, 0.0375, 2.5e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
+                            waviness_count=3)
+GW = AsperityContact(3e-7, 6.667e9, 2e-5, 2.45e10, 0.1)
+FIXED_CONVECTION = ThermalOptions("rings", convection_rotating=1500.0,
+                                  convection_stationary=1000.0)
+
+
+@pytest.fixture(scope="module")
+def default_seal_at_3000():
+    """The default seal (JFO, asperity contact, default mesh: at 8 x 96 cells the isothermal
+    torque is 7 % low) at an imposed 2.5 um, 3000 r/min, fixed convection 1500 / 1000
+    W/(m^2 K): isothermal and with the rings."""
+    model = FilmModel(DEFAULT_FACE, Fluid(0.03), PRESSURES, MeshOptions(), GW)  # today's mu
+    speed = 2 * math.pi * 3000 / 60
+    isothermal = model.solve(speed)
+    thermal = ThermalFilm(model, VG32, Liquid(), FIXED_CONVECTION,
+                          RingsModel(0.0315, 0.0375)).solve(speed)
+    return isothermal, thermal
+
+
+def test_the_default_seal_against_the_issues_independent_estimate(default_seal_at_3000):
+    """Issue 15's hand estimate of the whole chain: the face ~56 K above the sealed oil, ~250 W
+    where the isothermal film makes 1.41 kW, the leakage ~6 times the isothermal one. The
+    estimate is by hand (a few per cent): 5 % on the rise and the heat, 1 on the leakage ratio."""
+    isothermal, (film, rings) = default_seal_at_3000
+
+    assert isothermal.friction_power == pytest.approx(1410.0, rel=0.02)
+    assert film.temperature_mean - SEALED == pytest.approx(56.0, rel=0.05)
+    assert film.heat_generated == pytest.approx(250.0, rel=0.05)
+    assert film.leakage_inner / isothermal.leakage_inner == pytest.approx(6.0, abs=1.0)
+
+
+def test_rings_energy_is_conserved(default_seal_at_3000):
+    """Made in the film = into the rotating ring + into the stationary ring (each its own
+    reaction on the strip) + carried away by the leakage, to 1e-8."""
+    _, (film, rings) = default_seal_at_3000
+
+    assert film.heat_leakage > 0.0
+    assert film.heat_generated == pytest.approx(
+        film.heat_rotating_ring + film.heat_stationary_ring + film.heat_leakage, rel=1e-8)
+    assert film.heat_leakage == pytest.approx(
+        Liquid().heat_capacity * film.leakage_inner * (film.temperature[
+            np.argmin(np.hypot(*film.points.T))] - SEALED), rel=1e-4)
+    assert np.max(rings.temperature.face_temperature) == pytest.approx(film.temperature_max,
+                                                                       abs=1e-9)
+
+
+def test_global_with_auto_conductance_against_the_rings_mean_temperature():
+    """Flat faces (a flux within 30 % of uniform over the strip): the global model with H from
+    the rings' uniform-flux response and the rings model agree on the mean face temperature
+    within 0.5 % of the rise (measured: 0.05 %)."""
+    model = flat_film(mesh=MeshOptions(4, 48, 2))
+    rings = RingsModel(0.0315, 0.0375)
+    speed = 2 * math.pi * 3000 / 60
+    options = {"convection_rotating": 1500.0, "convection_stationary": 1000.0}
+    mean = {}
+    for kind in ("global", "rings"):
+        state, _ = ThermalFilm(model, VG32, Liquid(), ThermalOptions(kind, **options),
+                                  rings).solve(speed)
+        mean[kind] = state.temperature_mean - SEALED
+        assert state.heat_generated == pytest.approx(
+            state.heat_rotating_ring + state.heat_stationary_ring + state.heat_leakage, rel=1e-8)
+    assert mean["global"] == pytest.approx(mean["rings"], rel=5e-3)
+
+
+def test_quasi_static_stiffness_of_a_hydrostatic_film_is_its_frozen_stiffness():
+    """A coned, axisymmetric full film carries the hydrostatic load, which does not depend on
+    mu: the temperature following the gap changes nothing, so the quasi-static stiffness (a
+    central difference of two thermal equilibria) equals the film's k_e to the difference's
+    O(step^2) = 1e-4; on the wavy default face the hydrodynamic load softens with the heat."""
+    face = FaceGeometry(0.0315, 0.0375, 2.0e-6, coning=1.5e-4)
+    model = FilmModel(face, Fluid(0.03, None), PRESSURES, MeshOptions(4, 24, 2))
+    solver = ThermalFilm(model, VG32, Liquid(), ThermalOptions("global", conductance=15.0))
+    speed = 2 * math.pi * 3000 / 60
+    closing = model.solve(speed).load
+    film, _ = solver.balance(speed, closing)
+    assert film.temperature_max - SEALED > 20.0
+    assert film.quasi_static_stiffness == pytest.approx(film.stiffness, rel=3e-4)
+
+
+def test_a_gap_change_threads_through_the_film_as_a_coning_would():
+    """FilmModel.with_gap_change(beta' (r - r_i)) against the face of coning beta + beta' on the
+    same mesh: the Reynolds system, the asperity contact, the nodal gap, the minimum gap and the
+    balance's gap bounds all see it (balanced gap, load, contact load, stiffness, leakage)."""
+    extra = -2.0e-4  # closes towards r_o: the minimum gap moves from r_i to r_o
+    face = FaceGeometry(0.0315, 0.0375, 2.0e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
+                        waviness_count=3)
+    coned = replace(face, coning=face.coning + extra)
+    mesh = MeshOptions(4, 48)
+    changed = FilmModel(face, Fluid(0.03), PRESSURES, mesh, GW).with_gap_change(
+        lambda x, y: extra * (np.hypot(x, y) - 0.0315))
+    reference = FilmModel(coned, Fluid(0.03), PRESSURES, mesh, GW)
+    assert changed.gap_bounds() == pytest.approx(reference.gap_bounds(), rel=1e-9)
+    speed, closing = 2 * math.pi * 1600 / 60, 715.0
+    one, two = changed.balance(speed, closing), reference.balance(speed, closing)
+    for name in ("gap", "load", "contact_load", "stiffness", "leakage_inner", "minimum_gap",
+                 "friction_torque"):
+        assert getattr(one, name) == pytest.approx(getattr(two, name), rel=1e-6), name
+    np.testing.assert_allclose(one.film_thickness, two.film_thickness, rtol=1e-6)
+    # and the heat the film makes
+    assert film_heat(changed, one).total == pytest.approx(film_heat(reference, two).total,
+                                                          rel=1e-6)
