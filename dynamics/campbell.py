@@ -17,14 +17,13 @@ mode when |f_exc - f_d| < margin * f_d, f_d the mode's damped frequency at that 
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from dynamics.modes import Modes, natural_modes
+from dynamics.modes import Modes, describe_root, stability_sentence
 from dynamics.quantities import Quantities, quantity
-from dynamics.validation import ParameterError, non_negative, positive
+from dynamics.validation import ParameterError, non_negative, positive, to_rpm
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,11 +62,17 @@ class CampbellTable(Quantities):
                                          ("mode",))
     tracking_mac: np.ndarray = quantity("1", "MAC of the mode's shape with the previous speed's "
                                         "(1 at the first speed)", ("speed", "mode"))
+    whirl: np.ndarray | None = quantity("-", "whirl of the mode: forward, backward or none ('' "
+                                        "where absent)", ("speed", "mode"), default=None)
+
+    def __post_init__(self):
+        if self.whirl is None:  # a file written before the whirl was recorded
+            object.__setattr__(self, "whirl", np.where(self.kind == "", "", "none"))
 
     @property
     def speed_rpm(self) -> np.ndarray:
         """(speed,) r/min."""
-        return self.speed * 30.0 / math.pi
+        return to_rpm(self.speed)
 
     @property
     def stable(self) -> np.ndarray:
@@ -76,50 +81,44 @@ class CampbellTable(Quantities):
 
     def stability_messages(self) -> list[str]:
         """One line per speed: "stable at 800 r/min ..." or "statically unstable at 1200 r/min:
-        ..." (the kinds and modes that grow)."""
+        ..." (the kinds and modes that grow), the sentence of `Modes.stability_message`."""
         lines = []
-        for s, rpm in enumerate(self.speed_rpm):
+        for s, speed in enumerate(self.speed):
             growing = np.flatnonzero(self.unstable[s])
-            if not growing.size:
-                lines.append(f"stable at {rpm:.6g} r/min")
-                continue
-            kinds = sorted({str(self.kind[s, m]) for m in growing})
-            what = "; ".join(
-                f"mode {m + 1} ({self.dominant_dof[s, m]}) "
-                + (f"at {self.damped_frequency[s, m]:.6g} Hz, log decrement "
-                   f"{self.log_decrement[s, m]:.3g}" if self.damped_frequency[s, m] > 0
-                   else f"real root {self.eigenvalue[s, m].real:+.4g} 1/s")
-                for m in growing)
-            lines.append(f"{' and '.join(kinds)} at {rpm:.6g} r/min: {what}")
+            described = [describe_root(f"mode {m + 1} ({self.dominant_dof[s, m]})",
+                                       self.damped_frequency[s, m], self.log_decrement[s, m],
+                                       self.damping_ratio[s, m], self.eigenvalue[s, m],
+                                       str(self.whirl[s, m])) for m in growing]
+            lines.append(stability_sentence(speed, [str(self.kind[s, m]) for m in growing],
+                                            described, None))
         return lines
 
-    def to_table(self) -> list[dict]:
-        """One row per (speed, order, mode) with the excitation / damped frequency ratio."""
-        rows = []
-        for s, speed in enumerate(self.speed):
-            for o, order in enumerate(self.orders):
-                for m in range(self.natural_frequency.shape[1]):
-                    damped = self.damped_frequency[s, m]
-                    ratio = (self.excitation_frequency[s, o] / damped if damped > 0 else math.nan)
-                    rows.append({"speed_rad_s": float(speed), "order": float(order),
-                                 "mode": m + 1, "dominant_dof": str(self.dominant_dof[s, m]),
-                                 "natural_frequency_hz": float(self.natural_frequency[s, m]),
-                                 "damped_frequency_hz": float(damped),
-                                 "excitation_frequency_hz": float(self.excitation_frequency[s, o]),
-                                 "frequency_ratio": float(ratio),
-                                 "near_resonance": bool(self.near_resonance[s, o, m])})
-        return rows
+    def to_table(self) -> dict[str, np.ndarray]:
+        """Columns, one entry per (speed, order, mode): speed (r/min), order, mode, dominant
+        coordinate, natural, damped and excitation frequency (Hz), their ratio, near resonance."""
+        s, o, m = (index.ravel() for index in np.meshgrid(
+            np.arange(self.speed.size), np.arange(self.orders.size),
+            np.arange(self.natural_frequency.shape[1]), indexing="ij"))
+        damped = self.damped_frequency[s, m]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            ratio = np.where(damped > 0, self.excitation_frequency[s, o] / damped, np.nan)
+        return {"speed_rpm": self.speed_rpm[s], "order": self.orders[o], "mode": m + 1,
+                "dominant_dof": self.dominant_dof[s, m],
+                "natural_frequency_hz": self.natural_frequency[s, m],
+                "damped_frequency_hz": damped,
+                "excitation_frequency_hz": self.excitation_frequency[s, o],
+                "frequency_ratio": ratio, "near_resonance": self.near_resonance[s, o, m]}
 
-    def stability_table(self) -> list[dict]:
-        """One row per (speed, mode), API 684 style: speed (r/min), mode, dominant coordinate,
-        kind, damped frequency (Hz), damping ratio, log decrement, unstable."""
-        return [{"speed_rpm": float(self.speed_rpm[s]), "mode": m + 1,
-                 "dominant_dof": str(self.dominant_dof[s, m]), "kind": str(self.kind[s, m]),
-                 "damped_frequency_hz": float(self.damped_frequency[s, m]),
-                 "damping_ratio": float(self.damping_ratio[s, m]),
-                 "log_decrement": float(self.log_decrement[s, m]),
-                 "unstable": bool(self.unstable[s, m])}
-                for s in range(self.speed.size) for m in range(self.kind.shape[1])]
+    def stability_table(self) -> dict[str, np.ndarray]:
+        """Columns, one entry per (speed, mode), API 684 style: speed (r/min), mode, dominant
+        coordinate, kind, whirl, damped frequency (Hz), damping ratio, log decrement, unstable."""
+        s, m = (index.ravel() for index in np.meshgrid(
+            np.arange(self.speed.size), np.arange(self.kind.shape[1]), indexing="ij"))
+        return {"speed_rpm": self.speed_rpm[s], "mode": m + 1,
+                "dominant_dof": self.dominant_dof[s, m], "kind": self.kind[s, m],
+                "whirl": self.whirl[s, m], "damped_frequency_hz": self.damped_frequency[s, m],
+                "damping_ratio": self.damping_ratio[s, m],
+                "log_decrement": self.log_decrement[s, m], "unstable": self.unstable[s, m]}
 
     def plot(self, ax=None, max_frequency: float | None = None, speed_unit: str = "rad/s"):
         """Campbell diagram (`dynamics.figures.campbell_diagram`) in the table's own speed unit
@@ -175,34 +174,32 @@ def track_modes(modes_per_speed, mass: np.ndarray):
     return index, mac
 
 
-def campbell(speeds_rad_s, models_per_speed, orders, margin: float) -> CampbellTable:
-    """Campbell and stability table of the `models_per_speed` (one `LinearModel` per entry of
-    `speeds_rad_s`, rad/s, >= 0) for the excitation `orders` (> 0) with the relative `margin`
-    (0 < margin < 1)."""
+def campbell_from_modes(speeds_rad_s, modes_per_speed: list[Modes], mass: np.ndarray, orders,
+                        margin: float) -> CampbellTable:
+    """Campbell and stability table of the modes of each of `speeds_rad_s` (rad/s, >= 0; one
+    `Modes` per speed, all of the same coordinates, e.g. `natural_modes` of each speed's model)
+    with the mass matrix `mass` they share, for the excitation `orders` (> 0) with the relative
+    `margin` (0 < margin < 1)."""
     speeds = np.array([non_negative("speeds_rad_s", s) for s in np.ravel(speeds_rad_s)])
     orders = np.array([positive("orders", k) for k in np.ravel(orders)])
     margin = positive("margin", margin)
     if margin >= 1.0:
         raise ParameterError(f"margin must be < 1 (a fraction of the natural frequency), got "
                              f"{margin!r}", "margin", margin)
-    models = list(models_per_speed)
-    if len(speeds) == 0 or len(models) != len(speeds):
-        raise ParameterError(f"models_per_speed must hold one model per speed: {len(models)} "
-                             f"models for {len(speeds)} speeds", "models_per_speed", models)
-    if len({tuple(m.dof) for m in models}) != 1:
-        raise ParameterError("models_per_speed must all have the same coordinates",
-                             "models_per_speed", models)
-    modes = [natural_modes(model) for model in models]
-    return campbell_from_modes(speeds, modes, np.asarray(models[0].M, dtype=float), orders,
-                               margin)
-
-
-def campbell_from_modes(speeds_rad_s, modes_per_speed: list[Modes], mass: np.ndarray, orders,
-                        margin: float) -> CampbellTable:
-    """The table from modes already computed (one `Modes` per speed, all of the same
-    coordinates) and the mass matrix they share."""
-    speeds = np.asarray(speeds_rad_s, dtype=float)
-    orders = np.asarray(orders, dtype=float)
+    modes_per_speed = list(modes_per_speed)
+    if len(speeds) == 0 or len(modes_per_speed) != len(speeds):
+        raise ParameterError(f"modes_per_speed must hold the Modes of one model per speed: "
+                             f"{len(modes_per_speed)} for {len(speeds)} speeds",
+                             "modes_per_speed", modes_per_speed)
+    if not all(isinstance(m, Modes) for m in modes_per_speed) or len(
+            {tuple(m.dof) for m in modes_per_speed}) != 1:
+        raise ParameterError("modes_per_speed must all be Modes of the same coordinates",
+                             "modes_per_speed", modes_per_speed)
+    mass = np.asarray(mass, dtype=float)
+    n = len(modes_per_speed[0].dof)
+    if mass.shape != (n, n):
+        raise ParameterError(f"mass must be {n}x{n} for {n} coordinates, got shape {mass.shape}",
+                             "mass", mass)
     index, mac = track_modes(modes_per_speed, mass)
     present = index >= 0
 
@@ -232,4 +229,4 @@ def campbell_from_modes(speeds_rad_s, modes_per_speed: list[Modes], mass: np.nda
         log_decrement=gather("log_decrement", np.nan), decay_rate=gather("decay_rate", np.nan),
         eigenvalue=eigenvalue, kind=gather("kind", "", dtype=object).astype(str),
         unstable=gather("unstable", False, dtype=bool), internal_pole=internal,
-        tracking_mac=mac)
+        tracking_mac=mac, whirl=gather("whirl", "", dtype=object).astype(str))

@@ -30,6 +30,27 @@ Arrangements (`arrangement`):
 
 A coordinate named here but absent from a model's ``dof`` is a rigid, fixed part (ground).
 
+Tilt (`film_stiffness_matrix`, `film_damping_matrix`; physics notes section 6). With the film's
+3x3 matrices the element acts on the gap's generalized coordinates y = (z, gamma_y, gamma_z):
+z = x2 - x1, gamma_y = ay2 - ay1, gamma_z = az2 - az1 (`tilt_coordinates`, see
+`dynamics.coordinates` for the convention), rows (F, M_y, M_z), K_ij = -dQ_i/dy_j,
+C_ij = -dQ_i/dy'_j, SI (N/m, N/rad, N m/m, N m/rad and the rate counterparts). The element's
+own matrices replace the scalars: film K_f + s C_f and the contact K_c = diag(k_c, k_c_gamma,
+k_c_gamma), with `angular_contact_stiffness` = k_c_gamma per axis (N m/rad):
+
+* series: the Hertz contact k_c spread evenly over the annulus (stiffness k_c / A per unit
+  area, A = pi (r_o^2 - r_i^2)) resists a tilt with the moment k_c/A int r^2 sin^2 theta dA
+  = k_c (r_o^2 + r_i^2) / 4 per radian, in series with the film's angular block exactly as
+  the axial contact is in series with k_e: x_ring --K_c-- xi --(K_f || C_f)-- x_other, with
+  three massless internal coordinates (one per row) and C_f u' = K_c y - (K_c + K_f) u for the
+  film's own compression u; Z(s) = K_c (K_c + K_f + s C_f)^-1 (K_f + s C_f). C_f must then be
+  zero (no internal state: the static series matrix) or invertible;
+* parallel: K_f + K_c and C_f between the coordinates, with k_c_gamma the asperity contact's
+  angular stiffness.
+
+A model without tilt coordinates uses the z row alone: the scalar element above, whatever
+matrices the element carries (``dynamics.model: paper`` is unchanged by a film with moments).
+
 Zero and negative film stiffness. A flat face has k_e = 0 in exact arithmetic; `fem` reports it
 as 0, but a film stiffness from elsewhere may carry round-off (+-1e-7 N/m). A film stiffness with |k_e| <= ``ROUND_OFF`` x the film's own scale is
 taken as exactly 0, where the scale is the larger of the contact stiffness and c_e times
@@ -62,9 +83,63 @@ ROUND_OFF_RATE = 1.0
 INTERNAL = "xi"
 
 
+#: Labels of the element's own coordinates and forces (the film file's (z, ay, az)).
+ROWS = ("z", "ay", "az")
+
+
+class Realization:
+    """An element in state-space form on its own coordinates y = G q (r rows, s internal states):
+
+        element force on y:  F = K_d y + C_d y' + E u,     u' = A u + B y
+
+    and, on the model's coordinates, -G^T F. `coupling` G (r x n), `stiffness` K_d, `damping`
+    C_d (r x r), `output` E (r x s), `internal` A (s x s), `input` B (s x r), `static` Z(0)
+    (r x r), `scale` (s,) the damping behind each internal state (N s/m or N m s/rad), for
+    conditioning. Frequency-dependent through its internal states:
+    Z(w) = K_d + i w C_d + E (i w I - A)^-1 B (`dynamic`)."""
+
+    def __init__(self, coupling, stiffness, damping, output, internal, inputs, static, scale):
+        self.coupling, self.stiffness, self.damping = coupling, stiffness, damping
+        self.output, self.internal, self.input = output, internal, inputs
+        self.static, self.scale = static, scale
+
+    @property
+    def rows(self) -> int:
+        return self.coupling.shape[0]
+
+    @property
+    def states(self) -> int:
+        return self.internal.shape[0]
+
+    def internal_response(self, omega: float) -> np.ndarray:
+        """(i w I - A)^-1 B (s x r): the internal states per unit harmonic y at `omega` rad/s."""
+        return np.linalg.solve(1j * omega * np.eye(self.states) - self.internal, self.input)
+
+    def dynamic(self, omega: float) -> np.ndarray:
+        """Z(w) (r x r, complex): the element force per unit harmonic y at `omega` rad/s."""
+        Z = self.stiffness + 1j * omega * self.damping
+        if self.states:
+            Z = Z + self.output @ self.internal_response(omega)
+        return Z
+
+
+def _matrix(name, value):
+    """A 3x3 finite matrix as a tuple of tuples (hashable, comparable), None kept."""
+    if value is None:
+        return None
+    try:
+        matrix = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        matrix = None
+    if matrix is None or matrix.shape != (3, 3) or not np.all(np.isfinite(matrix)):
+        raise ParameterError(f"{name} must be a finite 3x3 matrix (rows F, M_y, M_z; columns z, "
+                             f"gamma_y, gamma_z), got {value!r}", name, value)
+    return tuple(tuple(float(x) for x in row) for row in matrix)
+
+
 @dataclass(frozen=True)
 class FilmElement(Quantities):
-    """The film (with the face contact) between two axial coordinates; see the module docstring.
+    """The film (with the face contact) between the rings; see the module docstring.
 
     The fields are the dynamics file's group ``film_element``, one to one:
     ``FilmElement(**group)`` rebuilds the element from it.
@@ -80,18 +155,36 @@ class FilmElement(Quantities):
                                             "first", ("side",), default=("x1", "x2"))
     film_load: float = quantity("N", "steady opening force W0 at the operating point",
                                 default=0.0)
+    film_stiffness_matrix: tuple | None = quantity(
+        "N/m, N/rad, N m/m, N m/rad", "the film's 3x3 stiffness K_ij = -dQ_i/dy_j, rows (F, M_y, "
+        "M_z), columns (z, gamma_y, gamma_z) (None: axial only)",
+        ("generalized_force", "generalized_coordinate"), default=None)
+    film_damping_matrix: tuple | None = quantity(
+        "N s/m, N s/rad, N m s/m, N m s/rad", "the film's 3x3 damping C_ij = -dQ_i/dy'_j (None: "
+        "axial only)", ("generalized_force", "generalized_coordinate"), default=None)
+    angular_contact_stiffness: float = quantity(
+        "N m/rad", "contact stiffness per tilt axis: k_c (r_o^2 + r_i^2)/4 (series) or the "
+        "asperity contact's (parallel)", default=0.0)
+    tilt_coordinates: tuple[str, ...] = quantity(
+        "-", "the tilt coordinates joined: stationary (y, z), then rotating (y, z)",
+        ("tilt_side",), default=("ay1", "az1", "ay2", "az2"))
 
     def __post_init__(self):
         # a file may give names back as bytes (h5py without asstr): accept them as text
         def text(value):
             return value.decode() if isinstance(value, bytes) else value
 
+        def names(field):
+            value = getattr(self, field)
+            if not isinstance(value, (str, bytes)):
+                try:
+                    object.__setattr__(self, field, tuple(text(c) for c in value))
+                except TypeError:
+                    pass  # refused below, naming the field
+
         object.__setattr__(self, "arrangement", text(self.arrangement))
-        if not isinstance(self.coordinates, (str, bytes)):
-            try:
-                object.__setattr__(self, "coordinates", tuple(text(c) for c in self.coordinates))
-            except TypeError:
-                pass  # refused below, naming the field
+        names("coordinates")
+        names("tilt_coordinates")
         one_of("arrangement", self.arrangement, ARRANGEMENTS)
         stiffness = finite("film_stiffness", self.film_stiffness)
         damping = non_negative("film_damping", self.film_damping)
@@ -106,29 +199,72 @@ class FilmElement(Quantities):
             raise ParameterError(
                 f"film_stiffness {self.film_stiffness!r} = -contact_stiffness makes a series "
                 "element of infinite static stiffness", "film_stiffness", self.film_stiffness)
-        # a tuple by now unless it was one name or not a sequence
-        coordinates = self.coordinates if isinstance(self.coordinates, tuple) else ()
-        if (len(coordinates) != 2 or not all(isinstance(c, str) and c for c in coordinates)
-                or coordinates[0] == coordinates[1]):
-            raise ParameterError(f"coordinates must be two different coordinate names, stationary "
-                                 f"side first, got {self.coordinates!r}", "coordinates",
-                                 self.coordinates)
+        for field, count in (("coordinates", 2), ("tilt_coordinates", 4)):
+            value = getattr(self, field)
+            value = value if isinstance(value, tuple) else ()
+            if (len(value) != count or not all(isinstance(c, str) and c for c in value)
+                    or len(set(value)) != count):
+                raise ParameterError(f"{field} must be {count} different coordinate names, "
+                                     f"stationary side first, got {getattr(self, field)!r}",
+                                     field, getattr(self, field))
         object.__setattr__(self, "film_stiffness", stiffness)
         object.__setattr__(self, "film_damping", damping)
         object.__setattr__(self, "contact_stiffness", contact)
-        object.__setattr__(self, "coordinates", coordinates)
         object.__setattr__(self, "film_load", finite("film_load", self.film_load))
+        self._check_matrices()
+
+    def _check_matrices(self):
+        K = _matrix("film_stiffness_matrix", self.film_stiffness_matrix)
+        C = _matrix("film_damping_matrix", self.film_damping_matrix)
+        if (K is None) != (C is None):
+            raise ParameterError("film_stiffness_matrix and film_damping_matrix come together "
+                                 "(both or neither)", "film_damping_matrix" if C is None else
+                                 "film_stiffness_matrix", self.film_damping_matrix)
+        angular = non_negative("angular_contact_stiffness", self.angular_contact_stiffness)
+        object.__setattr__(self, "angular_contact_stiffness", angular)
+        if K is None:
+            return
+        # the z row is the scalar element: one value, whichever field it is read from
+        for field, matrix, scalar in (("film_stiffness_matrix", K, self.film_stiffness),
+                                      ("film_damping_matrix", C, self.film_damping)):
+            if abs(matrix[0][0] - scalar) > 1e-12 * max(abs(scalar), abs(matrix[0][0])) and not (
+                    field == "film_stiffness_matrix" and scalar == 0.0
+                    and abs(matrix[0][0]) <= ROUND_OFF * max(self.contact_stiffness,
+                                                             self.film_damping * ROUND_OFF_RATE)):
+                raise ParameterError(f"{field}[0][0] = {matrix[0][0]!r} must equal the axial "
+                                     f"scalar {scalar!r}", field, matrix)
+        K = ((self.film_stiffness,) + K[0][1:],) + K[1:]
+        if self.arrangement == "series":
+            if angular <= 0.0:
+                raise ParameterError("angular_contact_stiffness must be positive for a series "
+                                     f"element with tilt, got {self.angular_contact_stiffness!r}",
+                                     "angular_contact_stiffness", self.angular_contact_stiffness)
+            damping = np.array(C)
+            if np.any(damping != 0.0) and np.linalg.cond(damping) > 1e12:
+                raise ParameterError("film_damping_matrix of a series element must be zero or "
+                                     f"invertible (its internal states), got {C!r}",
+                                     "film_damping_matrix", C)
+        object.__setattr__(self, "film_stiffness_matrix", K)
+        object.__setattr__(self, "film_damping_matrix", C)
 
     # --- what the element is -------------------------------------------------------------------
 
     @property
+    def has_tilt(self) -> bool:
+        """The element carries the film's 3x3 matrices."""
+        return self.film_stiffness_matrix is not None
+
+    @property
     def has_internal_state(self) -> bool:
-        """True for a series element with c_e > 0: one first-order internal state."""
-        return self.arrangement == "series" and self.film_damping > 0.0
+        """True for a series element with film damping: internal states (one per active row)."""
+        if self.arrangement != "series":
+            return False
+        return self.film_damping > 0.0 or (self.has_tilt
+                                           and any(any(row) for row in self.film_damping_matrix))
 
     @property
     def combined_stiffness(self) -> float:
-        """Static (zero-frequency) stiffness of the element, N/m: the series spring
+        """Static (zero-frequency) axial stiffness of the element, N/m: the series spring
         k_nx3 = k_e k_c / (k_e + k_c) (series), k_e + k_asp (parallel)."""
         k_e, k_c = self.film_stiffness, self.contact_stiffness
         if self.arrangement == "parallel":
@@ -136,9 +272,9 @@ class FilmElement(Quantities):
         return k_e * k_c / (k_e + k_c)
 
     def complex_stiffness(self, omega) -> np.ndarray | complex:
-        """Z(omega), N/m: the element force per unit harmonic gap change at `omega` rad/s
-        (signed; Z(-w) = conj Z(w)): k_c (k_e + i w c_e)/(k_c + k_e + i w c_e) for series,
-        k_e + k_asp + i w c_e for parallel."""
+        """Z(omega), N/m, of the axial element: the element force per unit harmonic gap change
+        at `omega` rad/s (signed; Z(-w) = conj Z(w)): k_c (k_e + i w c_e)/(k_c + k_e + i w c_e)
+        for series, k_e + k_asp + i w c_e for parallel."""
         omega = np.asarray(omega, dtype=float)
         k_e, c_e, k_c = self.film_stiffness, self.film_damping, self.contact_stiffness
         if self.arrangement == "parallel":
@@ -151,8 +287,9 @@ class FilmElement(Quantities):
         return value[()] if value.ndim == 0 else value
 
     def film_share(self, omega) -> np.ndarray | complex:
-        """u / dh at `omega` rad/s: the film's share of the gap change (u = x2 - xi for series:
-        k_c / (k_c + k_e + i w c_e); 1 for parallel, whose film spans the whole gap)."""
+        """u / dh at `omega` rad/s of the axial element: the film's share of the gap change
+        (u = x2 - xi for series: k_c / (k_c + k_e + i w c_e); 1 for parallel, whose film spans
+        the whole gap)."""
         omega = np.asarray(omega, dtype=float)
         if self.arrangement == "parallel":
             value = np.ones(omega.shape, dtype=complex)
@@ -161,26 +298,96 @@ class FilmElement(Quantities):
                      / (self.contact_stiffness + self.film_stiffness + 1j * omega * self.film_damping))
         return value[()] if value.ndim == 0 else value
 
-    def gap_vector(self, dof: tuple[str, ...]) -> np.ndarray:
-        """g over `dof` with dh = g . q: +1 at the rotating-side coordinate, -1 at the stationary
-        side; 0 for a coordinate absent from `dof` (a fixed part). ParameterError if both are
-        absent."""
-        gap = np.zeros(len(dof))
+    def active_rows(self, dof) -> tuple[int, ...]:
+        """The element's rows (of `ROWS`) that act in a model of coordinates `dof`: z, and the
+        tilts when the element has them and `dof` holds a tilt coordinate. ParameterError if
+        neither axial coordinate is in `dof`."""
         stationary, rotating = self.coordinates
         if stationary not in dof and rotating not in dof:
             raise ParameterError(f"film element coordinates {list(self.coordinates)} are not in "
                                  f"the model's dof {list(dof)}", "coordinates", self.coordinates)
-        if rotating in dof:
-            gap[dof.index(rotating)] = 1.0
-        if stationary in dof:
-            gap[dof.index(stationary)] = -1.0
-        return gap
+        if self.has_tilt and any(name in dof for name in self.tilt_coordinates):
+            return (0, 1, 2)
+        return (0,)
+
+    def coupling(self, dof) -> np.ndarray:
+        """G (rows x dof): y = G q, +1 at each row's rotating-side coordinate, -1 at its
+        stationary side; 0 for a coordinate absent from `dof` (a fixed part)."""
+        dof = tuple(dof)
+        rows = self.active_rows(dof)
+        ay1, az1, ay2, az2 = self.tilt_coordinates
+        ends = (self.coordinates, (ay1, ay2), (az1, az2))
+        G = np.zeros((len(rows), len(dof)))
+        for r, row in enumerate(rows):
+            stationary, rotating = ends[row]
+            if rotating in dof:
+                G[r, dof.index(rotating)] = 1.0
+            if stationary in dof:
+                G[r, dof.index(stationary)] = -1.0
+        return G
+
+    def own_matrices(self, rows) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(K_f, C_f, K_c) over the element's `rows`: the film's stiffness and damping and the
+        contact's diagonal stiffness."""
+        rows = list(rows)
+        if self.has_tilt:
+            K_f = np.array(self.film_stiffness_matrix)[np.ix_(rows, rows)]
+            C_f = np.array(self.film_damping_matrix)[np.ix_(rows, rows)]
+        else:
+            K_f, C_f = np.array([[self.film_stiffness]]), np.array([[self.film_damping]])
+        contact = np.array([self.contact_stiffness] + [self.angular_contact_stiffness] * 2)
+        return K_f, C_f, np.diag(contact[rows])
+
+    def realization(self, dof) -> Realization:
+        """The element in state-space form on the coordinates `dof` (`Realization`)."""
+        G = self.coupling(dof)
+        K_f, C_f, K_c = self.own_matrices(self.active_rows(dof))
+        r = G.shape[0]
+        none = np.zeros((r, 0)), np.zeros((0, 0)), np.zeros((0, r)), np.zeros(0)
+        if self.arrangement == "parallel":
+            return Realization(G, K_f + K_c, C_f, *none[:3], K_f + K_c, none[3])
+        static = K_c @ np.linalg.solve(K_c + K_f, K_f) if r > 1 else np.array(
+            [[self.combined_stiffness]])
+        if not np.any(C_f):
+            return Realization(G, static, np.zeros((r, r)), *none[:3], static, none[3])
+        # C_f u' = K_c y - (K_c + K_f) u: the film's own compression u, one state per row
+        internal = -np.linalg.solve(C_f, K_c + K_f)
+        inputs = np.linalg.solve(C_f, K_c)
+        return Realization(G, K_c, np.zeros((r, r)), -K_c, internal, inputs, static,
+                           np.abs(np.diag(C_f)))
 
     def to_dict(self) -> dict:
-        """The fields as plain values: the dynamics file's group ``film_element``."""
-        return {"arrangement": self.arrangement, "film_stiffness": self.film_stiffness,
-                "film_damping": self.film_damping, "contact_stiffness": self.contact_stiffness,
-                "coordinates": tuple(self.coordinates), "film_load": self.film_load}
+        """The fields as plain values: the dynamics file's group ``film_element`` (the tilt
+        fields only for an element that has them)."""
+        values = {"arrangement": self.arrangement, "film_stiffness": self.film_stiffness,
+                  "film_damping": self.film_damping, "contact_stiffness": self.contact_stiffness,
+                  "coordinates": tuple(self.coordinates), "film_load": self.film_load}
+        if self.has_tilt:
+            values.update(film_stiffness_matrix=np.array(self.film_stiffness_matrix),
+                          film_damping_matrix=np.array(self.film_damping_matrix),
+                          angular_contact_stiffness=self.angular_contact_stiffness,
+                          tilt_coordinates=tuple(self.tilt_coordinates))
+        return values
+
+
+def interpolate(a: FilmElement, b: FilmElement, fraction: float) -> FilmElement:
+    """The element (1 - fraction) a + fraction b, field by field: the film coefficients between
+    two speeds of a map, linear in speed (both of one arrangement and coordinates)."""
+    if (a.arrangement, a.coordinates, a.tilt_coordinates, a.has_tilt) != (
+            b.arrangement, b.coordinates, b.tilt_coordinates, b.has_tilt):
+        raise ParameterError("elements to interpolate must share arrangement, coordinates and "
+                             "tilt", "b", b)
+    t = float(fraction)
+
+    def mix(x, y):
+        return None if x is None else (1 - t) * np.asarray(x, dtype=float) + t * np.asarray(y)
+
+    fields = ("film_stiffness", "film_damping", "contact_stiffness", "film_load",
+              "film_stiffness_matrix", "film_damping_matrix", "angular_contact_stiffness")
+    values = {name: mix(getattr(a, name), getattr(b, name)) for name in fields}
+    values = {k: (float(v) if v is not None and np.ndim(v) == 0 else v) for k, v in values.items()}
+    return FilmElement(a.arrangement, coordinates=a.coordinates,
+                       tilt_coordinates=a.tilt_coordinates, **values)
 
 
 def film_element(contact_model: str, film_stiffness: float, film_damping: float,

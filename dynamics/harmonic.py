@@ -19,6 +19,14 @@ The periodic (steady) response is the sum over the orders; `periodic` evaluates 
 `steady_amplitude` gives half its peak-to-peak over one period -- the "steady" values of a run
 without its start-up transient. At a speed where the model is unstable the amplitudes are still
 the particular solution, but no steady state exists: ``stable`` says so.
+
+Tilt. A runout (`dynamics.loads.Runout`) is an input e of the element's rows: the element force
+is -G^T Z(W) (G X + e), so (K - W^2 M + i W C + G^T Z G) X = F - G^T Z(W) e. The faces' relative
+tilt is gamma = G_tilt X + e_tilt (`relative_tilt`, complex (gamma_y, gamma_z) per order); its
+magnitude over one period is the relative misalignment (`misalignment_amplitude`), and its
+ratio to the runout says whether the flexibly mounted ring tracks the other (ratio << 1) or
+not. A tilt of magnitude |gamma| narrows the gap at the outer radius by r_o |gamma|:
+`tilted_minimum_gap` reports where the faces would touch.
 """
 
 from __future__ import annotations
@@ -29,13 +37,12 @@ from fractions import Fraction
 
 import numpy as np
 
-from dynamics.loads import Load
+from dynamics.coordinates import PER_COORDINATE, coordinate_unit
+from dynamics.loads import check_coordinates, element_rows, split_loads
 from dynamics.modes import natural_modes
 from dynamics.quantities import Quantities, quantity
-from dynamics.system import LinearModel, coordinate_unit
-from dynamics.validation import ParameterError, finite
-
-PER_COORDINATE = "m or rad (see dof_units)"
+from dynamics.system import LinearModel
+from dynamics.validation import ParameterError, finite, positive, to_rpm
 
 #: Samples per period of the fastest order in `HarmonicResponse.periodic` peak-to-peak search.
 SAMPLES_PER_CYCLE = 256
@@ -62,11 +69,44 @@ class HarmonicResponse(Quantities):
     film_load: np.ndarray = quantity("N", "steady opening force W0", ("speed",))
     stable: np.ndarray = quantity("1", "the model of that speed is stable (else no steady state "
                                   "exists)", ("speed",))
+    relative_tilt: np.ndarray | None = quantity(
+        "rad", "complex amplitude of the faces' relative tilt (gamma_y, gamma_z), runout "
+        "included (None: no tilt)", ("speed", "order", "tilt_axis"), default=None)
+    runout: float = quantity("rad", "the rotating face's runout amplitude (0: none)",
+                             default=0.0)
 
     @property
     def speed_rpm(self) -> np.ndarray:
         """(speed,) r/min."""
-        return self.speed * 30.0 / math.pi
+        return to_rpm(self.speed)
+
+    def misalignment_amplitude(self) -> np.ndarray:
+        """(speed,) rad: the largest magnitude |gamma(t)| of the faces' relative tilt over one
+        period (the major semi-axis of its orbit for one moving order; sampled, with the
+        constant part, otherwise); nan without tilt."""
+        if self.relative_tilt is None:
+            return np.full(self.speed.size, np.nan)
+        result = np.empty(self.speed.size)
+        for s in range(self.speed.size):
+            tilt = self.relative_tilt[s]
+            moving = (self.order * self.speed[s] != 0) & (np.abs(tilt).sum(axis=1) > 0)
+            constant = tilt[~moving & (self.order == 0)].real.sum(axis=0)
+            if moving.sum() <= 1 and not np.any(constant):
+                a = tilt[moving].sum(axis=0)
+                result[s] = math.sqrt((np.sum(np.abs(a) ** 2) + abs(np.sum(a**2))) / 2)
+                continue
+            time = self._period_samples(s)
+            omega = self.order * self.speed[s]
+            signal = np.real(np.einsum("tk,ka->ta", np.exp(1j * np.multiply.outer(time, omega)),
+                                       tilt))
+            result[s] = float(np.sqrt((signal**2).sum(axis=1)).max())
+        return result
+
+    def misalignment_ratio(self) -> np.ndarray:
+        """(speed,) 1: `misalignment_amplitude` / `runout` (nan without a runout)."""
+        if not self.runout:
+            return np.full(self.speed.size, np.nan)
+        return self.misalignment_amplitude() / self.runout
 
     def coordinate(self, name: str) -> np.ndarray:
         """(speed, order) complex amplitude of coordinate `name`, ``"xi"`` (the film's internal
@@ -118,29 +158,31 @@ class HarmonicResponse(Quantities):
             if moving.sum() <= 1:
                 result[s] = float(np.abs(values[s][moving]).sum())
                 continue
-            period = self.period(s)
-            cycles = period * abs(self.speed[s]) * self.order.max() / (2 * math.pi)
-            time = np.linspace(0.0, period, int(math.ceil(cycles * SAMPLES_PER_CYCLE)) + 1)
-            signal = self.periodic(name, time, s)
+            signal = self.periodic(name, self._period_samples(s), s)
             result[s] = float(np.ptp(signal) / 2)
         return result
 
-    def to_table(self) -> list[dict]:
-        """One row per (speed, order): amplitude and phase (deg) of every coordinate, of xi and
-        of the opening force, with the units in the column names."""
-        rows = []
-        names = [*self.dof, "xi", "opening_force"]
-        for s in range(self.speed.size):
-            for k, order in enumerate(self.order):
-                row = {"speed_rpm": float(self.speed_rpm[s]), "order": float(order),
-                       "frequency_hz": float(self.frequency[s, k]), "stable": bool(self.stable[s])}
-                for name in names:
-                    value = self.coordinate(name)[s, k]
-                    unit = self.unit(name)
-                    row[f"{name}_amplitude_{unit}"] = float(abs(value))
-                    row[f"{name}_phase_deg"] = float(np.degrees(np.angle(value)))
-                rows.append(row)
-        return rows
+    def _period_samples(self, s: int) -> np.ndarray:
+        """Times (s) over one period at speed number `s`, `SAMPLES_PER_CYCLE` per cycle of the
+        fastest order."""
+        period = self.period(s)
+        cycles = period * abs(self.speed[s]) * self.order.max() / (2 * math.pi)
+        return np.linspace(0.0, period, int(math.ceil(cycles * SAMPLES_PER_CYCLE)) + 1)
+
+    def to_table(self) -> dict[str, np.ndarray]:
+        """Columns, one entry per (speed, order): speed (r/min), order, frequency (Hz), stable,
+        then amplitude and phase (deg) of every coordinate, of xi and of the opening force, with
+        the units in the column names."""
+        speeds, orders = np.meshgrid(np.arange(self.speed.size), np.arange(self.order.size),
+                                     indexing="ij")
+        speeds, orders = speeds.ravel(), orders.ravel()
+        table = {"speed_rpm": self.speed_rpm[speeds], "order": self.order[orders],
+                 "frequency_hz": self.frequency[speeds, orders], "stable": self.stable[speeds]}
+        for name in [*self.dof, "xi", "opening_force"]:
+            value = self.coordinate(name)[speeds, orders]
+            table[f"{name}_amplitude_{self.unit(name)}"] = np.abs(value)
+            table[f"{name}_phase_deg"] = np.degrees(np.angle(value))
+        return table
 
     def plot(self, coordinates=None, order=None):
         """Bode figure (`dynamics.figures.harmonic_bode`): amplitude and phase over speed."""
@@ -151,16 +193,11 @@ class HarmonicResponse(Quantities):
 
 def load_amplitudes(loads, dof: tuple[str, ...], speed: float) -> tuple[np.ndarray, np.ndarray]:
     """(orders, F): the distinct load orders (ascending) and the complex load amplitudes
-    (order x dof) at shaft speed `speed` (rad/s), loads of one order summed."""
+    (order x dof) at shaft speed `speed` (rad/s), loads of one order summed (a runout's on the
+    element rows named in `dof`)."""
     loads = tuple(loads)
     for load in loads:
-        if not isinstance(load, Load):
-            raise ParameterError(f"loads must be Load objects, got {type(load).__name__}",
-                                 "loads", load)
-        missing = [d for d in load.dofs if d not in dof]
-        if missing:
-            raise ParameterError(f"load {load.name!r}: coordinate {missing[0]!r} is not in the "
-                                 f"model's dof {list(dof)}", "dofs", load.dofs)
+        check_coordinates(load, dof)
     orders = np.array(sorted({load.order for load in loads}), dtype=float)
     F = np.zeros((orders.size, len(dof)), dtype=complex)
     for load in loads:
@@ -175,10 +212,10 @@ def load_amplitudes(loads, dof: tuple[str, ...], speed: float) -> tuple[np.ndarr
 def harmonic_response(speeds_rad_s, models_per_speed, loads, modes=None) -> HarmonicResponse:
     """Steady harmonic response (module docstring) at each of `speeds_rad_s` (rad/s) of its own
     model (`models_per_speed`, one `LinearModel` per speed, or one model for all speeds) to the
-    `loads` (`dynamics.loads.Load`). `modes`: the `Modes` of each model, one per speed, where the
-    caller has them already (their stability is taken; default: computed here). ParameterError
-    if a speed's dynamic stiffness is singular (an undamped resonance hit exactly, or a rigid
-    body under a constant load)."""
+    `loads` (`dynamics.loads.Load`, `dynamics.loads.Runout`). `modes`: the `Modes` of each
+    model, one per speed, where the caller has them already (their stability is taken; default:
+    computed here). ParameterError if a speed's dynamic stiffness is singular (an undamped
+    resonance hit exactly, or a rigid body under a constant load)."""
     speeds = np.array([finite("speeds_rad_s", s) for s in np.ravel(speeds_rad_s)])
     if isinstance(models_per_speed, LinearModel):
         models = [models_per_speed] * speeds.size
@@ -194,19 +231,25 @@ def harmonic_response(speeds_rad_s, models_per_speed, loads, modes=None) -> Harm
     if modes is not None and len(modes) != speeds.size:
         raise ParameterError(f"modes must hold one Modes per speed: {len(modes)} for "
                              f"{speeds.size} speeds", "modes", modes)
-    loads = tuple(loads)
-    orders, _ = load_amplitudes(loads, dof, speeds[0])
+    forces, runouts = split_loads(loads)
+    element_count = max(m.element_coupling.shape[0] for m in models)
+    rows = element_rows(element_count, runouts)
+    names = dof + rows
+    tilted = element_count == 3
+    orders, _ = load_amplitudes(forces + runouts, names, speeds[0])
     n = len(dof)
     shape = (speeds.size, orders.size)
     displacement = np.zeros(shape + (n,), dtype=complex)
     force = np.zeros(shape + (n,), dtype=complex)
     internal = np.full(shape, np.nan, dtype=complex)
     opening = np.zeros(shape, dtype=complex)
+    relative_tilt = np.zeros(shape + (2,), dtype=complex) if tilted else None
     stable = np.zeros(speeds.size, dtype=bool)
     film_load = np.zeros(speeds.size)
     cache: dict[int, bool] = {}
     for s, (speed, model) in enumerate(zip(speeds, models)):
-        _, F = load_amplitudes(loads, dof, speed)
+        _, amplitudes = load_amplitudes(forces + runouts, names, speed)
+        F, inputs = amplitudes[:, :n], amplitudes[:, n:]
         force[s] = F
         if modes is not None:
             stable[s] = modes[s].stable
@@ -215,26 +258,47 @@ def harmonic_response(speeds_rad_s, models_per_speed, loads, modes=None) -> Harm
                 cache[id(model)] = natural_modes(model).stable
             stable[s] = cache[id(model)]
         film_load[s] = 0.0 if model.film is None else model.film.film_load
-        g = model.gap
+        element = model.element
         for k, order in enumerate(orders):
             omega = order * speed
             D = model.dynamic_stiffness(omega)
+            rhs = F[k]
+            if element is not None:
+                Z = element.dynamic(omega)
+                e = np.zeros(element.rows, dtype=complex)
+                e[:inputs.shape[1]] = inputs[k]
+                rhs = rhs - element.coupling.T @ (Z @ e)
             try:
-                X = np.linalg.solve(D, F[k])
+                X = np.linalg.solve(D, rhs)
             except np.linalg.LinAlgError:
                 raise ParameterError(f"the dynamic stiffness is singular at {speed:.6g} rad/s, "
                                      f"order {order:g}: an undamped resonance or a free rigid "
                                      "body", "speeds_rad_s", speed) from None
             displacement[s, k] = X
-            if model.film is not None:
-                gap = g @ X
-                opening[s, k] = -model.film.complex_stiffness(omega) * gap
-                if model.film.arrangement == "series":
-                    u = model.film.film_share(omega) * gap
-                    stationary, rotating = model.film.coordinates
-                    x2 = X[dof.index(rotating)] if rotating in dof else 0.0
-                    internal[s, k] = x2 - u
+            if element is None:
+                continue
+            y = element.coupling @ X + e
+            opening[s, k] = -(Z @ y)[0]
+            if tilted:
+                relative_tilt[s, k] = y[1:3]
+            if model.film.arrangement == "series":
+                K_f, C_f, K_c = model.film.own_matrices(model.film.active_rows(dof))
+                u = np.linalg.solve(K_c + K_f + 1j * omega * C_f, K_c @ y)[0]
+                stationary, rotating = model.film.coordinates
+                x2 = X[dof.index(rotating)] if rotating in dof else 0.0
+                internal[s, k] = x2 - u
     frequency = np.abs(speeds[:, None] * orders[None, :]) / (2 * math.pi)
     return HarmonicResponse(speed=speeds, order=orders, dof=dof, displacement=displacement,
                             internal_displacement=internal, opening_force=opening, force=force,
-                            frequency=frequency, film_load=film_load, stable=stable)
+                            frequency=frequency, film_load=film_load, stable=stable,
+                            relative_tilt=relative_tilt,
+                            runout=float(sum(r.amplitude for r in runouts)))
+
+
+def tilted_minimum_gap(minimum_film_thickness, outer_radius: float, misalignment) -> np.ndarray:
+    """h_min - r_o |gamma| (m): the smallest gap of a face of untilted minimum gap
+    `minimum_film_thickness` (m) under the relative tilt magnitude `misalignment` (rad) at the
+    outer radius `outer_radius` (m); <= 0 where the faces would touch (reported: the linear
+    film model does not hold there, no exception)."""
+    outer = positive("outer_radius", outer_radius)
+    return np.asarray(minimum_film_thickness, dtype=float) - outer * np.abs(misalignment)

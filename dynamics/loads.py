@@ -1,4 +1,5 @@
-"""External loads on the 11-DOF model, declared as data.
+"""External loads on the seal model, declared as data: forces (`Load`) and the rotating face's
+runout (`Runout`, a kinematic excitation of the film element).
 
 The paper's Table 2 gives four load magnitudes and never says how they vary in time. A pump's loads
 are harmonics of the shaft speed, so a load here is one harmonic of order k:
@@ -11,6 +12,14 @@ turns from a towards b). Order 0 is a constant load switched on at t = 0 (a step
 a, A sin(phase) on b. w is the signed shaft speed in rad/s; the amplitude scales with speed as
 A(w) = amplitude * (|w| / reference_speed) ** speed_exponent (exponent 2 for unbalance, 0 for a
 load independent of speed).
+
+Tilt (`tilt_loads`). The rotating face's runout is a tilt of the face relative to its ring and
+the shaft axis, turning with the shaft: the film sees the relative tilt
+gamma = (ay2 - ay1, az2 - az1) + gamma_r (cos(w t + p), sin(w t + p)). It is no force on a
+coordinate but an input e(t) of the film element's own coordinates (its rows ``ay``, ``az``;
+`dynamics.system` for the equations), written like a rotating load on them. The stationary
+ring's initial misalignment gamma_si is the tilt of its seat about y: through the mount
+stiffness K_s it is the constant moment K_s gamma_si on ay1 (a `Load` of order 0).
 """
 
 from __future__ import annotations
@@ -20,7 +29,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dynamics.system import DOF
+from dynamics.coordinates import TABLE
+from dynamics.film import ROWS
+from dynamics.parameters import TiltParameters
 from dynamics.validation import ParameterError, finite, non_negative, positive
 
 #: rad/s: the speed at which a load has its nominal amplitude, 1200 r/min. The paper gives the
@@ -61,9 +72,9 @@ class Load:
             raise ParameterError(f"{label}: dofs must name one or two coordinates, got {list(dofs)}",
                                  "dofs", self.dofs)
         for dof in dofs:
-            if dof not in DOF:
+            if dof not in TABLE:
                 raise ParameterError(f"{label}: unknown coordinate {dof!r} in dofs; known: "
-                                     f"{', '.join(DOF)}", "dofs", self.dofs)
+                                     f"{', '.join(TABLE)}", "dofs", self.dofs)
         if len(dofs) == 2 and dofs[0] == dofs[1]:
             raise ParameterError(f"{label}: the two dofs of a rotating load must differ, got "
                                  f"{list(dofs)}", "dofs", self.dofs)
@@ -90,6 +101,79 @@ class Load:
     def frequency(self, speed: float) -> float:
         """Frequency |k w| / 2 pi (Hz) of the load at shaft speed `speed` (rad/s)."""
         return abs(self.angular_frequency(speed)) / (2.0 * math.pi)
+
+
+@dataclass(frozen=True)
+class Runout:
+    """The rotating face's tilt to the shaft axis, `amplitude` rad, turning at `order` x the shaft
+    speed with `phase` rad (module docstring): an input of the film element's tilt rows, read
+    like a load rotating on them (`dofs`, `amplitude_at`, ...)."""
+
+    name: str
+    amplitude: float
+    order: float = 1.0
+    phase: float = 0.0
+
+    def __post_init__(self):
+        label = f"runout {self.name!r}"
+        for name, check in (("amplitude", non_negative), ("order", non_negative),
+                            ("phase", finite)):
+            object.__setattr__(self, name, check(f"{label}: {name}", getattr(self, name), name))
+
+    @property
+    def dofs(self) -> tuple[str, str]:
+        """The element rows it moves: the relative tilts about y and z."""
+        return ROWS[1:]
+
+    def amplitude_at(self, speed: float) -> float:
+        """The runout (rad), whatever the speed."""
+        return self.amplitude
+
+    angular_frequency = Load.angular_frequency
+    frequency = Load.frequency
+
+
+def tilt_loads(tilt: TiltParameters) -> tuple:
+    """The tilt model's loads of `tilt`: the runout (when nonzero) and the initial misalignment's
+    moment K_s gamma_si on ay1 (when nonzero)."""
+    loads = []
+    if tilt.runout:
+        loads.append(Runout("runout", tilt.runout))
+    if tilt.initial_misalignment:
+        loads.append(Load("initial misalignment", ("ay1",),
+                          tilt.stationary_stiffness * tilt.initial_misalignment, 0))
+    return tuple(loads)
+
+
+def split_loads(loads) -> tuple[tuple[Load, ...], tuple[Runout, ...]]:
+    """(forces, runouts) of `loads`; ParameterError for anything else."""
+    loads = tuple(loads)
+    for load in loads:
+        if not isinstance(load, (Load, Runout)):
+            raise ParameterError(f"loads must be Load or Runout objects, got "
+                                 f"{type(load).__name__}", "loads", load)
+    return (tuple(l for l in loads if isinstance(l, Load)),
+            tuple(l for l in loads if isinstance(l, Runout)))
+
+
+def element_rows(model_rows: int, runouts) -> tuple[str, ...]:
+    """The element row names the `runouts` move in a model whose element has `model_rows` rows
+    (none without a runout); ParameterError when a runout meets a model without tilt."""
+    if not runouts:
+        return ()
+    if model_rows < len(ROWS):
+        raise ParameterError(f"runout {runouts[0].name!r} needs the tilt model (a film element "
+                             "with moments and the tilt coordinates)", "runout", runouts[0])
+    return ROWS[:model_rows]
+
+
+def check_coordinates(load, dof) -> None:
+    """ParameterError if `load` names a coordinate that `dof` lacks."""
+    missing = [d for d in load.dofs if d not in dof]
+    if missing:
+        raise ParameterError(
+            f"load {load.name!r}: coordinate {missing[0]!r} is not in the model's dof {list(dof)}",
+            "dofs", load.dofs)
 
 
 def default_loads() -> tuple[Load, ...]:
@@ -147,11 +231,7 @@ def harmonics(loads, dof: tuple[str, ...], speed: float) -> Harmonics:
     constant = np.zeros(n)
     by_frequency: dict[float, tuple[np.ndarray, np.ndarray]] = {}
     for load in loads:
-        missing = [d for d in load.dofs if d not in dof]
-        if missing:
-            raise ParameterError(
-                f"load {load.name!r}: coordinate {missing[0]!r} is not in the model's dof {list(dof)}",
-                "dofs", load.dofs)
+        check_coordinates(load, dof)
         amplitude = load.amplitude_at(speed)
         omega = load.angular_frequency(speed)
         # A cos(w t + p) = A cos p cos|w|t - s A sin p sin|w|t, and

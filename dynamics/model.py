@@ -1,16 +1,19 @@
-"""Assembly of the 11-DOF seal model of one speed: M, C, K of the structure from the parameters
-and the shaft's bending matrix, and the film element of that speed.
+"""Assembly of the seal model of one speed: M, C, K of the structure from the parameters and
+the shaft's bending matrix, and the film element of that speed.
 
+* the coordinates of the model (`dynamics.coordinates.MODELS`): ``paper`` (11) or, with
+  `TiltParameters`, ``tilt`` (15: the rings' tilts ay1, az1, ay2, az2);
 * K from the declared spring network of `params.preset` and the shaft reading `shaft_model`
   (`dynamics.network`; the shaft at the stationary-ring station is a massless coordinate,
-  condensed out exactly);
-* M diagonal: each ring's and the shaft's mass on its x, y, z; the polar inertias of the rotating
-  ring and the shaft on theta1 and theta2;
+  condensed out exactly), plus the tilt mounts;
+* M diagonal from the declared inertias (`dynamics.network.seal_inertias`);
 * C = modal damping of ratio zeta on every undamped mode of the conservative model (the film
-  element at its static stiffness): C_modal = M Phi diag(2 zeta omega_n) Phi^T M with
-  mass-normalised Phi, which gives each undamped mode exactly zeta when the film has no damping
-  (and is the same matrix whichever basis a pair of repeated frequencies gets);
-* the film (k_e, c_e, the contact, W0) is the model's `FilmElement`, not part of M, C, K.
+  element at its static stiffness, symmetric part): C_modal = M Phi diag(2 zeta omega_n) Phi^T M
+  with mass-normalised Phi, which gives each undamped mode exactly zeta when the film has no
+  damping (and is the same matrix whichever basis a pair of repeated frequencies gets); plus,
+  with tilt, the mount dashpots and the rotating ring's gyroscopic I_p Omega at `speed`;
+* the film (k_e, c_e, the contact, W0; with tilt its 3x3 matrices) is the model's
+  `FilmElement`, not part of M, C, K.
 """
 
 from __future__ import annotations
@@ -19,20 +22,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from dynamics.coordinates import DOF, model_dof
 from dynamics.film import FilmElement
 from dynamics.modes import undamped_modes
-from dynamics.network import SHAFT_MODELS, network_stiffness, seal_springs
-from dynamics.parameters import SealParameters
-from dynamics.quantities import Quantities, quantity
-from dynamics.system import DOF, LinearModel
-from dynamics.validation import ParameterError
+from dynamics.network import (SHAFT_MODELS, damping_matrix, mass_matrix as assemble_mass,
+                              network_stiffness, seal_inertias, seal_springs, tilt_network)
+from dynamics.parameters import SealParameters, TiltParameters
+from dynamics.quantities import Quantities, columns, quantity
+from dynamics.system import LinearModel
+from dynamics.validation import ParameterError, finite
 
 
-def mass_matrix(params: SealParameters) -> np.ndarray:
-    """Diagonal M (kg, kg m^2) over `DOF`."""
-    m1, m2, m3 = params.mass_stationary_ring, params.mass_rotating_ring, params.mass_shaft
-    return np.diag([m1, m1, m1, m2, m2, m2, params.inertia_rotating_ring,
-                    m3, m3, m3, params.inertia_shaft])
+def mass_matrix(params: SealParameters, tilt: TiltParameters | None = None) -> np.ndarray:
+    """Diagonal M (kg, kg m^2) over the model's coordinates (`DOF`, or the tilt model's)."""
+    dof = DOF if tilt is None else model_dof("tilt")
+    return assemble_mass(dof, seal_inertias(params, tilt))
 
 
 def modal_damping(M: np.ndarray, K: np.ndarray, damping_ratio: float) -> np.ndarray:
@@ -43,7 +47,8 @@ def modal_damping(M: np.ndarray, K: np.ndarray, damping_ratio: float) -> np.ndar
 
 
 def build_model(params: SealParameters, shaft_stiffness, film: FilmElement | None,
-                shaft_model: str = "two_station") -> LinearModel:
+                shaft_model: str = "two_station", tilt: TiltParameters | None = None,
+                speed: float = 0.0) -> LinearModel:
     """The `LinearModel` of one speed.
 
     params -- `SealParameters` (masses, springs, preset, modal damping ratio);
@@ -51,7 +56,9 @@ def build_model(params: SealParameters, shaft_stiffness, film: FilmElement | Non
     stations, e.g. `dynamics.shaft.shaft_stiffness(shaft)`;
     film -- the `dynamics.film.FilmElement` of this speed (None: the structure alone);
     shaft_model -- ``"two_station"`` (default: k_ey2 at the stationary-ring station) or
-    ``"rotating_station"`` (the earlier one-station reading), see `dynamics.network`.
+    ``"rotating_station"`` (the earlier one-station reading), see `dynamics.network`;
+    tilt -- `TiltParameters` for the tilt model (None: the paper's 11 coordinates);
+    speed -- shaft speed (rad/s) of the gyroscopic coupling (tilt model only).
     """
     if not isinstance(params, SealParameters):
         raise ParameterError(f"params must be a SealParameters, got {type(params).__name__}",
@@ -59,15 +66,23 @@ def build_model(params: SealParameters, shaft_stiffness, film: FilmElement | Non
     if film is not None and not isinstance(film, FilmElement):
         raise ParameterError(f"film must be a FilmElement or None, got {type(film).__name__}",
                              "film", film)
+    if tilt is not None and not isinstance(tilt, TiltParameters):
+        raise ParameterError(f"tilt must be a TiltParameters or None, got {type(tilt).__name__}",
+                             "tilt", tilt)
+    speed = finite("speed", speed)
+    dof = DOF if tilt is None else model_dof("tilt")
     springs = seal_springs(params, shaft_stiffness, shaft_model)
-    M = mass_matrix(params)
-    K = network_stiffness(DOF, springs)
-    C = np.zeros_like(M)
-    model = LinearModel(dof=DOF, M=M, C=C, K=K, film=film, springs=springs)
+    dashpots = gyroscopes = ()
+    if tilt is not None:
+        mounts, dashpots, gyroscopes = tilt_network(params, tilt)
+        springs = springs + mounts
+    M = assemble_mass(dof, seal_inertias(params, tilt))
+    K = network_stiffness(dof, springs)
+    C = damping_matrix(dof, dashpots, gyroscopes, speed)
     if params.damping_ratio > 0.0:
-        C = modal_damping(M, model.static_stiffness, params.damping_ratio)
-        model = LinearModel(dof=DOF, M=M, C=C, K=K, film=film, springs=springs)
-    return model
+        structure = LinearModel(dof=dof, M=M, C=C, K=K, film=film, springs=springs)
+        C = C + modal_damping(M, structure.conservative_stiffness, params.damping_ratio)
+    return LinearModel(dof=dof, M=M, C=C, K=K, film=film, springs=springs)
 
 
 @dataclass(frozen=True, eq=False)
@@ -89,13 +104,14 @@ class StationComparison(Quantities):
                                      ("reading",))
     force: float = quantity("N", "the static load F2 on y3")
 
-    def to_table(self) -> list[dict]:
-        """One row per reading: the radial frequencies (Hz) and the static deflections (m)."""
-        return [{"reading": name,
+    def to_table(self) -> dict[str, np.ndarray]:
+        """Columns, one entry per reading: the radial frequencies (Hz) and the static
+        deflections (m)."""
+        return columns({"reading": name,
                  **{f"radial_mode_{k + 1}_hz": float(f)
                     for k, f in enumerate(self.radial_frequency[r])},
                  "static_y3_m": float(self.static_y3[r]), "static_y1_m": float(self.static_y1[r]),
-                 "static_y2_m": float(self.static_y2[r])} for r, name in enumerate(self.reading)]
+                 "static_y2_m": float(self.static_y2[r])} for r, name in enumerate(self.reading))
 
 
 def shaft_station_comparison(params: SealParameters, shaft_stiffness,

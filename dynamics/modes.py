@@ -36,8 +36,22 @@ Per row, with lambda the least stable root (largest real part):
   a root with |lambda| <= ``ZERO_ROOT`` omega_max (the group's highest undamped frequency) is a
   zero (rigid-body) root, neutral, whatever its sign or imaginary part.
 
+Whirl (``whirl``): of a row's least stable root lambda = sigma + i w (w > 0) with displacement
+part x, each body's lateral pair (radial y, z and tilt y, z; `dynamics.coordinates`) moves as
+Re(x e^{lambda t}); its complex coordinate y + i z = ((x_y + i x_z) e^{lambda t} +
+conj(x_y - i x_z) e^{conj lambda t}) / 2 splits into a forward circle (turning from y to z, the
+direction of a positive shaft speed) of size |x_y + i x_z| and a backward one of size
+|x_y - i x_z|. Summed over the pairs (squared), the larger one names the whirl; ``none`` for a
+planar motion (equal to ``WHIRL_TOLERANCE``), a real root or a row without lateral motion.
+
+Circulatory and gyroscopic terms. With tilt the film's moments are cross-coupled (K_yz = -K_zy)
+and the rotating ring is gyroscopic (C skew-symmetric): the state-space roots take both exactly;
+the undamped reference that numbers the modes is the symmetric part of the static stiffness
+(`LinearModel.conservative_stiffness`) with M.
+
 The seal's springs never join different directions, so the coordinates fall apart into
-independent groups (axial x, radial y, radial z, torsion). Modes are computed group by group:
+independent groups (axial x, radial y, radial z, torsion; the tilts of both rings, joined by
+the film and, at speed, by the gyroscope). Modes are computed group by group:
 the y and z groups are identical, and solving them together would return arbitrary mixtures of
 the two degenerate partners instead of a pure y mode and a pure z mode.
 """
@@ -51,10 +65,11 @@ import numpy as np
 import scipy.linalg
 from scipy.sparse.csgraph import connected_components
 
+from dynamics.coordinates import has_direction, lateral_pairs
 from dynamics.film import INTERNAL
-from dynamics.quantities import Quantities, quantity
+from dynamics.quantities import Quantities, columns, quantity
 from dynamics.system import LinearModel
-from dynamics.validation import ParameterError
+from dynamics.validation import to_rpm
 
 #: A root grows when Re lambda exceeds this fraction of |lambda| (plus a round-off floor).
 UNSTABLE_TOLERANCE = 1e-9
@@ -68,15 +83,38 @@ KINDS = ("oscillating", "overdamped", "creep", "rigid body", "statically unstabl
          "dynamically unstable")
 
 
-def coordinate_groups(M: np.ndarray, C: np.ndarray, K: np.ndarray,
-                      gap: np.ndarray | None = None) -> list[np.ndarray]:
-    """Index arrays of the groups of coordinates that M, C, K (and the film element's gap
-    vector `gap`, which joins its two coordinates) leave uncoupled."""
-    coupled = (M != 0) | (C != 0) | (K != 0)
-    if gap is not None:
-        coupled = coupled | (np.outer(gap, gap) != 0)
-    count, label = connected_components(coupled, directed=False)
+#: A whirl is ``none`` when forward and backward circles differ by less than this fraction.
+WHIRL_TOLERANCE = 1e-6
+
+WHIRLS = ("forward", "backward", "none")
+
+
+def _connected(pattern: np.ndarray) -> list[np.ndarray]:
+    count, label = connected_components(pattern, directed=False)
     return [np.flatnonzero(label == group) for group in range(count)]
+
+
+def _links(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Boolean pattern of the product of the patterns of a and b."""
+    return ((a != 0).astype(int) @ (b != 0).astype(int)) > 0
+
+
+def coordinate_groups(M: np.ndarray, C: np.ndarray, K: np.ndarray, element=None) -> list[np.ndarray]:
+    """Index arrays of the groups of coordinates (0 .. n-1) and internal states (n .. n+s-1)
+    that M, C, K and the element (`dynamics.film.Realization`, joining its coordinates and its
+    internal states) leave uncoupled."""
+    coupled = (M != 0) | (C != 0) | (K != 0)
+    if element is None or element.rows == 0:
+        return _connected(coupled)
+    G, n, s = element.coupling, M.shape[0], element.states
+    pattern = np.zeros((n + s, n + s), dtype=bool)
+    own = (element.static != 0) | (element.stiffness != 0) | (element.damping != 0)
+    pattern[:n, :n] = coupled | _links(G.T, _links(own, G))
+    if s:
+        pattern[:n, n:] = _links(G.T, element.output)
+        pattern[n:, :n] = _links(element.input, G)
+        pattern[n:, n:] = element.internal != 0
+    return _connected(pattern | pattern.T)
 
 
 def undamped_modes(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -102,6 +140,48 @@ def _undamped_by_group(M, K, groups):
         shapes[group, column:column + width] = vectors
         column += width
     return omega, shapes
+
+
+def whirl_direction(vector: np.ndarray, root: complex, pairs) -> str:
+    """forward, backward or none (module docstring) of the displacement part `vector` of the
+    root `root`, over the (y, z) index `pairs`."""
+    if not pairs or root.imag == 0.0:
+        return "none"
+    if root.imag < 0:  # the conjugate root's motion, read as that of the upper one
+        vector = np.conj(vector)
+    y, z = (vector[[p[k] for p in pairs]] for k in (0, 1))
+    forward = float(np.sum(np.abs(y + 1j * z) ** 2))
+    backward = float(np.sum(np.abs(y - 1j * z) ** 2))
+    if abs(forward - backward) <= WHIRL_TOLERANCE * (forward + backward):
+        return "none"
+    return "forward" if forward > backward else "backward"
+
+
+@dataclass(frozen=True)
+class _Row:
+    """One row of `Modes` before numbering: the undamped mode (nan and None for an internal
+    pole) and the state-space roots that belong to it with their displacement parts."""
+
+    omega: float
+    shape: np.ndarray | None
+    roots: np.ndarray
+    vectors: np.ndarray
+    internal: bool
+    rho: float
+    zero_root: float
+
+
+@dataclass(frozen=True)
+class _Numbers:
+    """What `_row_numbers` reads off a row's roots."""
+
+    kind: str
+    frequency: float
+    zeta: float
+    log_decrement: float
+    decay: float
+    unstable: bool
+    order: np.ndarray
 
 
 @dataclass(frozen=True, eq=False)
@@ -142,11 +222,24 @@ class Modes(Quantities):
     eigenvalues: np.ndarray = quantity(
         "1/s", "the state-space roots of the row, least stable first (an internal pole: the "
         "root and nan)", ("mode", "root"))
+    whirl: tuple[str, ...] = quantity(
+        "-", "whirl of the lateral (radial, tilt) motion: forward (with a positive shaft speed), "
+        "backward or none (planar, no oscillation or no lateral motion)", ("mode",),
+        default=None)
+
+    def __post_init__(self):
+        if self.whirl is None:  # a file written before the whirl was recorded
+            object.__setattr__(self, "whirl", ("none",) * len(self.kind))
 
     @property
     def torsional(self) -> np.ndarray:
         """Boolean (mode,): modes dominated by a torsion coordinate (theta1, theta2)."""
-        return np.array([name.startswith("theta") for name in self.dominant_dof])
+        return np.array([has_direction(name, "torsion") for name in self.dominant_dof])
+
+    @property
+    def tilting(self) -> np.ndarray:
+        """Boolean (mode,): modes dominated by a tilt coordinate (ay1, az1, ay2, az2)."""
+        return np.array([has_direction(name, "tilt y", "tilt z") for name in self.dominant_dof])
 
     @property
     def roots(self) -> np.ndarray:
@@ -180,39 +273,32 @@ class Modes(Quantities):
     def stability_message(self, speed: float | None = None) -> str:
         """One sentence for a log or a report: "statically unstable at 1200 r/min: ...",
         "dynamically unstable ..." or "stable ..., least damped ..."; `speed` in rad/s."""
-        at = "" if speed is None else f" at {float(speed) * 30.0 / math.pi:.6g} r/min"
         unstable = [k for k in range(len(self.kind)) if self.unstable[k]]
-        if unstable:
-            kinds = sorted({self.kind[k] for k in unstable}, key=KINDS.index)
-            details = "; ".join(self._describe(k) for k in unstable)
-            return f"{' and '.join(kinds)}{at}: {details}"
         k = self.least_stable(oscillating_only=True)
-        least = "" if k < 0 else f"; least damped: {self._describe(k)}"
-        return f"stable{at}{least}"
+        return stability_sentence(speed, [self.kind[k] for k in unstable],
+                                  [self._describe(k) for k in unstable],
+                                  None if k < 0 else self._describe(k))
 
     def _describe(self, k: int) -> str:
-        root = self.eigenvalues[k, 0]
         where = ("the film element's creep pole" if self.internal_pole[k]
                  else f"mode {k + 1} ({self.dominant_dof[k]})")
-        if self.damped_frequency[k] > 0:
-            return (f"{where} at {self.damped_frequency[k]:.6g} Hz, log decrement "
-                    f"{self.log_decrement[k]:.3g} (damping ratio {self.damping_ratio[k]:.3g})")
-        return f"{where}, real root {root.real:+.4g} 1/s"
+        return describe_root(where, self.damped_frequency[k], self.log_decrement[k],
+                             self.damping_ratio[k], self.eigenvalues[k, 0], self.whirl[k])
 
-    def to_table(self) -> list[dict]:
-        """One row per mode: frequencies (Hz), damping ratio, log decrement, kind, unstable,
-        dominant coordinate and its share."""
-        return [{"mode": k + 1,
-                 "undamped_frequency_hz": float(self.undamped_frequency[k]),
+    def to_table(self) -> dict[str, np.ndarray]:
+        """Columns, one entry per mode: frequencies (Hz), damping ratio, log decrement, kind,
+        whirl, unstable, dominant coordinate and its share."""
+        return columns({"mode": k + 1,
+                        "undamped_frequency_hz": float(self.undamped_frequency[k]),
                  "damped_frequency_hz": float(self.damped_frequency[k]),
                  "damping_ratio": float(self.damping_ratio[k]),
                  "log_decrement": float(self.log_decrement[k]),
                  "decay_rate_per_s": float(self.decay_rate[k]),
-                 "kind": self.kind[k],
+                 "kind": self.kind[k], "whirl": self.whirl[k],
                  "unstable": bool(self.unstable[k]),
                  "dominant_dof": self.dominant_dof[k],
                  "dominant_energy_fraction": float(self.energy_fraction[:, k].max())}
-                for k in range(len(self.kind))]
+                for k in range(len(self.kind)))
 
     def plot(self, ax=None):
         """Kinetic-energy share of each coordinate (rows) in each mode (columns, labelled by
@@ -224,62 +310,80 @@ class Modes(Quantities):
         return figures.mode_energy(self).axes[0]
 
 
+def stability_sentence(speed: float | None, kinds, growing, least_damped: str | None) -> str:
+    """The stability sentence of one speed (rad/s or None): the `kinds` of the growing rows in
+    `KINDS` order with their descriptions `growing`, else "stable" with the least damped one."""
+    at = "" if speed is None else f" at {to_rpm(float(speed)):.6g} r/min"
+    if growing:
+        ordered = sorted(set(kinds), key=KINDS.index)
+        return f"{' and '.join(ordered)}{at}: {'; '.join(growing)}"
+    least = "" if least_damped is None else f"; least damped: {least_damped}"
+    return f"stable{at}{least}"
+
+
+def describe_root(where: str, damped_frequency: float, log_decrement: float,
+                  damping_ratio: float, root: complex, whirl: str = "none") -> str:
+    """"mode 4 (x3) at 1059 Hz, log decrement 0.125 (damping ratio 0.02)" or "..., real root
+    -3.2 1/s"; a whirl other than none is named."""
+    if damped_frequency > 0:
+        turning = "" if whirl == "none" else f", {whirl} whirl"
+        return (f"{where} at {damped_frequency:.6g} Hz{turning}, log decrement "
+                f"{log_decrement:.3g} (damping ratio {damping_ratio:.3g})")
+    return f"{where}, real root {root.real:+.4g} 1/s"
+
+
 def natural_modes(model: LinearModel) -> Modes:
     """Undamped and damped natural modes of `model` (see `Modes` and the module docstring);
-    ValueError unless M is symmetric positive definite and K, C are symmetric."""
+    ValueError unless M is symmetric positive definite and K symmetric."""
+    model.mass_factor()
     M, C, K = (np.asarray(matrix, dtype=float) for matrix in (model.M, model.C, model.K))
-    for name, matrix in (("M", M), ("C", C), ("K", K)):
-        if not np.allclose(matrix, matrix.T, rtol=1e-10, atol=1e-12 * np.abs(matrix).max()):
-            raise ParameterError(f"model.{name} must be symmetric, got {matrix.tolist()!r}",
-                                 name, matrix)
-    if np.linalg.eigvalsh(M).min() <= 0.0:
-        raise ParameterError(f"model.M must be positive definite, got {M.tolist()!r}", "M", M)
-    n, s = len(model.dof), model.internal_states
-    gap = model.gap
-    static = model.static_stiffness
+    n = len(model.dof)
+    G = model.element_coupling
+    conservative = model.conservative_stiffness
     A, _ = model.state_matrices()
-    groups = coordinate_groups(M, C, K, gap)
-
-    # (undamped omega, undamped shape, roots, their displacement parts, internal?, rho, zero root)
     rows = []
-    for group in groups:
+    for nodes in coordinate_groups(M, C, K, model.element):
+        group, internal = nodes[nodes < n], nodes[nodes >= n] - n
         block = np.ix_(group, group)
-        eigenvalues, vectors = scipy.linalg.eigh(static[block], M[block])
+        eigenvalues, vectors = scipy.linalg.eigh(conservative[block], M[block])
         omega = np.sqrt(np.clip(eigenvalues, 0.0, None))
         shapes = np.zeros((n, len(group)))
         shapes[group] = vectors
-        internal = s == 1 and bool(np.any(gap[group] != 0))
-        states = np.concatenate([group, n + group, [2 * n] if internal else []]).astype(int)
+        states = np.concatenate([group, n + group, 2 * n + internal]).astype(int)
         roots, eigenvectors = scipy.linalg.eig(A[np.ix_(states, states)])
         rho = float(np.abs(roots).max(initial=0.0))
         zero_root = ZERO_ROOT * float(omega.max(initial=0.0)) + 64 * np.finfo(float).eps * rho
         m = len(group)
         displacement = np.zeros((n, roots.size), dtype=complex)
         displacement[group] = eigenvectors[:m]
-        internal_part = eigenvectors[2 * m] if internal else np.zeros(roots.size)
-        assigned = _assign(roots, displacement, internal_part, shapes, M, gap, internal)
+        internal_part = eigenvectors[2 * m:]
+        assigned = _assign(roots, displacement, internal_part, shapes, M, G)
         for k, indices in enumerate(assigned):
-            is_internal = k == m
-            rows.append((math.nan if is_internal else omega[k],
-                         None if is_internal else shapes[:, k],
-                         roots[indices], displacement[:, indices], is_internal, rho, zero_root))
+            is_internal = k >= m
+            rows.append(_Row(math.nan if is_internal else omega[k],
+                             None if is_internal else shapes[:, k],
+                             roots[indices], displacement[:, indices], is_internal, rho,
+                             zero_root))
 
-    structural = sorted((r for r in rows if not r[4]), key=lambda r: r[0])
-    rows = structural + [r for r in rows if r[4]]
-    return _modes(model.dof, M, rows)
+    structural = sorted((r for r in rows if not r.internal), key=lambda r: r.omega)
+    return _modes(model.dof, M, structural + [r for r in rows if r.internal])
 
 
-def _assign(roots, displacement, internal_part, shapes, M, gap, internal):
-    """Root indices per undamped mode (two each) and, if `internal`, per internal row (one)."""
+def _assign(roots, displacement, internal_part, shapes, M, G):
+    """Root indices per undamped mode (two each), then per internal state (one each).
+
+    Conjugate pairs go first, to the undamped modes and (two internal states each) to the
+    internal rows, by an optimal assignment on the scores; the real roots then fill what is
+    left, two per mode and one per internal row."""
     from scipy.optimize import linear_sum_assignment  # here, not at the top: slow to import
 
-    m = shapes.shape[1]
+    m, internal = shapes.shape[1], internal_part.shape[0]
     overlap = np.abs(shapes.T @ M @ displacement) ** 2
     norms = np.real(np.einsum("ik,ij,jk->k", displacement.conj(), M, displacement))
     mac = overlap / np.where(norms > 0, norms, 1.0)
     if internal:
-        film = np.abs(internal_part) ** 2
-        element = np.abs(gap @ displacement) ** 2
+        film = np.sum(np.abs(internal_part) ** 2, axis=0)
+        element = np.sum(np.abs(G @ displacement) ** 2, axis=0)
         iota = film / np.where(film + element > 0, film + element, 1.0)
     else:
         iota = np.zeros(roots.size)
@@ -291,27 +395,33 @@ def _assign(roots, displacement, internal_part, shapes, M, gap, internal):
     for i in upper:  # LAPACK returns a pair as exact conjugates, adjacent
         j = int(np.argmin(np.abs(roots - np.conj(roots[i])) + np.where(roots.imag < 0, 0, np.inf)))
         conjugate[i] = j
-    assigned = {k: [] for k in range(m + int(internal))}
-    taken = np.zeros(m, dtype=bool)
+    assigned = {k: [] for k in range(m + internal)}
+    taken = np.zeros(m + internal, dtype=bool)
     if upper.size:
-        modes_of, pairs_of = linear_sum_assignment(-structural_score[:, upper])
-        for mode, pair in zip(modes_of, pairs_of):
+        pair_slots = internal // 2  # internal rows (2 m, 2 m + 1), ... as pairs
+        score = np.vstack([structural_score[:, upper]] + [iota[upper]] * pair_slots)
+        slots_of, pairs_of = linear_sum_assignment(-score)
+        for slot, pair in zip(slots_of, pairs_of):
             i = upper[pair]
-            assigned[mode] = [i, conjugate[i]]
-            taken[mode] = True
-    free = np.flatnonzero(~taken)
-    slots = [(mode, structural_score[mode]) for mode in free for _ in range(2)]
-    if internal:
-        slots.append((m, iota))
+            if slot < m:
+                assigned[slot] = [i, conjugate[i]]
+                taken[slot] = True
+            else:
+                first = m + 2 * (slot - m)
+                assigned[first], assigned[first + 1] = [i], [conjugate[i]]
+                taken[first:first + 2] = True
+    slots = [(mode, structural_score[mode]) for mode in np.flatnonzero(~taken[:m])
+             for _ in range(2)]
+    slots += [(row, iota) for row in range(m, m + internal) if not taken[row]]
     if real.size:
         score = np.array([row[real] for _, row in slots])
         slot_of, root_of = linear_sum_assignment(-score)
         for slot, root in zip(slot_of, root_of):
             assigned[slots[slot][0]].append(real[root])
-    return [np.array(assigned[k], dtype=int) for k in range(m + int(internal))]
+    return [np.array(assigned[k], dtype=int) for k in range(m + internal)]
 
 
-def _row_numbers(roots: np.ndarray, internal: bool, rho: float, zero_root: float):
+def _row_numbers(roots: np.ndarray, internal: bool, rho: float, zero_root: float) -> _Numbers:
     """kind, damped frequency (rad/s), zeta, log decrement, decay rate, unstable, and the order
     of `roots` that puts the least stable (of a pair: the upper member) first."""
     order = np.argsort(-roots.real, kind="stable")  # least stable first
@@ -330,14 +440,18 @@ def _row_numbers(roots: np.ndarray, internal: bool, rho: float, zero_root: float
         zeta = 0.0 if abs(lead.real) <= round_off[0] else -lead.real / abs(lead)
         kind = "dynamically unstable" if unstable else "oscillating"
         frequency = abs(lead.imag)
+    elif internal:
+        # an internal pole: real, or one of a complex pair of the film's cross-coupled states
+        frequency = abs(lead.imag)
+        kind = "dynamically unstable" if unstable and frequency else (
+            "statically unstable" if unstable else "creep")
+        zeta = -lead.real / abs(lead)
     else:
         frequency = 0.0
         if unstable:
             kind, zeta = "statically unstable", -1.0
         elif zero.any():
             kind, zeta = "rigid body", math.nan
-        elif internal:
-            kind, zeta = "creep", 1.0
         else:
             kind = "overdamped"
             product = abs(roots[0] * roots[1])
@@ -351,41 +465,45 @@ def _row_numbers(roots: np.ndarray, internal: bool, rho: float, zero_root: float
     else:
         delta = 2 * math.pi * zeta / math.sqrt(1 - zeta**2)
     decay = 0.0 if zero[0] else -float(lead.real)
-    return kind, frequency, float(zeta), delta, decay, unstable, order
+    return _Numbers(kind, frequency, float(zeta), delta, decay, unstable, order)
 
 
-def _modes(dof, M, rows) -> Modes:
+def _modes(dof, M, rows: list[_Row]) -> Modes:
     n, count = len(dof), len(rows)
     undamped = np.empty(count)
     shapes = np.zeros((n, count))
     damped_shapes = np.zeros((n, count), dtype=complex)
     eigenvalues = np.full((count, 2), np.nan, dtype=complex)
-    numbers = []
-    for k, (omega, shape, roots, vectors, internal, rho, zero_root) in enumerate(rows):
-        kind, frequency, zeta, delta, decay, unstable, order = _row_numbers(roots, internal, rho,
-                                                                            zero_root)
-        numbers.append((kind, frequency, zeta, delta, decay, unstable, internal))
-        eigenvalues[k, :roots.size] = roots[order]
-        vector = vectors[:, order[0]]
+    numbers, whirl = [], []
+    pairs = lateral_pairs(dof)
+    for k, row in enumerate(rows):
+        found = _row_numbers(row.roots, row.internal, row.rho, row.zero_root)
+        numbers.append(found)
+        eigenvalues[k, :row.roots.size] = row.roots[found.order]
+        vector = row.vectors[:, found.order[0]]
+        whirl.append(whirl_direction(vector, eigenvalues[k, 0], pairs) if found.frequency
+                     else "none")
         largest = vector[np.argmax(np.abs(vector))]
         damped_shapes[:, k] = vector / largest if largest != 0 else vector
-        undamped[k] = omega / (2 * np.pi)
+        undamped[k] = row.omega / (2 * np.pi)
+        shape = row.shape
         if shape is None:  # internal pole: its (real) displacement part, mass-normalised
             real = np.real(damped_shapes[:, k])
             norm = math.sqrt(max(real @ M @ real, 0.0))
             shape = real / norm if norm > 0 else real
         shapes[:, k] = shape
     energy = shapes * (M @ shapes)
-    dominant = tuple(INTERNAL if numbers[k][6] else dof[i]
+    dominant = tuple(INTERNAL if rows[k].internal else dof[i]
                      for k, i in enumerate(np.argmax(energy, axis=0)))
-    kinds, frequency, zeta, delta, decay, unstable, internal = (zip(*numbers) if numbers
-                                                                else ((),) * 7)
+
+    def column(name, dtype=float):
+        return np.array([getattr(x, name) for x in numbers], dtype=dtype)
+
     return Modes(dof=tuple(dof), undamped_frequency=undamped,
-                 damped_frequency=np.array(frequency, dtype=float) / (2 * np.pi),
-                 damping_ratio=np.array(zeta, dtype=float),
-                 log_decrement=np.array(delta, dtype=float),
-                 decay_rate=np.array(decay, dtype=float), kind=tuple(kinds),
-                 unstable=np.array(unstable, dtype=bool),
-                 internal_pole=np.array(internal, dtype=bool),
+                 damped_frequency=column("frequency") / (2 * np.pi),
+                 damping_ratio=column("zeta"), log_decrement=column("log_decrement"),
+                 decay_rate=column("decay"), kind=tuple(x.kind for x in numbers),
+                 unstable=column("unstable", bool),
+                 internal_pole=np.array([r.internal for r in rows], dtype=bool),
                  shapes=shapes, damped_shapes=damped_shapes, energy_fraction=energy,
-                 dominant_dof=dominant, eigenvalues=eigenvalues)
+                 dominant_dof=dominant, eigenvalues=eigenvalues, whirl=tuple(whirl))

@@ -11,6 +11,11 @@ its diagonal), so the model is built from this reading of their off-diagonal ter
 stiffnesses by lengths (L2^2, L1 L2, ...), which no torsion spring does: here torsion uses the
 polar inertias (kg m^2) and the N m/rad stiffnesses as they are.
 
+Masses and inertias are data the same way (`Inertia`: a mass or a moment of inertia on one
+coordinate, assembled to the diagonal M by `mass_matrix`), and so are the tilt model's mount
+dampers (`Dashpot`, assembled like a spring into C) and the rotating ring's gyroscopic coupling
+(`Gyroscope`: I_p Omega on its (ay, az) pair, skew-symmetric, into C at the model's speed).
+
 The film between the rings is *not* in this network: it is the model's `FilmElement`
 (`dynamics.film`), which the matrices leave out.
 
@@ -46,6 +51,17 @@ Preset ``"paper"`` -- the reproduction of the paper's reading:
 | torsion | k_theta12 | theta1 - theta2 | rotating ring to shaft |
 | torsion | k_theta2 | theta2 - ground | shaft torsion |
 
+Tilt (``dynamics.model: tilt``, `tilt_network`): each ring's tilt coordinates on its angular
+mount to ground, per axis (the shaft carries no tilt coordinate: the rotating ring's mount is
+taken to a shaft that stays square, its bending slope at the station neglected):
+
+| direction | element | joins | what it is |
+| --- | --- | --- | --- |
+| tilt y, z | `mount stationary` spring + dashpot | ay1, az1 - ground | the stationary ring's seat / O-ring |
+| tilt y, z | `mount rotating` spring + dashpot | ay2, az2 - ground | the rotating ring on the shaft |
+| tilt | gyroscope I_p Omega | (ay2, az2) | the rotating ring's spin (I_p = `inertia_rotating_ring`) |
+| tilt | film element | (ay1, ay2), (az1, az2) | the film's angular block (`dynamics.film`) |
+
 Preset ``"seated"`` -- physically consistent axially: a stationary ring sits in its seat in the
 housing and does not touch the shaft, so x1 - x3 (k_nx4) is replaced by x1 - ground (k_ex3, the
 seat); all other springs as in ``"paper"``. (Radially a real stationary ring also clears the
@@ -58,9 +74,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dynamics.parameters import SealParameters
+from dynamics.parameters import SealParameters, TiltParameters
 from dynamics.shaft import check_shaft_stiffness, condensed_stiffness
-from dynamics.validation import ParameterError, non_negative, one_of
+from dynamics.validation import ParameterError, non_negative, one_of, positive
 
 #: Shaft readings (module docstring).
 SHAFT_MODELS = ("two_station", "rotating_station")
@@ -111,6 +127,48 @@ class StiffnessBlock:
         object.__setattr__(self, "matrix", matrix)
 
 
+@dataclass(frozen=True)
+class Inertia:
+    """A mass (kg) or a moment of inertia (kg m^2) `value` named `name` on `coordinate`."""
+
+    name: str
+    coordinate: str
+    value: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "value", positive(f"inertia {self.name!r}", self.value, "value"))
+
+
+@dataclass(frozen=True)
+class Dashpot:
+    """A linear dashpot `name` of `damping` (N s/m, or N m s/rad) between coordinate `a` and
+    `b` (``None`` = ground)."""
+
+    name: str
+    a: str
+    b: str | None
+    damping: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "damping", non_negative(f"damping of dashpot {self.name!r}",
+                                                         self.damping, "damping"))
+
+
+@dataclass(frozen=True)
+class Gyroscope:
+    """A body spinning with the shaft, polar inertia `polar_inertia` (kg m^2), tilting on the
+    coordinates `coordinates` = (about y, about z): at the speed w it adds
+    I_p w [[0, 1], [-1, 0]] to C over them (`damping_matrix`)."""
+
+    name: str
+    coordinates: tuple[str, str]
+    polar_inertia: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "polar_inertia", positive(f"polar inertia of {self.name!r}",
+                                                           self.polar_inertia, "polar_inertia"))
+
+
 def _check_names(name, ends, index, dof):
     for end in ends:
         if end is not None and end not in index:
@@ -145,6 +203,41 @@ def stiffness_matrix(dof: tuple[str, ...], springs) -> np.ndarray:
     blocks = [s for s in springs if isinstance(s, StiffnessBlock)]
     return _assemble(dof, ((s.name, s.a, s.b, s.stiffness) for s in springs
                            if not isinstance(s, StiffnessBlock)), blocks)
+
+
+def mass_matrix(dof: tuple[str, ...], inertias) -> np.ndarray:
+    """Diagonal M (kg, kg m^2) over `dof` from the `Inertia` entries (each coordinate exactly
+    once; ParameterError for a missing or a doubled one)."""
+    dof = tuple(dof)
+    index = {name: i for i, name in enumerate(dof)}
+    diagonal = np.full(len(dof), np.nan)
+    for inertia in inertias:
+        _check_names(inertia.name, (inertia.coordinate,), index, dof)
+        i = index[inertia.coordinate]
+        if not np.isnan(diagonal[i]):
+            raise ParameterError(f"coordinate {inertia.coordinate!r} has two inertias",
+                                 "coordinate", inertia.coordinate)
+        diagonal[i] = inertia.value
+    missing = [dof[i] for i in np.flatnonzero(np.isnan(diagonal))]
+    if missing:
+        raise ParameterError(f"coordinates {missing} have no inertia", "coordinate", missing[0])
+    return np.diag(diagonal)
+
+
+def damping_matrix(dof: tuple[str, ...], dashpots, gyroscopes=(), speed: float = 0.0) -> np.ndarray:
+    """C (N s/m, N m s/rad) over `dof` of the `dashpots` and, at shaft speed `speed` (rad/s), the
+    `gyroscopes`. A spin w about +x with the tilts (ay, az) about +y, +z gives the angular
+    momentum I_p w (1, az, -ay) + I_t (0, ay', az'), hence I_t ay'' + I_p w az' = M_y and
+    I_t az'' - I_p w ay' = M_z: C[ay, az] = +I_p w, C[az, ay] = -I_p w."""
+    dof = tuple(dof)
+    C = _assemble(dof, ((d.name, d.a, d.b, d.damping) for d in dashpots))
+    index = {name: i for i, name in enumerate(dof)}
+    for gyroscope in gyroscopes:
+        _check_names(gyroscope.name, gyroscope.coordinates, index, dof)
+        i, j = (index[c] for c in gyroscope.coordinates)
+        C[i, j] += gyroscope.polar_inertia * speed
+        C[j, i] -= gyroscope.polar_inertia * speed
+    return C
 
 
 def condense(K: np.ndarray, keep, drop) -> np.ndarray:
@@ -209,3 +302,36 @@ def network_stiffness(dof: tuple[str, ...], springs) -> np.ndarray:
     full = stiffness_matrix(tuple(dof) + extra, springs)
     n = len(dof)
     return condense(full, range(n), range(n, n + len(extra)))
+
+
+def seal_inertias(params: SealParameters, tilt: TiltParameters | None = None) -> tuple[Inertia, ...]:
+    """Each coordinate's mass or inertia: the rings' and the shaft's masses on their x, y, z, the
+    polar inertias of the rotating ring and the shaft on theta1, theta2 and, with `tilt`, the
+    rings' transverse inertias on their tilts."""
+    p = params
+    inertias = [Inertia(f"mass {body}", f"{axis}{k}", mass)
+                for k, (body, mass) in enumerate((("stationary ring", p.mass_stationary_ring),
+                                                  ("rotating ring", p.mass_rotating_ring)), 1)
+                for axis in "xyz"]
+    inertias.append(Inertia("polar inertia rotating ring", "theta1", p.inertia_rotating_ring))
+    inertias += [Inertia("mass shaft", f"{axis}3", p.mass_shaft) for axis in "xyz"]
+    inertias.append(Inertia("polar inertia shaft", "theta2", p.inertia_shaft))
+    if tilt is not None:
+        stationary, rotating = tilt.transverse_inertias(params)
+        inertias += [Inertia(f"transverse inertia {ring}", f"a{axis}{k}", value)
+                     for k, ring, value in ((1, "stationary ring", stationary),
+                                            (2, "rotating ring", rotating)) for axis in "yz"]
+    return tuple(inertias)
+
+
+def tilt_network(params: SealParameters, tilt: TiltParameters):
+    """(springs, dashpots, gyroscopes) of the tilt coordinates (module docstring, "Tilt")."""
+    springs, dashpots = [], []
+    for k, ring in ((1, "stationary"), (2, "rotating")):
+        stiffness = getattr(tilt, f"{ring}_stiffness")
+        damping = getattr(tilt, f"{ring}_damping")
+        for axis in "yz":
+            springs.append(Spring(f"mount {ring} {axis}", f"a{axis}{k}", None, stiffness))
+            dashpots.append(Dashpot(f"mount {ring} {axis}", f"a{axis}{k}", None, damping))
+    gyroscopes = (Gyroscope("rotating ring spin", ("ay2", "az2"), params.inertia_rotating_ring),)
+    return tuple(springs), tuple(dashpots), gyroscopes

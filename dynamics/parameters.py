@@ -37,7 +37,7 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 from typing import NamedTuple
 
-from dynamics.validation import non_negative, one_of, positive
+from dynamics.validation import ParameterError, finite, non_negative, one_of, positive
 
 #: Spring networks `dynamics.network` can assemble (see there for what each spring is).
 PRESETS = ("paper", "seated")
@@ -141,3 +141,78 @@ def paper_parameters(preset: str = "paper", damping_ratio: float = 0.0) -> SealP
     used = {field.name for field in fields(SealParameters)}
     table = {entry.symbol: entry.value for entry in TABLE_4 if entry.symbol in used}
     return SealParameters(**table, preset=preset, damping_ratio=damping_ratio)
+
+
+@dataclass(frozen=True)
+class RingSection:
+    """A ring's meridian section: inner and outer radius, axial length (m)."""
+
+    inner_radius: float
+    outer_radius: float
+    length: float
+
+    def __post_init__(self):
+        for name in ("inner_radius", "outer_radius", "length"):
+            object.__setattr__(self, name, positive(name, getattr(self, name)))
+        if self.inner_radius >= self.outer_radius:
+            raise ParameterError(f"inner_radius {self.inner_radius!r} must be below outer_radius "
+                                 f"{self.outer_radius!r}", "inner_radius", self.inner_radius)
+
+    def transverse_inertia(self, mass: float) -> float:
+        """I_t = m (3 (R_o^2 + R_i^2) + L^2) / 12 (kg m^2): the ring of `mass` kg about a
+        diameter through its centre."""
+        return (positive("mass", mass) * (3 * (self.outer_radius**2 + self.inner_radius**2)
+                                          + self.length**2) / 12.0)
+
+
+#: The paper's Table 1 rings: rotating ID 63 / OD 80 mm x 30 mm, stationary 60 / 75 mm x 10 mm.
+ROTATING_RING_SECTION = RingSection(0.0315, 0.040, 0.030)
+STATIONARY_RING_SECTION = RingSection(0.030, 0.0375, 0.010)
+
+
+@dataclass(frozen=True)
+class TiltParameters:
+    """The tilt model's additions (config ``dynamics.mount.*``, ``dynamics.inertia_transverse_*``,
+    ``dynamics.runout``, ``dynamics.initial_misalignment``; docs/model.md, "Tilt").
+
+    Mounts, per tilt axis, to ground: the stationary ring's seat / O-ring
+    (`stationary_stiffness` N m/rad, `stationary_damping` N m s/rad) and the rotating ring's
+    seat on the shaft (`rotating_*`). The paper gives no value; the defaults are the interface's
+    check values (2e3 N m/rad, 2 N m s/rad; 5e4 N m/rad, 5 N m s/rad), an O-ring seated stator
+    some 60 times the size of the small gas-seal stator of the literature (31 N m/rad, 1.4 N m
+    s/rad), scaled with the ring. Transverse inertias (kg m^2): None takes I_t of the ring's
+    section (`ROTATING_RING_SECTION`, `STATIONARY_RING_SECTION`) with the ring's mass
+    (`SealParameters.mass_*`, seat included): 1.735e-3 (rotating, 2.4 kg) and 4.632e-3
+    (stationary, 7.92 kg). `runout` (rad, >= 0): the rotating face's tilt to the shaft axis,
+    turning with the shaft; `initial_misalignment` (rad): the stationary ring's seat tilt about
+    y, acting through the stationary mount.
+    """
+
+    stationary_stiffness: float = 2.0e3
+    stationary_damping: float = 2.0
+    rotating_stiffness: float = 5.0e4
+    rotating_damping: float = 5.0
+    inertia_transverse_stationary: float | None = None
+    inertia_transverse_rotating: float | None = None
+    runout: float = 1.0e-4
+    initial_misalignment: float = 0.0
+
+    def __post_init__(self):
+        for name in ("stationary_stiffness", "stationary_damping", "rotating_stiffness",
+                     "rotating_damping", "runout"):
+            object.__setattr__(self, name, non_negative(name, getattr(self, name)))
+        for name in ("inertia_transverse_stationary", "inertia_transverse_rotating"):
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, positive(name, getattr(self, name)))
+        object.__setattr__(self, "initial_misalignment",
+                           finite("initial_misalignment", self.initial_misalignment))
+
+    def transverse_inertias(self, params: SealParameters) -> tuple[float, float]:
+        """(stationary, rotating) I_t (kg m^2): the given values, else from the ring sections."""
+        stationary = self.inertia_transverse_stationary
+        rotating = self.inertia_transverse_rotating
+        if stationary is None:
+            stationary = STATIONARY_RING_SECTION.transverse_inertia(params.mass_stationary_ring)
+        if rotating is None:
+            rotating = ROTATING_RING_SECTION.transverse_inertia(params.mass_rotating_ring)
+        return stationary, rotating

@@ -14,14 +14,18 @@ writers of `sealio`, tables, figures) reads them from there::
 ``order`` (and, new with this package version: ``root``, the two roots of a mode; ``side``, the
 two ends of the film element, stationary first; ``ring``/``ring_j``, the two ring stations of
 the shaft file; ``reading`` and ``radial_mode`` of the shaft-station comparison). A
-per-coordinate unit is written ``"m or rad (see dof_units)"``: the unit of each coordinate is
-`dynamics.system.coordinate_unit` of its name. Text fields (names, labels) have units ``"-"``;
+per-coordinate unit is written ``"m or rad (see dof_units)"`` (`dynamics.coordinates.PER_COORDINATE`):
+the unit of each coordinate is `dynamics.coordinates.coordinate_unit` of its name. Tilt adds
+``generalized_force``/``generalized_coordinate`` (the film element's 3x3 matrices),
+``tilt_side`` and ``tilt_axis``. Text fields (names, labels) have units ``"-"``;
 dimensionless numbers ``"1"``.
 """
 
 from __future__ import annotations
 
 import dataclasses
+
+import numpy as np
 
 #: The metadata keys `quantity` writes, and only these.
 KEYS = ("units", "description", "dims")
@@ -55,9 +59,12 @@ def units_of(obj_or_class) -> dict[str, str]:
     return {f.name: f.metadata["units"] for f in _declared(obj_or_class)}
 
 
-def dims_of(obj_or_class) -> dict[str, tuple[str, ...]]:
-    """Field name -> dimension names of every field declared with `quantity`."""
-    return {f.name: f.metadata["dims"] for f in _declared(obj_or_class)}
+def columns(rows) -> dict[str, np.ndarray]:
+    """The `to_table` convention of every result: columns (name -> 1-D array, one entry per
+    row; a DataFrame's dict) from rows of equal keys."""
+    rows = list(rows)
+    names = list(rows[0]) if rows else []
+    return {name: np.array([row[name] for row in rows]) for name in names}
 
 
 class Quantities:

@@ -30,11 +30,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import cholesky, expm
 
-from dynamics.loads import Harmonics, harmonics
+from dynamics.coordinates import PER_COORDINATE, coordinate_unit
+from dynamics.loads import Harmonics, element_rows, harmonics, split_loads
 from dynamics.modes import Modes, natural_modes
 from dynamics.quantities import Quantities, quantity
 from dynamics.spectrum import Spectrum, amplitude_spectrum
-from dynamics.system import LinearModel, coordinate_unit
+from dynamics.system import LinearModel
 from dynamics.validation import ParameterError, finite, non_negative, positive
 
 __all__ = ["ResponseSummary", "Envelope", "TimeResponse", "UnstableModelError", "simulate",
@@ -42,8 +43,6 @@ __all__ = ["ResponseSummary", "Envelope", "TimeResponse", "UnstableModelError", 
 
 #: A mode counts as excited when its modal force is above this fraction of the largest one.
 EXCITATION_THRESHOLD = 1e-6
-
-PER_COORDINATE = "m or rad (see dof_units)"
 
 
 class UnstableModelError(RuntimeError):
@@ -210,11 +209,13 @@ def simulate(model: LinearModel, loads, speed: float, duration: float, sample_ra
     if film_load is None:
         film_load = 0.0 if model.film is None else model.film.film_load
     film_load = finite("film_load", film_load)
-    loads = tuple(loads)
-    lower = _mass_factor(model)
+    lower = model.mass_factor()
     n = len(model.dof)
-    load = harmonics(loads, model.dof, speed)
-    highest = max((l.frequency(speed) for l in loads), default=0.0)
+    forces, runouts = split_loads(loads)
+    rows = element_rows(model.element_coupling.shape[0], runouts)
+    # forces on the coordinates, then the runout's input on the element's rows: one generator set
+    load = harmonics(forces + runouts, tuple(model.dof) + rows, speed)
+    highest = max((l.frequency(speed) for l in forces + runouts), default=0.0)
     if sample_rate < 2 * highest:
         raise ParameterError(f"sample_rate {sample_rate} Hz is below twice the highest load "
                              f"frequency {highest:.6g} Hz", "sample_rate", sample_rate)
@@ -229,21 +230,24 @@ def simulate(model: LinearModel, loads, speed: float, duration: float, sample_ra
             "without bound (not finite over a long run), so simulate refuses it; check "
             "natural_modes(model).stable first, or pass allow_unstable=True", modes)
 
-    A, z0, back, internal_row = _augmented_system(model, lower, load)
+    A, z0, back, internal_rows = _augmented_system(model, lower, load)
+    fast = internal_rows[0] if len(internal_rows) == 1 else None
     with np.errstate(over="ignore", invalid="ignore"):  # an unstable model: reported just below
-        states = _sample_powers(_step_matrix(A, 1.0 / sample_rate, internal_row), z0, steps + 1,
-                                back)
+        states = _sample_powers(_step_matrix(A, 1.0 / sample_rate, fast), z0, steps + 1, back)
     if not np.all(np.isfinite(states)):
         raise RuntimeError("the response is not finite: the model is unstable (check the signs "
                            "of K and C)")
 
-    _warn_above_nyquist(modes, _forcing_columns(load), sample_rate)
+    forcing, _ = _forcing_columns(load, n)
+    _warn_above_nyquist(modes, forcing, sample_rate)
     time = np.arange(steps + 1) / sample_rate
     q, velocity = states[:, :n], states[:, n:2 * n]
-    u = states[:, internal_row] if internal_row is not None else None
-    opening_force = film_load - model.element_force(q, velocity, u)
+    u = states[:, internal_rows] if internal_rows else None
+    applied = load.evaluate(time)
+    opening_force = film_load - model.element_force(q, velocity, u, applied[:, n:] if rows
+                                                    else None)
     internal = model.internal_displacement(q, u)
-    arrays = [time, q, velocity, load.evaluate(time), opening_force]
+    arrays = [time, q, velocity, np.ascontiguousarray(applied[:, :n]), opening_force]
     if internal is not None:
         arrays.append(internal)
     for array in arrays:
@@ -256,43 +260,53 @@ def simulate(model: LinearModel, loads, speed: float, duration: float, sample_ra
 
 def _augmented_system(model: LinearModel, lower: np.ndarray, load: Harmonics):
     """A, z0 of the autonomous plant + film + load-generator system, `back` with
-    (q, q', u) = back z, and the row of u in that output (None without an internal state).
+    (q, q', u) = back z, and the rows of u in that output (empty without internal states).
 
     The plant works in mass-normalised coordinates p = L^T q (M = L L^T) with the state
     (p, p'/s), s the fastest rate of the model, so that every block of A is of order s: the
     matrix exponential is then accurate to round-off for the slow modes as well as the stiff
-    ones. The film's internal state u is scaled by sigma = sqrt(s / c_e) for the same reason.
-    (A triangular inverse is accurate; explicit, it also spares LAPACK's multi-right-hand-side
-    solves, which are slow for small matrices when BLAS threads compete for the cores.)
+    ones. Each internal state u_j is scaled by sigma_j = sqrt(s / c_j), c_j the damping behind
+    it, for the same reason. The element's equations are `LinearModel.state_matrices`' (its
+    `Realization`), written in these scaled variables; a runout enters through the element's
+    input e (`dynamics.system`). (A triangular inverse is accurate; explicit, it also spares
+    LAPACK's multi-right-hand-side solves, which are slow for small matrices when BLAS threads
+    compete for the cores.)
     """
     n, internal = len(model.dof), model.internal_states
     inverse_lower = np.linalg.inv(lower)
-    film, g = model.film, model.gap
     C, K = model.plant_matrices()
     stiffness = inverse_lower @ K @ inverse_lower.T
     damping = inverse_lower @ C @ inverse_lower.T
     rate = max(math.sqrt(np.linalg.norm(stiffness, 2)), np.linalg.norm(damping, 2)) or 1.0
     generators = _generators(load)
+    forcing, element_input = _forcing_columns(load, n)
+    element = model.element
+    if element is not None and element_input.size:
+        # f - G^T (K_d e + C_d e'), with e' = e A_gen
+        forcing = forcing - element.coupling.T @ (element.stiffness @ element_input
+                                                  + element.damping @ element_input @ generators)
     size = 2 * n + internal
     total = size + generators.shape[0]
     A = np.zeros((total, total))
     A[:n, n:2 * n] = rate * np.eye(n)
     A[n:2 * n, :n] = -stiffness / rate
     A[n:2 * n, n:2 * n] = -damping
-    A[n:2 * n, size:] = inverse_lower @ _forcing_columns(load) / rate
+    A[n:2 * n, size:] = inverse_lower @ forcing / rate
     A[size:, size:] = generators
     back = np.zeros((size, total))
     back[:n, :n] = inverse_lower.T
     back[n:2 * n, n:2 * n] = rate * inverse_lower.T
     if internal:
-        sigma = math.sqrt(rate / film.film_damping)
-        g_tilde = inverse_lower @ g
-        A[n:2 * n, 2 * n] = film.contact_stiffness * g_tilde * sigma / rate
-        A[2 * n, :n] = film.contact_stiffness * g_tilde / (sigma * film.film_damping)
-        A[2 * n, 2 * n] = -(film.contact_stiffness + film.film_stiffness) / film.film_damping
-        back[2 * n, 2 * n] = sigma
+        sigma = np.sqrt(rate / element.scale)
+        coupling = element.coupling @ inverse_lower.T   # y = G q = G L^-T p
+        A[n:2 * n, 2 * n:size] = -(inverse_lower @ element.coupling.T @ element.output) * sigma / rate
+        A[2 * n:size, :n] = (element.input @ coupling) / sigma[:, None]
+        A[2 * n:size, 2 * n:size] = element.internal * sigma[None, :] / sigma[:, None]
+        if element_input.size:
+            A[2 * n:size, size:] = (element.input @ element_input) / sigma[:, None]
+        back[2 * n:size, 2 * n:size] = np.diag(sigma)
     z0 = np.concatenate([np.zeros(size), _generator_start(load)])
-    return A, z0, back, (2 * n if internal else None)
+    return A, z0, back, list(range(2 * n, size))
 
 
 #: Decouple the film's internal state before the matrix exponential when its rate exceeds the
@@ -344,24 +358,6 @@ def _step_matrix(A: np.ndarray, dt: float, fast: int | None) -> np.ndarray:
     return step
 
 
-def _mass_factor(model: LinearModel) -> np.ndarray:
-    """Check the model's matrices; return L of M = L L^T (ValueError naming what is wrong)."""
-    n = len(model.dof)
-    for name in ("M", "C", "K"):
-        matrix = np.asarray(getattr(model, name))
-        if matrix.shape != (n, n):
-            raise ParameterError(f"model.{name} must be {n}x{n} for {n} coordinates, got shape "
-                                 f"{matrix.shape}", name, matrix)
-        if not np.all(np.isfinite(matrix)):
-            raise ParameterError(f"model.{name} must be finite", name, matrix)
-    if not np.allclose(model.M, model.M.T, rtol=1e-12, atol=0):
-        raise ParameterError("model.M must be symmetric", "M", model.M)
-    try:
-        return cholesky(model.M, lower=True)
-    except np.linalg.LinAlgError:
-        raise ParameterError("model.M must be positive definite", "M", model.M) from None
-
-
 def _generators(load: Harmonics) -> np.ndarray:
     """Generator block: one constant state, then (cos W t, sin W t) pairs: c' = -W s, s' = W c."""
     m = load.frequency.size
@@ -377,12 +373,14 @@ def _generator_start(load: Harmonics) -> np.ndarray:
     return np.concatenate([[1.0], np.tile([1.0, 0.0], load.frequency.size)])
 
 
-def _forcing_columns(load: Harmonics) -> np.ndarray:
-    """f = G g for the generator states g: columns constant, then cosine, sine per frequency."""
+def _forcing_columns(load: Harmonics, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """(f, e) = (F, E) g for the generator states g (columns constant, then cosine, sine per
+    frequency): the forces on the n coordinates and the input on the element's rows after them."""
     columns = [load.constant]
     for cosine, sine in zip(load.cosine, load.sine):
         columns += [cosine, sine]
-    return np.column_stack(columns)
+    matrix = np.column_stack(columns)
+    return matrix[:n], matrix[n:]
 
 
 def _sample_powers(step: np.ndarray, z0: np.ndarray, samples: int, back: np.ndarray) -> np.ndarray:

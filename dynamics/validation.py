@@ -68,3 +68,8 @@ def one_of(name: str, value, choices, parameter: str | None = None):
         return value
     raise ParameterError(f"{name} must be one of {tuple(choices)}, got {value!r}",
                          name if parameter is None else parameter, value)
+
+
+def to_rpm(speed):
+    """r/min of a speed in rad/s (rpm is only for people: messages, tables, figures)."""
+    return speed * 30.0 / math.pi

@@ -9,9 +9,9 @@ import matplotlib
 import numpy as np
 import pytest
 
-from dynamics import (FilmElement, LinearModel, build_model, campbell, natural_modes,
+from dynamics import (FilmElement, LinearModel, build_model, natural_modes,
                       paper_parameters, paper_shaft, shaft_stiffness)
-from dynamics.quantities import dims_of
+from dynamics_tables import as_rows, campbell, dims_of
 
 matplotlib.use("Agg")
 
@@ -53,7 +53,7 @@ def test_each_speed_uses_its_own_model():
 
 def test_table_rows_and_plot():
     table = campbell(speeds_for([15.0, 20.0]), [oscillator()] * 2, orders=[1, 2], margin=0.1)
-    rows = table.to_table()
+    rows = as_rows(table.to_table())
     assert len(rows) == 2 * 2 * 1
     assert rows[2]["frequency_ratio"] == pytest.approx(20.0 / NATURAL_HZ)
     assert rows[2]["near_resonance"] is True and table.units["speed"] == "rad/s"
@@ -134,7 +134,7 @@ def test_table_holds_damping_log_decrement_and_the_internal_pole_per_speed():
     dims = dims_of(table)
     assert dims["damping_ratio"] == ("speed", "mode") and dims["near_resonance"] == ("speed", "order", "mode")
     assert dims["orders"] == ("order",) and table.units["log_decrement"] == "1"
-    rows = table.stability_table()
+    rows = as_rows(table.stability_table())
     assert len(rows) == 3 * count and {"log_decrement", "unstable", "kind"} <= set(rows[0])
 
 

@@ -15,11 +15,12 @@ import pytest
 import dynamics
 from dynamics import (DOF, CampbellTable, Envelope, FilmElement, HarmonicResponse, Load, Modes,
                       ParameterError, ShaftComparison, Spectrum, StationComparison, TimeResponse,
-                      amplitude_spectrum, build_model, campbell, harmonic_response, natural_modes,
+                      amplitude_spectrum, build_model, harmonic_response, natural_modes,
                       paper_comparison, paper_parameters, paper_shaft, shaft_station_comparison,
                       shaft_stiffness, simulate, units_of)
 from dynamics import figures
-from dynamics.quantities import KEYS, dims_of, quantity
+from dynamics.quantities import KEYS, quantity
+from dynamics_tables import campbell, dims_of
 from dynamics.response import ResponseSummary
 
 matplotlib.use("Agg")
@@ -29,7 +30,8 @@ SHAFT_K = shaft_stiffness(paper_shaft())
 RESULT_TYPES = (TimeResponse, ResponseSummary, Envelope, Spectrum, Modes, CampbellTable,
                 HarmonicResponse, ShaftComparison, StationComparison, FilmElement)
 FILE_DIMS = {"time", "dof", "dof_j", "mode", "envelope_time", "frequency", "peak", "speed",
-             "order", "root", "side", "ring", "ring_j", "reading", "radial_mode"}
+             "order", "root", "side", "ring", "ring_j", "reading", "radial_mode",
+             "generalized_force", "generalized_coordinate", "tilt_side", "tilt_axis"}
 
 
 @pytest.fixture(scope="module")

@@ -1,0 +1,93 @@
+"""The speed where the seal loses stability, by root bracketing between the speeds of a map.
+
+A map gives the modes at its speeds only: a threshold between two speeds is seen as "stable
+here, unstable there". `stability_onset` finds where the least stable root crosses the
+imaginary axis: the growth rate g(w) = max Re lambda over the rows that are not rigid bodies
+(`dynamics.modes`) is negative at the last stable map speed and positive at the next one, and
+`scipy.optimize.brentq` finds its zero between them, re-solving the modes at each intermediate
+speed. There the film is not known: its element is interpolated linearly in speed between the
+two map speeds' elements (`dynamics.film.interpolate`) and the model rebuilt at that speed (the
+gyroscopic term follows the speed exactly). The onset is then exact for coefficients linear in
+speed (the full film's cross-coupling k = w D / 2, checked against Omega_cr = 2 omega_n (1 +
+D_s/D)) and otherwise as good as the linear interpolation of the film between map speeds: a
+denser map near the onset refines it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from dynamics.film import interpolate
+from dynamics.modes import Modes, natural_modes
+from dynamics.quantities import Quantities, quantity
+from dynamics.validation import ParameterError, finite
+
+
+@dataclass(frozen=True, eq=False)
+class StabilityOnset(Quantities):
+    """Where the least stable mode of a map first crosses into growth (nan: stable over the map,
+    or unstable from its first speed on: `unstable_from_start`)."""
+
+    speed: float = quantity("rad/s", "onset speed: the least stable root's real part is zero "
+                            "(nan: none on the map)")
+    damped_frequency: float = quantity("Hz", "damped frequency of the mode that loses "
+                                       "stability, at the onset")
+    whirl: str = quantity("-", "whirl of that mode: forward, backward or none ('' if no onset)")
+    dominant_dof: str = quantity("-", "dominant coordinate of that mode ('' if no onset)")
+    unstable_from_start: bool = quantity("1", "the map's first speed is already unstable")
+
+
+def growth_rate(modes: Modes) -> tuple[float, int]:
+    """(max Re lambda (1/s), its row) over the rows that are not rigid bodies (-inf, -1 if
+    none)."""
+    rows = [k for k, kind in enumerate(modes.kind) if kind != "rigid body"]
+    if not rows:
+        return -math.inf, -1
+    k = min(rows, key=lambda k: modes.decay_rate[k])
+    return -float(modes.decay_rate[k]), k
+
+
+def stability_onset(speeds_rad_s, elements, model_at, modes_per_speed=None,
+                    tolerance: float = 1e-12) -> StabilityOnset:
+    """The onset speed (module docstring) of the map at `speeds_rad_s` (rad/s, ascending), whose
+    film elements are `elements` (one `FilmElement` per speed) and whose model at a speed is
+    `model_at(element, speed)` (a `LinearModel`); `modes_per_speed` are the map's modes if in
+    hand. `tolerance` is brentq's relative tolerance on the speed."""
+    speeds = np.array([finite("speeds_rad_s", s) for s in np.ravel(speeds_rad_s)])
+    elements = list(elements)
+    if speeds.size == 0 or len(elements) != speeds.size:
+        raise ParameterError(f"elements must hold one film element per speed: {len(elements)} "
+                             f"for {speeds.size} speeds", "elements", elements)
+    if np.any(np.diff(speeds) <= 0):
+        raise ParameterError("speeds_rad_s must be ascending", "speeds_rad_s", speeds_rad_s)
+    if modes_per_speed is None:
+        modes_per_speed = [natural_modes(model_at(e, w)) for e, w in zip(elements, speeds)]
+    growth = [growth_rate(modes)[0] for modes in modes_per_speed]
+    unstable = [modes.unstable.any() for modes in modes_per_speed]
+    none = StabilityOnset(math.nan, math.nan, "", "", bool(unstable[0]))
+    if unstable[0]:
+        return none
+    for i in range(speeds.size - 1):
+        if unstable[i + 1]:
+            break
+    else:
+        return none
+
+    def modes_at(speed):
+        t = (speed - speeds[i]) / (speeds[i + 1] - speeds[i])
+        return natural_modes(model_at(interpolate(elements[i], elements[i + 1], t), speed))
+
+    if growth[i] >= 0.0:  # neutral within round-off at the stable speed: the onset is there
+        onset = float(speeds[i])
+    else:
+        from scipy.optimize import brentq  # here, not at the top: slow to import
+
+        onset = brentq(lambda w: growth_rate(modes_at(w))[0], speeds[i], speeds[i + 1],
+                       xtol=tolerance * abs(speeds[i + 1]), rtol=max(tolerance, 4e-16))
+    modes = modes_at(onset)
+    _, k = growth_rate(modes)
+    return StabilityOnset(float(onset), float(modes.damped_frequency[k]), modes.whirl[k],
+                          modes.dominant_dof[k], False)
