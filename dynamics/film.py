@@ -370,6 +370,18 @@ class FilmElement(Quantities):
         return values
 
 
+def series_angular_stiffness(contact_stiffness: float, inner_radius: float,
+                             outer_radius: float) -> float:
+    """k_c (r_o^2 + r_i^2) / 4 (N m/rad): the Hertz contact k_c (N/m) spread evenly over the
+    annulus r_i..r_o (m), per tilt axis (module docstring)."""
+    inner = positive("inner_radius", inner_radius)
+    outer = positive("outer_radius", outer_radius)
+    if inner >= outer:
+        raise ParameterError(f"inner_radius {inner_radius!r} must be below outer_radius "
+                             f"{outer_radius!r}", "inner_radius", inner_radius)
+    return positive("contact_stiffness", contact_stiffness) * (outer**2 + inner**2) / 4.0
+
+
 def interpolate(a: FilmElement, b: FilmElement, fraction: float) -> FilmElement:
     """The element (1 - fraction) a + fraction b, field by field: the film coefficients between
     two speeds of a map, linear in speed (both of one arrangement and coordinates)."""
