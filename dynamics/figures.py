@@ -10,7 +10,7 @@ functions, so that every figure is drawn one way. Fields each figure reads:
 | --- | --- |
 | `response_histories`, `coordinate_histories` | TimeResponse: time, dof, q, opening_force, speed |
 | `opening_force_spectrum` | Spectrum: frequency, amplitude, peak_frequency, peak_amplitude; plus speed (rad/s) and film_load (N) |
-| `campbell_diagram` | CampbellTable: speed, damped_frequency, log_decrement, unstable, kind, dominant_dof, orders, margin, near_resonance |
+| `campbell_diagram` | CampbellTable: speed, damped_frequency, log_decrement, unstable, kind, dominant_dof, whirl (forward ^, backward v), orders, margin, near_resonance |
 | `mode_energy` | Modes: dof, energy_fraction, undamped_frequency, damped_frequency, internal_pole |
 | `harmonic_bode` | HarmonicResponse: speed, order, dof, displacement, internal_displacement, opening_force, stable |
 
@@ -27,7 +27,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
 
-from dynamics.validation import ParameterError
+from dynamics.coordinates import coordinate_unit
+from dynamics.validation import ParameterError, to_rpm
 
 MICRO = 1e6  # m -> um
 
@@ -36,6 +37,9 @@ ROUND_OFF = 1e-9
 
 #: Revolutions of the shaft shown in the close-up column of the time histories.
 CLOSE_UP_REVOLUTIONS = 5
+
+#: Markers of the forward and backward whirling points in the Campbell diagram.
+WHIRL_MARKERS = {"forward": "^", "backward": "v"}
 
 #: Log decrements drawn in the Campbell diagram's colour scale (clipped to this range).
 LOG_DECREMENT_RANGE = (1e-4, 1.0)
@@ -49,11 +53,11 @@ def save(figure: Figure, path, dpi: int = 150) -> None:
 
 
 def _rpm(speed_rad_s):
-    return np.asarray(speed_rad_s, dtype=float) * 30.0 / math.pi
+    return to_rpm(np.asarray(speed_rad_s, dtype=float))
 
 
 def _unit_label(name: str) -> str:
-    return "µrad" if name.startswith("theta") else "µm"
+    return "µrad" if coordinate_unit(name) == "rad" else "µm"
 
 
 # --- time histories -------------------------------------------------------------------------------
@@ -196,7 +200,7 @@ def _mode_labels(frequencies, dominant, tolerance: float = 0.02,
 
 def _speed_axis(table, speed_unit: str):
     if speed_unit == "r/min":
-        return table.speed * 30.0 / math.pi, "shaft speed [r/min]", 60.0
+        return _rpm(table.speed), "shaft speed [r/min]", 60.0
     if speed_unit == "rad/s":
         return np.asarray(table.speed, dtype=float), "shaft speed (rad/s)", 2 * math.pi
     raise ParameterError(f"speed_unit must be 'r/min' or 'rad/s', got {speed_unit!r}",
@@ -219,6 +223,12 @@ def draw_campbell(ax, table, max_frequency: float | None = None, speed_unit: str
                         cmap="viridis_r", norm=norm, s=16, zorder=2, label="damped frequency")
     if colorbar:
         ax.figure.colorbar(points, ax=ax, label="log decrement (1)", extend="both")
+    for whirl, marker in WHIRL_MARKERS.items():
+        turning = (table.whirl == whirl) & np.isfinite(damped)
+        if turning.any():
+            rows, modes = np.nonzero(turning)
+            ax.scatter(speed[rows], damped[rows, modes], marker=marker, s=42, facecolors="none",
+                       edgecolors="k", linewidths=0.7, zorder=3, label=f"{whirl} whirl")
     unstable = table.unstable & np.isfinite(damped)
     if unstable.any():
         rows, modes = np.nonzero(unstable)

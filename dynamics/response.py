@@ -36,7 +36,7 @@ from dynamics.modes import Modes, natural_modes
 from dynamics.quantities import Quantities, quantity
 from dynamics.spectrum import Spectrum, amplitude_spectrum
 from dynamics.system import LinearModel
-from dynamics.validation import ParameterError, finite, non_negative, positive
+from dynamics.validation import ParameterError, finite, non_negative, positive, to_rpm
 
 __all__ = ["ResponseSummary", "Envelope", "TimeResponse", "UnstableModelError", "simulate",
            "coordinate_unit"]
@@ -121,7 +121,7 @@ class TimeResponse(Quantities):
     @property
     def speed_rpm(self) -> float:
         """Shaft speed in r/min."""
-        return self.speed * 30.0 / math.pi
+        return to_rpm(self.speed)
 
     def coordinate(self, name: str) -> np.ndarray:
         """Time history of coordinate `name` (m or rad); ValueError if unknown."""
