@@ -17,6 +17,7 @@ mode when |f_exc - f_d| < margin * f_d, f_d the mode's damped frequency at that 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -93,32 +94,35 @@ class CampbellTable(Quantities):
                                             described, None))
         return lines
 
-    def to_table(self) -> dict[str, np.ndarray]:
-        """Columns, one entry per (speed, order, mode): speed (r/min), order, mode, dominant
-        coordinate, natural, damped and excitation frequency (Hz), their ratio, near resonance."""
-        s, o, m = (index.ravel() for index in np.meshgrid(
-            np.arange(self.speed.size), np.arange(self.orders.size),
-            np.arange(self.natural_frequency.shape[1]), indexing="ij"))
-        damped = self.damped_frequency[s, m]
-        with np.errstate(invalid="ignore", divide="ignore"):
-            ratio = np.where(damped > 0, self.excitation_frequency[s, o] / damped, np.nan)
-        return {"speed_rpm": self.speed_rpm[s], "order": self.orders[o], "mode": m + 1,
-                "dominant_dof": self.dominant_dof[s, m],
-                "natural_frequency_hz": self.natural_frequency[s, m],
-                "damped_frequency_hz": damped,
-                "excitation_frequency_hz": self.excitation_frequency[s, o],
-                "frequency_ratio": ratio, "near_resonance": self.near_resonance[s, o, m]}
+    def to_table(self) -> list[dict]:
+        """One row per (speed, order, mode): speed (r/min), order, mode, dominant coordinate,
+        natural, damped and excitation frequency (Hz), their ratio, near resonance."""
+        rows = []
+        for s, rpm in enumerate(self.speed_rpm):
+            for o, order in enumerate(self.orders):
+                for m in range(self.natural_frequency.shape[1]):
+                    damped = self.damped_frequency[s, m]
+                    ratio = (self.excitation_frequency[s, o] / damped if damped > 0 else math.nan)
+                    rows.append({"speed_rpm": float(rpm), "order": float(order),
+                                 "mode": m + 1, "dominant_dof": str(self.dominant_dof[s, m]),
+                                 "natural_frequency_hz": float(self.natural_frequency[s, m]),
+                                 "damped_frequency_hz": float(damped),
+                                 "excitation_frequency_hz": float(self.excitation_frequency[s, o]),
+                                 "frequency_ratio": float(ratio),
+                                 "near_resonance": bool(self.near_resonance[s, o, m])})
+        return rows
 
-    def stability_table(self) -> dict[str, np.ndarray]:
-        """Columns, one entry per (speed, mode), API 684 style: speed (r/min), mode, dominant
-        coordinate, kind, whirl, damped frequency (Hz), damping ratio, log decrement, unstable."""
-        s, m = (index.ravel() for index in np.meshgrid(
-            np.arange(self.speed.size), np.arange(self.kind.shape[1]), indexing="ij"))
-        return {"speed_rpm": self.speed_rpm[s], "mode": m + 1,
-                "dominant_dof": self.dominant_dof[s, m], "kind": self.kind[s, m],
-                "whirl": self.whirl[s, m], "damped_frequency_hz": self.damped_frequency[s, m],
-                "damping_ratio": self.damping_ratio[s, m],
-                "log_decrement": self.log_decrement[s, m], "unstable": self.unstable[s, m]}
+    def stability_table(self) -> list[dict]:
+        """One row per (speed, mode), API 684 style: speed (r/min), mode, dominant coordinate,
+        kind, whirl, damped frequency (Hz), damping ratio, log decrement, unstable."""
+        return [{"speed_rpm": float(self.speed_rpm[s]), "mode": m + 1,
+                 "dominant_dof": str(self.dominant_dof[s, m]), "kind": str(self.kind[s, m]),
+                 "whirl": str(self.whirl[s, m]),
+                 "damped_frequency_hz": float(self.damped_frequency[s, m]),
+                 "damping_ratio": float(self.damping_ratio[s, m]),
+                 "log_decrement": float(self.log_decrement[s, m]),
+                 "unstable": bool(self.unstable[s, m])}
+                for s in range(self.speed.size) for m in range(self.kind.shape[1])]
 
     def plot(self, ax=None, max_frequency: float | None = None, speed_unit: str = "rad/s"):
         """Campbell diagram (`dynamics.figures.campbell_diagram`) in the table's own speed unit

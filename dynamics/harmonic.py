@@ -169,20 +169,23 @@ class HarmonicResponse(Quantities):
         cycles = period * abs(self.speed[s]) * self.order.max() / (2 * math.pi)
         return np.linspace(0.0, period, int(math.ceil(cycles * SAMPLES_PER_CYCLE)) + 1)
 
-    def to_table(self) -> dict[str, np.ndarray]:
-        """Columns, one entry per (speed, order): speed (r/min), order, frequency (Hz), stable,
-        then amplitude and phase (deg) of every coordinate, of xi and of the opening force, with
-        the units in the column names."""
-        speeds, orders = np.meshgrid(np.arange(self.speed.size), np.arange(self.order.size),
-                                     indexing="ij")
-        speeds, orders = speeds.ravel(), orders.ravel()
-        table = {"speed_rpm": self.speed_rpm[speeds], "order": self.order[orders],
-                 "frequency_hz": self.frequency[speeds, orders], "stable": self.stable[speeds]}
-        for name in [*self.dof, "xi", "opening_force"]:
-            value = self.coordinate(name)[speeds, orders]
-            table[f"{name}_amplitude_{self.unit(name)}"] = np.abs(value)
-            table[f"{name}_phase_deg"] = np.degrees(np.angle(value))
-        return table
+    def to_table(self) -> list[dict]:
+        """One row per (speed, order): amplitude and phase (deg) of every coordinate, of xi and
+        of the opening force, with the units in the column names."""
+        rows = []
+        names = [*self.dof, "xi", "opening_force"]
+        for s in range(self.speed.size):
+            for k, order in enumerate(self.order):
+                row = {"speed_rpm": float(self.speed_rpm[s]), "order": float(order),
+                       "frequency_hz": float(self.frequency[s, k]), "stable": bool(self.stable[s])}
+                for name in names:
+                    value = self.coordinate(name)[s, k]
+                    unit = self.unit(name)
+                    row[f"{name}_amplitude_{unit}"] = float(abs(value))
+                    row[f"{name}_phase_deg"] = float(np.degrees(np.angle(value)))
+                rows.append(row)
+        return rows
+
 
     def plot(self, coordinates=None, order=None):
         """Bode figure (`dynamics.figures.harmonic_bode`): amplitude and phase over speed."""

@@ -28,7 +28,7 @@ from dynamics.modes import undamped_modes
 from dynamics.network import (SHAFT_MODELS, damping_matrix, mass_matrix as assemble_mass,
                               network_stiffness, seal_inertias, seal_springs, tilt_network)
 from dynamics.parameters import SealParameters, TiltParameters
-from dynamics.quantities import Quantities, columns, quantity
+from dynamics.quantities import Quantities, quantity
 from dynamics.system import LinearModel
 from dynamics.validation import ParameterError, finite
 
@@ -104,14 +104,13 @@ class StationComparison(Quantities):
                                      ("reading",))
     force: float = quantity("N", "the static load F2 on y3")
 
-    def to_table(self) -> dict[str, np.ndarray]:
-        """Columns, one entry per reading: the radial frequencies (Hz) and the static
-        deflections (m)."""
-        return columns({"reading": name,
+    def to_table(self) -> list[dict]:
+        """One row per reading: the radial frequencies (Hz) and the static deflections (m)."""
+        return [{"reading": name,
                  **{f"radial_mode_{k + 1}_hz": float(f)
                     for k, f in enumerate(self.radial_frequency[r])},
                  "static_y3_m": float(self.static_y3[r]), "static_y1_m": float(self.static_y1[r]),
-                 "static_y2_m": float(self.static_y2[r])} for r, name in enumerate(self.reading))
+                 "static_y2_m": float(self.static_y2[r])} for r, name in enumerate(self.reading)]
 
 
 def shaft_station_comparison(params: SealParameters, shaft_stiffness,

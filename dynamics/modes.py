@@ -67,7 +67,7 @@ from scipy.sparse.csgraph import connected_components
 
 from dynamics.coordinates import has_direction, lateral_pairs
 from dynamics.film import INTERNAL
-from dynamics.quantities import Quantities, columns, quantity
+from dynamics.quantities import Quantities, quantity
 from dynamics.system import LinearModel
 from dynamics.validation import to_rpm
 
@@ -285,11 +285,11 @@ class Modes(Quantities):
         return describe_root(where, self.damped_frequency[k], self.log_decrement[k],
                              self.damping_ratio[k], self.eigenvalues[k, 0], self.whirl[k])
 
-    def to_table(self) -> dict[str, np.ndarray]:
-        """Columns, one entry per mode: frequencies (Hz), damping ratio, log decrement, kind,
-        whirl, unstable, dominant coordinate and its share."""
-        return columns({"mode": k + 1,
-                        "undamped_frequency_hz": float(self.undamped_frequency[k]),
+    def to_table(self) -> list[dict]:
+        """One row per mode: frequencies (Hz), damping ratio, log decrement, kind, whirl,
+        unstable, dominant coordinate and its share."""
+        return [{"mode": k + 1,
+                 "undamped_frequency_hz": float(self.undamped_frequency[k]),
                  "damped_frequency_hz": float(self.damped_frequency[k]),
                  "damping_ratio": float(self.damping_ratio[k]),
                  "log_decrement": float(self.log_decrement[k]),
@@ -298,7 +298,7 @@ class Modes(Quantities):
                  "unstable": bool(self.unstable[k]),
                  "dominant_dof": self.dominant_dof[k],
                  "dominant_energy_fraction": float(self.energy_fraction[:, k].max())}
-                for k in range(len(self.kind)))
+                for k in range(len(self.kind))]
 
     def plot(self, ax=None):
         """Kinetic-energy share of each coordinate (rows) in each mode (columns, labelled by

@@ -25,8 +25,6 @@ from __future__ import annotations
 
 import dataclasses
 
-import numpy as np
-
 #: The metadata keys `quantity` writes, and only these.
 KEYS = ("units", "description", "dims")
 
@@ -57,14 +55,6 @@ def _declared(obj_or_class):
 def units_of(obj_or_class) -> dict[str, str]:
     """Field name -> units of every field declared with `quantity` (declaration order)."""
     return {f.name: f.metadata["units"] for f in _declared(obj_or_class)}
-
-
-def columns(rows) -> dict[str, np.ndarray]:
-    """The `to_table` convention of every result: columns (name -> 1-D array, one entry per
-    row; a DataFrame's dict) from rows of equal keys."""
-    rows = list(rows)
-    names = list(rows[0]) if rows else []
-    return {name: np.array([row[name] for row in rows]) for name in names}
 
 
 class Quantities:

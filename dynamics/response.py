@@ -172,14 +172,16 @@ class TimeResponse(Quantities):
                         lower=np.minimum.reduceat(self.q, starts, axis=0),
                         upper=np.maximum.reduceat(self.q, starts, axis=0), period=float(period))
 
-    def to_table(self) -> dict[str, np.ndarray]:
-        """Columns for a table or a DataFrame: time (s), each coordinate (m or rad),
-        opening_force (N) and, with a series film element, film_internal_displacement (m)."""
-        table = {"time": self.time, **{n: self.q[:, i] for i, n in enumerate(self.dof)},
-                 "opening_force": self.opening_force}
+    def to_table(self) -> list[dict]:
+        """One row per sample (the convention of every result's table): time (s), each
+        coordinate (m or rad), opening_force (N) and, with a series film element,
+        film_internal_displacement (m)."""
+        columns = {"time": self.time, **{n: self.q[:, i] for i, n in enumerate(self.dof)},
+                   "opening_force": self.opening_force}
         if self.film_internal_displacement is not None:
-            table["film_internal_displacement"] = self.film_internal_displacement
-        return table
+            columns["film_internal_displacement"] = self.film_internal_displacement
+        names = list(columns)
+        return [dict(zip(names, map(float, values))) for values in zip(*columns.values())]
 
     def plot(self, coordinates=None):
         """Time histories of `coordinates` (default all) in µm or µrad, and the opening force

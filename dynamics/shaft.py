@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from dynamics.quantities import Quantities, columns, quantity
+from dynamics.quantities import Quantities, quantity
 from dynamics.validation import ParameterError, positive
 
 #: The paper's printed lateral stiffness matrix of the shaft (N/m), (stationary, rotating) order.
@@ -236,14 +236,14 @@ class ShaftComparison(Quantities):
                                                  "diameter")
     reproducing_residual: float = quantity("1", "relative misfit of that fit")
 
-    def to_table(self) -> dict[str, np.ndarray]:
-        """Columns quantity, ours, paper, unit for the docs / a report."""
+    def to_table(self) -> list[dict]:
+        """Rows {quantity, ours, paper, unit} for the docs / a report."""
         rows = [{"quantity": f"K{i + 1}{j + 1}", "ours": float(self.ours[i, j]),
                  "paper": float(self.paper[i, j]), "unit": "N/m"}
                 for i in range(2) for j in range(i, 2)]
         rows += [{"quantity": f"eigenvalue {k + 1}", "ours": float(self.ours_eigenvalues[k]),
                   "paper": float(self.paper_eigenvalues[k]), "unit": "N/m"} for k in range(2)]
-        return columns(rows)
+        return rows
 
 
 def paper_comparison(shaft: ShaftParameters) -> ShaftComparison:

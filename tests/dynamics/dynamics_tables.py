@@ -21,10 +21,3 @@ def campbell(speeds_rad_s, models_per_speed, orders, margin):
     mass = models[0].M if models and isinstance(models[0], LinearModel) else np.eye(1)
     return campbell_from_modes(speeds_rad_s, modes, np.asarray(mass), orders, margin)
 
-
-def as_rows(table: dict) -> list[dict]:
-    """The rows of a `to_table` result (columns: name -> 1-D array), as plain values."""
-    names = list(table)
-    count = len(table[names[0]]) if names else 0
-    return [{name: table[name][k].item() if hasattr(table[name][k], "item") else table[name][k]
-             for name in names} for k in range(count)]

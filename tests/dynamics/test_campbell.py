@@ -11,7 +11,7 @@ import pytest
 
 from dynamics import (FilmElement, LinearModel, build_model, natural_modes,
                       paper_parameters, paper_shaft, shaft_stiffness)
-from dynamics_tables import as_rows, campbell, dims_of
+from dynamics_tables import campbell, dims_of
 
 matplotlib.use("Agg")
 
@@ -53,10 +53,11 @@ def test_each_speed_uses_its_own_model():
 
 def test_table_rows_and_plot():
     table = campbell(speeds_for([15.0, 20.0]), [oscillator()] * 2, orders=[1, 2], margin=0.1)
-    rows = as_rows(table.to_table())
+    rows = table.to_table()
     assert len(rows) == 2 * 2 * 1
     assert rows[2]["frequency_ratio"] == pytest.approx(20.0 / NATURAL_HZ)
     assert rows[2]["near_resonance"] is True and table.units["speed"] == "rad/s"
+    assert rows[2]["speed_rpm"] == pytest.approx(20.0 * 60.0)  # tables in r/min, like every table
     ax = table.plot(max_frequency=60.0)
     assert ax.get_ylim() == (0.0, 60.0)
     assert ax.get_xlabel() == "shaft speed (rad/s)"
@@ -134,7 +135,7 @@ def test_table_holds_damping_log_decrement_and_the_internal_pole_per_speed():
     dims = dims_of(table)
     assert dims["damping_ratio"] == ("speed", "mode") and dims["near_resonance"] == ("speed", "order", "mode")
     assert dims["orders"] == ("order",) and table.units["log_decrement"] == "1"
-    rows = as_rows(table.stability_table())
+    rows = table.stability_table()
     assert len(rows) == 3 * count and {"log_decrement", "unstable", "kind"} <= set(rows[0])
 
 

@@ -10,7 +10,7 @@ import pytest
 from dynamics import (DOF, FilmElement, LinearModel, Load, ParameterError, build_model,
                       harmonic_response, natural_modes, paper_parameters, paper_shaft,
                       shaft_stiffness, simulate)
-from dynamics_tables import as_rows, dims_of
+from dynamics_tables import dims_of
 
 matplotlib.use("Agg")
 
@@ -85,7 +85,7 @@ def test_table_units_dims_and_figure():
     assert dims["opening_force"] == ("speed", "order")
     assert harmonic.units["displacement"] == "m or rad (see dof_units)"
     assert harmonic.units["opening_force"] == "N" and harmonic.units["speed"] == "rad/s"
-    rows = as_rows(harmonic.to_table())
+    rows = harmonic.to_table()
     assert len(rows) == 9 and rows[4]["order"] == 1.0
     assert rows[4]["x2_amplitude_m"] == pytest.approx(abs(harmonic.coordinate("x2")[1, 1]))
     assert "opening_force_amplitude_N" in rows[0] and "xi_phase_deg" in rows[0]

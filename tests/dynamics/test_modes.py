@@ -13,7 +13,6 @@ from dynamics.modes import natural_modes, undamped_modes
 from dynamics.parameters import paper_parameters
 from dynamics.shaft import paper_shaft, shaft_stiffness
 from dynamics.system import DOF, LinearModel
-from dynamics_tables import as_rows
 
 matplotlib.use("Agg")
 
@@ -135,7 +134,7 @@ def test_overdamped_film_mode_keeps_every_state_space_eigenvalue():
 
 def test_table_and_plot():
     modes = natural_modes(seal(damping_ratio=0.02))
-    rows = as_rows(modes.to_table())
+    rows = modes.to_table()
     assert [row["mode"] for row in rows] == list(range(1, len(DOF) + 1))
     assert rows[-1]["dominant_dof"] == modes.dominant_dof[-1]
     assert modes.units["undamped_frequency"] == "Hz"

@@ -313,8 +313,8 @@ def test_result_arrays_table_units_and_plot():
     with pytest.raises(ValueError):
         r.q[0, 0] = 1.0
     table = r.to_table()
-    assert list(table) == ["time", *DOF, "opening_force"]
-    np.testing.assert_array_equal(table["y3"], r.coordinate("y3"))
+    assert len(table) == r.time.size and list(table[0]) == ["time", *DOF, "opening_force"]
+    np.testing.assert_array_equal([row["y3"] for row in table], r.coordinate("y3"))
     assert r.units["opening_force"] == "N" and r.units["time"] == "s"
     figure = r.plot(["x2", "theta1"])
     assert len(figure.axes) == 3 and figure.axes[1].get_ylabel() == "theta1 [µrad]"

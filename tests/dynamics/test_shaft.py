@@ -10,7 +10,6 @@ import pytest
 from dynamics.shaft import (PAPER_SHAFT_STIFFNESS, ShaftParameters, beam_fe_flexibility,
                             condensed_stiffness, hermite_beam_flexibility, paper_comparison,
                             paper_shaft, point_load_deflection, shaft_flexibility, shaft_stiffness)
-from dynamics_tables import as_rows
 
 SHAFT = paper_shaft()
 EI = 2.1e11 * math.pi * 0.057**4 / 64          # N m^2, written out independently of the class
@@ -134,7 +133,7 @@ def test_reproducing_reading_rebuilds_minus_the_paper_matrix():
     assert shaft_stiffness(reading) == pytest.approx(-PAPER_SHAFT_STIFFNESS, rel=1e-8)
     assert comparison.reproducing_residual < 1e-10
     assert (first, second) != pytest.approx((0.2, 0.35), abs=0.1)   # not Table 1's positions
-    rows = as_rows(comparison.to_table())
+    rows = comparison.to_table()
     assert rows[0] == {"quantity": "K11", "ours": comparison.ours[0, 0], "paper": -6.1078e9,
                        "unit": "N/m"}
 

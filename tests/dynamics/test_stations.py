@@ -11,7 +11,6 @@ from dynamics.model import mass_matrix
 from dynamics.network import STATION_COORDINATES, seal_springs, stiffness_matrix
 from dynamics.parameters import PRESETS
 from dynamics.shaft import condensed_stiffness
-from dynamics_tables import as_rows
 
 SHAFT_K = shaft_stiffness(paper_shaft())
 I = {name: i for i, name in enumerate(DOF)}
@@ -94,4 +93,4 @@ def test_station_comparison_of_the_two_readings():
     # k_ey2 now holds the shaft at L1, not at L1 + L2: the shaft is softer at the rotating ring
     assert comparison.static_y3[0] > comparison.static_y3[1] > 0
     assert comparison.radial_frequency[0, 0] < comparison.radial_frequency[1, 0]
-    assert comparison.units["static_y3"] == "m" and len(as_rows(comparison.to_table())) == 2
+    assert comparison.units["static_y3"] == "m" and len(comparison.to_table()) == 2
