@@ -2,6 +2,7 @@
 
     python benchmarks/bench_dynamics.py           # 5 s at 20 kHz; solve_ivp over 0.05 s
     python benchmarks/bench_dynamics.py --small   # CI size: 0.5 s; solve_ivp over 0.005 s
+    python benchmarks/bench_dynamics.py --map     # the map's dynamics: tilt / paper ratio only
 
 Two models of the paper's seal (`paper_parameters`, 2 % modal damping, the computed shaft
 bending) at 1200 r/min under the Table-2 loads (`default_loads`): the paper's film, one spring
@@ -11,6 +12,13 @@ Their torsion modes (23 and 48 kHz) make them stiff for an explicit integrator: 
 resolve them over the whole run, so it only gets a short window, and the speed ratio is per
 simulated second. The accuracy of both is measured against DOP853 at rtol 1e-12 on that window
 (itself checked against rtol 1e-11), all on the same first-order system z' = A z + B f.
+
+The map (`--map`, and after the table otherwise): the dynamics part of a 200-speed map
+(0-3000 r/min) as the workflow's map job does it -- per speed the model, its modes and the
+steady harmonic response; then the Campbell table and, for tilt, the stability onset -- once
+with `dynamics.model: paper` (11 coordinates, the axial series element) and once with `tilt`
+(15, the film's 3x3 matrices of a full film, k = w D / 2, the default mounts, runout), best of
+3 each, alternating, in one run: the ratio tilt / paper is the figure (issue 16: <= 1.5).
 Prints a table; writes nothing.
 """
 
@@ -24,7 +32,8 @@ import warnings
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from dynamics import FilmElement
+from dynamics import (FilmElement, TiltParameters, campbell_from_modes, harmonic_response,
+                      natural_modes, stability_onset, tilt_loads)
 from dynamics.loads import default_loads, harmonics
 from dynamics.model import build_model
 from dynamics.parameters import paper_parameters
@@ -117,13 +126,66 @@ def compare(name: str, film: FilmElement, duration: float, window: float) -> Non
     print(f"    DOP853 rtol 1e-9 {relative_error(ivp_q, reference):.1e}")
 
 
+#: The map: 200 speeds over 0-3000 r/min, the default study's film scale.
+MAP_SPEEDS = np.linspace(0.0, 2 * math.pi * 3000 / 60, 200)
+#: N m/rad, N m s/rad: D = pi mu (r_o^2 - r_i^2)^3 / (8 h^3) of the flat default face at 2.1 um
+ANGULAR_STIFFNESS, ANGULAR_DAMPING = 1.0e5, 9.0e4
+
+
+def map_film(speed: float, tilt: bool) -> FilmElement:
+    """The film element of one map speed: the default study's axial series element and, with
+    tilt, a full film's angular block (K_yz = -K_zy = w D / 2)."""
+    if not tilt:
+        return FilmElement("series", 2.5e8, 2.0e7, 4.32e8, film_load=700.0)
+    kappa = speed * ANGULAR_DAMPING / 2
+    K = [[2.5e8, 0, 0], [0, ANGULAR_STIFFNESS, kappa], [0, -kappa, ANGULAR_STIFFNESS]]
+    return FilmElement("series", 2.5e8, 2.0e7, 4.32e8, film_load=700.0, film_stiffness_matrix=K,
+                       film_damping_matrix=np.diag([2.0e7, ANGULAR_DAMPING, ANGULAR_DAMPING]),
+                       angular_contact_stiffness=2.59e5)
+
+
+def run_map(tilt: bool) -> float:
+    """Wall time (s) of the map's dynamics (module docstring)."""
+    params, shaft = paper_parameters(damping_ratio=0.02), shaft_stiffness(paper_shaft())
+    parameters = TiltParameters() if tilt else None
+    loads = default_loads() + (tilt_loads(parameters) if tilt else ())
+
+    def model_at(film, speed):
+        return build_model(params, shaft, film, tilt=parameters, speed=speed)
+
+    start = time.perf_counter()
+    films = [map_film(w, tilt) for w in MAP_SPEEDS]
+    models = [model_at(f, w) for f, w in zip(films, MAP_SPEEDS)]
+    modes = [natural_modes(m) for m in models]
+    campbell_from_modes(MAP_SPEEDS, modes, models[0].M, [1, 2], 0.05)
+    harmonic_response(MAP_SPEEDS, models, loads, modes)
+    if tilt:
+        stability_onset(MAP_SPEEDS, films, model_at, modes)
+    return time.perf_counter() - start
+
+
+def compare_map(repeats: int = 3) -> None:
+    best = {False: math.inf, True: math.inf}
+    for _ in range(repeats):
+        for tilt in (False, True):
+            best[tilt] = min(best[tilt], run_map(tilt))
+    print(f"map dynamics, {MAP_SPEEDS.size} speeds (model, modes, Campbell, harmonic response; "
+          f"tilt: + onset), best of {repeats}:")
+    print(f"  paper (11 dof)  {best[False]:.3f} s")
+    print(f"  tilt  (15 dof)  {best[True]:.3f} s")
+    print(f"  ratio tilt / paper: {best[True] / best[False]:.2f} (target <= 1.5)")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--small", action="store_true", help="CI size: 0.5 s, solve_ivp over 5 ms")
+    parser.add_argument("--map", action="store_true", help="the map's tilt / paper ratio only")
     args = parser.parse_args()
-    duration, window = (0.5, 0.005) if args.small else (5.0, 0.05)
-    for name, film in FILMS.items():
-        compare(name, film, duration, window)
+    if not args.map:
+        duration, window = (0.5, 0.005) if args.small else (5.0, 0.05)
+        for name, film in FILMS.items():
+            compare(name, film, duration, window)
+    compare_map()
 
 
 if __name__ == "__main__":
