@@ -13,6 +13,9 @@ EXAMPLES = {
     "operating_point.py": ["F_close = 715.3 N", "3000"],
     "film_element_stability.py": ["stable at 1200 r/min", "statically unstable at 1200 r/min",
                                   "steady opening-force fluctuation"],
+    "flexibly_mounted_stator.py": ["onset 5538.796 rad/s by root bracketing, closed form 2 omega_n "
+                                   "(1 + D_s/D) = 5538.796 rad/s", "forward whirl at 419.77 Hz",
+                                   "UNSTABLE"],
 }
 
 
