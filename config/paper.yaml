@@ -22,5 +22,6 @@ dynamics:
   sample_rate: 20000.0         # Hz
   damping_ratio: 0.0
   preset: paper
+  model: paper                 # the paper's 11 coordinates (no tilt), whatever the default study runs
   axial_film_stiffness: 6.6e+5 # N/m, the paper's k_nx3
   axial_film_damping: 0.0      # N s/m

@@ -141,7 +141,7 @@ def tilt_loads(tilt: TiltParameters) -> tuple:
         loads.append(Runout("runout", tilt.runout))
     if tilt.initial_misalignment:
         loads.append(Load("initial misalignment", ("ay1",),
-                          tilt.stationary_stiffness * tilt.initial_misalignment, 0))
+                          tilt.mount_stationary_stiffness * tilt.initial_misalignment, 0))
     return tuple(loads)
 
 

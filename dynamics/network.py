@@ -328,8 +328,8 @@ def tilt_network(params: SealParameters, tilt: TiltParameters):
     """(springs, dashpots, gyroscopes) of the tilt coordinates (module docstring, "Tilt")."""
     springs, dashpots = [], []
     for k, ring in ((1, "stationary"), (2, "rotating")):
-        stiffness = getattr(tilt, f"{ring}_stiffness")
-        damping = getattr(tilt, f"{ring}_damping")
+        stiffness = getattr(tilt, f"mount_{ring}_stiffness")
+        damping = getattr(tilt, f"mount_{ring}_damping")
         for axis in "yz":
             springs.append(Spring(f"mount {ring} {axis}", f"a{axis}{k}", None, stiffness))
             dashpots.append(Dashpot(f"mount {ring} {axis}", f"a{axis}{k}", None, damping))

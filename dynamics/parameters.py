@@ -176,8 +176,9 @@ class TiltParameters:
     ``dynamics.runout``, ``dynamics.initial_misalignment``; docs/model.md, "Tilt").
 
     Mounts, per tilt axis, to ground: the stationary ring's seat / O-ring
-    (`stationary_stiffness` N m/rad, `stationary_damping` N m s/rad) and the rotating ring's
-    seat on the shaft (`rotating_*`). The paper gives no value; the defaults are the interface's
+    (`mount_stationary_stiffness` N m/rad, `mount_stationary_damping` N m s/rad; config
+    ``dynamics.mount.stationary_*``) and the rotating ring's seat on the shaft
+    (`mount_rotating_*`). The paper gives no value; the defaults are the interface's
     check values (2e3 N m/rad, 2 N m s/rad; 5e4 N m/rad, 5 N m s/rad), an O-ring seated stator
     some 60 times the size of the small gas-seal stator of the literature (31 N m/rad, 1.4 N m
     s/rad), scaled with the ring. Transverse inertias (kg m^2): None takes I_t of the ring's
@@ -188,18 +189,18 @@ class TiltParameters:
     y, acting through the stationary mount.
     """
 
-    stationary_stiffness: float = 2.0e3
-    stationary_damping: float = 2.0
-    rotating_stiffness: float = 5.0e4
-    rotating_damping: float = 5.0
+    mount_stationary_stiffness: float = 2.0e3
+    mount_stationary_damping: float = 2.0
+    mount_rotating_stiffness: float = 5.0e4
+    mount_rotating_damping: float = 5.0
     inertia_transverse_stationary: float | None = None
     inertia_transverse_rotating: float | None = None
     runout: float = 1.0e-4
     initial_misalignment: float = 0.0
 
     def __post_init__(self):
-        for name in ("stationary_stiffness", "stationary_damping", "rotating_stiffness",
-                     "rotating_damping", "runout"):
+        for name in ("mount_stationary_stiffness", "mount_stationary_damping",
+                     "mount_rotating_stiffness", "mount_rotating_damping", "runout"):
             object.__setattr__(self, name, non_negative(name, getattr(self, name)))
         for name in ("inertia_transverse_stationary", "inertia_transverse_rotating"):
             if getattr(self, name) is not None:

@@ -8,13 +8,16 @@ Layout (units, descriptions and dimensions from the declarations of the `dynamic
         M, C, K (dof, dof_j): the structure without the film element (xarray cannot select on a
         repeated dimension)
         natural_frequency, damped_frequency, damping_ratio, log_decrement, decay_rate, kind,
-        unstable, internal_pole, dominant_dof (mode); mode_shape, energy_fraction (dof, mode)
+        unstable, internal_pole, dominant_dof, whirl (mode); mode_shape, energy_fraction (dof, mode)
         stable, stability: the stability verdict of the speed
         summary scalars (opening_force_amplitude, max_axial_displacement_rotating_ring, ...) and
         the steady (periodic) amplitudes of the harmonic response (steady_*)
         speed (rad/s), speed_rpm, sample_rate, film_load
     /film_element   arrangement, film_stiffness, film_damping, contact_stiffness, film_load,
-                    coordinates (side): the element the model is M, C, K plus
+                    coordinates (side): the element the model is M, C, K plus; with tilt also
+                    film_stiffness_matrix, film_damping_matrix (generalized_force,
+                    generalized_coordinate), angular_contact_stiffness, tilt_coordinates
+                    (tilt_side)
     /spectrum   frequency (frequency) Hz, amplitude (frequency) N, peak (peak), peak_frequency,
                 peak_amplitude, peak_floor (peak); attributes window, signal_units
 
@@ -33,6 +36,7 @@ import numpy as np
 
 from dynamics import (DOF, FilmElement, LinearModel, ResponseSummary, Spectrum, TimeResponse,
                       coordinate_unit)
+from dynamics.film import ROWS
 from dynamics.response import Envelope
 from sealio.hdf5 import (atomic_h5, declarations, provenance, read_dataset, read_declared,
                          read_group, read_provenance, write_array, write_declared, write_scale)
@@ -41,7 +45,7 @@ from sealio.hdf5 import (atomic_h5, declarations, provenance, read_dataset, read
 MODE_FIELDS = {"undamped_frequency": "natural_frequency", "damped_frequency": None,
                "damping_ratio": None, "log_decrement": None, "decay_rate": None, "kind": None,
                "unstable": None, "internal_pole": None, "dominant_dof": None,
-               "shapes": "mode_shape", "energy_fraction": None}
+               "shapes": "mode_shape", "energy_fraction": None, "whirl": None}
 #: The steady (periodic) amplitudes of the harmonic response: (name, coordinate, description).
 STEADY = (
     ("steady_opening_force_amplitude", "opening_force",
@@ -129,12 +133,21 @@ def _no_envelope(dof) -> Envelope:
 
 
 def _write_film_element(group: h5py.Group, element: FilmElement) -> None:
-    group.attrs["description"] = ("the film with the face contact between the two axial ring "
-                                  "coordinates: the model is M, C, K plus this element")
+    group.attrs["description"] = ("the film with the face contact between the rings (axial; with "
+                                  "tilt its 3x3 force-and-moment matrices): the model is M, C, K "
+                                  "plus this element")
     write_scale(group, "side", ["stationary", "rotating"], "-",
                 "the two ends of the element, stationary side first")
+    stored = element.to_dict()
+    if element.has_tilt:
+        for dim in ("generalized_force", "generalized_coordinate"):
+            write_scale(group, dim, list(ROWS), "-", "the film's generalized coordinates "
+                        "(z, ay, az): relative gap and tilts; as forces (F, M_y, M_z)")
+        write_scale(group, "tilt_side", ["stationary y", "stationary z", "rotating y",
+                                         "rotating z"], "-", "the tilt coordinates joined")
     for field in declarations(element):
-        write_declared(group, element, field)
+        if field in stored:
+            write_declared(group, element, field)
 
 
 def _write_spectrum(group: h5py.Group, spectrum: Spectrum) -> None:

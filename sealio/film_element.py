@@ -5,7 +5,14 @@ from __future__ import annotations
 
 import dataclasses
 
+import numpy as np
+
 from dynamics import FilmElement, film_element
+from dynamics.film import CONTACT_MODELS, series_angular_stiffness
+from sealio.errors import ConfigError
+
+#: The film result's tilt coefficients the tilt model reads (fem.FilmResult field names).
+TILT_FIELDS = ("film_stiffness_matrix", "film_damping_matrix")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -20,14 +27,41 @@ class FilmOverrides:
     axial_film_stiffness: float | None = None
     axial_film_damping: float | None = None
 
-    def element(self, film) -> FilmElement:
+    def element(self, film, face_radii: tuple[float, float] | None = None) -> FilmElement:
         """The film element of a film result (``fem.FilmResult`` or what a film file holds):
         its contact model, k_e, c_e, contact stiffness and opening force W0 + F_c, with the
         overrides applied. An imposed k_nx3 is one spring in parallel with the (imposed or
-        solved) c_e: the paper's model."""
+        solved) c_e: the paper's model.
+
+        face_radii: (inner, outer) radius (m) of the contact annulus for the tilt model: the
+        film's 3x3 matrices (`film_stiffness_matrix`, `film_damping_matrix`, rows (F, M_y, M_z),
+        columns (z, gamma_y, gamma_z), SI) join the element, with the contact's angular stiffness
+        k (r_o^2 + r_i^2) / 4 per axis, k the contact stiffness spread evenly over the annulus
+        (exact for Hertz's k_c read that way, docs/model.md "Tilt"; for the asperity contact the
+        reading of a uniform local contact stiffness). None: the axial element alone."""
         damping = film.damping if self.axial_film_damping is None else self.axial_film_damping
+        if face_radii is None:
+            if self.axial_film_stiffness is not None:
+                return FilmElement("parallel", self.axial_film_stiffness, damping, 0.0,
+                                   film_load=film.opening_force)
+            return film_element(film.contact_model, film.stiffness, damping,
+                                film.contact_stiffness, film.opening_force)
+        missing = [name for name in TILT_FIELDS if getattr(film, name, None) is None]
+        if missing:
+            raise ConfigError("dynamics.model", "tilt",
+                              f"the tilt model needs the film's {' and '.join(missing)}, which "
+                              "this film result does not hold: solve the films with a fem that "
+                              "computes the tilt coefficients")
+        K = np.array(film.film_stiffness_matrix, dtype=float)
+        C = np.array(film.film_damping_matrix, dtype=float)
+        C[0, 0] = damping
         if self.axial_film_stiffness is not None:
-            return FilmElement("parallel", self.axial_film_stiffness, damping, 0.0,
-                               film_load=film.opening_force)
-        return film_element(film.contact_model, film.stiffness, damping, film.contact_stiffness,
-                            film.opening_force)
+            K[0, 0] = self.axial_film_stiffness
+            return FilmElement("parallel", K[0, 0], damping, 0.0, film_load=film.opening_force,
+                               film_stiffness_matrix=K, film_damping_matrix=C)
+        K[0, 0] = film.stiffness
+        contact = float(film.contact_stiffness)
+        angular = series_angular_stiffness(contact, *face_radii) if contact > 0 else 0.0
+        return FilmElement(CONTACT_MODELS[film.contact_model], float(film.stiffness), damping,
+                           contact, film_load=film.opening_force, film_stiffness_matrix=K,
+                           film_damping_matrix=C, angular_contact_stiffness=angular)

@@ -13,7 +13,8 @@ from __future__ import annotations
 import dataclasses
 from typing import NamedTuple
 
-from dynamics import Load, SealParameters, ShaftParameters, default_loads, paper_parameters
+from dynamics import (Load, SealParameters, ShaftParameters, TiltParameters, default_loads,
+                      paper_parameters, tilt_loads)
 from fem import (AsperityContact, BoundaryPressures, ClosingForce, FaceGeometry, Fluid,
                  HertzContact, MeshOptions, closing_force)
 from fem.parameters import check_cavitation_bound
@@ -44,6 +45,8 @@ class DynamicsInputs(NamedTuple):
     duration: float  # s
     sample_rate: float  # Hz
     overrides: FilmOverrides
+    tilt: TiltParameters | None = None  # dynamics.model: tilt (None: paper)
+    face_radii: tuple[float, float] | None = None  # m, (inner, outer): the tilt element's annulus
 
 
 def _construct(cls, values: dict, paths: dict):
@@ -180,13 +183,32 @@ def seal_parameters(cfg: dict) -> SealParameters:
     return _construct(SealParameters, values, paths)
 
 
+def tilt_parameters(cfg: dict) -> TiltParameters | None:
+    """TiltParameters of `dynamics.model: tilt` from its keys (`dynamics.mount.*` as
+    ``mount_*``, `dynamics.inertia_transverse_*`, `dynamics.runout`,
+    `dynamics.initial_misalignment`); None for the paper model."""
+    if cfg["dynamics"].get("model", "paper") != "tilt":
+        return None
+    values, paths = section_fields(cfg, "dynamics")
+    names = [name for name in _field_names(TiltParameters) if name in values]
+    return _construct(TiltParameters, {name: values[name] for name in names},
+                      {name: paths[name] for name in names})
+
+
 def dynamics_inputs(cfg: dict) -> DynamicsInputs:
-    """Seal parameters, loads, duration (s), sample rate (Hz) and film overrides of a config."""
+    """Seal parameters, loads (with the tilt model's runout and misalignment), duration (s),
+    sample rate (Hz), film overrides and, for the tilt model, its parameters and the face's
+    radii of a config."""
     dynamics = cfg["dynamics"]
+    tilt = tilt_parameters(cfg)
+    face = cfg["face"]
     return DynamicsInputs(
         parameters=seal_parameters(cfg),
-        loads=loads(cfg),
+        loads=loads(cfg) + (() if tilt is None else tilt_loads(tilt)),
         duration=float(dynamics["duration"]),
         sample_rate=float(dynamics["sample_rate"]),
         overrides=FilmOverrides(**{name: dynamics[name] for name in _field_names(FilmOverrides)}),
+        tilt=tilt,
+        face_radii=None if tilt is None else (float(face["inner_radius"]),
+                                              float(face["outer_radius"])),
     )

@@ -1,5 +1,7 @@
 """The map files of a study, ``results/<study>/map/<film>/batch<i>.h5``: the film of a batch of
-speeds, every scalar of `fem.FilmResult` over the dimension ``speed`` (rpm).
+speeds, every scalar of `fem.FilmResult` over the dimension ``speed`` (rpm), and its small
+per-speed arrays (the tilt coefficients' 3x3 matrices and the moments, where the film has them)
+over (speed, ...).
 
 The study job joins the batches of a film (`read`) and builds the stability map and the
 harmonic response from them; the batches are the unit of work, not of reading.
@@ -20,6 +22,10 @@ from sealio.hdf5 import (atomic_h5, declarations, provenance, read_dataset, read
 #: is the scale, in rpm).
 SCALARS = tuple(name for name, declared in declarations(FilmResult).items()
                 if not declared["dims"] and name not in ("timings", "cell_type", "speed"))
+#: The per-speed arrays a map keeps: the film's generalized-force matrices and moments.
+SMALL_DIMS = ("generalized_force", "generalized_coordinate", "tilt_axis")
+ARRAYS = tuple(name for name, declared in declarations(FilmResult).items()
+               if declared["dims"] and set(declared["dims"]) <= set(SMALL_DIMS))
 
 
 def write(path, speeds_rpm, films, params: dict, source=None) -> None:
@@ -34,6 +40,12 @@ def write(path, speeds_rpm, films, params: dict, source=None) -> None:
         for name in SCALARS:
             write_array(h5file, name, [getattr(film, name) for film in films],
                         declared[name]["units"], declared[name]["description"], ("speed",))
+        for name in ARRAYS:
+            dataset = write_array(h5file, name, np.stack([getattr(film, name) for film in films]),
+                                  declared[name]["units"], declared[name]["description"],
+                                  ("speed", *declared[name]["dims"]))
+            if "entry_units" in declared[name]:
+                dataset.attrs["entry_units"] = declared[name]["entry_units"]
 
 
 def read(paths) -> tuple[np.ndarray, dict, list]:
@@ -48,6 +60,8 @@ def read(paths) -> tuple[np.ndarray, dict, list]:
             speeds.extend(np.atleast_1d(h5file["speed"][()]))
             for name in SCALARS:
                 columns.setdefault(name, []).extend(np.atleast_1d(read_dataset(h5file[name])))
+            for name in ARRAYS:
+                columns.setdefault(name, []).extend(read_dataset(h5file[name]))
             provenance = provenance or read_provenance(h5file)
     order = np.argsort(speeds, kind="stable")
     table = {name: np.asarray(values)[order] for name, values in columns.items()}

@@ -12,8 +12,9 @@ from typing import NamedTuple
 import numpy as np
 
 from dynamics import (CampbellTable, HarmonicResponse, LinearModel, Modes, ResponseSummary,
-                      TimeResponse, build_model, campbell_from_modes, harmonic_response,
-                      natural_modes, simulate)
+                      StabilityOnset, TimeResponse, build_model, campbell_from_modes,
+                      harmonic_response, natural_modes, simulate, stability_onset,
+                      tilted_minimum_gap)
 from fem import FilmModel, FilmResult, NoEquilibrium
 from sealio.inputs import dynamics_inputs, film_inputs
 from sealio.speeds import speed_rad_s
@@ -65,11 +66,22 @@ class Dynamics(NamedTuple):
     harmonic: HarmonicResponse
 
 
-def _model(inputs, film, shaft_stiffness) -> LinearModel:
-    """The 11-DOF model of `inputs` (`sealio.inputs.DynamicsInputs`) with the film element of
-    `film` (a FilmResult, or the film file's content as one; the config's dynamics.axial_film_*
-    overrides applied) and the 2x2 lateral `shaft_stiffness` (N/m)."""
-    return build_model(inputs.parameters, shaft_stiffness, inputs.overrides.element(film))
+def _model(inputs, film, shaft_stiffness, speed: float) -> LinearModel:
+    """The model of `inputs` (`sealio.inputs.DynamicsInputs`: 11 coordinates, or 15 with tilt)
+    with the film element of `film` (a FilmResult, or the film file's content as one; the
+    config's dynamics.axial_film_* overrides applied), the 2x2 lateral `shaft_stiffness` (N/m)
+    and the gyroscopic coupling at `speed` (rad/s)."""
+    return _model_of(inputs, shaft_stiffness)(inputs.overrides.element(film, inputs.face_radii),
+                                              speed)
+
+
+def _model_of(inputs, shaft_stiffness):
+    """model(element, speed): the inputs' model with a given film element (the stability onset
+    rebuilds it between map speeds)."""
+    def model(element, speed):
+        return build_model(inputs.parameters, shaft_stiffness, element, tilt=inputs.tilt,
+                           speed=speed)
+    return model
 
 
 def dynamics_at(cfg: dict, film, shaft_stiffness, rpm) -> Dynamics:
@@ -77,7 +89,7 @@ def dynamics_at(cfg: dict, film, shaft_stiffness, rpm) -> Dynamics:
     response at `rpm`."""
     inputs = dynamics_inputs(cfg)
     speed = speed_rad_s(rpm)
-    model = _model(inputs, film, shaft_stiffness)
+    model = _model(inputs, film, shaft_stiffness, speed)
     modes = natural_modes(model)
     response = summary = None
     if modes.stable:
@@ -91,12 +103,15 @@ def dynamics_at(cfg: dict, film, shaft_stiffness, rpm) -> Dynamics:
 class MapResults(NamedTuple):
     """The map of one film and dynamics config: its speeds (rpm), the film scalars over them
     (name -> array, `sealio.map_file.read`), the tracked modes and stability over them
-    (dynamics.CampbellTable) and the steady harmonic response (dynamics.HarmonicResponse)."""
+    (dynamics.CampbellTable), the steady harmonic response (dynamics.HarmonicResponse) and the
+    stability onset between the map speeds (dynamics.StabilityOnset)."""
 
     speeds_rpm: np.ndarray
     operating: dict
     campbell: CampbellTable
     harmonic: HarmonicResponse
+    onset: StabilityOnset
+    tilted_minimum_gap: np.ndarray  # (speed,) m: minimum_gap - r_o x misalignment (nan: paper)
 
     @property
     def lowest_log_decrement(self) -> np.ndarray:
@@ -110,13 +125,22 @@ class MapResults(NamedTuple):
 def map_dynamics(cfg: dict, speeds_rpm, films, operating: dict, shaft_stiffness) -> MapResults:
     """Models of the map speeds (rpm) from their films (rows with the film scalars as
     attributes, `sealio.map_file.read`), their modes tracked over speed with the stability
-    table, and the steady harmonic response."""
+    table, the steady harmonic response, the onset speed between map speeds and, with tilt, the
+    smallest gap of the tilted faces (`dynamics.tilted_minimum_gap`: <= 0 where they would
+    touch, reported in the study, not raised)."""
     inputs = dynamics_inputs(cfg)
     campbell_options = cfg["dynamics"]["campbell"]
     speeds = [speed_rad_s(rpm) for rpm in speeds_rpm]
-    models = [_model(inputs, film, shaft_stiffness) for film in films]
+    elements = [inputs.overrides.element(film, inputs.face_radii) for film in films]
+    model_at = _model_of(inputs, shaft_stiffness)
+    models = [model_at(element, speed) for element, speed in zip(elements, speeds)]
     modes = [natural_modes(model) for model in models]
     table = campbell_from_modes(speeds, modes, np.asarray(models[0].M),
                                 campbell_options["orders"], campbell_options["margin"])
-    return MapResults(np.asarray(speeds_rpm, dtype=float), operating, table,
-                      harmonic_response(speeds, models, inputs.loads, modes))
+    harmonic = harmonic_response(speeds, models, inputs.loads, modes)
+    clearance = np.full(len(speeds), np.nan)
+    if inputs.tilt is not None:
+        clearance = tilted_minimum_gap(operating["minimum_gap"], inputs.face_radii[1],
+                                       harmonic.misalignment_amplitude())
+    return MapResults(np.asarray(speeds_rpm, dtype=float), operating, table, harmonic,
+                      stability_onset(speeds, elements, model_at, modes), clearance)

@@ -10,11 +10,15 @@ the group's own scale::
     /operating  the operating curve over the map speeds: every film scalar (gap, leakage,
                 friction torque, load share, k_e, c_e, ...) over (speed)
     /campbell   modes tracked over the map speeds: natural and damped frequency, damping ratio,
-                log decrement, kind, unstable (speed, mode); excitation_frequency (speed, order),
-                near_resonance (speed, order, mode), margin
+                log decrement, kind, whirl (forward / backward / none), unstable (speed, mode);
+                excitation_frequency (speed, order), near_resonance (speed, order, mode), margin;
+                stability_onset_speed (rpm, NaN if none on the map: root bracketing between the
+                map speeds) with the frequency, whirl and dominant coordinate of that mode
     /harmonic   steady harmonic response over the map speeds: displacement_amplitude/_phase
                 (speed, order, dof), opening_force_amplitude/_phase, internal_displacement_*
-                (speed, order), stable (speed)
+                (speed, order), stable (speed); with tilt relative_tilt_* (speed, order,
+                tilt_axis), misalignment_amplitude, misalignment_ratio (to the runout) and
+                tilted_minimum_gap (<= 0: the faces would touch) over (speed)
     /sweep      (with a sweep) one dimension per swept key, named after its last part, beside
                 speed: the operating quantities, the lowest log decrement, stable, the steady
                 opening-force amplitude over (<key>, ..., speed)
@@ -41,6 +45,7 @@ from typing import NamedTuple
 import h5py
 import numpy as np
 
+from dynamics.validation import to_rpm
 from fem import FilmResult
 from sealio.hdf5 import (
     atomic_h5,
@@ -134,7 +139,7 @@ def _write_operating(group: h5py.Group, operating: dict) -> None:
                         declared[name]["description"], ("speed",))
 
 
-def _write_campbell(group: h5py.Group, table) -> None:
+def _write_campbell(group: h5py.Group, table, onset) -> None:
     write_scale(group, "order", table.orders, "1", "excitation order, multiple of the shaft speed")
     write_scale(group, "mode", np.arange(1, table.natural_frequency.shape[1] + 1), "1",
                 "mode number, tracked over speed by its shape (MAC) from the first speed")
@@ -143,14 +148,31 @@ def _write_campbell(group: h5py.Group, table) -> None:
         # damped frequency say it
         if field not in ("speed", "orders", "eigenvalue"):
             write_declared(group, table, field)
+    write_array(group, "stability_onset_speed", to_rpm(onset.speed), "rpm",
+                "speed where the least stable mode's real part crosses zero, by root bracketing "
+                "between the map speeds (NaN: none on the map)")
+    for field in ("damped_frequency", "whirl", "dominant_dof", "unstable_from_start"):
+        write_declared(group, onset, field, f"stability_onset_{field}")
 
 
-def _write_harmonic(group: h5py.Group, harmonic) -> None:
+def _write_harmonic(group: h5py.Group, harmonic, tilted_minimum_gap) -> None:
     write_scale(group, "order", harmonic.order, "1", "load order, multiple of the shaft speed")
     write_scale(group, "dof", list(harmonic.dof), "-", "generalized coordinates")
+    if harmonic.relative_tilt is not None:
+        write_scale(group, "tilt_axis", ["y", "z"], "-", "axis of the relative tilt")
     for field in declarations(harmonic):
-        if field not in ("speed", "order", "dof"):
+        if field not in ("speed", "order", "dof") and getattr(harmonic, field) is not None:
             write_declared(group, harmonic, field)
+    if harmonic.relative_tilt is None:
+        return
+    write_array(group, "misalignment_amplitude", harmonic.misalignment_amplitude(), "rad",
+                "relative misalignment: largest magnitude of the faces' relative tilt over a "
+                "period (runout and initial misalignment)", ("speed",))
+    write_array(group, "misalignment_ratio", harmonic.misalignment_ratio(), "1",
+                "relative misalignment over the runout (nan: no runout)", ("speed",))
+    write_array(group, "tilted_minimum_gap", tilted_minimum_gap, "m",
+                "minimum gap less r_o x the relative misalignment (<= 0: the faces would touch; "
+                "the linear film does not hold there)", ("speed",))
 
 
 def _write_sweep(group: h5py.Group, axes: list[SweepAxis], grid: dict) -> None:
@@ -218,8 +240,8 @@ def write(path, speeds_rpm, film_files, dynamics_files, base, params: dict, swee
         _write_table(groups["film"], speeds_rpm, film_files, folder)
         _write_table(groups["dynamics"], speeds_rpm, dynamics_files, folder)
         _write_operating(groups["operating"], base.operating)
-        _write_campbell(groups["campbell"], base.campbell)
-        _write_harmonic(groups["harmonic"], base.harmonic)
+        _write_campbell(groups["campbell"], base.campbell, base.onset)
+        _write_harmonic(groups["harmonic"], base.harmonic, base.tilted_minimum_gap)
         if sweep is not None:
             group = h5file.create_group("sweep")
             write_scale(group, "speed", base.speeds_rpm, "rpm", "shaft speed of the map")

@@ -170,7 +170,7 @@ def test_gyroscopic_rotor_whirls_forward_and_backward_at_the_closed_form_frequen
     tilt = build_model(paper_parameters(), SHAFT_K, None, tilt=TiltParameters(), speed=speed)
     i, j = tilt.dof.index("ay2"), tilt.dof.index("az2")
     assert tilt.C[i, j] == pytest.approx(0.0154 * speed, rel=1e-15) and tilt.C[j, i] == -tilt.C[i, j]
-    assert tilt.C[i, i] == TiltParameters().rotating_damping
+    assert tilt.C[i, i] == TiltParameters().mount_rotating_damping
 
 
 def test_series_tilt_element_is_k_c_in_series_with_the_film_block():
@@ -253,7 +253,7 @@ def test_tilt_model_stability_and_runout_response_at_the_default_mounts():
 
 
 def test_bad_tilt_input_names_the_field():
-    for field in ("stationary_stiffness", "rotating_damping", "runout"):
+    for field in ("mount_stationary_stiffness", "mount_rotating_damping", "runout"):
         with pytest.raises(ParameterError) as error:
             TiltParameters(**{field: -1.0})
         assert error.value.parameter == field

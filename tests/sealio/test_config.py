@@ -349,7 +349,8 @@ def test_builders_give_the_package_inputs():
     assert mesh_file(cfg) is None
     shaft = shaft_inputs(cfg)
     assert (shaft.diameter, shaft.length, shaft.rotating_ring_position) == (0.057, 1.5, 0.35)
-    parameters, loads, duration, sample_rate, overrides = dynamics_inputs(cfg)
+    parameters, loads, duration, sample_rate, overrides, tilt, face_radii = dynamics_inputs(cfg)
+    assert tilt is None and face_radii is None  # dynamics.model: paper
     assert parameters.preset == "paper" and parameters.damping_ratio == 0.02
     assert parameters.k_nx4 == 6.63e7 and parameters.mass_shaft == 4.34
     assert [load.name for load in loads] == ["F1", "F1x", "F2", "F2x", "M1", "M2"]

@@ -262,6 +262,42 @@ properties:
         units: "1"
         description: modal damping ratio added to the film damping (0 = the paper's undamped model)
       preset: {enum: [paper, seated], default: paper, description: "spring network: paper (the paper's reading) or seated (stationary ring held by its seat)"}
+      model:
+        enum: [paper, tilt]
+        default: paper
+        description: "coordinates: paper (the 11 of the paper's eq. 1) or tilt (+ ay1, az1, ay2, az2: the rings' tilts, rad; needs the film's moment coefficients film_stiffness_matrix / film_damping_matrix); docs/model.md, Tilt"
+      mount:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "angular support of each ring, per tilt axis (tilt model); the paper gives none: estimates"
+        properties:
+          stationary_stiffness: {$ref: "#/$defs/non_negative", default: 2.0e+3, units: N m/rad, description: "stationary ring's seat / O-ring"}
+          stationary_damping: {$ref: "#/$defs/non_negative", default: 2.0, units: N m s/rad, description: "stationary ring's seat / O-ring"}
+          rotating_stiffness: {$ref: "#/$defs/non_negative", default: 5.0e+4, units: N m/rad, description: "rotating ring's seat on the shaft"}
+          rotating_damping: {$ref: "#/$defs/non_negative", default: 5.0, units: N m s/rad, description: "rotating ring's seat on the shaft"}
+      inertia_transverse_stationary:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+        units: kg m^2
+        description: "stationary ring's transverse inertia; null: m (3 (R_o^2 + R_i^2) + L^2)/12 of the paper's 60/75 mm x 10 mm ring, 7.92 kg (4.632e-3)"
+      inertia_transverse_rotating:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+        units: kg m^2
+        description: "rotating ring's transverse inertia; null: the paper's 63/80 mm x 30 mm ring, 2.4 kg (1.735e-3)"
+      runout:
+        $ref: "#/$defs/non_negative"
+        default: 1.0e-4
+        units: rad
+        description: "tilt of the rotating face to the shaft axis, turning at 1x (tilt model)"
+      initial_misalignment:
+        type: number
+        default: 0.0
+        units: rad
+        description: "stationary ring's seat tilt about y, through its mount (tilt model)"
       axial_film_stiffness:
         type: [number, "null"]
         exclusiveMinimum: 0
