@@ -82,17 +82,21 @@ class HarmonicResponse(Quantities):
 
     def misalignment_amplitude(self) -> np.ndarray:
         """(speed,) rad: the largest magnitude |gamma(t)| of the faces' relative tilt over one
-        period (the major semi-axis of its orbit for one moving order; sampled, with the
-        constant part, otherwise); nan without tilt."""
+        period, its static part included (the major semi-axis of its orbit for one moving order
+        alone; sampled otherwise); nan without tilt."""
         if self.relative_tilt is None:
             return np.full(self.speed.size, np.nan)
         result = np.empty(self.speed.size)
         for s in range(self.speed.size):
             tilt = self.relative_tilt[s]
             moving = (self.order * self.speed[s] != 0) & (np.abs(tilt).sum(axis=1) > 0)
-            constant = tilt[~moving & (self.order == 0)].real.sum(axis=0)
-            if moving.sum() <= 1 and not np.any(constant):
-                a = tilt[moving].sum(axis=0)
+            # at zero frequency (order 0, or any order at rest) a tilt is static: Re X
+            constant = tilt[self.order * self.speed[s] == 0].real.sum(axis=0)
+            if not moving.any():
+                result[s] = float(np.hypot(*constant))
+                continue
+            if moving.sum() == 1 and not np.any(constant):
+                a = tilt[moving][0]
                 result[s] = math.sqrt((np.sum(np.abs(a) ** 2) + abs(np.sum(a**2))) / 2)
                 continue
             time = self._period_samples(s)

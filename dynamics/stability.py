@@ -2,8 +2,8 @@
 
 A map gives the modes at its speeds only: a threshold between two speeds is seen as "stable
 here, unstable there". `stability_onset` finds where the least stable root crosses the
-imaginary axis: the growth rate g(w) = max Re lambda over the rows that are not rigid bodies
-(`dynamics.modes`) is negative at the last stable map speed and positive at the next one, and
+imaginary axis: the growth rate g(w) = max Re lambda over the rows that are neither rigid bodies nor neutral
+within round-off (`growth_rate`) is negative at the last stable map speed and positive at the next one, and
 `scipy.optimize.brentq` finds its zero between them, re-solving the modes at each intermediate
 speed. There the film is not known: its element is interpolated linearly in speed between the
 two map speeds' elements (`dynamics.film.interpolate`) and the model rebuilt at that speed (the
@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from dynamics.film import interpolate
-from dynamics.modes import Modes, natural_modes
+from dynamics.modes import UNSTABLE_TOLERANCE, Modes, natural_modes
 from dynamics.quantities import Quantities, quantity
 from dynamics.validation import ParameterError, finite
 
@@ -41,13 +41,16 @@ class StabilityOnset(Quantities):
 
 
 def growth_rate(modes: Modes) -> tuple[float, int]:
-    """(max Re lambda (1/s), its row) over the rows that are not rigid bodies (-inf, -1 if
-    none)."""
-    rows = [k for k, kind in enumerate(modes.kind) if kind != "rigid body"]
+    """(max Re lambda (1/s), its row) over the rows that are neither rigid bodies nor neutral
+    (|Re lambda| within `dynamics.modes.UNSTABLE_TOLERANCE` |lambda|: an undamped mode's
+    round-off, of either sign, is no growth); (-inf, -1) if none."""
+    lead = modes.eigenvalues[:, 0]
+    rows = [k for k, kind in enumerate(modes.kind) if kind != "rigid body"
+            and abs(lead[k].real) > UNSTABLE_TOLERANCE * abs(lead[k])]
     if not rows:
         return -math.inf, -1
-    k = min(rows, key=lambda k: modes.decay_rate[k])
-    return -float(modes.decay_rate[k]), k
+    k = max(rows, key=lambda k: lead[k].real)
+    return float(lead[k].real), k
 
 
 def stability_onset(speeds_rad_s, elements, model_at, modes_per_speed=None,

@@ -284,3 +284,6 @@ def test_a_runout_larger_than_the_gap_allows_is_reported_not_raised():
     gap = tilted_minimum_gap(2.0e-6, 0.0375, amplitude)
     assert gap[0] == pytest.approx(2.0e-6 - 0.0375 * amplitude[0]) and gap[0] < 0
     assert tilted_minimum_gap(2.0e-6, 0.0375, [1e-5])[0] > 0
+    # at rest the runout is a static tilt: the stator takes S / (K_s + S) of it
+    rest = harmonic_response([0.0], stator(full_film(0.0)), [Runout("r", 1.0e-4)])
+    assert rest.misalignment_amplitude()[0] == pytest.approx(1.0e-4 * K_S / (K_S + S), rel=1e-12)

@@ -1,0 +1,147 @@
+"""The tilt model from a config: its keys and their errors, the film -> dynamics adapter on film
+results built here (their 3x3 matrices), the map's stability onset and misalignment, and what
+the study file keeps of them (read with xarray)."""
+
+import copy
+import math
+from types import SimpleNamespace
+
+import h5py
+import numpy as np
+import pytest
+import xarray
+
+from dynamics import TiltParameters, natural_modes
+from dynamics.stability import growth_rate
+from sealio import stages, study_file
+from sealio.config import load_config, validate_config
+from sealio.errors import ConfigError
+from sealio.film_element import FilmOverrides
+from sealio.inputs import dynamics_inputs
+from samples import DEFAULT_CONFIG, SCHEMA
+
+R_I, R_O = 0.0315, 0.0375
+
+
+def tilt_config(**dynamics):
+    cfg = load_config(DEFAULT_CONFIG, SCHEMA)
+    cfg["dynamics"].update(model="tilt", **dynamics)
+    return validate_config(cfg, SCHEMA)
+
+
+def film(speed, angular=1.0e3, damping=2.0e3, contact_model="hertz_series", **fields):
+    """A film result as the tilt film job gives it: a full film's angular block."""
+    kappa = speed * damping / 2
+    values = dict(contact_model=contact_model, stiffness=2.5e8, damping=2.0e7,
+                  contact_stiffness=4.32e8, opening_force=715.3, minimum_gap=2.0e-6,
+                  film_stiffness_matrix=np.array([[2.5e8, 0, 0], [0, angular, kappa],
+                                                  [0, -kappa, angular]]),
+                  film_damping_matrix=np.diag([2.0e7, damping, damping]))
+    values.update(fields)
+    return SimpleNamespace(**values)
+
+
+def test_the_tilt_keys_build_tilt_parameters_with_the_documented_defaults():
+    inputs = dynamics_inputs(tilt_config())
+    assert inputs.tilt == TiltParameters()
+    assert inputs.face_radii == (R_I, R_O)
+    assert [load.name for load in inputs.loads][-1] == "runout"
+    assert dynamics_inputs(load_config(DEFAULT_CONFIG, SCHEMA)).tilt is None
+    custom = dynamics_inputs(tilt_config(mount={"stationary_stiffness": 31.0},
+                                         inertia_transverse_rotating=2e-3,
+                                         initial_misalignment=1e-5))
+    assert custom.tilt.mount_stationary_stiffness == 31.0
+    assert custom.tilt.inertia_transverse_rotating == 2e-3
+    misalignment = [load for load in custom.loads if load.name == "initial misalignment"]
+    assert misalignment[0].amplitude == pytest.approx(31.0 * 1e-5) and misalignment[0].dofs == ("ay1",)
+
+
+@pytest.mark.parametrize("key, value", [
+    ("mount", {"stationary_stiffness": -1.0}),
+    ("mount", {"rotating_damping": -5.0}),
+    ("inertia_transverse_stationary", -1e-3),
+    ("runout", -1e-4),
+    ("model", "tilted"),
+])
+def test_bad_tilt_keys_stop_the_run_naming_the_key(key, value):
+    cfg = load_config(DEFAULT_CONFIG, SCHEMA)
+    cfg["dynamics"].update({"model": "tilt", key: value})
+    with pytest.raises(ConfigError) as error:
+        validate_config(cfg, SCHEMA)
+    assert error.value.key.startswith(f"dynamics.{key}")
+
+
+def test_the_adapter_joins_the_film_matrices_and_the_series_angular_contact():
+    element = FilmOverrides().element(film(300.0), (R_I, R_O))
+    assert element.arrangement == "series" and element.has_tilt
+    assert element.angular_contact_stiffness == pytest.approx(4.32e8 * (R_O**2 + R_I**2) / 4,
+                                                              rel=1e-15)
+    np.testing.assert_array_equal(element.film_stiffness_matrix, film(300.0).film_stiffness_matrix)
+    assert element.film_load == 715.3
+    imposed = FilmOverrides(axial_film_stiffness=6.6e5, axial_film_damping=0.0).element(
+        film(300.0), (R_I, R_O))
+    assert imposed.arrangement == "parallel" and imposed.film_stiffness_matrix[0][0] == 6.6e5
+    assert imposed.film_damping_matrix[0][0] == 0.0 and imposed.film_damping_matrix[1][1] == 2e3
+    # without face radii (the paper model) the element is the axial one, matrices or not
+    assert not FilmOverrides().element(film(300.0)).has_tilt
+    bare = film(300.0)
+    del bare.film_stiffness_matrix
+    with pytest.raises(ConfigError, match="film_stiffness_matrix") as error:
+        FilmOverrides().element(bare, (R_I, R_O))
+    assert error.value.key == "dynamics.model"
+
+
+def test_the_map_finds_the_onset_between_its_speeds_and_the_study_file_keeps_it(tmp_path):
+    # a heavy stator (0.1 kg m^2) on a soft film: its forward whirl loses stability near 3300 rpm
+    cfg = tilt_config(inertia_transverse_stationary=0.1)
+    speeds_rpm = np.arange(0.0, 4001.0, 500.0)
+    films = [film(2 * math.pi * rpm / 60) for rpm in speeds_rpm]
+    operating = {"minimum_gap": np.full(speeds_rpm.size, 2.0e-6)}
+    shaft = np.array([[6.0e7, -3.0e7], [-3.0e7, 2.0e7]])
+    results = stages.map_dynamics(cfg, speeds_rpm, films, operating, shaft)
+    onset = results.onset
+    below = speeds_rpm[results.campbell.stable].max()
+    assert below * 2 * math.pi / 60 < onset.speed < (below + 500) * 2 * math.pi / 60
+    assert onset.whirl == "forward"
+    # the least stable root is neutral there: the model at the onset, film interpolated
+    inputs = dynamics_inputs(cfg)
+    element = FilmOverrides().element(film(onset.speed), (R_I, R_O))
+    model = stages._model_of(inputs, shaft)(element, onset.speed)
+    growth, row = growth_rate(natural_modes(model))
+    assert abs(growth) <= 1e-7 * abs(natural_modes(model).eigenvalues[row, 0])
+    ratio = results.harmonic.misalignment_ratio()
+    assert np.all(np.isfinite(ratio[1:])) and np.all(ratio > 0)
+    np.testing.assert_allclose(results.tilted_minimum_gap,
+                               2.0e-6 - R_O * results.harmonic.misalignment_amplitude(),
+                               rtol=1e-14)
+    with h5py.File(tmp_path / "study.h5", "w") as h5file:
+        for name in ("campbell", "harmonic"):
+            group = h5file.create_group(name)
+            study_file.write_scale(group, "speed", speeds_rpm, "rpm", "shaft speed of the map")
+        study_file._write_campbell(h5file["campbell"], results.campbell, results.onset)
+        study_file._write_harmonic(h5file["harmonic"], results.harmonic,
+                                   results.tilted_minimum_gap)
+    campbell = xarray.open_dataset(tmp_path / "study.h5", group="campbell", engine="h5netcdf")
+    assert campbell.stability_onset_speed.item() == pytest.approx(onset.speed * 30 / math.pi)
+    assert campbell.stability_onset_speed.attrs["units"] == "rpm"
+    assert str(campbell.stability_onset_whirl.values) == "forward"
+    assert set(np.unique(campbell.whirl.values)) <= {"forward", "backward", "none"}
+    assert campbell.whirl.dims == ("speed", "mode")
+    harmonic = xarray.open_dataset(tmp_path / "study.h5", group="harmonic", engine="h5netcdf")
+    assert harmonic.misalignment_ratio.dims == ("speed",)
+    assert harmonic.relative_tilt_amplitude.dims == ("speed", "order", "tilt_axis")
+    assert harmonic.tilted_minimum_gap.attrs["units"] == "m"
+
+
+def test_a_runout_that_closes_the_gap_is_reported_in_the_map_not_raised():
+    # rings held stiffly cannot follow: the relative tilt is the runout, r_o 1e-4 > h_min
+    cfg = tilt_config(runout=1.0e-4, mount={"stationary_stiffness": 1.0e9,
+                                            "rotating_stiffness": 1.0e9})
+    speeds_rpm = np.array([0.0, 1000.0])
+    films = [film(2 * math.pi * rpm / 60, angular=1e5, damping=9e4) for rpm in speeds_rpm]
+    operating = {"minimum_gap": np.full(2, 2.0e-6)}
+    results = stages.map_dynamics(cfg, speeds_rpm, films, operating,
+                                  np.array([[6.0e7, -3.0e7], [-3.0e7, 2.0e7]]))
+    assert np.all(results.tilted_minimum_gap < 0)
+    assert results.harmonic.misalignment_ratio() == pytest.approx([1.0, 1.0], abs=0.05)
+    assert math.isnan(results.onset.speed)
