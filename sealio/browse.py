@@ -139,7 +139,9 @@ def summary_table(path, style: str = "text") -> str:
 def stability_notes(summary: dict) -> list[str]:
     """What the study says about stability: every speed whose model is unstable ("statically
     unstable at 1200 r/min: ..."), and over the map its unstable speeds by kind or, if none,
-    the lowest log decrement of an oscillating mode and where."""
+    the lowest log decrement of an oscillating mode and where; the stability onset between map
+    speeds; with tilt the relative misalignment, its ratio to the runout and where the tilted
+    faces would touch."""
     notes = [str(verdict) for verdict in np.atleast_1d(summary["dynamics"]["stability"])
              if not str(verdict).startswith("stable")]
     campbell = summary["campbell"]
@@ -162,6 +164,23 @@ def stability_notes(summary: dict) -> list[str]:
                          f"{frequency:.4g} Hz, {rpm[s]:g} r/min")
         else:
             notes.append(f"map ({span}): stable; no oscillating mode")
+    onset = campbell.get("stability_onset_speed")
+    if onset is not None and np.isfinite(onset):
+        notes.append(f"stability onset (root bracketing between map speeds): {float(onset):.5g} "
+                     f"r/min, {campbell['stability_onset_whirl']} whirl of "
+                     f"{campbell['stability_onset_dominant_dof']} at "
+                     f"{float(campbell['stability_onset_damped_frequency']):.4g} Hz")
+    harmonic = summary["harmonic"]
+    if "misalignment_ratio" in harmonic:
+        ratio = np.atleast_1d(harmonic["misalignment_ratio"])
+        amplitude = np.atleast_1d(harmonic["misalignment_amplitude"])
+        notes.append(f"relative misalignment {np.nanmin(amplitude):.3g}-{np.nanmax(amplitude):.3g} "
+                     f"rad over the map, {np.nanmin(ratio):.3g}-{np.nanmax(ratio):.3g} x the runout")
+        gap = np.atleast_1d(harmonic["tilted_minimum_gap"])
+        if np.any(gap <= 0):
+            notes.append("the tilted faces would touch (minimum gap - r_o x misalignment <= 0) at "
+                         f"{', '.join(f'{n:g}' for n in rpm[gap <= 0])} r/min: the linear film "
+                         "does not hold there")
     return notes
 
 

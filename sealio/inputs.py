@@ -201,7 +201,6 @@ def dynamics_inputs(cfg: dict) -> DynamicsInputs:
     radii of a config."""
     dynamics = cfg["dynamics"]
     tilt = tilt_parameters(cfg)
-    face = cfg["face"]
     return DynamicsInputs(
         parameters=seal_parameters(cfg),
         loads=loads(cfg) + (() if tilt is None else tilt_loads(tilt)),
@@ -209,6 +208,6 @@ def dynamics_inputs(cfg: dict) -> DynamicsInputs:
         sample_rate=float(dynamics["sample_rate"]),
         overrides=FilmOverrides(**{name: dynamics[name] for name in _field_names(FilmOverrides)}),
         tilt=tilt,
-        face_radii=None if tilt is None else (float(face["inner_radius"]),
-                                              float(face["outer_radius"])),
+        face_radii=None if tilt is None else (float(cfg["face"]["inner_radius"]),
+                                              float(cfg["face"]["outer_radius"])),
     )

@@ -31,14 +31,24 @@ def shaft_params(cfg: dict) -> dict:
     return copy.deepcopy({"shaft": cfg["shaft"]})
 
 
+def _tilt_face(cfg: dict) -> dict:
+    """The face radii the tilt model's element reads (its contact's angular stiffness); nothing
+    for the paper model, whose dynamics no face key changes."""
+    if cfg["dynamics"].get("model", "paper") != "tilt":
+        return {}
+    return {"face": {key: cfg["face"][key] for key in ("inner_radius", "outer_radius")}}
+
+
 def dynamics_params(cfg: dict) -> dict:
-    """The keys a dynamics job reads: shaft and dynamics, without the study-level campbell."""
+    """The keys a dynamics job reads: shaft and dynamics, without the study-level campbell (and
+    the face radii for the tilt model)."""
     dynamics = {key: value for key, value in cfg["dynamics"].items() if key != "campbell"}
-    return copy.deepcopy({"shaft": cfg["shaft"], "dynamics": dynamics})
+    return copy.deepcopy({"shaft": cfg["shaft"], "dynamics": dynamics, **_tilt_face(cfg)})
 
 
 def study_params(cfg: dict) -> dict:
     """The keys the study job reads: the study, its speeds, the map, the sweep, the dynamics and
-    the shaft (it builds the map's models)."""
-    return copy.deepcopy({key: cfg[key] for key in
-                          ("study", "speeds_rpm", "map", "sweep", "dynamics", "shaft")})
+    the shaft (it builds the map's models; the face radii for the tilt model)."""
+    return copy.deepcopy({**{key: cfg[key] for key in
+                             ("study", "speeds_rpm", "map", "sweep", "dynamics", "shaft")},
+                          **_tilt_face(cfg)})

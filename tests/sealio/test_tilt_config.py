@@ -14,6 +14,8 @@ import xarray
 from dynamics import TiltParameters, natural_modes
 from dynamics.stability import growth_rate
 from sealio import stages, study_file
+from sealio.browse import stability_notes
+from sealio.hdf5 import read_group
 from sealio.config import load_config, validate_config
 from sealio.errors import ConfigError
 from sealio.film_element import FilmOverrides
@@ -131,6 +133,15 @@ def test_the_map_finds_the_onset_between_its_speeds_and_the_study_file_keeps_it(
     assert harmonic.misalignment_ratio.dims == ("speed",)
     assert harmonic.relative_tilt_amplitude.dims == ("speed", "order", "tilt_axis")
     assert harmonic.tilted_minimum_gap.attrs["units"] == "m"
+    # summary.md's notes name the onset and the misalignment
+    with h5py.File(tmp_path / "study.h5", "r") as h5file:
+        summary = {"dynamics": {"stability": ["stable at 800 r/min"]},
+                   "campbell": read_group(h5file["campbell"]),
+                   "harmonic": read_group(h5file["harmonic"])}
+    notes = stability_notes(summary)
+    assert f"stability onset (root bracketing between map speeds): {onset.speed * 30 / math.pi:.5g}" \
+        " r/min, forward whirl" in " ".join(notes)
+    assert any(note.startswith("relative misalignment") for note in notes)
 
 
 def test_a_runout_that_closes_the_gap_is_reported_in_the_map_not_raised():
