@@ -287,3 +287,38 @@ def test_a_runout_larger_than_the_gap_allows_is_reported_not_raised():
     # at rest the runout is a static tilt: the stator takes S / (K_s + S) of it
     rest = harmonic_response([0.0], stator(full_film(0.0)), [Runout("r", 1.0e-4)])
     assert rest.misalignment_amplitude()[0] == pytest.approx(1.0e-4 * K_S / (K_S + S), rel=1e-12)
+
+
+def test_series_tilt_element_time_response_with_runout_against_an_independent_integration():
+    # the stator on a series element: K_c (y - u) = K_f u + C_f u', y = runout - a (per axis pair)
+    speed, runout, k_gamma = 0.5 * ONSET, 1.0e-4, 5.0e4
+    kappa = speed * D / 2
+    K_f = np.array([[K_ZZ, 0, 0], [0, S, kappa], [0, -kappa, S]])
+    element = FilmElement("series", K_ZZ, C_ZZ, 4.32e8, film_stiffness_matrix=K_f,
+                          film_damping_matrix=np.diag([C_ZZ, D, D]),
+                          angular_contact_stiffness=k_gamma)
+    model = stator(element)
+    assert model.internal_states == 3
+    duration, rate = 0.05, 20000.0
+    response = simulate(model, [Runout("r", runout, phase=0.4)], speed, duration, rate)
+    K_t = K_f[1:, 1:]
+
+    def rhs(t, state):
+        a, v, u = state[:2], state[2:4], state[4:]
+        y = runout * np.array([math.cos(speed * t + 0.4), math.sin(speed * t + 0.4)]) - a
+        force = k_gamma * (y - u)
+        du = (k_gamma * y - (k_gamma * np.eye(2) + K_t) @ u) / D
+        return np.concatenate([v, (force - K_S * a - D_S * v) / I_T, du])
+
+    reference = solve_ivp(rhs, (0.0, duration), np.zeros(6), method="DOP853", rtol=1e-11,
+                          atol=1e-16, t_eval=response.time)
+    tilt = response.q[:, 1:3]
+    assert np.abs(tilt - reference.y[:2].T).max() <= 1e-7 * np.abs(reference.y[:2]).max()
+    assert np.all(response.q[:, 0] == 0.0)
+    # and the steady state it reaches is the harmonic response's
+    steady = harmonic_response([speed], model, [Runout("r", runout, phase=0.4)])
+    late = response.time > duration - 2 * math.pi / speed
+    expected = steady.periodic("ay1", response.time[late], 0)
+    decay = natural_modes(model).decay_rate[natural_modes(model).tilting].min()
+    assert math.exp(-decay * (duration - 2 * math.pi / speed)) < 1e-2  # the transient is gone
+    assert np.abs(response.coordinate("ay1")[late] - expected).max() <= 2e-2 * np.abs(expected).max()
