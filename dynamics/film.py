@@ -48,7 +48,8 @@ k_c_gamma), with `angular_contact_stiffness` = k_c_gamma per axis (N m/rad):
 * parallel: K_f + K_c and C_f between the coordinates, with k_c_gamma the asperity contact's
   angular stiffness.
 
-A model without tilt coordinates uses the z row alone: the scalar element above, whatever
+Off-diagonal entries within ``ROUND_OFF`` of their scale are round-off and taken as 0, as k_e
+is (`_round_off_free`). A model without tilt coordinates uses the z row alone: the scalar element above, whatever
 matrices the element carries (``dynamics.model: paper`` is unchanged by a film with moments).
 
 Zero and negative film stiffness. A flat face has k_e = 0 in exact arithmetic; `fem` reports it
@@ -135,6 +136,22 @@ def _matrix(name, value):
         raise ParameterError(f"{name} must be a finite 3x3 matrix (rows F, M_y, M_z; columns z, "
                              f"gamma_y, gamma_z), got {value!r}", name, value)
     return tuple(tuple(float(x) for x in row) for row in matrix)
+
+
+def _round_off_free(K: np.ndarray, C: np.ndarray, contact: float, angular: float):
+    """K, C (as tuples) with the off-diagonal entries that are round-off set to 0: |X_ij| <=
+    ``ROUND_OFF`` sqrt(s_i s_j), s_i = max(|K_ii|, |C_ii| ``ROUND_OFF_RATE``, the row's contact
+    stiffness), a scale of consistent units for each entry. A film solve leaves ~1e-16 of its
+    scale in the z-gamma entries of an axisymmetric face; kept, they would join the axial and
+    the tilt modes into one group and mix them (`dynamics.modes`)."""
+    scale = np.maximum.reduce([np.abs(np.diag(K)), np.abs(np.diag(C)) * ROUND_OFF_RATE,
+                               np.array([contact, angular, angular])])
+    floor = ROUND_OFF * np.sqrt(np.outer(scale, scale))
+    off = ~np.eye(3, dtype=bool)
+    K = np.where(off & (np.abs(K) <= floor), 0.0, K)
+    C = np.where(off & (np.abs(C) <= floor), 0.0, C)
+    return (tuple(tuple(float(x) for x in row) for row in K),
+            tuple(tuple(float(x) for x in row) for row in C))
 
 
 @dataclass(frozen=True)
@@ -234,6 +251,7 @@ class FilmElement(Quantities):
                 raise ParameterError(f"{field}[0][0] = {matrix[0][0]!r} must equal the axial "
                                      f"scalar {scalar!r}", field, matrix)
         K = ((self.film_stiffness,) + K[0][1:],) + K[1:]
+        K, C = _round_off_free(np.array(K), np.array(C), self.contact_stiffness, angular)
         if self.arrangement == "series":
             if angular <= 0.0:
                 raise ParameterError("angular_contact_stiffness must be positive for a series "

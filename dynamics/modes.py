@@ -42,7 +42,8 @@ Re(x e^{lambda t}); its complex coordinate y + i z = ((x_y + i x_z) e^{lambda t}
 conj(x_y - i x_z) e^{conj lambda t}) / 2 splits into a forward circle (turning from y to z, the
 direction of a positive shaft speed) of size |x_y + i x_z| and a backward one of size
 |x_y - i x_z|. Summed over the pairs (squared), the larger one names the whirl; ``none`` for a
-planar motion (equal to ``WHIRL_TOLERANCE``), a real root or a row without lateral motion.
+planar motion (equal to ``WHIRL_TOLERANCE``), a real root or a row whose lateral pairs hold
+less than ``LATERAL_SHARE`` of its kinetic energy.
 
 Circulatory and gyroscopic terms. With tilt the film's moments are cross-coupled (K_yz = -K_zy)
 and the rotating ring is gyroscopic (C skew-symmetric): the state-space roots take both exactly;
@@ -87,6 +88,10 @@ KINDS = ("oscillating", "overdamped", "creep", "rigid body", "statically unstabl
 WHIRL_TOLERANCE = 1e-6
 
 WHIRLS = ("forward", "backward", "none")
+
+#: A mode whose lateral (radial, tilt) pairs hold less than this share of its kinetic energy
+#: does not whirl (an axial mode with a trace of tilt).
+LATERAL_SHARE = 0.01
 
 
 def _connected(pattern: np.ndarray) -> list[np.ndarray]:
@@ -142,13 +147,18 @@ def _undamped_by_group(M, K, groups):
     return omega, shapes
 
 
-def whirl_direction(vector: np.ndarray, root: complex, pairs) -> str:
+def whirl_direction(vector: np.ndarray, root: complex, pairs, mass: np.ndarray) -> str:
     """forward, backward or none (module docstring) of the displacement part `vector` of the
-    root `root`, over the (y, z) index `pairs`."""
+    root `root`, over the (y, z) index `pairs`; none too when the pairs hold less than
+    `LATERAL_SHARE` of the motion's kinetic energy (M the mass matrix)."""
     if not pairs or root.imag == 0.0:
         return "none"
     if root.imag < 0:  # the conjugate root's motion, read as that of the upper one
         vector = np.conj(vector)
+    lateral = [index for pair in pairs for index in pair]
+    energy = np.real(np.conj(vector) * (mass @ vector))
+    if energy[lateral].sum() <= LATERAL_SHARE * energy.sum():
+        return "none"
     y, z = (vector[[p[k] for p in pairs]] for k in (0, 1))
     forward = float(np.sum(np.abs(y + 1j * z) ** 2))
     backward = float(np.sum(np.abs(y - 1j * z) ** 2))
@@ -481,7 +491,7 @@ def _modes(dof, M, rows: list[_Row]) -> Modes:
         numbers.append(found)
         eigenvalues[k, :row.roots.size] = row.roots[found.order]
         vector = row.vectors[:, found.order[0]]
-        whirl.append(whirl_direction(vector, eigenvalues[k, 0], pairs) if found.frequency
+        whirl.append(whirl_direction(vector, eigenvalues[k, 0], pairs, M) if found.frequency
                      else "none")
         largest = vector[np.argmax(np.abs(vector))]
         damped_shapes[:, k] = vector / largest if largest != 0 else vector

@@ -322,3 +322,24 @@ def test_series_tilt_element_time_response_with_runout_against_an_independent_in
     decay = natural_modes(model).decay_rate[natural_modes(model).tilting].min()
     assert math.exp(-decay * (duration - 2 * math.pi / speed)) < 1e-2  # the transient is gone
     assert np.abs(response.coordinate("ay1")[late] - expected).max() <= 2e-2 * np.abs(expected).max()
+
+
+def test_round_off_couplings_of_a_film_solve_are_zero_and_a_real_one_is_kept():
+    # what a film solve of an axisymmetric face gives: ~1e-16 of the scale in the z-gamma entries
+    K_f = np.array([[2.5e8, 0, 0], [0, 4.0e6, 4.2e6], [0, -4.2e6, 4.0e6]])
+    C_f = np.array([[2.5e7, 2.5e-10, 1.2e-10], [2.7e-10, 1.5e4, -6e-12], [1.3e-10, -6e-12, 1.5e4]])
+    noisy = FilmElement("parallel", 2.5e8, 2.5e7, 0.0, film_stiffness_matrix=K_f,
+                        film_damping_matrix=C_f)
+    assert np.array(noisy.film_damping_matrix)[0, 1:].tolist() == [0.0, 0.0]
+    assert np.array(noisy.film_damping_matrix)[1, 2] == 0.0
+    model = build_model(paper_parameters(damping_ratio=0.02), SHAFT_K, noisy, tilt=TiltParameters(),
+                        speed=167.6)
+    modes = natural_modes(model)
+    axial = [k for k, name in enumerate(modes.dominant_dof) if name.startswith("x")]
+    assert axial and all(modes.whirl[k] == "none" for k in axial)
+    assert {modes.whirl[k] for k in np.flatnonzero(modes.tilting)} == {"forward", "backward"}
+    coupled = C_f.copy()
+    coupled[0, 1] = 1e-3 * math.sqrt(2.5e7 * 1.5e4)
+    kept = FilmElement("parallel", 2.5e8, 2.5e7, 0.0, film_stiffness_matrix=K_f,
+                       film_damping_matrix=coupled)
+    assert np.array(kept.film_damping_matrix)[0, 1] == coupled[0, 1]
