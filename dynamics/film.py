@@ -291,29 +291,13 @@ class FilmElement(Quantities):
 
     def complex_stiffness(self, omega) -> np.ndarray | complex:
         """Z(omega), N/m, of the axial element: the element force per unit harmonic gap change
-        at `omega` rad/s (signed; Z(-w) = conj Z(w)): k_c (k_e + i w c_e)/(k_c + k_e + i w c_e)
-        for series, k_e + k_asp + i w c_e for parallel."""
+        at `omega` rad/s (signed; Z(-w) = conj Z(w)), the z row of `realization`:
+        k_c (k_e + i w c_e)/(k_c + k_e + i w c_e) for series, k_e + k_asp + i w c_e for
+        parallel."""
         omega = np.asarray(omega, dtype=float)
-        k_e, c_e, k_c = self.film_stiffness, self.film_damping, self.contact_stiffness
-        if self.arrangement == "parallel":
-            value = k_e + k_c + 1j * omega * c_e
-        elif c_e == 0.0:
-            value = np.full(omega.shape, self.combined_stiffness, dtype=complex)
-        else:
-            film = k_e + 1j * omega * c_e
-            value = k_c * film / (k_c + film)
-        return value[()] if value.ndim == 0 else value
-
-    def film_share(self, omega) -> np.ndarray | complex:
-        """u / dh at `omega` rad/s of the axial element: the film's share of the gap change
-        (u = x2 - xi for series: k_c / (k_c + k_e + i w c_e); 1 for parallel, whose film spans
-        the whole gap)."""
-        omega = np.asarray(omega, dtype=float)
-        if self.arrangement == "parallel":
-            value = np.ones(omega.shape, dtype=complex)
-        else:
-            value = (self.contact_stiffness
-                     / (self.contact_stiffness + self.film_stiffness + 1j * omega * self.film_damping))
+        axial = self.realization(self.coordinates)
+        value = np.array([axial.dynamic(w)[0, 0] for w in omega.ravel()],
+                         dtype=complex).reshape(omega.shape)
         return value[()] if value.ndim == 0 else value
 
     def active_rows(self, dof) -> tuple[int, ...]:
@@ -366,7 +350,7 @@ class FilmElement(Quantities):
             return Realization(G, K_f + K_c, C_f, *none[:3], K_f + K_c, none[3])
         static = K_c @ np.linalg.solve(K_c + K_f, K_f) if r > 1 else np.array(
             [[self.combined_stiffness]])
-        if not np.any(C_f):
+        if not self.has_internal_state or not np.any(C_f):
             return Realization(G, static, np.zeros((r, r)), *none[:3], static, none[3])
         # C_f u' = K_c y - (K_c + K_f) u: the film's own compression u, one state per row
         internal = -np.linalg.solve(C_f, K_c + K_f)
