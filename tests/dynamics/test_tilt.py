@@ -343,3 +343,20 @@ def test_round_off_couplings_of_a_film_solve_are_zero_and_a_real_one_is_kept():
     kept = FilmElement("parallel", 2.5e8, 2.5e7, 0.0, film_stiffness_matrix=K_f,
                        film_damping_matrix=coupled)
     assert np.array(kept.film_damping_matrix)[0, 1] == coupled[0, 1]
+
+
+def test_the_campbell_diagram_marks_forward_and_backward_whirl():
+    import matplotlib
+    matplotlib.use("Agg")
+    from dynamics import campbell_from_modes
+    from dynamics.figures import campbell_diagram
+
+    speeds = np.linspace(0.0, 0.9 * ONSET, 6)
+    modes = [natural_modes(stator(full_film(w))) for w in speeds]
+    table = campbell_from_modes(speeds, modes, stator(full_film(0.0)).M, [1], 0.05)
+    assert set(table.whirl[0]) == {"none"} and {"forward", "backward"} <= set(table.whirl[-1])
+    labels = campbell_diagram(table).axes[0].get_legend_handles_labels()[1]
+    assert "forward whirl" in labels and "backward whirl" in labels
+    row = table.stability_table()[-1]
+    assert row["whirl"] in ("forward", "backward", "none") and row["speed_rpm"] == pytest.approx(
+        speeds[-1] * 30 / math.pi)
