@@ -64,7 +64,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-from scipy.sparse.csgraph import connected_components
 
 from dynamics.coordinates import has_direction, lateral_pairs
 from dynamics.film import INTERNAL
@@ -72,13 +71,15 @@ from dynamics.quantities import Quantities, quantity
 from dynamics.system import LinearModel
 from dynamics.validation import to_rpm
 
+EPS = float(np.finfo(float).eps)
+
 #: A root grows when Re lambda exceeds this fraction of |lambda| (plus a round-off floor).
 UNSTABLE_TOLERANCE = 1e-9
 #: A root is zero (rigid body) when |lambda| is below this fraction of its group's highest undamped
 #: frequency. Round-off moves a zero eigenvalue of K by eps |K|, so a zero root by sqrt(eps) omega_max
 #: (1.5e-8 omega_max), real or imaginary, of either sign, as the BLAS happens to round: 8x that.
 #: Not the state-space spectral radius: a film damper's fast real root inflates it by 1e4.
-ZERO_ROOT = 8 * math.sqrt(np.finfo(float).eps)
+ZERO_ROOT = 8 * math.sqrt(EPS)
 
 KINDS = ("oscillating", "overdamped", "creep", "rigid body", "statically unstable",
          "dynamically unstable")
@@ -95,8 +96,25 @@ LATERAL_SHARE = 0.01
 
 
 def _connected(pattern: np.ndarray) -> list[np.ndarray]:
-    count, label = connected_components(pattern, directed=False)
-    return [np.flatnonzero(label == group) for group in range(count)]
+    """The connected components of a symmetric boolean pattern, each ascending, in the order of
+    their first node (a search over a few tens of nodes: scipy's graph checks cost more)."""
+    pattern = np.asarray(pattern, dtype=bool)
+    pattern = pattern | pattern.T
+    unseen = np.ones(pattern.shape[0], dtype=bool)
+    groups = []
+    for start in range(pattern.shape[0]):
+        if not unseen[start]:
+            continue
+        members = np.zeros_like(unseen)
+        members[start] = True
+        while True:
+            grown = members | pattern[members].any(axis=0)
+            if np.array_equal(grown, members):
+                break
+            members = grown
+        unseen &= ~members
+        groups.append(np.flatnonzero(members))
+    return groups
 
 
 def _links(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -149,17 +167,17 @@ def _undamped_by_group(M, K, groups):
 
 def whirl_direction(vector: np.ndarray, root: complex, pairs, mass: np.ndarray) -> str:
     """forward, backward or none (module docstring) of the displacement part `vector` of the
-    root `root`, over the (y, z) index `pairs`; none too when the pairs hold less than
-    `LATERAL_SHARE` of the motion's kinetic energy (M the mass matrix)."""
-    if not pairs or root.imag == 0.0:
+    root `root`, over the (y, z) index `pairs` (an array, one row per pair); none too when the
+    pairs hold less than `LATERAL_SHARE` of the motion's kinetic energy (M the mass matrix)."""
+    pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
+    if not pairs.size or root.imag == 0.0 or not np.any(vector[pairs]):
         return "none"
     if root.imag < 0:  # the conjugate root's motion, read as that of the upper one
         vector = np.conj(vector)
-    lateral = [index for pair in pairs for index in pair]
     energy = np.real(np.conj(vector) * (mass @ vector))
-    if energy[lateral].sum() <= LATERAL_SHARE * energy.sum():
+    if energy[pairs].sum() <= LATERAL_SHARE * energy.sum():
         return "none"
-    y, z = (vector[[p[k] for p in pairs]] for k in (0, 1))
+    y, z = vector[pairs[:, 0]], vector[pairs[:, 1]]
     forward = float(np.sum(np.abs(y + 1j * z) ** 2))
     backward = float(np.sum(np.abs(y - 1j * z) ** 2))
     if abs(forward - backward) <= WHIRL_TOLERANCE * (forward + backward):
@@ -362,7 +380,7 @@ def natural_modes(model: LinearModel) -> Modes:
         states = np.concatenate([group, n + group, 2 * n + internal]).astype(int)
         roots, eigenvectors = scipy.linalg.eig(A[np.ix_(states, states)])
         rho = float(np.abs(roots).max(initial=0.0))
-        zero_root = ZERO_ROOT * float(omega.max(initial=0.0)) + 64 * np.finfo(float).eps * rho
+        zero_root = ZERO_ROOT * float(omega.max(initial=0.0)) + 64 * EPS * rho
         m = len(group)
         displacement = np.zeros((n, roots.size), dtype=complex)
         displacement[group] = eigenvectors[:m]
@@ -440,7 +458,7 @@ def _row_numbers(roots: np.ndarray, internal: bool, rho: float, zero_root: float
     roots = roots[order]
     lead = roots[0]
     zero = np.abs(roots) <= zero_root
-    round_off = UNSTABLE_TOLERANCE * np.abs(roots) + 64 * np.finfo(float).eps * rho
+    round_off = UNSTABLE_TOLERANCE * np.abs(roots) + 64 * EPS * rho
     growing = (roots.real > round_off) & ~zero
     unstable = bool(growing.any())
     # zero roots first: round-off turns a rigid body's double zero into +-1e-14 i as often as not
@@ -485,7 +503,7 @@ def _modes(dof, M, rows: list[_Row]) -> Modes:
     damped_shapes = np.zeros((n, count), dtype=complex)
     eigenvalues = np.full((count, 2), np.nan, dtype=complex)
     numbers, whirl = [], []
-    pairs = lateral_pairs(dof)
+    pairs = np.array(lateral_pairs(dof), dtype=int).reshape(-1, 2)
     for k, row in enumerate(rows):
         found = _row_numbers(row.roots, row.internal, row.rho, row.zero_root)
         numbers.append(found)
