@@ -348,15 +348,21 @@ class FilmElement(Quantities):
         none = np.zeros((r, 0)), np.zeros((0, 0)), np.zeros((0, r)), np.zeros(0)
         if self.arrangement == "parallel":
             return Realization(G, K_f + K_c, C_f, *none[:3], K_f + K_c, none[3])
-        static = K_c @ np.linalg.solve(K_c + K_f, K_f) if r > 1 else np.array(
-            [[self.combined_stiffness]])
+        try:
+            static = K_c @ np.linalg.solve(K_c + K_f, K_f) if r > 1 else np.array(
+                [[self.combined_stiffness]])
+        except np.linalg.LinAlgError:
+            raise ParameterError("film_stiffness_matrix = -K_c (singular K_c + K_f) makes a "
+                                 "series element of infinite static stiffness",
+                                 "film_stiffness_matrix", self.film_stiffness_matrix) from None
         if not self.has_internal_state or not np.any(C_f):
             return Realization(G, static, np.zeros((r, r)), *none[:3], static, none[3])
         # C_f u' = K_c y - (K_c + K_f) u: the film's own compression u, one state per row
         internal = -np.linalg.solve(C_f, K_c + K_f)
         inputs = np.linalg.solve(C_f, K_c)
+        scale = np.abs(np.diag(C_f))
         return Realization(G, K_c, np.zeros((r, r)), -K_c, internal, inputs, static,
-                           np.abs(np.diag(C_f)))
+                           np.where(scale > 0, scale, np.linalg.norm(C_f, 2)))
 
     def to_dict(self) -> dict:
         """The fields as plain values: the dynamics file's group ``film_element`` (the tilt

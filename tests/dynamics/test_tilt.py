@@ -360,3 +360,30 @@ def test_the_campbell_diagram_marks_forward_and_backward_whirl():
     row = table.stability_table()[-1]
     assert row["whirl"] in ("forward", "backward", "none") and row["speed_rpm"] == pytest.approx(
         speeds[-1] * 30 / math.pi)
+
+
+def test_the_paper_model_both_ways_the_scalar_zener_written_out_and_the_element_interface():
+    # the equations of the 11-coordinate model before the element interface, written out here:
+    #   M q'' + C q' + (K + k_c g g^T) q - k_c g u = f,   c_e u' + (k_c + k_e) u - k_c g^T q = 0
+    k_e, c_e, k_c = 2.5e8, 2.0e7, 4.32e8
+    model = build_model(paper_parameters(damping_ratio=0.02), SHAFT_K,
+                        FilmElement("series", k_e, c_e, k_c, film_load=700.0))
+    n = len(DOF)
+    g = np.zeros(n)
+    g[DOF.index("x2")], g[DOF.index("x1")] = 1.0, -1.0
+    inverse_mass = np.linalg.inv(model.M)
+    A = np.zeros((2 * n + 1, 2 * n + 1))
+    A[:n, n:2 * n] = np.eye(n)
+    A[n:2 * n, :n] = -inverse_mass @ (model.K + k_c * np.outer(g, g))
+    A[n:2 * n, n:2 * n] = -inverse_mass @ model.C
+    A[n:2 * n, 2 * n] = inverse_mass @ (k_c * g)
+    A[2 * n, :n] = k_c * g / c_e
+    A[2 * n, 2 * n] = -(k_c + k_e) / c_e
+    np.testing.assert_allclose(model.state_matrices()[0], A, rtol=1e-15, atol=0)
+    np.testing.assert_array_equal(model.static_stiffness,
+                                  model.K + k_e * k_c / (k_e + k_c) * np.outer(g, g))
+    for omega in (0.0, 125.66, 3e3):
+        Z = k_c * (k_e + 1j * omega * c_e) / (k_c + k_e + 1j * omega * c_e)
+        expected = model.K - omega**2 * model.M + 1j * omega * model.C + Z * np.outer(g, g)
+        np.testing.assert_allclose(model.dynamic_stiffness(omega), expected, rtol=1e-15,
+                                   atol=1e-15 * np.abs(expected).max())
