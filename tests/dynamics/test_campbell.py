@@ -9,9 +9,9 @@ import matplotlib
 import numpy as np
 import pytest
 
-from dynamics import (FilmElement, LinearModel, build_model, campbell, natural_modes,
+from dynamics import (FilmElement, LinearModel, build_model, natural_modes,
                       paper_parameters, paper_shaft, shaft_stiffness)
-from dynamics.quantities import dims_of
+from dynamics_tables import campbell, dims_of
 
 matplotlib.use("Agg")
 
@@ -57,6 +57,7 @@ def test_table_rows_and_plot():
     assert len(rows) == 2 * 2 * 1
     assert rows[2]["frequency_ratio"] == pytest.approx(20.0 / NATURAL_HZ)
     assert rows[2]["near_resonance"] is True and table.units["speed"] == "rad/s"
+    assert rows[2]["speed_rpm"] == pytest.approx(20.0 * 60.0)  # tables in r/min, like every table
     ax = table.plot(max_frequency=60.0)
     assert ax.get_ylim() == (0.0, 60.0)
     assert ax.get_xlabel() == "shaft speed (rad/s)"
