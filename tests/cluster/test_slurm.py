@@ -9,7 +9,8 @@ fail. squeue is polled through each run (every 0.5 s) to see the jobs; the timin
 SLURM's own start and end times, at whole seconds, of jobs that last several seconds each.
 
 Skipped, with the reason, where no SLURM runs or the plugin is not installed; `.ci/run` starts
-the local cluster and runs them.
+the local cluster and runs them with SEALDYN_CLUSTER_TESTS=required, which turns a skip into a
+failure.
 """
 
 from __future__ import annotations
@@ -60,6 +61,10 @@ def slurm_unavailable() -> str | None:
 
 
 UNAVAILABLE = slurm_unavailable()
+if UNAVAILABLE is not None and os.environ.get("SEALDYN_CLUSTER_TESTS") == "required":
+    # .ci/run has started a cluster: a skip there would hide that the cluster path is untested
+    pytest.fail(f"the cluster tests are required here but cannot run: {UNAVAILABLE}",
+                pytrace=False)
 pytestmark = [
     pytest.mark.cluster,
     pytest.mark.skipif(UNAVAILABLE is not None, reason=str(UNAVAILABLE)),
@@ -301,6 +306,10 @@ def test_a_failing_job_stops_the_run_naming_its_log_and_leaves_no_partial_file(f
     # the run stopped there: the failing job and its retries (profile: retries 2), nothing else
     assert [job.comment for job in run.jobs.values()] == ["rule_dynamics_wildcards_1600"] * 3
     assert all(job.state == "FAILED" for job in run.jobs.values())
-    # no partial file: every result is the complete one of before, no staging folder is left
-    assert result_files(workdir) == before
+    # no partial file: Snakemake removed the failed job's output, every other result is the
+    # complete one of before, and no staging folder is left
+    failed_output = "dynamics/1600rpm.h5"
+    assert not (workdir / STUDY / failed_output).exists()
+    assert result_files(workdir) == {name: digest for name, digest in before.items()
+                                     if name != failed_output}
     assert not list((workdir / STUDY).rglob(".*.partial"))
