@@ -47,12 +47,7 @@ def write(result, path, params: dict, source=None, rings=None) -> None:
     with atomic_h5(path) as h5file:
         h5file.attrs.update(provenance(params, source))
         write_scale(h5file, "coordinate", ["x", "y"], "-", "Cartesian axis in the plane of the face")
-        write_scale(h5file, "generalized_force", list(COORDINATES), "-",
-                    "the generalised force of each coordinate: F (z), M_y (ay), M_z (az)")
-        write_scale(h5file, "generalized_coordinate", list(COORDINATES), "-",
-                    "relative axial gap z (m) and tilts ay, az (rad) of the stationary face")
-        write_scale(h5file, "tilt_axis", ["y", "z"], "-",
-                    "axis of the relative tilt and of its moment: M_y (ay), M_z (az)")
+        write_coefficient_scales(h5file)
         for name in declared:
             if name not in _NOT_DATASETS:
                 write_declared(h5file, result, name)
@@ -65,6 +60,17 @@ def write(result, path, params: dict, source=None, rings=None) -> None:
         for stage, seconds in result.timings.items():
             write_array(timings, stage, seconds, declared["timings"]["units"],
                         f"wall-clock time of the {stage} stage")
+
+
+def write_coefficient_scales(group: h5py.Group) -> None:
+    """The labelled dimensions of the film's tilt coefficients and moments in `group` (the film
+    file, and the map and study files that tabulate them over speed)."""
+    write_scale(group, "generalized_force", list(COORDINATES), "-",
+                "the generalised force of each coordinate: F (z), M_y (ay), M_z (az)")
+    write_scale(group, "generalized_coordinate", list(COORDINATES), "-",
+                "relative axial gap z (m) and tilts ay, az (rad) of the stationary face")
+    write_scale(group, "tilt_axis", ["y", "z"], "-",
+                "axis of the relative tilt and of its moment: M_y (ay), M_z (az)")
 
 
 def _write_rings(group, rings) -> None:

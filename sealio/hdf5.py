@@ -139,9 +139,20 @@ def write_declared(group: h5py.Group, result, field: str, name: str | None = Non
         write_array(group, f"{name}_phase", np.angle(value), "rad",
                     f"{description}: phase", declared["dims"])
         return
-    dataset = write_array(group, name, value, declared["units"], description, declared["dims"])
+    write_declared_values(group, name, value, declared, description=description)
+
+
+def write_declared_values(group: h5py.Group, name: str, values, declared: dict,
+                          leading=(), description: str | None = None) -> h5py.Dataset:
+    """`values` as dataset `name` of `group` with the units, description (or `description`),
+    dimensions and per-entry units of the declaration `declared` (`declarations(...)[field]`),
+    the dimensions `leading` first: ``("speed",)`` for a field tabulated over speed."""
+    dataset = write_array(group, name, values, declared["units"],
+                          description or declared["description"],
+                          (*leading, *declared["dims"]))
     if "entry_units" in declared:
         dataset.attrs["entry_units"] = np.array(declared["entry_units"], dtype=h5py.string_dtype())
+    return dataset
 
 
 def read_declared(group: h5py.Group, result_type, **given):

@@ -15,8 +15,9 @@ import h5py
 import numpy as np
 
 from fem import FilmResult
+from sealio.film_file import write_coefficient_scales
 from sealio.hdf5 import (atomic_h5, declarations, provenance, read_dataset, read_provenance,
-                         write_array, write_scale)
+                         write_declared_values, write_scale)
 
 #: The scalar fields of FilmResult a map keeps (not the nodal fields, not the timings; the speed
 #: is the scale, in rpm).
@@ -37,15 +38,10 @@ def write(path, speeds_rpm, films, params: dict, source=None) -> None:
     with atomic_h5(path) as h5file:
         h5file.attrs.update(provenance(params, source))
         write_scale(h5file, "speed", speeds_rpm, "rpm", "shaft speed")
-        for name in SCALARS:
-            write_array(h5file, name, [getattr(film, name) for film in films],
-                        declared[name]["units"], declared[name]["description"], ("speed",))
-        for name in ARRAYS:
-            dataset = write_array(h5file, name, np.stack([getattr(film, name) for film in films]),
-                                  declared[name]["units"], declared[name]["description"],
-                                  ("speed", *declared[name]["dims"]))
-            if "entry_units" in declared[name]:
-                dataset.attrs["entry_units"] = declared[name]["entry_units"]
+        write_coefficient_scales(h5file)
+        for name in SCALARS + ARRAYS:
+            write_declared_values(h5file, name, np.stack([getattr(film, name) for film in films]),
+                                  declared[name], leading=("speed",))
 
 
 def read(paths) -> tuple[np.ndarray, dict, list]:

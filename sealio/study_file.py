@@ -56,8 +56,10 @@ from sealio.hdf5 import (
     read_provenance,
     write_array,
     write_declared,
+    write_declared_values,
     write_scale,
 )
+from sealio.film_file import write_coefficient_scales
 from sealio.speeds import speed_label, speed_rad_s, to_rpm
 
 #: Dimensions, besides speed, that a tabulated dataset may have.
@@ -133,10 +135,10 @@ def _write_table(group: h5py.Group, speeds_rpm, paths: list[Path], study_folder:
 
 def _write_operating(group: h5py.Group, operating: dict) -> None:
     declared = declarations(FilmResult)
+    write_coefficient_scales(group)
     for name, values in operating.items():
         if name in declared:
-            write_array(group, name, values, declared[name]["units"],
-                        declared[name]["description"], ("speed",))
+            write_declared_values(group, name, values, declared[name], leading=("speed",))
 
 
 def _write_campbell(group: h5py.Group, table, onset) -> None:
