@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from dynamics.validation import ParameterError, one_of
+from dynamics.validation import one_of
 
 
 @dataclass(frozen=True)
@@ -34,6 +34,10 @@ class Coordinate:
     body: str
     direction: str
     unit: str
+
+    def __post_init__(self):
+        one_of("direction", self.direction, DIRECTIONS)
+        one_of("unit", self.unit, ("m", "rad"))
 
 
 #: Directions; the lateral ones pair up by body as (y, z) for the whirl of a mode.
@@ -74,15 +78,6 @@ def model_dof(model: str) -> tuple[str, ...]:
     """Coordinate names of `model` (``"paper"`` or ``"tilt"``)."""
     one_of("model", model, tuple(MODELS))
     return tuple(c.name for c in MODELS[model])
-
-
-def coordinate(name: str) -> Coordinate:
-    """The table row of coordinate `name`; ParameterError naming it if unknown."""
-    try:
-        return TABLE[name]
-    except KeyError:
-        raise ParameterError(f"unknown coordinate {name!r}; known: {', '.join(TABLE)}",
-                             "coordinate", name) from None
 
 
 def coordinate_unit(name: str) -> str:

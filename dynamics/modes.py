@@ -88,8 +88,6 @@ KINDS = ("oscillating", "overdamped", "creep", "rigid body", "statically unstabl
 #: A whirl is ``none`` when forward and backward circles differ by less than this fraction.
 WHIRL_TOLERANCE = 1e-6
 
-WHIRLS = ("forward", "backward", "none")
-
 #: A mode whose lateral (radial, tilt) pairs hold less than this share of its kinetic energy
 #: does not whirl (an axial mode with a trace of tilt).
 LATERAL_SHARE = 0.01
