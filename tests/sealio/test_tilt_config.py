@@ -4,6 +4,7 @@ the study file keeps of them (read with xarray)."""
 
 import copy
 import math
+import warnings
 from types import SimpleNamespace
 
 import h5py
@@ -156,3 +157,31 @@ def test_a_runout_that_closes_the_gap_is_reported_in_the_map_not_raised():
     assert np.all(results.tilted_minimum_gap < 0)
     assert results.harmonic.misalignment_ratio() == pytest.approx([1.0, 1.0], abs=0.05)
     assert math.isnan(results.onset.speed)
+
+
+def test_a_tilt_dynamics_file_rebuilds_its_model_and_keeps_the_whirl(tmp_path):
+    from sealio import dynamics_file
+    from sealio.params import dynamics_params
+
+    cfg = tilt_config(duration=0.02)
+    shaft = np.array([[6.0e7, -3.0e7], [-3.0e7, 2.0e7]])
+    with warnings.catch_warnings():  # the paper's torsion modes (23, 48 kHz) alias at 20 kHz
+        warnings.filterwarnings("ignore", message=".*above the Nyquist frequency")
+        result = stages.dynamics_at(cfg, film(125.66), shaft, 1200)
+    assert result.model.dof[-4:] == ("ay1", "az1", "ay2", "az2") and result.response is not None
+    path = tmp_path / "1200rpm.h5"
+    dynamics_file.write(path, result.model, result.modes, result.response, result.summary,
+                        result.harmonic, dynamics_params(cfg))
+    rebuilt = dynamics_file.read_model(path)
+    assert rebuilt.film == result.model.film and rebuilt.dof == result.model.dof
+    np.testing.assert_array_equal(rebuilt.C, result.model.C)   # the gyroscope's skew part kept
+    np.testing.assert_array_equal(natural_modes(rebuilt).eigenvalues,
+                                  result.modes.eigenvalues)
+    stored = xarray.open_dataset(path, engine="h5netcdf")
+    assert set(np.unique(stored.whirl.values)) <= {"forward", "backward", "none"}
+    assert list(stored.dof_units.values[-4:]) == ["rad"] * 4
+    element = xarray.open_dataset(path, group="film_element", engine="h5netcdf")
+    assert element.film_stiffness_matrix.dims == ("generalized_force", "generalized_coordinate")
+    assert list(element.generalized_coordinate.values) == ["z", "ay", "az"]
+    assert "face" in dynamics_params(cfg) and "face" not in dynamics_params(
+        load_config(DEFAULT_CONFIG, SCHEMA))
