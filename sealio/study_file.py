@@ -21,7 +21,8 @@ the group's own scale::
                 tilted_minimum_gap (<= 0: the faces would touch) over (speed)
     /sweep      (with a sweep) one dimension per swept key, named after its last part, beside
                 speed: the operating quantities, the lowest log decrement, stable, the steady
-                opening-force amplitude over (<key>, ..., speed)
+                opening-force amplitude over (<key>, ..., speed); the stability onset speed over
+                (<key>, ...)
     /files/film/<n>rpm, /files/dynamics/<n>rpm   HDF5 external links to the per-speed files
 
 The tables are self-contained: xarray does not follow external links. To open a per-speed file,
@@ -200,6 +201,10 @@ def _write_sweep(group: h5py.Group, axes: list[SweepAxis], grid: dict) -> None:
                 stacked(lambda results: results.harmonic.steady_amplitude("opening_force")), "N",
                 "steady opening-force fluctuation, half its peak-to-peak (harmonic response)",
                 dims)
+    write_array(group, "stability_onset_speed",
+                stacked(lambda results: [to_rpm(results.onset.speed)]).reshape(shape), "rpm",
+                "speed where the least stable mode's real part crosses zero, by root bracketing "
+                "between the map speeds (NaN: none on the map)", dims[:-1])
 
 
 def _write_links(group: h5py.Group, labels, paths: list[Path], study_folder: Path) -> None:

@@ -212,3 +212,6 @@ def test_a_sweep_is_a_named_dimension_and_each_combination_is_its_own_balance(st
         assert np.all(sweep["gap"].sel(balance_ratio=0.8) < sweep["gap"].sel(balance_ratio=0.7))
         assert sweep["lowest_log_decrement"].dims == ("balance_ratio", "outer", "speed")
         assert sweep["stable"].values.all()
+        # stable over every map: no onset in any combination
+        assert sweep["stability_onset_speed"].dims == ("balance_ratio", "outer")
+        assert np.isnan(sweep["stability_onset_speed"].values).all()
