@@ -74,7 +74,13 @@ def film_basis(mesh: Mesh, order: int = 1) -> Basis:
     across the sliding direction. (P1 triangles have a diagonal in
     every cell; their upwinded transport diffuses the film content radially and converges only
     as the radial cell size: 9 % too much load on the default face at 32 × 384 cells.) Integrals
-    are trapezoidal: second order.
+    are trapezoidal: second order. The diagonal couplings are kept: on the default face at
+    1600 r/min they are 3e-6 (48 × 768 cells) and 7e-7 (96 × 1536) of the largest entry, and
+    dropping them (into the diagonal, rows still summing to zero) changes the discrete problem —
+    the load by 3e-6 and 7e-7, the pressure by up to 4e2 and 1e2 Pa, far above the solver's
+    tolerance though below the discretisation error — while the LU of the five-point matrix
+    fills 9 % less and factorises no faster (measured). The polar grid's forms are summed cell
+    by cell by ``QuadCells``.
     """
     if isinstance(mesh, MeshQuad1):
         return Basis(mesh, ElementQuad1(), quadrature=VERTEX_QUADRATURE)
