@@ -113,16 +113,24 @@ class _Problem:
 
     def __init__(self, conductance, transport, interior, boundary_pressure,
                  cavitation_pressure, pressure_scale, ordered):
-        conductance, transport = csr_matrix(conductance), csr_matrix(transport)
-        self.nodes = conductance.shape[0]
+        # A + iL: one slicing gives both interior blocks on their common pattern
+        combined = csr_matrix(conductance, dtype=complex) + 1j * csr_matrix(transport)
+        self.nodes = combined.shape[0]
         self.interior = interior
         self.boundary_pressure = boundary_pressure
         boundary = np.ones(self.nodes, dtype=bool)
         boundary[interior] = False
-        self.conductance = conductance[interior][:, interior]
-        self.transport = transport[interior][:, interior]
-        self.source = (transport[interior][:, boundary] @ np.ones(boundary.sum())
-                       - conductance[interior][:, boundary] @ boundary_pressure[boundary])
+        rows = combined[interior]
+        coupling = rows[:, boundary]
+        self.source = (coupling.imag @ np.ones(boundary.sum())
+                       - coupling.real @ boundary_pressure[boundary])
+        block = csc_matrix(rows[:, interior])
+        block.sort_indices()
+        self._pattern = block
+        self._values = (block.data.real.copy(), block.data.imag.copy())
+        self.conductance, self.transport = (
+            csc_matrix((values, block.indices, block.indptr), shape=block.shape)
+            for values in self._values)
         self.bound = cavitation_pressure
         self.scale = pressure_scale
         self.ordered = ordered
@@ -132,8 +140,7 @@ class _Problem:
         # a node the sliding face carries no content through (none at standstill) cannot hold a
         # cavity: its column of L is zero, and its θ would be undetermined
         self.transported = np.asarray(abs(self.transport).sum(axis=0)).ravel() > 0.0
-        self._pattern, self._values = _common_pattern(self.conductance, self.transport)
-        self._column_of_entry = np.repeat(np.arange(self.size), np.diff(self._pattern.indptr))
+        self._column_of_entry = np.repeat(np.arange(self.size), np.diff(block.indptr))
 
     @property
     def size(self) -> int:
@@ -212,29 +219,6 @@ class _Problem:
         # ordering's fill is kept (COLAMD with partial pivoting fills about 2.6 times more)
         return splu(matrix, permc_spec="NATURAL" if self.ordered else "MMD_AT_PLUS_A",
                     diag_pivot_thresh=0.1, options={"SymmetricMode": True})
-
-
-def _common_pattern(first: csr_matrix, second: csr_matrix):
-    """The union of the sparsity patterns of two matrices of one shape (CSC, sorted indices) and
-    each matrix's values on it."""
-    first, second = csc_matrix(first), csc_matrix(second)
-    for matrix in (first, second):
-        matrix.eliminate_zeros()
-        matrix.sort_indices()
-    pattern = csc_matrix(abs(first) + abs(second))
-    pattern.sort_indices()
-
-    def keys(matrix):
-        return (np.repeat(np.arange(matrix.shape[1], dtype=np.int64), np.diff(matrix.indptr))
-                * matrix.shape[0] + matrix.indices)
-
-    pattern_keys = keys(pattern)
-    values = []
-    for matrix in (first, second):
-        on_pattern = np.zeros(pattern.nnz)
-        on_pattern[np.searchsorted(pattern_keys, keys(matrix))] = matrix.data
-        values.append(on_pattern)
-    return pattern, values
 
 
 class _SetSolver:
