@@ -28,7 +28,7 @@ best. With ``--radial R --circumferential C``:
 one imposed-gap solve of the default face at 1600 rpm (the first, and the best of ``--repeats``
 on the same model), and one ``spsolve`` of the Reynolds operator on the same grid's interior
 nodes (best of ``--repeats``), in process, wall and CPU; then the growth exponent k of the solve
-(time ∝ n^k, least squares over the grids of 1e4 nodes and more).
+(time ∝ n^k, least squares over the grids of 9e3 nodes and more).
 """
 
 from __future__ import annotations
@@ -267,14 +267,14 @@ def sizes(grids, repeats: int) -> None:
               f"({figures['iterations']} iterations, W {figures['load']:.6g} N); spsolve "
               f"{plain.wall:7.3f} s wall {plain.cpu:7.3f} s CPU; solve / spsolve "
               f"{solve.wall / plain.wall:5.2f} wall {solve.cpu / plain.cpu:5.2f} CPU", flush=True)
-    large = [row for row in rows if row["nodes"] >= 1e4]
+    large = [row for row in rows if row["nodes"] >= 9e3]
     if len(large) >= 2:
         nodes = np.log([row["nodes"] for row in large])
         for key in ("solve", "spsolve"):
             for clock, name in ((0, "wall"), (1, "CPU")):
                 slope = np.polyfit(nodes, np.log([row[key][clock] for row in large]), 1)[0]
                 print(f"growth exponent of {key} ({name}), time ∝ n^k over "
-                      f"{len(large)} grids of 1e4 nodes and more: k = {slope:.2f}")
+                      f"{len(large)} grids of 9e3 nodes and more: k = {slope:.2f}")
 
 
 def main(argv=None) -> None:
