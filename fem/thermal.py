@@ -8,9 +8,11 @@ Heat made in the film, per unit face area (physics.md section 5):
 the shear of the liquid share θ of the gap, the pressure flow's dissipation, the asperity friction.
 Its integral is the rotating face's friction power plus the leakage's pressure work,
 ∫ Φ dA = ω T + (p_o − p_i) Q (``film_heat``: the identity is discrete on the Reynolds film).
-The heat leaves through the rings (a ``HeatPath``: ``GlobalConductance`` one conductance H, W/K;
-``fem.rings`` the meridian sections of both rings) and with the leakage, which enters at the
-sealed liquid's temperature T_s and leaves at the film's: ρ c_p Q (T_exit − T_s).
+The heat leaves through the rings (the heat path: ``GlobalConductance``, one conductance H in
+W/K, or ``RingsPath``, the meridian sections of both rings of ``fem.rings``) and with the
+leakage, which enters at the sealed liquid's temperature T_s and leaves at the film's:
+ρ c_p Q (T_exit − T_s). With thermal coning the rings' face separation joins the gap
+(``fem.FilmModel.with_gap_change``) inside the same iteration.
 
 The face temperature T_f(r) (radial only: the rotating ring turns far faster than heat diffuses)
 sets μ(T_f(r)), which sets the film, its gap and its heat: a fixed point on the temperatures at
