@@ -64,6 +64,16 @@ dynamics:
   sample_rate: 20000.0         # Hz, output samples of the time histories
   damping_ratio: 0.02          # modal damping ratio added to the film damping (0: the paper's undamped model)
   preset: paper                # spring network: paper (the paper's reading) | seated (stationary ring held by its seat)
+  model: tilt                  # coordinates: tilt (the 11 + the rings' tilts ay1, az1, ay2, az2) | paper (the 11)
+  mount:                       # angular support per tilt axis; the paper gives none: estimates (docs/model.md, Tilt)
+    stationary_stiffness: 2.0e+3   # N m/rad, stationary ring's seat / O-ring
+    stationary_damping: 2.0        # N m s/rad
+    rotating_stiffness: 5.0e+4     # N m/rad, rotating ring's seat on the shaft
+    rotating_damping: 5.0          # N m s/rad
+  inertia_transverse_stationary: null  # kg m^2; null: from the 60/75 mm x 10 mm ring and its mass (4.632e-3)
+  inertia_transverse_rotating: null    # kg m^2; null: from the 63/80 mm x 30 mm ring and its mass (1.735e-3)
+  runout: 1.0e-4               # rad, tilt of the rotating face to the shaft axis, turning at 1x
+  initial_misalignment: 0.0    # rad, stationary ring's seat tilt about y
   axial_film_stiffness: null   # N/m; null: k_nx3 from the film solve of each speed (paper: 6.6e+5)
   axial_film_damping: null     # N s/m; null: c_e from the film solve of each speed (paper: 0.0)
   parameters:                  # Table 4 (a reading of the garbled table: docs/paper.md "Table 4")
