@@ -53,8 +53,8 @@ def slurm_unavailable() -> str | None:
     except subprocess.TimeoutExpired:
         return "no SLURM running (sinfo did not answer in 30 s): workflow/cluster/local-slurm start"
     if done.returncode != 0:
-        return (f"no SLURM running (sinfo: {done.stderr.strip() or done.returncode}): "
-                "workflow/cluster/local-slurm start")
+        last_line = (done.stderr.strip().splitlines() or [f"exit {done.returncode}"])[-1]
+        return f"no SLURM running (sinfo: {last_line}): workflow/cluster/local-slurm start"
     if not set(done.stdout.split()) & {"idle", "mixed", "allocated"}:
         return f"no SLURM node up (sinfo: {' '.join(done.stdout.split()) or 'no nodes'})"
     return None
