@@ -25,7 +25,7 @@ from typing import Callable
 
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
-from scipy.sparse import csc_matrix, csr_matrix, diags
+from scipy.sparse import csc_matrix, csr_matrix
 from scipy.sparse.linalg import splu
 
 from .assembly import ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
@@ -394,7 +394,7 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
                           max_iterations: int = 50, ordered: bool = False,
                           reuse: MassConservingSolution | None = None) -> MassConservingSolution:
-    """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (module docstring).
+    """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (docs/model.md).
 
     conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
     nodes. boundary_pressure: Pa at every node, read on the non-interior ones (θ = 1 there).
