@@ -107,6 +107,13 @@ def test_nested_dissection_gives_the_minimum_degree_solution_with_less_fill():
                              plain.solve_linearised(residual)[0]),
                             (ordered.solve_full_film(residual), plain.solve_full_film(residual))):
         np.testing.assert_allclose(mine, reference, rtol=1e-9, atol=1e-12 * np.abs(reference).max())
+    # and take columns of right-hand sides in that order too
+    columns = np.column_stack((residual, np.roll(residual, 7), -2.0 * residual))
+    for solve in (lambda r: ordered.solve_linearised(r)[1], ordered.solve_full_film):
+        together = solve(columns)
+        for column in range(columns.shape[1]):
+            np.testing.assert_allclose(together[:, column], solve(columns[:, column]),
+                                       rtol=1e-12, atol=1e-14 * np.abs(together).max())
     # the order's fill beside SuperLU's minimum degree on the final mixed matrix
     interior = system.interior_dofs[nested_dissection(options)]
     problem = jfo._Problem(system.operator, transport.matrix, interior, ordered.pressure, 0.0,
