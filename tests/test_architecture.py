@@ -64,3 +64,9 @@ def test_importing_the_numerical_packages_stays_light():
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
                           check=True, cwd=REPOSITORY)
     assert done.stdout.strip() == "[]"
+
+
+def test_test_files_have_unique_names():
+    # pytest imports tests/fem/test_x.py and tests/dynamics/test_x.py under one module name
+    names = [path.name for path in (REPOSITORY / "tests").rglob("test_*.py")]
+    assert sorted(name for name in set(names) if names.count(name) > 1) == []
