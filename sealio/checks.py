@@ -3,8 +3,8 @@
 A schema bounds one value at a time and lets NaN through (every comparison with NaN is false);
 the radius order and the closing gap are `fem.FaceGeometry`'s checks. What is left: finiteness
 everywhere, whole speeds (they name files), samples that resolve the fastest load at the highest
-speed (a relation between sections), a run of bounded size, and an external mesh file that
-exists. Each raises a ConfigError naming the key and
+speed (a relation between sections), a run of bounded size, an external mesh file that
+exists, and no imposed axial k_nx3 under the tilt model. Each raises a ConfigError naming the key and
 the value.
 """
 
@@ -115,3 +115,15 @@ def check_mesh_file(cfg: dict) -> None:
     except Exception as error:  # meshio raises its own types for unreadable files
         reason = " ".join(str(error).split())
         raise ConfigError("mesh.file", path, f"not a mesh of the face: {reason}") from None
+
+
+def check_tilt_overrides(cfg: dict) -> None:
+    """No imposed axial k_nx3 with the tilt model: the paper's k_nx3 lumps film and contact into
+    one axial spring, so it says nothing of the contact's share of the tilt rows, and the film's
+    angular block would lose its contact in series (10x too stiff on the hertz_series face)."""
+    dynamics = cfg["dynamics"]
+    if dynamics.get("model") == "tilt" and dynamics.get("axial_film_stiffness") is not None:
+        raise ConfigError("dynamics.axial_film_stiffness", dynamics["axial_film_stiffness"],
+                          "an imposed k_nx3 is the paper's axial spring of film and contact "
+                          "together; with dynamics.model tilt the film's 3x3 matrices and the "
+                          "contact come from the film solve: set it to null, or use model paper")

@@ -55,10 +55,9 @@ class FilmOverrides:
         K = np.array(film.film_stiffness_matrix, dtype=float)
         C = np.array(film.film_damping_matrix, dtype=float)
         C[0, 0] = damping
-        if self.axial_film_stiffness is not None:
-            K[0, 0] = self.axial_film_stiffness
-            return FilmElement("parallel", K[0, 0], damping, 0.0, film_load=film.opening_force,
-                               film_stiffness_matrix=K, film_damping_matrix=C)
+        if self.axial_film_stiffness is not None:  # refused by sealio.checks before any job
+            raise ConfigError("dynamics.axial_film_stiffness", self.axial_film_stiffness,
+                              "an imposed k_nx3 has no tilt rows: use dynamics.model paper")
         K[0, 0] = film.stiffness
         contact = float(film.contact_stiffness)
         angular = series_angular_stiffness(contact, *face_radii) if contact > 0 else 0.0

@@ -26,8 +26,9 @@ def test_the_tree_shows_shapes_dtypes_units_and_descriptions(study, capsys):
 def test_the_tree_of_a_dynamics_file_names_its_dimensions(study, capsys):
     assert main([str(study.dynamics_files[0])]) == 0
     out = capsys.readouterr().out
-    samples = len(study.runs[0].response.time)
-    assert f"(time={samples}, dof=11)" in out and "(dof=11, dof_j=11)" in out
+    samples, dof = len(study.runs[0].response.time), len(study.runs[0].response.dof)
+    assert dof == 15  # the default study's tilt model
+    assert f"(time={samples}, dof={dof})" in out and f"(dof={dof}, dof_j={dof})" in out
     assert "/spectrum/peak_frequency" in out
 
 
@@ -64,7 +65,7 @@ def test_the_summary_prints_one_row_per_speed(study, capsys, use_folder):
         "lowest f_n [Hz]",
     ):
         assert column in header
-    table, notes = rows[:2], rows[2:]
+    table, notes = rows[:2], [row for row in rows[2:] if row.strip()]
     assert [row.split()[0] for row in table] == ["800", "1200"]
     for row, film, run in zip(table, study.films, study.runs):
         cells = row.split()
@@ -73,15 +74,18 @@ def test_the_summary_prints_one_row_per_speed(study, capsys, use_folder):
         assert cells[6] == f"{film.contact_stiffness_combined:.4g}"
         assert f"{run.modes.undamped_frequency[0]:.1f}," in row
     # then the stability of the map: stable, with its least damped mode
-    assert notes[-1].startswith("map (0-1600 r/min, 5 speeds): stable; lowest log decrement")
+    assert notes[0].startswith("map (0-1600 r/min, 5 speeds): stable; lowest log decrement")
+    # and, with tilt, the relative misalignment the runout leaves
+    assert notes[-1].startswith("relative misalignment ") and "x the runout" in notes[-1]
 
 
 def test_the_markdown_summary(study, capsys):
     assert main([str(study.folder), "--markdown"]) == 0
     lines = capsys.readouterr().out.strip().splitlines()
     assert lines[0].startswith("| speed [rpm] |") and lines[1].startswith("|---|")
-    assert len(lines) == 6 and lines[2].startswith("| 800 |") and lines[4] == ""
+    assert len(lines) == 7 and lines[2].startswith("| 800 |") and lines[4] == ""
     assert lines[5].startswith("- map (0-1600 r/min")
+    assert lines[6].startswith("- relative misalignment ")  # the default study's tilt model
     assert summary_table(study.path, style="markdown") == "\n".join(lines) + "\n"
     with pytest.raises(ValueError, match="style must be"):
         summary_table(study.path, style="html")

@@ -353,10 +353,10 @@ def test_builders_give_the_package_inputs():
     shaft = shaft_inputs(cfg)
     assert (shaft.diameter, shaft.length, shaft.rotating_ring_position) == (0.057, 1.5, 0.35)
     parameters, loads, duration, sample_rate, overrides, tilt, face_radii = dynamics_inputs(cfg)
-    assert tilt is None and face_radii is None  # dynamics.model: paper
+    assert tilt is not None and face_radii == (0.0315, 0.0375)  # the default: dynamics.model tilt
     assert parameters.preset == "paper" and parameters.damping_ratio == 0.02
     assert parameters.k_nx4 == 6.63e7 and parameters.mass_shaft == 4.34
-    assert [load.name for load in loads] == ["F1", "F1x", "F2", "F2x", "M1", "M2"]
+    assert [load.name for load in loads] == ["F1", "F1x", "F2", "F2x", "M1", "M2", "runout"]
     assert loads[0].dofs == ("y2", "z2") and loads[0].amplitude == 189.3
     assert (duration, sample_rate) == (5.0, 20000.0)
     film = SimpleNamespace(contact_model="hertz_series", stiffness=1.0, damping=2.0,

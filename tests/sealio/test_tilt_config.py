@@ -49,7 +49,9 @@ def test_the_tilt_keys_build_tilt_parameters_with_the_documented_defaults():
     assert inputs.tilt == TiltParameters()
     assert inputs.face_radii == (R_I, R_O)
     assert [load.name for load in inputs.loads][-1] == "runout"
-    assert dynamics_inputs(load_config(DEFAULT_CONFIG, SCHEMA)).tilt is None
+    paper = load_config(DEFAULT_CONFIG, SCHEMA)
+    paper["dynamics"]["model"] = "paper"
+    assert dynamics_inputs(validate_config(paper, SCHEMA)).tilt is None
     custom = dynamics_inputs(tilt_config(mount={"stationary_stiffness": 31.0},
                                          inertia_transverse_rotating=2e-3,
                                          initial_misalignment=1e-5))
@@ -65,6 +67,7 @@ def test_the_tilt_keys_build_tilt_parameters_with_the_documented_defaults():
     ("inertia_transverse_stationary", -1e-3),
     ("runout", -1e-4),
     ("model", "tilted"),
+    ("axial_film_stiffness", 6.6e5),   # the paper's lumped k_nx3 has no tilt rows
 ])
 def test_bad_tilt_keys_stop_the_run_naming_the_key(key, value):
     cfg = load_config(DEFAULT_CONFIG, SCHEMA)
@@ -81,10 +84,12 @@ def test_the_adapter_joins_the_film_matrices_and_the_series_angular_contact():
                                                               rel=1e-15)
     np.testing.assert_array_equal(element.film_stiffness_matrix, film(300.0).film_stiffness_matrix)
     assert element.film_load == 715.3
-    imposed = FilmOverrides(axial_film_stiffness=6.6e5, axial_film_damping=0.0).element(
-        film(300.0), (R_I, R_O))
-    assert imposed.arrangement == "parallel" and imposed.film_stiffness_matrix[0][0] == 6.6e5
-    assert imposed.film_damping_matrix[0][0] == 0.0 and imposed.film_damping_matrix[1][1] == 2e3
+    # an imposed k_nx3 lumps film and contact: it has no tilt rows (the config check refuses it)
+    with pytest.raises(ConfigError, match="tilt rows") as error:
+        FilmOverrides(axial_film_stiffness=6.6e5).element(film(300.0), (R_I, R_O))
+    assert error.value.key == "dynamics.axial_film_stiffness"
+    damped = FilmOverrides(axial_film_damping=1.0e7).element(film(300.0), (R_I, R_O))
+    assert damped.film_damping_matrix[0][0] == 1.0e7 and damped.film_damping_matrix[1][1] == 2e3
     # without face radii (the paper model) the element is the axial one, matrices or not
     assert not FilmOverrides().element(film(300.0)).has_tilt
     bare = film(300.0)
@@ -183,5 +188,6 @@ def test_a_tilt_dynamics_file_rebuilds_its_model_and_keeps_the_whirl(tmp_path):
     element = xarray.open_dataset(path, group="film_element", engine="h5netcdf")
     assert element.film_stiffness_matrix.dims == ("generalized_force", "generalized_coordinate")
     assert list(element.generalized_coordinate.values) == ["z", "ay", "az"]
-    assert "face" in dynamics_params(cfg) and "face" not in dynamics_params(
-        load_config(DEFAULT_CONFIG, SCHEMA))
+    paper = load_config(DEFAULT_CONFIG, SCHEMA)
+    paper["dynamics"]["model"] = "paper"
+    assert "face" in dynamics_params(cfg) and "face" not in dynamics_params(paper)

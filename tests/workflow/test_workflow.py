@@ -89,11 +89,13 @@ def test_every_dataset_has_units_and_opens_in_xarray_with_named_dims(finished):
 
 def test_dynamics_file_holds_the_interface_names(finished):
     with h5py.File(finished / STUDY / "dynamics" / "800rpm.h5", "r") as file:
-        assert list(file["dof"].asstr()[()]) == ["x1", "y1", "z1", "x2", "y2", "z2", "theta1", "x3", "y3", "z3", "theta2"]
+        # the test study runs the default's tilt model: the paper's 11, then the rings' tilts
+        assert list(file["dof"].asstr()[()]) == ["x1", "y1", "z1", "x2", "y2", "z2", "theta1", "x3",
+                                                 "y3", "z3", "theta2", "ay1", "az1", "ay2", "az2"]
         samples = round(0.2 * 2000.0) + 1
-        assert file["q"].shape == (samples, 11)
+        assert file["q"].shape == (samples, 15)
         assert file["opening_force"].shape == (samples,)
-        assert file["K"].shape == (11, 11)
+        assert file["K"].shape == (15, 15)
 
 
 def test_figures_are_pngs(finished):
