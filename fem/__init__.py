@@ -23,6 +23,8 @@ Modules, in the order a solve uses them:
 - ``rings``        heat conduction in the two seal rings fed by the face flux (RingsModel)
 - ``rings_mesh``   the rings' meridian sections as one Q2 mesh, the contact strip's trace
 - ``rings_elasticity`` the rings' axisymmetric thermoelasticity (thermal coning)
+- ``viscosity``    the liquid's μ(T): constant, Walther (ASTM D341), Vogel
+- ``thermal``      the film at its temperature: heat, heat paths, the coupled fixed point
 - ``convection``   Becker's correlation for the ring → sealed liquid convection
 """
 
