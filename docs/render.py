@@ -205,6 +205,40 @@ def resonance_note(study: Path) -> str:
     return "\n".join(lines or ["- no near-resonance over the map"]) + "\n"
 
 
+def tilt_note(study: Path) -> str:
+    """The rings' tilting modes over the map (frequencies and whirl at its first and last speed,
+    the smallest log decrement), the stability onset or the margin, and the relative
+    misalignment the runout leaves (the tilt model's study file)."""
+    with h5py.File(study / "study.h5", "r") as file:
+        campbell, harmonic = file["campbell"], file["harmonic"]
+        if "whirl" not in campbell:
+            return "- the study runs the paper model: no tilt\n"
+        rpm = campbell["speed"][()]
+        dominant, whirl = campbell["dominant_dof"].asstr()[()], campbell["whirl"].asstr()[()]
+        damped, delta = campbell["damped_frequency"][()], campbell["log_decrement"][()]
+        onset = float(campbell["stability_onset_speed"][()])
+        misalignment = harmonic["misalignment_amplitude"][()]
+        ratio, runout = harmonic["misalignment_ratio"][()], float(harmonic["runout"][()])
+        clearance = harmonic["tilted_minimum_gap"][()]
+    tilting = [m for m in range(dominant.shape[1])
+               if any(name.startswith(("ay", "az")) for name in dominant[:, m])]
+    rows = [f"| mode | dominant | f at {rpm[0]:g} / {rpm[-1]:g} r/min [Hz] | whirl at "
+            f"{rpm[-1]:g} r/min | smallest log decrement |", "|---|---|---|---|---|"]
+    for m in tilting:
+        rows.append(f"| {m + 1} | {dominant[-1, m]} | {damped[0, m]:.1f} / {damped[-1, m]:.1f} | "
+                    f"{whirl[-1, m]} | {np.nanmin(delta[:, m]):.3g} |")
+    least = min(tilting, key=lambda m: np.nanmin(delta[:, m]))
+    stability = (f"- stable over the whole map ({rpm[0]:g}–{rpm[-1]:g} r/min): no onset; the least "
+                 f"damped tilting mode ({least + 1}, {dominant[-1, least]}) keeps a log decrement "
+                 f"of {np.nanmin(delta[:, least]):.3g} or more" if np.isnan(onset) else
+                 f"- stability onset at {onset:.0f} r/min (root bracketing between the map speeds)")
+    return ("\n".join(rows) + "\n\n" + stability + "\n"
+            f"- relative misalignment {np.nanmin(misalignment):.3g}–{np.nanmax(misalignment):.3g} rad "
+            f"over the map for a runout of {runout:.3g} rad: at most {np.nanmax(ratio):.3g} × the "
+            "runout (the flexibly mounted stator follows the rotating face's wobble)\n"
+            f"- smallest gap of the tilted faces {np.nanmin(clearance) * 1e6:.3g} µm\n")
+
+
 def cavitation_table() -> str:
     """Reynolds (Swift–Stieber) against mass-conserving cavitation on the default face at its
     imposed 3.43 µm and 1200 r/min, isothermal at 0.03 Pa s, both on the default mesh (the JFO
@@ -285,6 +319,7 @@ def blocks(study: Path, paper: Path | None = None,
         rendered["default-resonance"] = resonance_note(study)
         rendered["operating-curve"] = operating_table(study)
         rendered["thermal-heat"] = heat_table(study)
+        rendered["default-tilt"] = tilt_note(study)
     if (isothermal is not None and (isothermal / "study.h5").is_file()
             and (study / "study.h5").is_file()):
         rendered["thermal-comparison"] = thermal_table(study, isothermal)

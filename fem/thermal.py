@@ -459,6 +459,12 @@ class ThermalFilm:
                 if temperature.max() > sealed + 0.5 * LARGEST_RISE:
                     raise self._runaway(temperature, film, f"the film fails: {error}") from None
                 raise
+            except ParameterError as error:
+                if error.parameter != "gap_change":
+                    raise
+                # an imposed gap has no force balance to open it: the hot rings close the faces
+                raise NoEquilibrium(f"the rings' thermal deformation closes the gap: {error}; "
+                                    "the faces touch at this imposed h0", remedy="thermal") from None
             heat = film_heat(model, film, self.viscosity_field(temperature))
             sink = leakage_sink(self.radii, temperature, sealed,
                                 self.liquid.heat_capacity * film.leakage_inner)

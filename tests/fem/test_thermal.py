@@ -243,3 +243,16 @@ def test_a_gap_change_threads_through_the_film_as_a_coning_would():
     # and the heat the film makes
     assert film_heat(changed, one).total == pytest.approx(film_heat(reference, two).total,
                                                           rel=1e-6)
+
+
+def test_rings_that_close_an_imposed_gap_stop_with_the_thermal_remedy(monkeypatch):
+    # the solve at the imposed gap with a separation that closes the faces: a physical outcome,
+    # reported as the runaway is (one line naming the thermal keys), not a traceback
+    model = FilmModel(DEFAULT_FACE, Fluid(0.03), PRESSURES, MeshOptions(4, 48), GW)
+    thermal = ThermalFilm(model, VG32, Liquid(), FIXED_CONVECTION, RingsModel(0.0315, 0.0375))
+    monkeypatch.setattr(ThermalFilm, "deformed", lambda self, separation: model.with_gap_change(
+        lambda x, y: np.full_like(x, -1.0e-5)))
+    with pytest.raises(NoEquilibrium, match="closes the gap") as error:
+        thermal.solve(2 * math.pi * 3000 / 60)
+    assert error.value.remedy == "thermal"
+
