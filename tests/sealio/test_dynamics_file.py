@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from dynamics import DOF, FilmElement, natural_modes
+from dynamics import FilmElement, model_dof, natural_modes
 from sealio import dynamics_file
 
 
@@ -13,7 +13,8 @@ def test_the_run_is_stored_whole(study):
     model, modes, response, summary, _ = study.runs[1]
     spectrum = summary.opening_force_spectrum
     content = dynamics_file.read(study.dynamics_files[1])
-    assert tuple(content["dof"]) == DOF == tuple(content["dof_j"])
+    # the sample study is the default's: the tilt model's 15 coordinates
+    assert tuple(content["dof"]) == model_dof("tilt") == tuple(content["dof_j"]) == model.dof
     np.testing.assert_array_equal(content["time"], response.time)
     np.testing.assert_array_equal(content["q"], response.q)
     np.testing.assert_array_equal(content["force"], response.force)
@@ -27,7 +28,7 @@ def test_the_run_is_stored_whole(study):
     np.testing.assert_array_equal(content["spectrum"]["peak_frequency"], spectrum.peak_frequency)
     assert content["spectrum"]["window"] == spectrum.window
     assert content["speed_rpm"] == pytest.approx(1200.0, rel=1e-14)
-    assert list(content["dof_units"]) == ["m"] * 6 + ["rad"] + ["m"] * 3 + ["rad"]
+    assert list(content["dof_units"]) == ["m"] * 6 + ["rad"] + ["m"] * 3 + ["rad"] + ["rad"] * 4
 
 
 def test_summary_scalars_match_an_independent_reduction_of_the_stored_histories(study):
@@ -153,6 +154,6 @@ def test_an_unstable_speed_is_written_without_a_response(study, tmp_path):
     dynamics_file.write(path, diverging, modes, None, None, harmonic, {})
     content = dynamics_file.read(path)
     assert content["stable"] == 0 and content["stability"].startswith("statically unstable")
-    assert content["q"].shape == (0, len(DOF)) and np.isnan(content["opening_force_amplitude"])
+    assert content["q"].shape == (0, len(model.dof)) and np.isnan(content["opening_force_amplitude"])
     with xr.open_dataset(path, engine="h5netcdf") as dataset:
         assert dataset.sizes["time"] == 0
