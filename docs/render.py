@@ -1,7 +1,8 @@
 """Fill the generated blocks of the README and the docs from the schema and the result files.
 
     snakemake -j2 && snakemake -j2 --configfile config/paper.yaml    # the two studies
-    python docs/render.py                     # results/example and results/paper
+    snakemake -j2 --configfile config/isothermal.yaml   # the default study held isothermal
+    python docs/render.py                     # results/example, results/paper, results/isothermal
     python docs/render.py --check             # exit 1 if a doc is not what rendering gives
 
 A block is the text between ``<!-- BEGIN name -->`` and ``<!-- END name -->`` in README.md or a
@@ -119,6 +120,73 @@ def operating_table(study: Path) -> str:
     return "\n".join(rows) + "\n"
 
 
+#: The speeds (rpm) and quantities of the isothermal-against-thermal table: (dataset, header,
+#: scale, format); temperatures in °C.
+THERMAL_SPEEDS = (800, 1200, 1600, 3000)
+THERMAL_COLUMNS = (("gap", "h0 [µm]", 1e6, ".3g"),
+                   ("leakage_inner", "leakage [mL/min]", 6.0e7, ".3g"),
+                   ("friction_torque", "torque [N m]", 1.0, ".3g"),
+                   ("stiffness", "k_e [N/m]", 1.0, ".3g"),
+                   ("temperature_max", "T_max [°C]", 1.0, ".1f"))
+
+
+def thermal_table(thermal: Path, isothermal: Path) -> str:
+    """The operating curves of the isothermal and the thermal study side by side at
+    THERMAL_SPEEDS: each quantity as isothermal / thermal."""
+    curves = []
+    for study in (isothermal, thermal):
+        with h5py.File(study / "study.h5", "r") as file:
+            group = file["operating"]
+            curves.append({name: group[name][()]
+                           for name in ("speed", *(column[0] for column in THERMAL_COLUMNS))})
+    rows = ["| speed [r/min] | " + " | ".join(f"{header} iso / thermal"
+                                              for _, header, _, _ in THERMAL_COLUMNS) + " |",
+            "|" + "---|" * (len(THERMAL_COLUMNS) + 1)]
+    for speed in THERMAL_SPEEDS:
+        hits = [np.flatnonzero(np.isclose(curve["speed"], speed)) for curve in curves]
+        if all(hit.size for hit in hits):
+            cells = []
+            for name, _, scale, style in THERMAL_COLUMNS:
+                values = [curve[name][hit[0]] for curve, hit in zip(curves, hits)]
+                if name == "temperature_max":
+                    values = [value - 273.15 for value in values]
+                else:
+                    values = [value * scale for value in values]
+                cells.append(" / ".join(f"{value:{style}}" for value in values))
+            rows.append(f"| {speed:g} | " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
+
+
+#: The thermal study's heat balance and its film's two stiffnesses at THERMAL_SPEEDS.
+HEAT_COLUMNS = (("temperature_mean", "T_mean [°C]", 1.0, ".1f"),
+                ("heat_generated", "heat [W]", 1.0, ".4g"),
+                ("heat_rotating_ring", "rotating ring [W]", 1.0, ".4g"),
+                ("heat_stationary_ring", "stationary ring [W]", 1.0, ".4g"),
+                ("heat_leakage", "leakage [W]", 1.0, ".2g"),
+                ("coning_change", "coning change [rad]", 1.0, ".2e"),
+                ("stiffness", "k_e frozen [N/m]", 1.0, ".3g"),
+                ("quasi_static_stiffness", "k quasi-static [N/m]", 1.0, ".3g"))
+
+
+def heat_table(study: Path) -> str:
+    """The heat balance of a thermal study at THERMAL_SPEEDS (its operating group)."""
+    with h5py.File(study / "study.h5", "r") as file:
+        group = file["operating"]
+        rpm = group["speed"][()]
+        data = {name: group[name][()] for name, *_ in HEAT_COLUMNS}
+    rows = ["| speed [r/min] | " + " | ".join(header for _, header, _, _ in HEAT_COLUMNS) + " |",
+            "|" + "---|" * (len(HEAT_COLUMNS) + 1)]
+    for speed in THERMAL_SPEEDS:
+        hits = np.flatnonzero(np.isclose(rpm, speed))
+        if hits.size:
+            i = hits[0]
+            values = [data[name][i] - 273.15 if name == "temperature_mean"
+                      else data[name][i] * scale for name, _, scale, _ in HEAT_COLUMNS]
+            cells = [f"{value:{style}}" for value, (*_, style) in zip(values, HEAT_COLUMNS)]
+            rows.append(f"| {speed:g} | " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
+
+
 def resonance_note(study: Path) -> str:
     """Where the Campbell table of a study flags a near-resonance, mode by mode and order."""
     with h5py.File(study / "study.h5", "r") as file:
@@ -137,9 +205,44 @@ def resonance_note(study: Path) -> str:
     return "\n".join(lines or ["- no near-resonance over the map"]) + "\n"
 
 
+def tilt_note(study: Path) -> str:
+    """The rings' tilting modes over the map (frequencies and whirl at its first and last speed,
+    the smallest log decrement), the stability onset or the margin, and the relative
+    misalignment the runout leaves (the tilt model's study file)."""
+    with h5py.File(study / "study.h5", "r") as file:
+        campbell, harmonic = file["campbell"], file["harmonic"]
+        if "whirl" not in campbell:
+            return "- the study runs the paper model: no tilt\n"
+        rpm = campbell["speed"][()]
+        dominant, whirl = campbell["dominant_dof"].asstr()[()], campbell["whirl"].asstr()[()]
+        damped, delta = campbell["damped_frequency"][()], campbell["log_decrement"][()]
+        onset = float(campbell["stability_onset_speed"][()])
+        misalignment = harmonic["misalignment_amplitude"][()]
+        ratio, runout = harmonic["misalignment_ratio"][()], float(harmonic["runout"][()])
+        clearance = harmonic["tilted_minimum_gap"][()]
+    tilting = [m for m in range(dominant.shape[1])
+               if any(name.startswith(("ay", "az")) for name in dominant[:, m])]
+    rows = [f"| mode | dominant | f at {rpm[0]:g} / {rpm[-1]:g} r/min [Hz] | whirl at "
+            f"{rpm[-1]:g} r/min | smallest log decrement |", "|---|---|---|---|---|"]
+    for m in tilting:
+        rows.append(f"| {m + 1} | {dominant[-1, m]} | {damped[0, m]:.1f} / {damped[-1, m]:.1f} | "
+                    f"{whirl[-1, m]} | {np.nanmin(delta[:, m]):.3g} |")
+    least = min(tilting, key=lambda m: np.nanmin(delta[:, m]))
+    stability = (f"- stable over the whole map ({rpm[0]:g}–{rpm[-1]:g} r/min): no onset; the least "
+                 f"damped tilting mode ({least + 1}, {dominant[-1, least]}) keeps a log decrement "
+                 f"of {np.nanmin(delta[:, least]):.3g} or more" if np.isnan(onset) else
+                 f"- stability onset at {onset:.0f} r/min (root bracketing between the map speeds)")
+    return ("\n".join(rows) + "\n\n" + stability + "\n"
+            f"- relative misalignment {np.nanmin(misalignment):.3g}–{np.nanmax(misalignment):.3g} rad "
+            f"over the map for a runout of {runout:.3g} rad: at most {np.nanmax(ratio):.3g} × the "
+            "runout (the flexibly mounted stator follows the rotating face's wobble)\n"
+            f"- smallest gap of the tilted faces {np.nanmin(clearance) * 1e6:.3g} µm\n")
+
+
 def cavitation_table() -> str:
     """Reynolds (Swift–Stieber) against mass-conserving cavitation on the default face at its
-    imposed 3.43 µm and 1200 r/min, both on the default mesh (the JFO film on the polar grid)."""
+    imposed 3.43 µm and 1200 r/min, isothermal at 0.03 Pa s, both on the default mesh (the JFO
+    film on the polar grid)."""
 
     from sealio import stages
     from sealio.config import load_config
@@ -148,8 +251,10 @@ def cavitation_table() -> str:
     rows = ["| cavitation model | W [N] | k_e [N/m] | leakage in / out [m³/s] | cavitated [1] | "
             "friction torque [N m] |", "| --- | --- | --- | --- | --- | --- |"]
     for model in ("reynolds", "jfo"):
-        cfg = {**base, "fluid": {**base["fluid"], "cavitation_model": model},
-               "operating": {"gap": "imposed"}}
+        cfg = {**base, "fluid": {**base["fluid"], "cavitation_model": model,
+                                 "viscosity_law": "constant"},
+               "operating": {"gap": "imposed"},
+               "thermal": {"model": "isothermal", "deformation": False}}
         cfg = load_config(cfg, SCHEMA)
         film = stages.film_at(cfg, stages.film_model(cfg), 1200)
         rows.append(f"| {model} | {film.load:.4g} | {film.stiffness:.3g} | "
@@ -199,7 +304,8 @@ def table_4() -> str:
     return "\n".join(rows) + "\n"
 
 
-def blocks(study: Path, paper: Path | None = None) -> dict[str, str]:
+def blocks(study: Path, paper: Path | None = None,
+           isothermal: Path | None = None) -> dict[str, str]:
     """Block name -> its Markdown, for every block whose sources exist."""
     study_config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
     rendered = {"config-reference": config_reference(SCHEMA, study_config)}
@@ -212,6 +318,11 @@ def blocks(study: Path, paper: Path | None = None) -> dict[str, str]:
         rendered["summary"] = summary_table(study / "study.h5", style="markdown")
         rendered["default-resonance"] = resonance_note(study)
         rendered["operating-curve"] = operating_table(study)
+        rendered["thermal-heat"] = heat_table(study)
+        rendered["default-tilt"] = tilt_note(study)
+    if (isothermal is not None and (isothermal / "study.h5").is_file()
+            and (study / "study.h5").is_file()):
+        rendered["thermal-comparison"] = thermal_table(study, isothermal)
     if paper is not None and (paper / "study.h5").is_file():
         rendered["paper-table"] = paper_table(paper)
         rendered["paper-summary"] = summary_table(paper / "study.h5", style="markdown")
@@ -237,9 +348,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--study", type=Path, default=REPOSITORY / "results" / "example")
     parser.add_argument("--paper", type=Path, default=REPOSITORY / "results" / "paper")
+    parser.add_argument("--isothermal", type=Path, default=REPOSITORY / "results" / "isothermal",
+                        help="the default study held isothermal (config/isothermal.yaml)")
     parser.add_argument("--check", action="store_true", help="only report out-of-date docs")
     args = parser.parse_args(argv)
-    rendered = {**blocks(args.study, args.paper), **computed_blocks()}
+    rendered = {**blocks(args.study, args.paper, args.isothermal), **computed_blocks()}
     if not args.check:
         (DOCS / "figures").mkdir(exist_ok=True)
         for name in FIGURES:

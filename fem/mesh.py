@@ -19,11 +19,17 @@ direction).
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from skfem import MeshQuad1, MeshTri1, MeshTri2
 from skfem.mesh import Mesh
 
 from .parameters import MeshOptions, check_radii
+
+#: Blocks of at most this many nodes are not split further (measured at 1.5e5 nodes: 16 fills
+#: 10 % less than 64 and factorises 1.5 times faster).
+_DISSECTION_LEAF = 16
 
 
 def _grid(inner_radius: float, outer_radius: float, options: MeshOptions):
@@ -48,6 +54,61 @@ def polar_grid(inner_radius: float, outer_radius: float, options: MeshOptions) -
     each, with the vertices of ``annulus_mesh`` (m); corners counter-clockwise a, b, c, d."""
     vertices, _, _, _, corners = _grid(inner_radius, outer_radius, options)
     return MeshQuad1(vertices, np.vstack([corner.ravel() for corner in corners]))
+
+
+@lru_cache(maxsize=32)
+def nested_dissection(options: MeshOptions) -> np.ndarray:
+    """A fill-reducing elimination order of the interior nodes of the polar grid of ``options``
+    (circles 1 … radial − 1, numbered circle by circle as in ``fem.assembly`` interior_dofs):
+    positions into that numbering, for ``fem.jfo.solve_mass_conserving``.
+
+    Geometric nested dissection (George 1973): a radial line of nodes cuts the ring open, then
+    every block of the grid is split by the line of nodes across its longer side, both halves
+    ordered first and the line last, down to blocks of at most ``_DISSECTION_LEAF`` nodes. On the
+    grid's five- or nine-point graph the LU of a matrix in this order fills O(n log n) and costs
+    O(n^1.5); the order is the grid's, so it is computed once per mesh (cached).
+    """
+    rows, columns = options.radial - 1, options.circumferential
+    # the ring cut open at column 0, which goes last
+    row, column = _dissected_block(rows, columns - 1)
+    row = np.concatenate((row, np.arange(rows)))
+    column = np.concatenate((column + 1, np.zeros(rows, dtype=int)))
+    ordering = row * columns + column
+    ordering.flags.writeable = False
+    return ordering
+
+
+@lru_cache(maxsize=256)
+def _dissected_block(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
+    """(row, column) within a ``height`` x ``width`` block of the grid, in nested dissection
+    order. Blocks of one shape recur at every level, so each shape is dissected once."""
+    if height * width <= _DISSECTION_LEAF:
+        row, column = np.meshgrid(np.arange(height), np.arange(width), indexing="ij")
+        return row.ravel(), column.ravel()
+    if width >= height:
+        middle = width // 2
+        first, second = _dissected_block(height, middle), _dissected_block(height,
+                                                                          width - middle - 1)
+        return (np.concatenate((first[0], second[0], np.arange(height))),
+                np.concatenate((first[1], second[1] + middle + 1, np.full(height, middle))))
+    middle = height // 2
+    first, second = _dissected_block(middle, width), _dissected_block(height - middle - 1, width)
+    return (np.concatenate((first[0], second[0] + middle + 1, np.full(width, middle))),
+            np.concatenate((first[1], second[1], np.arange(width))))
+
+
+def is_polar_grid(mesh: Mesh, inner_radius: float, outer_radius: float,
+                  options: MeshOptions) -> bool:
+    """Whether ``mesh`` is ``polar_grid(inner_radius, outer_radius, options)`` node for node and
+    cell for cell (e.g. read back from the file ``fem.export`` wrote of it), vertices within
+    1e-9 of the outer radius: its structure (``nested_dissection``) then holds."""
+    if not isinstance(mesh, MeshQuad1):
+        return False
+    vertices, _, _, _, corners = _grid(inner_radius, outer_radius, options)
+    cells = np.vstack([corner.ravel() for corner in corners])
+    return (mesh.p.shape == vertices.shape and mesh.t.shape == cells.shape
+            and np.array_equal(mesh.t, cells)
+            and np.allclose(mesh.p, vertices, rtol=0.0, atol=1e-9 * outer_radius))
 
 
 def film_mesh(inner_radius: float, outer_radius: float, options: MeshOptions,
@@ -108,7 +169,40 @@ def boundary_circles(mesh: Mesh, inner_radius: float, outer_radius: float
     vertex far from both circles means the mesh is not this face's annulus.
     """
     facets = mesh.boundary_facets()
-    ends = mesh.p[:, mesh.facets[:, facets]]
+    on_inner = _on_inner_circle(mesh.p, mesh.facets[:, facets], inner_radius, outer_radius)
+    return facets[on_inner], facets[~on_inner]
+
+
+def boundary_vertices(mesh: MeshQuad1, inner_radius: float, outer_radius: float
+                      ) -> tuple[np.ndarray, np.ndarray]:
+    """Vertex indices on the inner and on the outer circle of a quadrilateral mesh, as
+    ``boundary_circles`` tells its facets apart, with the same check: from the cell edges that
+    only one cell has, without scikit-fem's facet structures (cheap on a large polar grid)."""
+    corners = mesh.t
+    ends = np.sort(np.stack((corners, np.roll(corners, -1, axis=0))), axis=0).reshape(2, -1)
+    keys, count = distinct(ends[0].astype(np.int64) * mesh.nvertices + ends[1], counts=True)
+    edges = np.vstack(np.divmod(keys[count == 1], mesh.nvertices))
+    on_inner = _on_inner_circle(mesh.p, edges, inner_radius, outer_radius)
+    return distinct(edges[:, on_inner].ravel()), distinct(edges[:, ~on_inner].ravel())
+
+
+def distinct(keys: np.ndarray, counts: bool = False):
+    """The sorted distinct values of an integer array (and how often each occurs): np.unique by
+    a sort, which for int64 keys is many times faster than the hash table np.unique uses."""
+    ordered = np.sort(keys, axis=None)
+    first = np.concatenate(([True], ordered[1:] != ordered[:-1])) if ordered.size else (
+        np.zeros(0, dtype=bool))
+    values = ordered[first]
+    if not counts:
+        return values
+    return values, np.diff(np.append(np.flatnonzero(first), ordered.size))
+
+
+def _on_inner_circle(points: np.ndarray, edges: np.ndarray, inner_radius: float,
+                     outer_radius: float) -> np.ndarray:
+    """Per boundary edge (its end vertices, (2, edges)), whether it lies on the inner circle;
+    ValueError if an end vertex lies on neither circle."""
+    ends = points[:, edges]
     vertex_radius = np.hypot(ends[0], ends[1])
     width = outer_radius - inner_radius
     off_circle = np.minimum(abs(vertex_radius - inner_radius), abs(vertex_radius - outer_radius))
@@ -118,8 +212,7 @@ def boundary_circles(mesh: Mesh, inner_radius: float, outer_radius: float
             f"annulus: boundary vertex at r = {vertex_radius[worst]:.9g} m lies on neither "
             f"circle r = {inner_radius:.9g} m nor r = {outer_radius:.9g} m: the mesh does not "
             f"fit the face")
-    on_inner = vertex_radius.mean(axis=0) < 0.5 * (inner_radius + outer_radius)
-    return facets[on_inner], facets[~on_inner]
+    return vertex_radius.mean(axis=0) < 0.5 * (inner_radius + outer_radius)
 
 
 def interpolate_on_grid(vertex_values: np.ndarray, inner_radius: float, outer_radius: float,

@@ -95,15 +95,21 @@ def film_on_mesh(film: Film, found: Mapping[str, object]) -> dict:
     basis = solved.system.basis
     points = basis.doflocs.T.copy()
     cells = basis.element_dofs.T.copy()
+    gap = film_thickness(solved.face, points[:, 0], points[:, 1])
+    change = film.model.gap_change
+    if change is not None:
+        gap = gap + change(points[:, 0], points[:, 1])
     return {
         "speed": solved.speed, "points": points, "cells": cells,
         "cell_type": _CELL_TYPES[cells.shape[1]],
         "cavitation_model": film.model.cavitation_model,
         "operating_gap": "imposed" if film.balance_iterations is None else "balanced",
         "pressure": solved.pressure,
-        "film_thickness": film_thickness(solved.face, points[:, 0], points[:, 1]),
+        "film_thickness": gap,
         "film_fraction": solved.film_fraction, "cavitated": solved.cavitated,
-        "gap": solved.face.film_thickness, "minimum_gap": solved.face.minimum_gap()[0],
+        "gap": solved.face.film_thickness,
+        "minimum_gap": (solved.face.minimum_gap()[0] if change is None
+                        else float(np.min(gap))),
         "cavitation_fraction": coefficients.cavitation_fraction(solved.system, solved.cavitated),
     }
 
@@ -122,7 +128,8 @@ def load_and_contact(film: Film, found: Mapping[str, object]) -> dict:
     else:
         gap = solved.gap
         load, stiffness = model.asperities(gap)
-        minimum = gap - model.face.film_thickness + model.face.minimum_gap()[0]
+        minimum = (gap - model.face.film_thickness + model.face.minimum_gap()[0]
+                   if model.gap_change is None else found["minimum_gap"])
         contact = {
             "contact_model": "asperity", "contact_load": load, "contact_stiffness": stiffness,
             "contact_stiffness_combined": solved.stiffness + stiffness,
@@ -185,9 +192,23 @@ def solver_report(film: Film, found: Mapping[str, object]) -> dict:
             "unknowns": int(film.solved.system.basis.N)}
 
 
+def temperature(film: Film, found: Mapping[str, object]) -> dict:
+    """The film's temperature and heat balance: not known to a film solved on its own (nan;
+    ``fem.thermal`` fills them at the thermal equilibrium), but the heat it makes."""
+    nodes = film.model.basis.N
+    return {
+        "temperature": np.full(nodes, math.nan), "viscosity": np.full(nodes, math.nan),
+        "temperature_max": math.nan, "temperature_mean": math.nan, "heat_generated": math.nan,
+        "heat_rotating_ring": math.nan, "heat_stationary_ring": math.nan,
+        "heat_leakage": math.nan, "coning_change": 0.0, "quasi_static_stiffness": math.nan,
+        "thermal_iterations": 0,
+    }
+
+
 #: The output families, in the order they run (a family reads what those before it returned).
 FAMILIES: tuple[Callable[[Film, Mapping[str, object]], dict], ...] = (
-    film_on_mesh, load_and_contact, film_coefficients, leakage, friction, solver_report)
+    film_on_mesh, load_and_contact, film_coefficients, leakage, friction, solver_report,
+    temperature)
 
 #: The field `film_result` fills itself.
 _OWN_FIELDS = frozenset({"timings"})

@@ -10,14 +10,19 @@ the group's own scale::
     /operating  the operating curve over the map speeds: every film scalar (gap, leakage,
                 friction torque, load share, k_e, c_e, ...) over (speed)
     /campbell   modes tracked over the map speeds: natural and damped frequency, damping ratio,
-                log decrement, kind, unstable (speed, mode); excitation_frequency (speed, order),
-                near_resonance (speed, order, mode), margin
+                log decrement, kind, whirl (forward / backward / none), unstable (speed, mode);
+                excitation_frequency (speed, order), near_resonance (speed, order, mode), margin;
+                stability_onset_speed (rpm, NaN if none on the map: root bracketing between the
+                map speeds) with the frequency, whirl and dominant coordinate of that mode
     /harmonic   steady harmonic response over the map speeds: displacement_amplitude/_phase
                 (speed, order, dof), opening_force_amplitude/_phase, internal_displacement_*
-                (speed, order), stable (speed)
+                (speed, order), stable (speed); with tilt relative_tilt_* (speed, order,
+                tilt_axis), misalignment_amplitude, misalignment_ratio (to the runout) and
+                tilted_minimum_gap (<= 0: the faces would touch) over (speed)
     /sweep      (with a sweep) one dimension per swept key, named after its last part, beside
                 speed: the operating quantities, the lowest log decrement, stable, the steady
-                opening-force amplitude over (<key>, ..., speed)
+                opening-force amplitude over (<key>, ..., speed); the stability onset speed over
+                (<key>, ...)
     /files/film/<n>rpm, /files/dynamics/<n>rpm   HDF5 external links to the per-speed files
 
 The tables are self-contained: xarray does not follow external links. To open a per-speed file,
@@ -41,6 +46,7 @@ from typing import NamedTuple
 import h5py
 import numpy as np
 
+from dynamics.validation import to_rpm
 from fem import FilmResult
 from sealio.hdf5 import (
     atomic_h5,
@@ -51,8 +57,10 @@ from sealio.hdf5 import (
     read_provenance,
     write_array,
     write_declared,
+    write_declared_values,
     write_scale,
 )
+from sealio.film_file import write_coefficient_scales
 from sealio.speeds import speed_label, speed_rad_s, to_rpm
 
 #: Dimensions, besides speed, that a tabulated dataset may have.
@@ -64,7 +72,7 @@ _GROUPS = ("film", "dynamics", "operating", "campbell", "harmonic")
 #: The film scalars and map quantities a sweep tabulates: (name, where it comes from).
 SWEPT = ("gap", "load", "contact_load", "contact_share", "stiffness", "damping",
          "contact_stiffness_combined", "leakage_inner", "friction_torque", "friction_coefficient",
-         "cavitation_fraction", "gap_to_roughness")
+         "cavitation_fraction", "gap_to_roughness", "temperature_max", "heat_generated")
 
 
 class SweepAxis(NamedTuple):
@@ -128,13 +136,13 @@ def _write_table(group: h5py.Group, speeds_rpm, paths: list[Path], study_folder:
 
 def _write_operating(group: h5py.Group, operating: dict) -> None:
     declared = declarations(FilmResult)
+    write_coefficient_scales(group)
     for name, values in operating.items():
         if name in declared:
-            write_array(group, name, values, declared[name]["units"],
-                        declared[name]["description"], ("speed",))
+            write_declared_values(group, name, values, declared[name], leading=("speed",))
 
 
-def _write_campbell(group: h5py.Group, table) -> None:
+def _write_campbell(group: h5py.Group, table, onset) -> None:
     write_scale(group, "order", table.orders, "1", "excitation order, multiple of the shaft speed")
     write_scale(group, "mode", np.arange(1, table.natural_frequency.shape[1] + 1), "1",
                 "mode number, tracked over speed by its shape (MAC) from the first speed")
@@ -143,14 +151,31 @@ def _write_campbell(group: h5py.Group, table) -> None:
         # damped frequency say it
         if field not in ("speed", "orders", "eigenvalue"):
             write_declared(group, table, field)
+    write_array(group, "stability_onset_speed", to_rpm(onset.speed), "rpm",
+                "speed where the least stable mode's real part crosses zero, by root bracketing "
+                "between the map speeds (NaN: none on the map)")
+    for field in ("damped_frequency", "whirl", "dominant_dof", "unstable_from_start"):
+        write_declared(group, onset, field, f"stability_onset_{field}")
 
 
-def _write_harmonic(group: h5py.Group, harmonic) -> None:
+def _write_harmonic(group: h5py.Group, harmonic, tilted_minimum_gap) -> None:
     write_scale(group, "order", harmonic.order, "1", "load order, multiple of the shaft speed")
     write_scale(group, "dof", list(harmonic.dof), "-", "generalized coordinates")
+    if harmonic.relative_tilt is not None:
+        write_scale(group, "tilt_axis", ["y", "z"], "-", "axis of the relative tilt")
     for field in declarations(harmonic):
-        if field not in ("speed", "order", "dof"):
+        if field not in ("speed", "order", "dof") and getattr(harmonic, field) is not None:
             write_declared(group, harmonic, field)
+    if harmonic.relative_tilt is None:
+        return
+    write_array(group, "misalignment_amplitude", harmonic.misalignment_amplitude(), "rad",
+                "relative misalignment: largest magnitude of the faces' relative tilt over a "
+                "period (runout and initial misalignment)", ("speed",))
+    write_array(group, "misalignment_ratio", harmonic.misalignment_ratio(), "1",
+                "relative misalignment over the runout (nan: no runout)", ("speed",))
+    write_array(group, "tilted_minimum_gap", tilted_minimum_gap, "m",
+                "minimum gap less r_o x the relative misalignment (<= 0: the faces would touch; "
+                "the linear film does not hold there)", ("speed",))
 
 
 def _write_sweep(group: h5py.Group, axes: list[SweepAxis], grid: dict) -> None:
@@ -178,6 +203,10 @@ def _write_sweep(group: h5py.Group, axes: list[SweepAxis], grid: dict) -> None:
                 stacked(lambda results: results.harmonic.steady_amplitude("opening_force")), "N",
                 "steady opening-force fluctuation, half its peak-to-peak (harmonic response)",
                 dims)
+    write_array(group, "stability_onset_speed",
+                stacked(lambda results: [to_rpm(results.onset.speed)]).reshape(shape), "rpm",
+                "speed where the least stable mode's real part crosses zero, by root bracketing "
+                "between the map speeds (NaN: none on the map)", dims[:-1])
 
 
 def _write_links(group: h5py.Group, labels, paths: list[Path], study_folder: Path) -> None:
@@ -218,8 +247,8 @@ def write(path, speeds_rpm, film_files, dynamics_files, base, params: dict, swee
         _write_table(groups["film"], speeds_rpm, film_files, folder)
         _write_table(groups["dynamics"], speeds_rpm, dynamics_files, folder)
         _write_operating(groups["operating"], base.operating)
-        _write_campbell(groups["campbell"], base.campbell)
-        _write_harmonic(groups["harmonic"], base.harmonic)
+        _write_campbell(groups["campbell"], base.campbell, base.onset)
+        _write_harmonic(groups["harmonic"], base.harmonic, base.tilted_minimum_gap)
         if sweep is not None:
             group = h5file.create_group("sweep")
             write_scale(group, "speed", base.speeds_rpm, "rpm", "shaft speed of the map")

@@ -10,7 +10,7 @@ import pytest
 from dynamics import (DOF, FilmElement, LinearModel, Load, ParameterError, build_model,
                       harmonic_response, natural_modes, paper_parameters, paper_shaft,
                       shaft_stiffness, simulate)
-from dynamics.quantities import dims_of
+from dynamics_tables import dims_of
 
 matplotlib.use("Agg")
 

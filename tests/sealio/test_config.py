@@ -80,8 +80,9 @@ dynamics:
     assert cfg["face"]["film_thickness"] == 1e-6
     assert cfg["pressure"] == {"inner": 1e5, "outer": 1e5}
     assert cfg["speeds_rpm"] == [800.0, 1200.0, 1600]
-    assert cfg["fluid"] == {"viscosity": 0.03, "cavitation_pressure": 1000.0,
-                            "cavitation_model": "jfo"}
+    assert {key: cfg["fluid"][key] for key in ("viscosity", "cavitation_pressure",
+                                               "cavitation_model")} == {
+        "viscosity": 0.03, "cavitation_pressure": 1000.0, "cavitation_model": "jfo"}
     assert cfg["dynamics"]["sample_rate"] == 20000.0
     assert cfg["mesh"]["radial"] == 16 and isinstance(cfg["mesh"]["radial"], int)
     assert cfg["dynamics"]["loads"][0]["amplitude"] == 189.3
@@ -335,7 +336,9 @@ def test_builders_give_the_package_inputs():
     face, fluid, pressures, mesh, contact, closing, closing_force, gap = film_inputs(cfg)
     assert (face.inner_radius, face.outer_radius, face.film_thickness) == (0.0315, 0.0375, 3.43e-6)
     assert (face.coning, face.waviness_amplitude, face.waviness_count) == (1.5e-4, 0.5e-6, 3)
-    assert (fluid.viscosity, fluid.cavitation_pressure) == (0.03, 0.0)
+    # the default's Walther law (ISO VG 32) at the sealed 313.15 K: rho nu40
+    assert (fluid.viscosity, fluid.cavitation_pressure) == (pytest.approx(870.0 * 3.2e-5,
+                                                                          rel=1e-12), 0.0)
     assert fluid.cavitation_model == "jfo" and fluid.mass_conserving
     assert (pressures.inner, pressures.outer) == (1e5, 5e5)
     assert (mesh.radial, mesh.circumferential, mesh.order) == (16, 192, 2)
@@ -349,10 +352,11 @@ def test_builders_give_the_package_inputs():
     assert mesh_file(cfg) is None
     shaft = shaft_inputs(cfg)
     assert (shaft.diameter, shaft.length, shaft.rotating_ring_position) == (0.057, 1.5, 0.35)
-    parameters, loads, duration, sample_rate, overrides = dynamics_inputs(cfg)
+    parameters, loads, duration, sample_rate, overrides, tilt, face_radii = dynamics_inputs(cfg)
+    assert tilt is not None and face_radii == (0.0315, 0.0375)  # the default: dynamics.model tilt
     assert parameters.preset == "paper" and parameters.damping_ratio == 0.02
     assert parameters.k_nx4 == 6.63e7 and parameters.mass_shaft == 4.34
-    assert [load.name for load in loads] == ["F1", "F1x", "F2", "F2x", "M1", "M2"]
+    assert [load.name for load in loads] == ["F1", "F1x", "F2", "F2x", "M1", "M2", "runout"]
     assert loads[0].dofs == ("y2", "z2") and loads[0].amplitude == 189.3
     assert (duration, sample_rate) == (5.0, 20000.0)
     film = SimpleNamespace(contact_model="hertz_series", stiffness=1.0, damping=2.0,

@@ -1,0 +1,549 @@
+"""The film at its own temperature: the heat it makes, where that heat goes, and the film, the heat
+balance and the force balance converged together.
+
+Heat made in the film, per unit face area (physics.md section 5):
+
+    Φ = θ μ U²/h + (h³/(12μ)) |∇p|² + f p_c U,        U = |ω| r,
+
+the shear of the liquid share θ of the gap, the pressure flow's dissipation, the asperity friction.
+Its integral is the rotating face's friction power plus the leakage's pressure work,
+∫ Φ dA = ω T + (p_o − p_i) Q (``film_heat``: the identity is discrete on the Reynolds film).
+The heat leaves through the rings (the heat path: ``GlobalConductance``, one conductance H in
+W/K, or ``RingsPath``, the meridian sections of both rings of ``fem.rings``) and with the
+leakage, which enters at the sealed liquid's temperature T_s and leaves at the film's:
+ρ c_p Q (T_exit − T_s). With thermal coning the rings' face separation joins the gap
+(``fem.FilmModel.with_gap_change``) inside the same iteration.
+
+The face temperature T_f(r) (radial only: the rotating ring turns far faster than heat diffuses)
+sets μ(T_f(r)), which sets the film, its gap and its heat: a fixed point on the temperatures at
+the heat path's radii, solved by Picard iteration relaxed by a fitted scalar model of the heat's
+viscosity dependence (``ThermalFilm._step``; plain Picard locks into a two-state cycle at
+3000 r/min on the default seal), each film warm-started from the last, until
+the temperature changes by less than ``TEMPERATURE_TOLERANCE``. No fixed point below
+``LARGEST_RISE`` above T_s (the heat grows faster with T than the rings remove it) is a thermal
+runaway: a ``fem.operating.NoEquilibrium`` with remedy "thermal".
+
+The dynamic coefficients of the film are those of the last film, at the equilibrium temperature
+held fixed (thermal time constants are seconds, vibration periods milliseconds);
+``FilmResult.quasi_static_stiffness`` is −dW/dh0 with the temperature following the gap.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass, replace
+from typing import Callable, NamedTuple
+
+import numpy as np
+from scipy.optimize import brentq
+
+from . import contact as asperity
+from .convection import becker_convection
+from .operating import NoEquilibrium
+from .parameters import ParameterError, finite_number, positive_number
+from .result import FilmResult
+from .thickness import film_thickness
+from .viscosity import ViscosityLaw
+
+#: K: the thermal iteration ends when no face temperature changes by more than this.
+TEMPERATURE_TOLERANCE = 1e-4
+
+#: K above the sealed liquid beyond which the iteration calls the seal a thermal runaway: no
+#: liquid film survives 500 K of heating (oils crack, water boils long before).
+LARGEST_RISE = 500.0
+
+#: Thermal iterations before the seal is called without a thermal equilibrium.
+MAX_THERMAL_ITERATIONS = 60
+
+#: m: with thermal coning, the iteration also waits until the face separation changes by less
+#: than this anywhere (the force balance's own resolution is ~1e-8 of the gap, 2e-14 m).
+GAP_TOLERANCE = 1e-12
+
+#: Relative gap step of the quasi-static stiffness (central difference at h0 (1 ± step)).
+QUASI_STATIC_STEP = 1e-2
+
+THERMAL_MODELS = ("isothermal", "global", "rings")
+
+
+@dataclass(frozen=True)
+class Liquid:
+    """Heat properties of the sealed liquid: density (kg/m³), specific_heat (J/(kg K)),
+    thermal_conductivity (W/(m K)); ISO VG 32 by default."""
+
+    density: float = 870.0
+    specific_heat: float = 1950.0
+    thermal_conductivity: float = 0.13
+
+    def __post_init__(self):
+        for name in ("density", "specific_heat", "thermal_conductivity"):
+            positive_number(name, getattr(self, name))
+
+    @property
+    def heat_capacity(self) -> float:
+        """ρ c_p, J/(m³ K)."""
+        return self.density * self.specific_heat
+
+
+def _convection(name, value):
+    if value == "becker":
+        return
+    if isinstance(value, str):
+        raise ParameterError(name, value, f"{name} must be a number (W/(m^2 K)) or 'becker', "
+                             f"got {value!r}")
+    if finite_number(name, value) < 0.0:
+        raise ParameterError(name, value, f"{name} must be >= 0 W/(m^2 K), got {value!r}")
+
+
+@dataclass(frozen=True)
+class ThermalOptions:
+    """How the film's temperature is found.
+
+    model: "isothermal" (the film at sealed_temperature), "global" (one face temperature, heat
+    to the sealed liquid through ``conductance``) or "rings" (the rings' meridian sections).
+    sealed_temperature: T_s, K. conductance: H, W/K (> 0), or "auto" (from the rings' response to
+    a uniform face flux). convection_rotating / convection_stationary: h_c on the wetted surfaces
+    of each ring, W/(m² K) (>= 0), or "becker" (Becker 1963). deformation: the rings'
+    thermoelastic displacement joins the gap (model "rings").
+    """
+
+    model: str = "isothermal"
+    sealed_temperature: float = 313.15
+    conductance: float | str = "auto"
+    convection_rotating: float | str = "becker"
+    convection_stationary: float | str = "becker"
+    deformation: bool = False
+
+    def __post_init__(self):
+        if self.model not in THERMAL_MODELS:
+            raise ParameterError("model", self.model,
+                                 f"model must be one of {THERMAL_MODELS}, got {self.model!r}")
+        positive_number("sealed_temperature", self.sealed_temperature)
+        if self.conductance != "auto":
+            if isinstance(self.conductance, str):
+                raise ParameterError("conductance", self.conductance,
+                                     f"conductance must be a number (W/K) or 'auto', got "
+                                     f"{self.conductance!r}")
+            positive_number("conductance", self.conductance)
+        _convection("convection_rotating", self.convection_rotating)
+        _convection("convection_stationary", self.convection_stationary)
+        if not isinstance(self.deformation, bool):
+            raise ParameterError("deformation", self.deformation,
+                                 f"deformation must be true or false, got {self.deformation!r}")
+        if self.deformation and self.model != "rings":
+            raise ParameterError("deformation", self.deformation,
+                                 "deformation needs model 'rings' (the rings' displacement), got "
+                                 f"model {self.model!r}")
+
+
+@dataclass(frozen=True)
+class FilmHeat:
+    """The heat the film makes, at the quadrature points of its basis.
+
+    radius: r there, m; heat: Φ dA there, W (summing to ``total``); couette, poiseuille, contact:
+    the integrals of the three parts, W.
+    """
+
+    radius: np.ndarray
+    heat: np.ndarray
+    couette: float
+    poiseuille: float
+    contact: float
+
+    @property
+    def total(self) -> float:
+        """∫ Φ dA, W."""
+        return self.couette + self.poiseuille + self.contact
+
+    def radial_loads(self, radii: np.ndarray) -> np.ndarray:
+        """The heat as loads (W) on the hat functions of ``radii`` (m, ascending, covering the
+        face): ∫ Φ ψ_k(r) dA. They sum to ``total``: the transfer conserves heat exactly."""
+        return hat_loads(radii, self.radius, self.heat)
+
+
+def hat_loads(radii: np.ndarray, radius: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Σ_q w_q ψ_k(r_q) for the piecewise-linear hat functions ψ_k of the nodes ``radii``
+    (ascending): the loads of point weights ``weights`` at ``radius`` (clipped to the nodes)."""
+    radius = np.clip(np.ravel(radius), radii[0], radii[-1])
+    weights = np.ravel(weights)
+    cell = np.clip(np.searchsorted(radii, radius, side="right") - 1, 0, len(radii) - 2)
+    share = (radius - radii[cell]) / (radii[cell + 1] - radii[cell])
+    return (np.bincount(cell, weights * (1.0 - share), len(radii))
+            + np.bincount(cell + 1, weights * share, len(radii)))
+
+
+def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> FilmHeat:
+    """Φ dA of a solved ``film`` of ``model`` (a ``fem.FilmModel``, its gap change included) at
+    the quadrature points of its basis, with the viscosity field the film was solved with (None:
+    ``fluid.viscosity``).
+
+    The parts use the same quadrature as the film's operator and torque: on the Reynolds film
+    ∫ Φ_viscous dA = ω T_viscous + p_o Q_o − p_i Q_i holds to round-off (pᵀ(A p − b) summed
+    over the Dirichlet nodes), the discrete form of ω T + (p_o − p_i) Q.
+    The asperity part is f p_c(h) |ω| r at each point (the reported contact torque takes the
+    contact load at the mean radius, f F_c r_m: the two differ by the spread of p_c r).
+    """
+    basis = model.basis
+    x, y = np.asarray(basis.global_coordinates())
+    radius = np.hypot(x, y)
+    face = replace(model.face, film_thickness=film.gap)
+    gap = film_thickness(face, x, y)
+    if model.gap_change is not None:
+        gap = gap + model.gap_change(x, y)
+    mu = (np.full(x.shape, model.fluid.viscosity) if viscosity is None
+          else np.broadcast_to(np.asarray(viscosity(x, y), dtype=float), x.shape))
+    weights = np.asarray(basis.dx)
+    speed = abs(film.speed)
+    fraction = np.asarray(basis.interpolate(film.film_fraction))
+    pressure_gradient = np.asarray(basis.interpolate(film.pressure).grad)
+    couette = fraction * mu * (speed * radius) ** 2 / gap * weights
+    poiseuille = gap ** 3 / (12.0 * mu) * np.sum(pressure_gradient ** 2, axis=0) * weights
+    if model.asperities is not None:
+        contact = (model.contact.friction_coefficient
+                   * asperity.contact_pressure(model.contact, gap) * speed * radius * weights)
+    else:
+        contact = np.zeros_like(weights)
+    return FilmHeat(radius=radius, heat=couette + poiseuille + contact,
+                    couette=float(couette.sum()), poiseuille=float(poiseuille.sum()),
+                    contact=float(contact.sum()))
+
+
+def leakage_sink(radii: np.ndarray, temperature: np.ndarray, sealed_temperature: float,
+                 capacity_flow: float) -> np.ndarray:
+    """The heat (W) the leakage takes up at each node of ``radii``: it enters at T_s on the
+    side it comes from and takes the film temperature node by node (upwind), so the loads sum to
+    ρ c_p Q (T_exit − T_s). ``capacity_flow``: ρ c_p Q, W/K, Q positive radially inwards."""
+    flow = abs(capacity_flow)
+    upstream = np.empty_like(temperature)
+    if capacity_flow >= 0.0:  # in at r_o, out at r_i
+        upstream[:-1], upstream[-1] = temperature[1:], sealed_temperature
+    else:
+        upstream[1:], upstream[0] = temperature[:-1], sealed_temperature
+    return flow * (temperature - upstream)
+
+
+class GlobalConductance:
+    """One face temperature: T = T_s + (heat into the rings) / H at every radius.
+
+    conductance: H, W/K. rotating_share: the share of the heat the rotating ring takes (from
+    the rings' response to a uniform flux with ``auto``; None: not known).
+    """
+
+    def __init__(self, conductance: float, sealed_temperature: float,
+                 rotating_share: float | None = None):
+        self.conductance = positive_number("conductance", conductance)
+        self.sealed_temperature = sealed_temperature
+        self.rotating_share = rotating_share
+
+    def face_temperature(self, loads: np.ndarray) -> np.ndarray:
+        """T_f (K) at the loads' radii for heat loads (W) into the rings there."""
+        return np.full(len(loads),
+                       self.sealed_temperature + float(np.sum(loads)) / self.conductance)
+
+    def ring_heat(self, loads: np.ndarray) -> tuple[float, float]:
+        """(into the rotating ring, into the stationary ring), W; NaN without a known share."""
+        total = float(np.sum(loads))
+        share = math.nan if self.rotating_share is None else self.rotating_share
+        return share * total, (1.0 - share) * total
+
+
+def radial_mass(radii: np.ndarray) -> np.ndarray:
+    """M_kl = ∫ ψ_k ψ_l 2πr dr of the hat functions of ``radii`` (m), m²: loads = M flux."""
+    r0, r1 = radii[:-1], radii[1:]
+    width = (r1 - r0) * 2.0 * math.pi / 12.0
+    mass = np.zeros((len(radii), len(radii)))
+    cells = np.arange(len(radii) - 1)
+    np.add.at(mass, (cells, cells), width * (3.0 * r0 + r1))
+    np.add.at(mass, (cells + 1, cells + 1), width * (r0 + 3.0 * r1))
+    np.add.at(mass, (cells, cells + 1), width * (r0 + r1))
+    np.add.at(mass, (cells + 1, cells), width * (r0 + r1))
+    return mass
+
+
+class RingsState(NamedTuple):
+    """The rings at the thermal equilibrium: their temperature (``fem.rings.RingTemperature``)
+    and, with thermal coning, their deformation (``fem.rings.RingDeformation``, else None)."""
+
+    temperature: object
+    deformation: object
+
+
+class RingsPath:
+    """The rings' conduction (``fem.rings.RingConduction``) as the heat path: the loads (W) on
+    the hat functions of ``radii`` are the flux (W/m², piecewise linear) whose loads they are
+    (solving the radial mass matrix: the heat is kept exactly), and T_f = T_s + A flux."""
+
+    def __init__(self, conduction, radii: np.ndarray, sealed_temperature: float):
+        self.conduction, self.radii = conduction, np.asarray(radii, dtype=float)
+        self.sealed_temperature = sealed_temperature
+        self.mass = radial_mass(self.radii)
+        self.response = np.linalg.solve(self.mass.T, conduction.face_response(self.radii).T).T
+        self._coning = None
+
+    def face_temperature(self, loads: np.ndarray) -> np.ndarray:
+        return self.sealed_temperature + self.response @ loads
+
+    def rings(self, loads: np.ndarray):
+        """The rings' temperature (``fem.rings.RingTemperature``) for the loads (W)."""
+        return self.conduction.solve(self.radii, np.linalg.solve(self.mass, loads),
+                                     self.sealed_temperature)
+
+    def _deformation(self):
+        if self._coning is None:  # the elasticity is solved only with thermal coning
+            separation, coning = self.conduction.deformation_response(self.radii)
+            separation = separation - separation[:1]  # δ(r) − δ(r_i): h0 stays the gap at r_i
+            self._separation = np.linalg.solve(self.mass.T, separation.T).T
+            self._coning = np.linalg.solve(self.mass.T, coning)
+        return self._separation, self._coning
+
+    def coning_change(self, loads: np.ndarray) -> float:
+        """The rings' thermoelastic coning change (rad, the least-squares slope of the face
+        separation) for the loads (W)."""
+        return float(self._deformation()[1] @ loads)
+
+    def separation(self, loads: np.ndarray) -> np.ndarray:
+        """The face separation δ(r) − δ(r_i) (m) at ``radii`` for the loads (W): > 0 opens."""
+        return self._deformation()[0] @ loads
+
+    def ring_heat(self, loads: np.ndarray) -> tuple[float, float]:
+        state = self.rings(loads)
+        return state.heat_rotating_ring, state.heat_stationary_ring
+
+
+def isothermal(model, film: FilmResult, sealed_temperature: float) -> FilmResult:
+    """``film`` (solved on ``model`` with ``fluid.viscosity``) with the thermal fields of the
+    isothermal film: at the sealed temperature everywhere, its heat all into the rings (split
+    not known), none carried by the leakage."""
+    nodes = len(film.points)
+    return replace(film, temperature=np.full(nodes, float(sealed_temperature)),
+                   viscosity=np.full(nodes, model.fluid.viscosity),
+                   temperature_max=float(sealed_temperature),
+                   temperature_mean=float(sealed_temperature),
+                   heat_generated=film_heat(model, film).total, heat_leakage=0.0)
+
+
+class ThermalFilm:
+    """The film of a ``fem.FilmModel`` at its thermal equilibrium.
+
+    model: the film; law: μ(T) (``fem.viscosity``; the fluid's own viscosity is not read);
+    liquid: ρ, c_p, k_f; options: ``ThermalOptions`` (model "global" or "rings"); rings: the
+    ``fem.rings.RingsModel`` of the two rings (needed by "rings" and by conductance "auto").
+    ``balance`` and ``solve`` return (FilmResult with its thermal fields, the rings'
+    ``fem.rings.RingTemperature`` or None).
+    """
+
+    def __init__(self, model, law: ViscosityLaw, liquid: Liquid, options: ThermalOptions,
+                 rings=None):
+        if options.model == "isothermal":
+            raise ParameterError("model", options.model,
+                                 "ThermalFilm needs model 'global' or 'rings'")
+        if rings is None and (options.model == "rings" or options.conductance == "auto"):
+            raise ParameterError("rings", None, f"thermal model {options.model!r} with "
+                                 f"conductance {options.conductance!r} needs the rings model")
+        self.model, self.law, self.liquid, self.options, self.rings = (model, law, liquid,
+                                                                       options, rings)
+        self.radii = np.linspace(model.face.inner_radius, model.face.outer_radius,
+                                 2 * model.options.radial + 1)
+        self._paths = {}
+
+    def convection(self, speed: float) -> tuple[float, float]:
+        """(h_c rotating, h_c stationary), W/(m² K): as given, or Becker's correlation at
+        ``speed`` (rad/s) in the liquid at the sealed temperature, on each ring's own outer
+        diameter (the stationary ring in the liquid the rotor swirls)."""
+        values = []
+        for ring, value in (("rotating", self.options.convection_rotating),
+                            ("stationary", self.options.convection_stationary)):
+            if value == "becker":
+                sealed = self.options.sealed_temperature
+                value = becker_convection(
+                    speed, 2.0 * self.rings.sections[ring].outer_radius,
+                    float(self.law(sealed)) / self.liquid.density, self.liquid.density,
+                    self.liquid.specific_heat, self.liquid.thermal_conductivity)
+            values.append(float(value))
+        return values[0], values[1]
+
+    def path(self, speed: float):
+        """The heat path at ``speed`` (rad/s): ``GlobalConductance`` or ``RingsPath``."""
+        key = abs(speed)
+        if key not in self._paths:
+            self._paths[key] = self._path(speed)
+        return self._paths[key]
+
+    def _path(self, speed):
+        sealed = self.options.sealed_temperature
+        if self.options.model == "global" and self.options.conductance != "auto":
+            return GlobalConductance(self.options.conductance, sealed)
+        conduction = self.rings.conduction(*self.convection(speed))
+        if self.options.model == "rings":
+            return RingsPath(conduction, self.radii, sealed)
+        uniform = conduction.solve(self.radii[[0, -1]], [1.0, 1.0], sealed)
+        return GlobalConductance(
+            uniform.heat_generated / (uniform.temperature_mean - sealed), sealed,
+            uniform.heat_rotating_ring / uniform.heat_generated)
+
+    def viscosity_field(self, temperature: np.ndarray) -> Callable:
+        """μ(x, y) = μ(T_f(r)) for face temperatures (K) at ``radii``."""
+        radii = self.radii
+        return lambda x, y: self.law(np.interp(np.hypot(x, y), radii, temperature))
+
+    def balance(self, speed: float, closing_force: float, warm: FilmResult | None = None):
+        """(film, rings) at the gap balanced at the thermal equilibrium, ``speed`` in rad/s,
+        ``closing_force`` in N; ``warm``: a thermal film of this model (e.g. the last speed's),
+        whose gap, temperature and coning change start the iteration. The film's
+        quasi_static_stiffness is −dW/dh0 of the imposed-gap equilibria at h0 (1 ±
+        QUASI_STATIC_STEP), the temperature (and the thermal coning) following the gap."""
+        def film_at(model, temperature, last):
+            return model.balance(speed, closing_force, warm=last,
+                                 viscosity=self.viscosity_field(temperature))
+        film, rings = self._equilibrium(speed, film_at, warm)
+        loads = [self.solve(speed, film.gap * (1.0 + sign * QUASI_STATIC_STEP), warm=film)[0].load
+                 for sign in (1.0, -1.0)]
+        return replace(film, quasi_static_stiffness=(loads[1] - loads[0])
+                       / (2.0 * QUASI_STATIC_STEP * film.gap)), rings
+
+    def solve(self, speed: float, gap: float | None = None, warm: FilmResult | None = None):
+        """(film, rings) at the imposed ``gap`` (m; default face.film_thickness) at the thermal
+        equilibrium; ``warm`` as in ``balance``."""
+        def film_at(model, temperature, last):
+            return model.solve(speed, gap, warm=last,
+                               viscosity=self.viscosity_field(temperature))
+        return self._equilibrium(speed, film_at, warm)
+
+    def deformed(self, separation: np.ndarray):
+        """The film model with the rings' face separation δ(r) − δ(r_i) (m, at ``radii``,
+        piecewise linear between them) added to the gap (``FilmModel.with_gap_change``)."""
+        if not np.any(separation):
+            return self.model
+        radii = self.radii
+        return self.model.with_gap_change(
+            lambda x, y: np.interp(np.hypot(x, y), radii, separation))
+
+    def _equilibrium(self, speed, film_at, warm):
+        sealed = self.options.sealed_temperature
+        temperature, separation = np.full(len(self.radii), sealed), np.zeros(len(self.radii))
+        if warm is not None and np.all(np.isfinite(warm.temperature)):
+            temperature = np.interp(self.radii, np.hypot(*warm.points.T[:2]), warm.temperature)
+            if self.options.deformation:  # the warm film's coning: a start of the separation
+                separation = float(warm.coning_change) * (self.radii - self.radii[0])
+        if speed == 0.0:  # no sliding, no heat: the faces sit at the sealed temperature
+            temperature = np.full(len(self.radii), sealed)
+            film = film_at(self.model, temperature, warm)
+            heat = film_heat(self.model, film, self.viscosity_field(temperature))
+            none = np.zeros(len(self.radii))
+            return self._thermal(film, temperature, none, none, heat, 1, None, 0.0), None
+        path = self.path(speed)
+        film, temperature, loads, sink, heat, iterations, coning = self._fixed_point(
+            path, film_at, temperature, separation, warm)
+        note = self.law.out_of_range(temperature)
+        if note is not None:
+            warnings.warn(note, stacklevel=3)
+        rings = None
+        if isinstance(path, RingsPath):
+            state = path.rings(loads)
+            rings = RingsState(state, self.rings.deformation(state)
+                               if self.options.deformation else None)
+        return (self._thermal(film, temperature, loads, sink, heat, iterations, rings, coning),
+                rings)
+
+    def _fixed_point(self, path, film_at, temperature, separation, film):
+        """Iterate T → film(μ(T), δ) → heat → path → T (and the face separation δ) until
+        converged: (film, T_next, loads, sink, heat, iterations, coning change of δ). Each step
+        is ``_step``; δ, linear in the heat, is scaled as the rise is."""
+        sealed = self.options.sealed_temperature
+        history = []
+        for iteration in range(1, MAX_THERMAL_ITERATIONS + 1):
+            model = self.deformed(separation)
+            try:
+                film = film_at(model, temperature, film)
+            except NoEquilibrium as error:
+                if temperature.max() > sealed + 0.5 * LARGEST_RISE:
+                    raise self._runaway(temperature, film, f"the film fails: {error}") from None
+                raise
+            except ParameterError as error:
+                if error.parameter != "gap_change":
+                    raise
+                # an imposed gap has no force balance to open it: the hot rings close the faces
+                raise NoEquilibrium(f"the rings' thermal deformation closes the gap: {error}; "
+                                    "the faces touch at this imposed h0", remedy="thermal") from None
+            heat = film_heat(model, film, self.viscosity_field(temperature))
+            sink = leakage_sink(self.radii, temperature, sealed,
+                                self.liquid.heat_capacity * film.leakage_inner)
+            loads = heat.radial_loads(self.radii) - sink
+            following = path.face_temperature(loads)
+            following_separation = separation
+            if self.options.deformation:
+                following_separation = path.separation(loads)
+            if (np.max(np.abs(following - temperature)) <= TEMPERATURE_TOLERANCE
+                    and np.max(np.abs(following_separation - separation)) <= GAP_TOLERANCE):
+                coning = path.coning_change(loads) if self.options.deformation else 0.0
+                return film, following, loads, sink, heat, iteration, coning
+            history.append((float(self.law(np.mean(temperature))),
+                            float(np.mean(following)) - sealed))
+            temperature = self._step(following, history)
+            rise = history[-1][1]
+            scale = (float(np.mean(temperature)) - sealed) / rise if rise > 0.0 else 0.0
+            separation = following_separation * scale
+        raise self._runaway(temperature, film, f"no thermal equilibrium in "
+                            f"{MAX_THERMAL_ITERATIONS} iterations")
+
+    def _step(self, following, history) -> np.ndarray:
+        """The next temperatures: the rise the path gives, ``following`` − T_s, rescaled to the
+        root of the scalar model rise(T) = R_k (μ(T)/μ_k)^n, R_k the mean rise the path gives
+        at the mean viscosity μ_k of this iterate, n fitted through the last two iterates
+        (a secant on ln rise against ln μ; 1 at the first: the shear heat at a fixed gap).
+        Plain Picard (T = following) overshoots by the slope of that model, −2 and more at
+        3000 r/min, and cycles; the model's root absorbs the steep viscosity law."""
+        sealed = self.options.sealed_temperature
+        viscosity, rise = history[-1]
+        if rise <= 0.0:
+            return np.full_like(following, sealed)
+        exponent = 1.0
+        if len(history) > 1 and history[-2][0] != viscosity and history[-2][1] > 0.0:
+            exponent = math.log(rise / history[-2][1]) / math.log(viscosity / history[-2][0])
+            exponent = min(max(exponent, 0.0), 2.0)
+
+        def excess(t):
+            return t - sealed - rise * (float(self.law(t)) / viscosity) ** exponent
+
+        hottest = sealed + LARGEST_RISE
+        if excess(hottest) < 0.0:
+            raise self._runaway(following, None, "the heat, extrapolated, outgrows the rings' "
+                                f"removal up to T_s + {LARGEST_RISE:g} K")
+        target = brentq(excess, sealed, hottest, xtol=1e-3 * TEMPERATURE_TOLERANCE)
+        return sealed + (following - sealed) * (target - sealed) / rise
+
+    def _runaway(self, temperature, film, reason) -> NoEquilibrium:
+        last = ("" if film is None else
+                f" (last film: {film.friction_power:.4g} W at h0 = {film.gap:.4g} m)")
+        return NoEquilibrium(
+            f"thermal runaway: {reason}, face up to {float(np.max(temperature)):.6g} K{last}: "
+            "the film makes heat faster than the rings remove it; raise the conductance or the "
+            "convection, or cool the sealed liquid", remedy="thermal")
+
+    def _thermal(self, film, temperature, loads, sink, heat, iterations, rings,
+                 coning) -> FilmResult:
+        """``film`` with its thermal fields."""
+        nodal = np.interp(np.hypot(film.points[:, 0], film.points[:, 1]), self.radii,
+                          temperature)
+        if rings is not None:
+            rotating = rings.temperature.heat_rotating_ring
+            stationary = rings.temperature.heat_stationary_ring
+        elif np.any(loads):
+            rotating, stationary = self.path(film.speed).ring_heat(loads)
+        else:
+            rotating = stationary = 0.0
+        return replace(
+            film, temperature=nodal, viscosity=np.asarray(self.law(nodal), dtype=float),
+            temperature_max=float(np.max(temperature)),
+            temperature_mean=strip_mean(self.radii, temperature),
+            heat_generated=heat.total, heat_rotating_ring=rotating,
+            heat_stationary_ring=stationary, heat_leakage=float(np.sum(sink)),
+            coning_change=coning, thermal_iterations=iterations)
+
+
+def strip_mean(radii: np.ndarray, temperature: np.ndarray) -> float:
+    """∫ T 2πr dr / ∫ 2πr dr over the strip, T piecewise linear on ``radii`` (m): exact."""
+    r0, r1 = radii[:-1], radii[1:]
+    t0, t1 = temperature[:-1], temperature[1:]
+    integral = np.sum((r1 - r0) / 6.0 * (t0 * (2.0 * r0 + r1) + t1 * (r0 + 2.0 * r1)))
+    return float(integral / (0.5 * (radii[-1] ** 2 - radii[0] ** 2)))
