@@ -21,13 +21,12 @@ Open it with ``xarray.open_dataset(path, engine="h5netcdf")`` (and ``group="timi
 
 from __future__ import annotations
 
-import math
-
 import h5py
 
 from fem import FilmResult
 from fem.coefficients import COORDINATES
 
+from sealio.speeds import to_rpm
 from sealio.hdf5 import (atomic_h5, declarations, provenance, read_group, read_provenance,
                          write_array, write_declared, write_scale)
 
@@ -54,7 +53,7 @@ def write(result, path, params: dict, source=None, rings=None) -> None:
         h5file["cells"].attrs["cell_type"] = result.cell_type
         if rings is not None:
             _write_rings(h5file.create_group("rings"), rings)
-        write_array(h5file, "speed_rpm", result.speed * 30.0 / math.pi, "rpm", "shaft speed")
+        write_array(h5file, "speed_rpm", to_rpm(result.speed), "rpm", "shaft speed")
         timings = h5file.create_group("timings")
         timings.attrs["description"] = declared["timings"]["description"]
         for stage, seconds in result.timings.items():

@@ -12,6 +12,7 @@ import pytest
 from dynamics import (FilmElement, LinearModel, build_model, natural_modes,
                       paper_parameters, paper_shaft, shaft_stiffness)
 from dynamics_tables import campbell, dims_of
+from sealio.speeds import to_rad_s
 
 matplotlib.use("Agg")
 
@@ -84,7 +85,7 @@ K_C, C_E = 4.32e8, 1.4e7
 
 
 def rpm(n):
-    return 2 * math.pi * n / 60
+    return to_rad_s(n)
 
 
 def seal(k_e, c_e=C_E, damping_ratio=0.02):

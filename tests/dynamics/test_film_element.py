@@ -15,6 +15,7 @@ from samples import load_history
 from dynamics import (DOF, FilmElement, LinearModel, Load, ParameterError, UnstableModelError,
                       build_model, film_element, harmonic_response,
                       natural_modes, paper_parameters, paper_shaft, shaft_stiffness, simulate)
+from sealio.speeds import speed_rad_s
 
 K_C, K_E, C_E, W0 = 4.32e8, 3.7e8, 1.4e7, 2100.0   # the default study at 800 r/min
 SHAFT_K = shaft_stiffness(paper_shaft())
@@ -276,7 +277,7 @@ def test_a_flat_face_round_off_film_stiffness_is_zero(round_off):
 
 
 def test_a_negative_film_stiffness_is_a_reported_static_instability():
-    speed = 2 * math.pi * 1200 / 60
+    speed = speed_rad_s(1200)
     # divergent faces, k_e < -k_c: the element's static stiffness k_e k_c/(k_e + k_c) > 0 but
     # its internal state diverges on its own (c_e u' = -(k_c + k_e) u + ...)
     model = seal(FilmElement("series", -5.0e8, C_E, K_C, film_load=W0), damping_ratio=0.02)

@@ -13,6 +13,7 @@ from dynamics.film import FilmElement
 from dynamics.loads import Load
 from dynamics.response import simulate
 from dynamics.system import DOF, LinearModel
+from sealio.speeds import speed_rad_s
 
 
 def oscillator(mass, damping, stiffness):
@@ -335,7 +336,7 @@ def test_the_seal_model_under_the_papers_loads():
 
     model = build_model(paper_parameters(damping_ratio=0.02), shaft_stiffness(paper_shaft()),
                         FilmElement("parallel", 6.6e5, 0.0, 0.0))
-    speed = 2 * math.pi * 1200 / 60
+    speed = speed_rad_s(1200)
     with pytest.warns(UserWarning, match="Nyquist frequency 10000.0 Hz"):
         r = simulate(model, default_loads(), speed, 0.05, 20000.0, film_load=1000.0)
     np.testing.assert_allclose(r.force[:, DOF.index("y2")], 189.3 * np.cos(speed * r.time), atol=1e-11)

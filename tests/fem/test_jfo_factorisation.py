@@ -4,7 +4,6 @@ boundary nodes against the facets' (`fem.mesh.boundary_circles`), the nested dis
 against SuperLU's own ordering, the low-rank updates of the cavitated sets against a
 factorisation per set (the algebraic checks of both: tests/fem/test_jfo_solver.py)."""
 
-import math
 from dataclasses import replace
 
 import numpy as np
@@ -20,13 +19,14 @@ from fem.mesh import (annulus_mesh, boundary_circles, boundary_vertices, distinc
                       is_polar_grid, nested_dissection, polar_grid, read_mesh)
 from fem.nested import nested_fields
 from fem.transport import film_content_transport, galerkin_transport
+from sealio.speeds import speed_rad_s
 
 R_I, R_O = 0.0315, 0.0375
 WAVY = FaceGeometry(R_I, R_O, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
                     waviness_count=3)
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0)
 PRESSURES = BoundaryPressures(1e5, 5e5)
-SPEED = 2 * math.pi * 1600 / 60
+SPEED = speed_rad_s(1600)
 
 
 def _radial_viscosity(x, y):

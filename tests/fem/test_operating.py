@@ -21,6 +21,7 @@ from fem import (BoundaryPressures, FilmModel, Fluid, MeshOptions, ParameterErro
 from fem.contact import AsperityContact, FaceContact, contact_pressure, contact_pressure_slope
 from fem.operating import (ClosingForce, NoEquilibrium, balance_gap, closing_force,
                            duty_parameter, face_friction_coefficient, gap_bounds)
+from sealio.speeds import speed_rad_s
 
 AREA = math.pi * (R_O ** 2 - R_I ** 2)
 CONTACT = AsperityContact(roughness=0.4e-6, asperity_density=1e10, asperity_radius=2e-5,
@@ -451,7 +452,7 @@ def test_friction_torque_coefficient_and_duty_parameter():
     torque = 1.2 + 0.1 * 300.0 * 0.0345  # viscous 1.2 N m, μ_c F_c r_m with F_c = 300 N
     assert face_friction_coefficient(torque, F_CLOSE, CONED) == pytest.approx(
         torque / (F_CLOSE * mean), abs=0.0, rel=1e-14)
-    speed = 2.0 * math.pi * 1200 / 60
+    speed = speed_rad_s(1200)
     duty = duty_parameter(MU, speed, F_CLOSE, CONED)
     # G = μ V b / W with V = ω r_m, b = r_o − r_i; and, as A = 2π r_m b, μ ω / (2π W/A)
     assert duty == pytest.approx(MU * speed * mean * (R_O - R_I) / F_CLOSE, abs=0.0, rel=1e-14)
@@ -469,7 +470,7 @@ def test_friction_torque_coefficient_and_duty_parameter():
 def test_the_film_reports_the_asperity_friction_and_the_designers_numbers(model):
     """At the balanced gap of the coned face a third of F_close is on the asperities: their
     friction μ_c F_c r_m joins the viscous torque, and f and G use the face load F_open."""
-    film = _coned_model(4, model).balance(2.0 * math.pi * 1200 / 60, F_CLOSE)
+    film = _coned_model(4, model).balance(speed_rad_s(1200), F_CLOSE)
     mean = 0.5 * (R_I + R_O)
     assert film.contact_share > 0.2
     assert film.friction_torque_contact == pytest.approx(
@@ -492,7 +493,7 @@ def test_the_film_reports_the_asperity_friction_and_the_designers_numbers(model)
 
 # -- the default face: wavy, cavitating, mass-conserving ----------------------------------------
 
-SPEED = 2.0 * math.pi * 1200 / 60
+SPEED = speed_rad_s(1200)
 
 
 def _default_model(radial, model="jfo"):
@@ -563,7 +564,7 @@ def test_warm_balance_from_a_neighbouring_speed_takes_few_iterations():
     same gap within the balance tolerance."""
     model = _default_model(16)
     first = model.balance(SPEED, F_CLOSE)
-    nearby = 2.0 * math.pi * 1250 / 60
+    nearby = speed_rad_s(1250)
     warm = model.balance(nearby, F_CLOSE, warm=first)
     cold = model.balance(nearby, F_CLOSE)
     print(f"balance iterations: {first.balance_iterations} at 1200 r/min, then at 1250 r/min "

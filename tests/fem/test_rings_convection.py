@@ -5,11 +5,12 @@ import math
 import pytest
 
 from fem import ParameterError, becker_convection
+from sealio.speeds import speed_rad_s
 
 # 40 °C ISO VG 32 (physics.md section 5)
 OIL = {"kinematic_viscosity": 3.2e-5, "density": 870.0, "specific_heat": 1950.0,
        "thermal_conductivity": 0.13}
-SPEED = 2 * math.pi * 3000 / 60
+SPEED = speed_rad_s(3000)
 
 
 def test_rotating_ring_in_vg32_at_3000_rpm_is_about_1_6_kw():

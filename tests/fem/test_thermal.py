@@ -15,6 +15,7 @@ from fem.thermal import (Liquid, ThermalFilm, ThermalOptions,
                          film_heat, hat_loads, leakage_sink, strip_mean)
 from fem.rings import RingsModel
 from fem.viscosity import WaltherViscosity
+from sealio.speeds import speed_rad_s
 
 VG32 = WaltherViscosity(3.2e-5, 5.4e-6, 870.0)
 PRESSURES = BoundaryPressures(1.0e5, 5.0e5)
@@ -29,7 +30,7 @@ def flat_film(gap=2.5e-6, mesh=MeshOptions(6, 48, 2)):
 def test_global_on_flat_faces_against_the_scalar_heat_balance():
     """P(T) = mu(T) w^2 pi (r_o^4 - r_i^4)/(2h) + (p_o - p_i) Q(T) = (H + rho c_p Q) (T - T_s),
     Q = pi (p_o - p_i) h^3 / (6 mu ln(r_o/r_i)): the root by brentq."""
-    gap, speed, conductance, liquid = 2.5e-6, 2 * math.pi * 3000 / 60, 15.0, Liquid()
+    gap, speed, conductance, liquid = 2.5e-6, speed_rad_s(3000), 15.0, Liquid()
     ri, ro, dp = 0.0315, 0.0375, PRESSURES.outer - PRESSURES.inner
 
     def imbalance(t):
@@ -60,7 +61,7 @@ def test_film_heat_equals_friction_power_plus_the_pressure_work_discretely():
     face = FaceGeometry(0.0315, 0.0375, 2.0e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
                         waviness_count=3)
     model = FilmModel(face, Fluid(0.03, 0.0, "reynolds"), PRESSURES, MeshOptions(4, 48, 2))
-    speed = 2 * math.pi * 1600 / 60
+    speed = speed_rad_s(1600)
     film = model.solve(speed)
     heat = film_heat(model, film)
     viscous_torque = film.friction_torque_couette + film.friction_torque_pressure
@@ -114,7 +115,7 @@ def test_a_seal_that_cannot_shed_its_heat_is_a_thermal_runaway():
     model = flat_film(mesh=MeshOptions(2, 24, 2))
     film = ThermalFilm(model, VG32, Liquid(), ThermalOptions("global", conductance=0.05))
     with pytest.raises(NoEquilibrium) as error:
-        film.solve(2 * math.pi * 3000 / 60)
+        film.solve(speed_rad_s(3000))
     assert error.value.remedy == "thermal"
     assert "conductance" in str(error.value) and "\n" not in str(error.value)
 
@@ -154,7 +155,7 @@ def default_seal_at_3000():
     torque is 7 % low) at an imposed 2.5 um, 3000 r/min, fixed convection 1500 / 1000
     W/(m^2 K): isothermal and with the rings."""
     model = FilmModel(DEFAULT_FACE, Fluid(0.03), PRESSURES, MeshOptions(), GW)  # today's mu
-    speed = 2 * math.pi * 3000 / 60
+    speed = speed_rad_s(3000)
     isothermal = model.solve(speed)
     thermal = ThermalFilm(model, VG32, Liquid(), FIXED_CONVECTION,
                           RingsModel(0.0315, 0.0375)).solve(speed)
@@ -194,7 +195,7 @@ def test_global_with_auto_conductance_against_the_rings_mean_temperature():
     within 0.5 % of the rise (measured: 0.05 %)."""
     model = flat_film(mesh=MeshOptions(4, 48, 2))
     rings = RingsModel(0.0315, 0.0375)
-    speed = 2 * math.pi * 3000 / 60
+    speed = speed_rad_s(3000)
     options = {"convection_rotating": 1500.0, "convection_stationary": 1000.0}
     mean = {}
     for kind in ("global", "rings"):
@@ -214,7 +215,7 @@ def test_quasi_static_stiffness_of_a_hydrostatic_film_is_its_frozen_stiffness():
     face = FaceGeometry(0.0315, 0.0375, 2.0e-6, coning=1.5e-4)
     model = FilmModel(face, Fluid(0.03, None), PRESSURES, MeshOptions(4, 24, 2))
     solver = ThermalFilm(model, VG32, Liquid(), ThermalOptions("global", conductance=15.0))
-    speed = 2 * math.pi * 3000 / 60
+    speed = speed_rad_s(3000)
     closing = model.solve(speed).load
     film, _ = solver.balance(speed, closing)
     assert film.temperature_max - SEALED > 20.0
@@ -234,7 +235,7 @@ def test_a_gap_change_threads_through_the_film_as_a_coning_would():
         lambda x, y: extra * (np.hypot(x, y) - 0.0315))
     reference = FilmModel(coned, Fluid(0.03), PRESSURES, mesh, GW)
     assert changed.gap_bounds() == pytest.approx(reference.gap_bounds(), rel=1e-9)
-    speed, closing = 2 * math.pi * 1600 / 60, 715.0
+    speed, closing = speed_rad_s(1600), 715.0
     one, two = changed.balance(speed, closing), reference.balance(speed, closing)
     for name in ("gap", "load", "contact_load", "stiffness", "leakage_inner", "minimum_gap",
                  "friction_torque"):
@@ -253,6 +254,6 @@ def test_rings_that_close_an_imposed_gap_stop_with_the_thermal_remedy(monkeypatc
     monkeypatch.setattr(ThermalFilm, "deformed", lambda self, separation: model.with_gap_change(
         lambda x, y: np.full_like(x, -1.0e-5)))
     with pytest.raises(NoEquilibrium, match="closes the gap") as error:
-        thermal.solve(2 * math.pi * 3000 / 60)
+        thermal.solve(speed_rad_s(3000))
     assert error.value.remedy == "thermal"
 

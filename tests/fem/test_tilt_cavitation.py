@@ -15,10 +15,11 @@ from fem.coefficients import COORDINATES, generalized_forces, tilt_gap_change
 from fem.jfo import solve_mass_conserving
 from fem.pressure import solve_pressure
 from fem.transport import film_content_transport
+from sealio.speeds import speed_rad_s
 
 R_I, R_O = 0.0315, 0.0375
 PRESSURES = BoundaryPressures(1.0e5, 5.0e5)
-SPEED = 2.0 * math.pi * 1600 / 60
+SPEED = speed_rad_s(1600)
 #: one wave: no symmetry, every entry of K and C non-zero
 FACE = FaceGeometry(R_I, R_O, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
                     waviness_count=1)

@@ -13,6 +13,7 @@ from fem.assembly import assemble_reynolds
 from fem.coefficients import COORDINATES, gap_shape, tilt_gap_change
 from fem.mesh import annulus_mesh
 from radial_film import RadialFilm
+from sealio.speeds import speed_rad_s
 
 R_I, R_O, MU = 0.0315, 0.0375, 0.03
 WIDTH = R_O - R_I
@@ -150,7 +151,7 @@ def _wavy(model, waves, circumferential=96):
                         waviness_count=waves)
     fluid = Fluid(MU, 0.0, model)
     options = MeshOptions(8, circumferential, order=1 if model == "jfo" else 2)
-    return FilmModel(face, fluid, PRESSURES, options).solve(2.0 * math.pi * 1600 / 60)
+    return FilmModel(face, fluid, PRESSURES, options).solve(speed_rad_s(1600))
 
 
 @pytest.mark.parametrize("model", ["reynolds", "jfo"])

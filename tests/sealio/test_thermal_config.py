@@ -16,6 +16,7 @@ from sealio.config import validate_config
 from sealio.errors import ConfigError
 from sealio.inputs import fluid_inputs, thermal_inputs
 from samples import SCHEMA, small_config
+from sealio.speeds import speed_rad_s
 
 MINIMAL = """
 speeds_rpm: [800]
@@ -85,7 +86,7 @@ def test_isothermal_constant_law_reproduces_the_film_exactly(gap):
     cfg["fluid"]["viscosity_law"] = "constant"
     model = stages.film_model(cfg)
     film = stages.film_at(cfg, model, 1600)
-    speed = 2 * math.pi * 1600 / 60
+    speed = speed_rad_s(1600)
     inputs = stages.film_inputs(cfg)
     alone = (model.balance(speed, inputs.closing_force) if gap == "balanced"
              else model.solve(speed, closing_force=inputs.closing_force))
