@@ -125,8 +125,9 @@ def test_solver_matches_the_unique_enumerated_solution():
     assert fallbacks >= 3
 
 
-def test_linearisations_hold_the_cavitated_set():
-    rng = np.random.default_rng(5)
+def _partly_cavitated_solution(rng):
+    """The first random problem whose film cavitates in part: (solution, cavitated set, A_II,
+    the mixed matrix J_C of that set), interior nodes."""
     interior = np.arange(1, NODES - 1)
     for _ in range(50):
         conductance, transport, edges, boundary_pressure = _random_problem(rng)
@@ -134,22 +135,29 @@ def test_linearisations_hold_the_cavitated_set():
         solution = solve_complementarity(csr_matrix(conductance), low_order, interior,
                                          boundary_pressure, 0.0, 1.0, tolerance=1e-12)
         cavitated = solution.cavitated[interior]
-        if cavitated.all() or not cavitated.any():
-            continue
-        a_ii = conductance[np.ix_(interior, interior)]
-        matrix = np.where(cavitated, -low_order.toarray()[np.ix_(interior, interior)], a_ii)
-        residual = rng.standard_normal(interior.size)
-        expected = np.linalg.solve(matrix, residual)
-        pressure_part, content_part = solution.solve_linearised(residual)
-        np.testing.assert_allclose(pressure_part, np.where(cavitated, 0.0, expected), atol=1e-10)
-        np.testing.assert_allclose(content_part, np.where(cavitated, expected, 0.0), atol=1e-10)
-        full = ~cavitated
-        expected_full = np.zeros(interior.size)
-        expected_full[full] = np.linalg.solve(a_ii[np.ix_(full, full)], residual[full])
-        np.testing.assert_allclose(solution.solve_full_film(residual), expected_full,
-                                   atol=1e-10)
-        return
+        if not (cavitated.all() or not cavitated.any()):
+            a_ii = conductance[np.ix_(interior, interior)]
+            matrix = np.where(cavitated, -low_order.toarray()[np.ix_(interior, interior)], a_ii)
+            return solution, cavitated, a_ii, matrix
     raise AssertionError("no problem with a partly cavitated film")
+
+
+@pytest.mark.parametrize("columns", [None, 3])
+def test_linearisations_hold_the_cavitated_set(columns):
+    # one right-hand side, or a block of columns (the tilt coefficients' three shapes)
+    rng = np.random.default_rng(5)
+    solution, cavitated, a_ii, matrix = _partly_cavitated_solution(rng)
+    shape = (cavitated.size,) if columns is None else (cavitated.size, columns)
+    held = cavitated if columns is None else cavitated[:, None]
+    residual = rng.standard_normal(shape)
+    expected = np.linalg.solve(matrix, residual)
+    pressure_part, content_part = solution.solve_linearised(residual)
+    np.testing.assert_allclose(pressure_part, np.where(held, 0.0, expected), atol=1e-10)
+    np.testing.assert_allclose(content_part, np.where(held, expected, 0.0), atol=1e-10)
+    full = ~cavitated
+    expected_full = np.zeros(shape)
+    expected_full[full] = np.linalg.solve(a_ii[np.ix_(full, full)], residual[full])
+    np.testing.assert_allclose(solution.solve_full_film(residual), expected_full, atol=1e-10)
 
 
 def test_updated_set_solves_are_the_dense_solves_of_their_matrices():
@@ -174,33 +182,6 @@ def test_updated_set_solves_are_the_dense_solves_of_their_matrices():
         np.testing.assert_allclose(solved.solve(rhs), np.linalg.solve(matrix, rhs), atol=1e-12)
     assert sets.factorisations == 1
 
-
-def test_linearisations_take_columns_of_right_hand_sides():
-    rng = np.random.default_rng(5)
-    interior = np.arange(1, NODES - 1)
-    for _ in range(50):
-        conductance, transport, edges, boundary_pressure = _random_problem(rng)
-        low_order = upwind(csr_matrix(transport), edges).matrix
-        solution = solve_complementarity(csr_matrix(conductance), low_order, interior,
-                                         boundary_pressure, 0.0, 1.0, tolerance=1e-12)
-        cavitated = solution.cavitated[interior]
-        if cavitated.all() or not cavitated.any():
-            continue
-        a_ii = conductance[np.ix_(interior, interior)]
-        matrix = np.where(cavitated, -low_order.toarray()[np.ix_(interior, interior)], a_ii)
-        residuals = rng.standard_normal((interior.size, 3))
-        expected = np.linalg.solve(matrix, residuals)
-        pressure_part, content_part = solution.solve_linearised(residuals)
-        held = cavitated[:, None]
-        np.testing.assert_allclose(pressure_part, np.where(held, 0.0, expected), atol=1e-10)
-        np.testing.assert_allclose(content_part, np.where(held, expected, 0.0), atol=1e-10)
-        full = ~cavitated
-        expected_full = np.zeros_like(residuals)
-        expected_full[full] = np.linalg.solve(a_ii[np.ix_(full, full)], residuals[full])
-        np.testing.assert_allclose(solution.solve_full_film(residuals), expected_full,
-                                   atol=1e-10)
-        return
-    raise AssertionError("no problem with a partly cavitated film")
 
 
 @pytest.mark.parametrize("grid", [annulus_mesh, polar_grid])
