@@ -28,7 +28,7 @@ from scipy.linalg import lu_factor, lu_solve
 from scipy.sparse import csc_matrix, csr_matrix
 from scipy.sparse.linalg import splu
 
-from .assembly import ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
+from .assembly import GapChange, ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
 from .mesh import nested_dissection, polar_grid
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
 from .pressure import solve_pressure
@@ -587,11 +587,12 @@ class _Reordered:
 
 
 def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
-                 speed: float, viscosity: ViscosityField | None = None
+                 speed: float, viscosity: ViscosityField | None = None,
+                 gap_change: GapChange | None = None
                  ) -> Callable[[MeshOptions, Callable | None], np.ndarray]:
     """``solve_level`` for ``fem.nested.nested_fields``: the JFO film of one coarse level's
-    polar grid (``fem.mesh.polar_grid``) with the ``viscosity`` field, returned as (p in Pa, θ)
-    at its vertices, shape (2, vertices).
+    polar grid (``fem.mesh.polar_grid``) with the ``viscosity`` field and the ``gap_change`` of
+    the fine film, returned as (p in Pa, θ) at its vertices, shape (2, vertices).
 
     The coarsest level starts from the Reynolds (Swift–Stieber) film of its system, θ = 0 in
     that film's cavity: from the full film the first semismooth Newton set overshoots and the
@@ -600,7 +601,7 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
     """
     def solve_level(level, guess):
         basis, edges, ordering = _polar_level(face.inner_radius, face.outer_radius, level)
-        system = assemble_reynolds(face, fluid, float(speed), basis, 0.0, viscosity)
+        system = assemble_reynolds(face, fluid, float(speed), basis, 0.0, viscosity, gap_change)
         transport = film_content_transport(system, edges)
         if guess is None:
             pressure, reynolds = solve_pressure(system, fluid, pressures)

@@ -15,7 +15,7 @@ from typing import Callable
 
 import numpy as np
 
-from .assembly import ViscosityField, assemble_reynolds, film_basis
+from .assembly import GapChange, ViscosityField, assemble_reynolds, film_basis
 from .mesh import annulus_mesh, interpolate_on_grid
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions
 from .pressure import solve_pressure
@@ -40,15 +40,15 @@ def coarse_levels(options: MeshOptions) -> list[MeshOptions]:
 
 def coarse_pressure(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
                     speed: float, squeeze_rate: float, options: MeshOptions,
-                    x: np.ndarray, y: np.ndarray, viscosity: ViscosityField | None = None
-                    ) -> np.ndarray | None:
+                    x: np.ndarray, y: np.ndarray, viscosity: ViscosityField | None = None,
+                    gap_change: GapChange | None = None) -> np.ndarray | None:
     """Reynolds pressure (Pa) of the finest coarse level at the points (x, y) (m), at ``speed``
-    (rad/s) and ``squeeze_rate`` (m/s) with the ``viscosity`` field, or None if ``options`` is too
-    coarse to have a level below it."""
+    (rad/s) and ``squeeze_rate`` (m/s) with the ``viscosity`` field and the ``gap_change`` of the
+    fine film, or None if ``options`` is too coarse to have a level below it."""
     def solve_level(level, guess):
         mesh = annulus_mesh(face.inner_radius, face.outer_radius, level)
         system = assemble_reynolds(face, fluid, speed, film_basis(mesh, 1), squeeze_rate,
-                                   viscosity)
+                                   viscosity, gap_change)
         nodes = system.basis.doflocs[:, system.interior_dofs]
         pressure, _ = solve_pressure(system, fluid, pressures,
                                      None if guess is None else guess(*nodes)[0])

@@ -177,7 +177,8 @@ class FilmModel:
         elif self.fluid.cavitation_pressure is not None:
             # an external mesh gets its guess from the structured levels below the options
             guess = coarse_pressure(face, self.fluid, self.pressures, speed, squeeze_rate,
-                                    self.options, *system.basis.doflocs[:, interior], viscosity)
+                                    self.options, *system.basis.doflocs[:, interior], viscosity,
+                                    self.gap_change)
         else:
             guess = None
         pressure, solution = solve_pressure(system, self.fluid, self.pressures, guess)
@@ -202,7 +203,7 @@ class FilmModel:
         else:
             fields = nested_fields(face, replace(self.options, order=1),
                                    level_solver(face, self.fluid, self.pressures, speed,
-                                                viscosity),
+                                                viscosity, self.gap_change),
                                    *system.basis.doflocs[:, interior])
             guess = None if fields is None else tuple(fields)
         # a warm film is a nearby one: the last solve's factorisation serves it while it refines
