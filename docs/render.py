@@ -97,27 +97,46 @@ def paper_table(paper: Path) -> str:
 OPERATING_SPEEDS = (0, 100, 200, 400, 800, 1200, 1600, 2000, 3000)
 
 
-def operating_table(study: Path) -> str:
-    """The operating curve of a study at OPERATING_SPEEDS (those on its map)."""
-    columns = (("gap", "h0 [µm]", 1e6, ".3g"), ("gap_to_roughness", "h_min/σ_s", 1.0, ".3g"),
-               ("contact_share", "asperity share", 1.0, ".2g"),
-               ("leakage_inner", "leakage [mL/min]", 6.0e7, ".3g"),
-               ("friction_torque", "torque [N m]", 1.0, ".3g"),
-               ("friction_coefficient", "friction coeff.", 1.0, ".2g"),
-               ("stiffness", "k_e [N/m]", 1.0, ".3g"), ("damping", "c_e [N s/m]", 1.0, ".3g"))
+def _operating_curve(study: Path, columns) -> dict[str, np.ndarray]:
+    """The `operating` group of a study file: its speeds (rpm) and the datasets of `columns`."""
     with h5py.File(study / "study.h5", "r") as file:
         group = file["operating"]
-        rpm = group["speed"][()]
-        data = {name: group[name][()] for name, *_ in columns}
+        return {name: group[name][()] for name in ("speed", *(column[0] for column in columns))}
+
+
+def _cell(name: str, value: float, scale: float, style: str) -> str:
+    """One table value: a temperature (K) in °C, anything else times its scale."""
+    value = value - 273.15 if name.startswith("temperature") else value * scale
+    return f"{value:{style}}"
+
+
+def _speed_table(study: Path, columns, speeds) -> str:
+    """A Markdown table of the operating curve of `study` at those of `speeds` (rpm) on its map:
+    `columns` of (dataset, header, scale, format)."""
+    curve = _operating_curve(study, columns)
     rows = ["| speed [r/min] | " + " | ".join(header for _, header, _, _ in columns) + " |",
             "|" + "---|" * (len(columns) + 1)]
-    for speed in OPERATING_SPEEDS:
-        hits = np.flatnonzero(np.isclose(rpm, speed))
+    for speed in speeds:
+        hits = np.flatnonzero(np.isclose(curve["speed"], speed))
         if hits.size:
-            i = hits[0]
             rows.append(f"| {speed:g} | " + " | ".join(
-                f"{data[name][i] * scale:{style}}" for name, _, scale, style in columns) + " |")
+                _cell(name, curve[name][hits[0]], scale, style)
+                for name, _, scale, style in columns) + " |")
     return "\n".join(rows) + "\n"
+
+
+#: The operating curve's columns: (dataset, header, scale, format).
+OPERATING_COLUMNS = (("gap", "h0 [µm]", 1e6, ".3g"), ("gap_to_roughness", "h_min/σ_s", 1.0, ".3g"),
+                     ("contact_share", "asperity share", 1.0, ".2g"),
+                     ("leakage_inner", "leakage [mL/min]", 6.0e7, ".3g"),
+                     ("friction_torque", "torque [N m]", 1.0, ".3g"),
+                     ("friction_coefficient", "friction coeff.", 1.0, ".2g"),
+                     ("stiffness", "k_e [N/m]", 1.0, ".3g"), ("damping", "c_e [N s/m]", 1.0, ".3g"))
+
+
+def operating_table(study: Path) -> str:
+    """The operating curve of a study at OPERATING_SPEEDS (those on its map)."""
+    return _speed_table(study, OPERATING_COLUMNS, OPERATING_SPEEDS)
 
 
 #: The speeds (rpm) and quantities of the isothermal-against-thermal table: (dataset, header,
@@ -133,26 +152,16 @@ THERMAL_COLUMNS = (("gap", "h0 [µm]", 1e6, ".3g"),
 def thermal_table(thermal: Path, isothermal: Path) -> str:
     """The operating curves of the isothermal and the thermal study side by side at
     THERMAL_SPEEDS: each quantity as isothermal / thermal."""
-    curves = []
-    for study in (isothermal, thermal):
-        with h5py.File(study / "study.h5", "r") as file:
-            group = file["operating"]
-            curves.append({name: group[name][()]
-                           for name in ("speed", *(column[0] for column in THERMAL_COLUMNS))})
+    curves = [_operating_curve(study, THERMAL_COLUMNS) for study in (isothermal, thermal)]
     rows = ["| speed [r/min] | " + " | ".join(f"{header} iso / thermal"
                                               for _, header, _, _ in THERMAL_COLUMNS) + " |",
             "|" + "---|" * (len(THERMAL_COLUMNS) + 1)]
     for speed in THERMAL_SPEEDS:
         hits = [np.flatnonzero(np.isclose(curve["speed"], speed)) for curve in curves]
         if all(hit.size for hit in hits):
-            cells = []
-            for name, _, scale, style in THERMAL_COLUMNS:
-                values = [curve[name][hit[0]] for curve, hit in zip(curves, hits)]
-                if name == "temperature_max":
-                    values = [value - 273.15 for value in values]
-                else:
-                    values = [value * scale for value in values]
-                cells.append(" / ".join(f"{value:{style}}" for value in values))
+            cells = [" / ".join(_cell(name, curve[name][hit[0]], scale, style)
+                                for curve, hit in zip(curves, hits))
+                     for name, _, scale, style in THERMAL_COLUMNS]
             rows.append(f"| {speed:g} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"
 
@@ -170,21 +179,7 @@ HEAT_COLUMNS = (("temperature_mean", "T_mean [°C]", 1.0, ".1f"),
 
 def heat_table(study: Path) -> str:
     """The heat balance of a thermal study at THERMAL_SPEEDS (its operating group)."""
-    with h5py.File(study / "study.h5", "r") as file:
-        group = file["operating"]
-        rpm = group["speed"][()]
-        data = {name: group[name][()] for name, *_ in HEAT_COLUMNS}
-    rows = ["| speed [r/min] | " + " | ".join(header for _, header, _, _ in HEAT_COLUMNS) + " |",
-            "|" + "---|" * (len(HEAT_COLUMNS) + 1)]
-    for speed in THERMAL_SPEEDS:
-        hits = np.flatnonzero(np.isclose(rpm, speed))
-        if hits.size:
-            i = hits[0]
-            values = [data[name][i] - 273.15 if name == "temperature_mean"
-                      else data[name][i] * scale for name, _, scale, _ in HEAT_COLUMNS]
-            cells = [f"{value:{style}}" for value, (*_, style) in zip(values, HEAT_COLUMNS)]
-            rows.append(f"| {speed:g} | " + " | ".join(cells) + " |")
-    return "\n".join(rows) + "\n"
+    return _speed_table(study, HEAT_COLUMNS, THERMAL_SPEEDS)
 
 
 def resonance_note(study: Path) -> str:
