@@ -36,17 +36,17 @@ z = x2 - x1, gamma_y = ay2 - ay1, gamma_z = az2 - az1 (`tilt_coordinates`, see
 `dynamics.coordinates` for the convention), rows (F, M_y, M_z), K_ij = -dQ_i/dy_j,
 C_ij = -dQ_i/dy'_j, SI (N/m, N/rad, N m/m, N m/rad and the rate counterparts). The element's
 own matrices replace the scalars: film K_f + s C_f and the contact K_c = diag(k_c, k_c_gamma,
-k_c_gamma), with `angular_contact_stiffness` = k_c_gamma per axis (N m/rad):
+k_c_gamma), with `angular_contact_stiffness` = k_c_gamma per axis (N m/rad), as the film
+solve gives it (`fem.FilmResult.angular_contact_stiffness`):
 
-* series: the Hertz contact k_c spread evenly over the annulus (stiffness k_c / A per unit
-  area, A = pi (r_o^2 - r_i^2)) resists a tilt with the moment k_c/A int r^2 sin^2 theta dA
-  = k_c (r_o^2 + r_i^2) / 4 per radian, in series with the film's angular block exactly as
-  the axial contact is in series with k_e: x_ring --K_c-- xi --(K_f || C_f)-- x_other, with
+* series: the Hertz contact (k_c_gamma = k_c (r_o^2 + r_i^2) / 4, k_c spread evenly over the
+  annulus) in series with the film's angular block exactly as the axial contact is in series
+  with k_e: x_ring --K_c-- xi --(K_f || C_f)-- x_other, with
   three massless internal coordinates (one per row) and C_f u' = K_c y - (K_c + K_f) u for the
   film's own compression u; Z(s) = K_c (K_c + K_f + s C_f)^-1 (K_f + s C_f). C_f must then be
   zero (no internal state: the static series matrix) or invertible;
 * parallel: K_f + K_c and C_f between the coordinates, with k_c_gamma the asperity contact's
-  angular stiffness.
+  own, -int p_c'(h) r^2/2 dA.
 
 Off-diagonal entries within ``ROUND_OFF`` of their scale are round-off and taken as 0, as k_e
 is (`_round_off_free`). A model without tilt coordinates uses the z row alone: the scalar element above, whatever
@@ -376,18 +376,6 @@ class FilmElement(Quantities):
                           angular_contact_stiffness=self.angular_contact_stiffness,
                           tilt_coordinates=tuple(self.tilt_coordinates))
         return values
-
-
-def series_angular_stiffness(contact_stiffness: float, inner_radius: float,
-                             outer_radius: float) -> float:
-    """k_c (r_o^2 + r_i^2) / 4 (N m/rad): the Hertz contact k_c (N/m) spread evenly over the
-    annulus r_i..r_o (m), per tilt axis (module docstring)."""
-    inner = positive("inner_radius", inner_radius)
-    outer = positive("outer_radius", outer_radius)
-    if inner >= outer:
-        raise ParameterError(f"inner_radius {inner_radius!r} must be below outer_radius "
-                             f"{outer_radius!r}", "inner_radius", inner_radius)
-    return positive("contact_stiffness", contact_stiffness) * (outer**2 + inner**2) / 4.0
 
 
 def interpolate(a: FilmElement, b: FilmElement, fraction: float) -> FilmElement:

@@ -79,6 +79,12 @@ class HertzContact:
     def __post_init__(self):
         positive_number("stiffness", self.stiffness)
 
+    def angular_stiffness(self, face: FaceGeometry) -> float:
+        """k_c (r_o² + r_i²)/4, N m/rad per tilt axis: k_c read as springs spread evenly over
+        the annulus (k_c/A per unit area, A = π (r_o² − r_i²)); a tilt γ about y compresses them
+        by γ r sin θ, whose moment is k_c/A ∫ r² sin²θ dA."""
+        return self.stiffness * (face.outer_radius ** 2 + face.inner_radius ** 2) / 4.0
+
 
 #: The paper's Table 3 contact stiffness, N/m.
 PAPER_HERTZ_CONTACT = HertzContact(4.32e8)
@@ -178,13 +184,14 @@ class FaceContact:
     contact: the GW parameters. gap_shape: h − h0 = β (r − r_i) + a cos(Nθ) at the quadrature
     points of the basis, (cells, points), m. weights: their quadrature weights times the Jacobian,
     m² (they sum to the face area). node_gap_shape: h − h0 at the basis nodes (the order of
-    ``FilmResult.points`` for the same mesh and order), m.
+    ``FilmResult.points`` for the same mesh and order), m. radius: r at the quadrature points, m.
     """
 
     contact: AsperityContact
     gap_shape: np.ndarray
     weights: np.ndarray
     node_gap_shape: np.ndarray
+    radius: np.ndarray
 
     @classmethod
     def on_basis(cls, contact: AsperityContact, face: FaceGeometry, basis: Basis) -> FaceContact:
@@ -200,6 +207,7 @@ class FaceContact:
             # basis.dx is what a skfem Functional sums over: weight × |det J| per point
             weights=np.asarray(basis.dx),
             node_gap_shape=film_thickness(face, node_x, node_y) - face.film_thickness,
+            radius=np.hypot(x, y),
         )
 
     def __call__(self, gap: float) -> tuple[float, float]:
@@ -208,6 +216,16 @@ class FaceContact:
         load = np.sum(contact_pressure(self.contact, local) * self.weights)
         stiffness = -np.sum(contact_pressure_slope(self.contact, local) * self.weights)
         return float(load), float(stiffness)
+
+    def angular_stiffness(self, gap: float) -> float:
+        """−dM/dγ per tilt axis at the nominal gap h0 = ``gap`` (m), N m/rad: a tilt γ_y changes
+        the gap by γ_y y, so K_yy = −∫ p_c′(h) y² dA and K_zz = −∫ p_c′(h) x² dA; their mean,
+        −∫ p_c′(h) r²/2 dA. Each axis has it exactly, and the contact couples neither the tilts
+        nor a tilt with z, where the gap is axisymmetric or has 3 or more waves (the products of
+        its harmonics kN with sin θ, cos θ, sin 2θ integrate to 0 round the face); with 1 or 2
+        waves it is the mean of the two axes, without their couplings."""
+        slope = contact_pressure_slope(self.contact, gap + self.gap_shape)
+        return float(-np.sum(slope * self.weights * self.radius ** 2) / 2.0)
 
     def pressure(self, gap: float) -> np.ndarray:
         """Nodal contact pressure p_c (Pa) at the nominal gap h0 = ``gap`` (m)."""

@@ -122,6 +122,7 @@ def load_and_contact(film: Film, found: Mapping[str, object]) -> dict:
         contact = {
             "contact_model": "hertz_series", "contact_load": 0.0,
             "contact_stiffness": model.contact.stiffness,
+            "angular_contact_stiffness": model.contact.angular_stiffness(model.face),
             "contact_stiffness_combined": coefficients.combined_stiffness(
                 solved.stiffness, model.contact.stiffness),
             "contact_pressure": np.zeros(model.basis.N), "gap_to_roughness": math.nan}
@@ -132,6 +133,7 @@ def load_and_contact(film: Film, found: Mapping[str, object]) -> dict:
                    if model.gap_change is None else found["minimum_gap"])
         contact = {
             "contact_model": "asperity", "contact_load": load, "contact_stiffness": stiffness,
+            "angular_contact_stiffness": model.asperities.angular_stiffness(gap),
             "contact_stiffness_combined": solved.stiffness + stiffness,
             "contact_pressure": model.asperities.pressure(gap),
             "gap_to_roughness": minimum / model.contact.roughness}

@@ -92,6 +92,10 @@ class FilmResult:
         entry_units=_entry_units(rate=True))
     contact_stiffness: float = quantity(
         "N/m", "contact stiffness: k_c in series (hertz_series) or -dF_c/dh0 in parallel (asperity)")
+    angular_contact_stiffness: float = quantity(
+        "N m/rad", "contact stiffness per tilt axis, -dM/dgamma: k_c (r_o^2 + r_i^2)/4 in series "
+                   "(hertz_series, k_c spread evenly over the face) or -int p_c'(h) r^2/2 dA in "
+                   "parallel (asperity)")
     contact_stiffness_combined: float = quantity(
         "N/m", "axial stiffness of film and contact, k_nx3: (1/k_e + 1/k_c)^-1 in series, "
                "k_e + k_asp in parallel")

@@ -8,11 +8,11 @@ import dataclasses
 import numpy as np
 
 from dynamics import FilmElement, film_element
-from dynamics.film import CONTACT_MODELS, series_angular_stiffness
+from dynamics.film import CONTACT_MODELS
 from sealio.errors import ConfigError
 
 #: The film result's tilt coefficients the tilt model reads (fem.FilmResult field names).
-TILT_FIELDS = ("film_stiffness_matrix", "film_damping_matrix")
+TILT_FIELDS = ("film_stiffness_matrix", "film_damping_matrix", "angular_contact_stiffness")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -27,20 +27,19 @@ class FilmOverrides:
     axial_film_stiffness: float | None = None
     axial_film_damping: float | None = None
 
-    def element(self, film, face_radii: tuple[float, float] | None = None) -> FilmElement:
+    def element(self, film, tilt: bool = False) -> FilmElement:
         """The film element of a film result (``fem.FilmResult`` or what a film file holds):
         its contact model, k_e, c_e, contact stiffness and opening force W0 + F_c, with the
         overrides applied. An imposed k_nx3 is one spring in parallel with the (imposed or
         solved) c_e: the paper's model.
 
-        face_radii: (inner, outer) radius (m) of the contact annulus for the tilt model: the
-        film's 3x3 matrices (`film_stiffness_matrix`, `film_damping_matrix`, rows (F, M_y, M_z),
-        columns (z, gamma_y, gamma_z), SI) join the element, with the contact's angular stiffness
-        k (r_o^2 + r_i^2) / 4 per axis, k the contact stiffness spread evenly over the annulus
-        (exact for Hertz's k_c read that way, docs/model.md "Tilt"; for the asperity contact the
-        reading of a uniform local contact stiffness). None: the axial element alone."""
+        tilt: for the tilt model, the film's 3x3 matrices (`film_stiffness_matrix`,
+        `film_damping_matrix`, rows (F, M_y, M_z), columns (z, gamma_y, gamma_z), SI) join the
+        element, with the contact's stiffness per tilt axis, `angular_contact_stiffness` (the
+        film solve's: Hertz's k_c spread evenly over the face, or the asperity contact's own,
+        docs/model.md "Tilt"). False: the axial element alone."""
         damping = film.damping if self.axial_film_damping is None else self.axial_film_damping
-        if face_radii is None:
+        if not tilt:
             if self.axial_film_stiffness is not None:
                 return FilmElement("parallel", self.axial_film_stiffness, damping, 0.0,
                                    film_load=film.opening_force)
@@ -59,8 +58,7 @@ class FilmOverrides:
             raise ConfigError("dynamics.axial_film_stiffness", self.axial_film_stiffness,
                               "an imposed k_nx3 has no tilt rows: use dynamics.model paper")
         K[0, 0] = film.stiffness
-        contact = float(film.contact_stiffness)
-        angular = series_angular_stiffness(contact, *face_radii) if contact > 0 else 0.0
         return FilmElement(CONTACT_MODELS[film.contact_model], float(film.stiffness), damping,
-                           contact, film_load=film.opening_force, film_stiffness_matrix=K,
-                           film_damping_matrix=C, angular_contact_stiffness=angular)
+                           float(film.contact_stiffness), film_load=film.opening_force,
+                           film_stiffness_matrix=K, film_damping_matrix=C,
+                           angular_contact_stiffness=float(film.angular_contact_stiffness))

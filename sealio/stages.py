@@ -92,7 +92,7 @@ def _model(inputs, film, shaft_stiffness, speed: float) -> LinearModel:
     with the film element of `film` (a FilmResult, or the film file's content as one; the
     config's dynamics.axial_film_* overrides applied), the 2x2 lateral `shaft_stiffness` (N/m)
     and the gyroscopic coupling at `speed` (rad/s)."""
-    return _model_of(inputs, shaft_stiffness)(inputs.overrides.element(film, inputs.face_radii),
+    return _model_of(inputs, shaft_stiffness)(inputs.overrides.element(film, tilt=inputs.face_radii is not None),
                                               speed)
 
 
@@ -152,7 +152,7 @@ def map_dynamics(cfg: dict, speeds_rpm, films, operating: dict, shaft_stiffness)
     inputs = dynamics_inputs(cfg)
     campbell_options = cfg["dynamics"]["campbell"]
     speeds = [speed_rad_s(rpm) for rpm in speeds_rpm]
-    elements = [inputs.overrides.element(film, inputs.face_radii) for film in films]
+    elements = [inputs.overrides.element(film, tilt=inputs.face_radii is not None) for film in films]
     model_at = _model_of(inputs, shaft_stiffness)
     models = [model_at(element, speed) for element, speed in zip(elements, speeds)]
     modes = [natural_modes(model) for model in models]

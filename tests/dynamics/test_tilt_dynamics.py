@@ -8,14 +8,14 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import dblquad, solve_ivp, tplquad
+from scipy.integrate import solve_ivp, tplquad
 from scipy.optimize import linear_sum_assignment
 
 from dynamics import (DOF, FilmElement, LinearModel, Load, ParameterError, Runout,
                       TiltParameters, build_model, harmonic_response, model_dof, natural_modes,
                       paper_parameters, paper_shaft, shaft_stiffness, simulate, stability_onset,
                       tilt_loads, tilted_minimum_gap)
-from dynamics.film import interpolate, series_angular_stiffness
+from dynamics.film import interpolate
 from dynamics.parameters import ROTATING_RING_SECTION, RingSection
 
 SHAFT_K = shaft_stiffness(paper_shaft())
@@ -174,13 +174,8 @@ def test_gyroscopic_rotor_whirls_forward_and_backward_at_the_closed_form_frequen
 
 
 def test_series_tilt_element_is_k_c_in_series_with_the_film_block():
-    k_c = 4.32e8
-    k_gamma = series_angular_stiffness(k_c, 0.0315, 0.0375)
-    # the contact k_c / A per unit area resisting the tilt r sin(theta) gamma, by quadrature
-    area = math.pi * (0.0375**2 - 0.0315**2)
-    moment, _ = dblquad(lambda theta, r: k_c / area * (r * math.sin(theta)) ** 2 * r,
-                        0.0315, 0.0375, 0.0, 2 * math.pi)
-    assert k_gamma == pytest.approx(moment, rel=1e-10)
+    # the Hertz contact's angular stiffness as the film solve reports it (fem.HertzContact)
+    k_c, k_gamma = 4.32e8, 4.32e8 * (0.0375**2 + 0.0315**2) / 4
     K_f = np.array([[2.5e8, 1e3, 0.0], [2e3, S, 900.0], [0.0, -900.0, S]])
     C_f = np.array([[2e7, 0.0, 10.0], [0.0, D, 0.0], [5.0, 0.0, D]])
     element = FilmElement("series", 2.5e8, 2e7, k_c, film_stiffness_matrix=K_f,

@@ -197,6 +197,58 @@ def test_coned_face_contact_converges_to_radial_quadrature():
         4.0, abs=0.3)
 
 
+def test_hertz_angular_stiffness_is_k_c_spread_evenly_by_quadrature():
+    # k_c / A per unit area resisting the tilt's compression r sin(theta) gamma
+    moment, _ = dblquad(lambda theta, r: PAPER_HERTZ_CONTACT.stiffness / AREA
+                        * (r * math.sin(theta)) ** 2 * r, R_I, R_O, 0.0, 2 * math.pi)
+    assert PAPER_HERTZ_CONTACT.angular_stiffness(CONED) == pytest.approx(moment, rel=1e-10)
+
+
+def test_parallel_face_angular_contact_stiffness_is_the_uniform_spread():
+    contact, _ = _face_contact(FaceGeometry(R_I, R_O, 1.0e-6), 4, 48)
+    gap = 0.8e-6
+    # a uniform local stiffness -p_c' spread over the face: k_asp (r_o^2 + r_i^2)/4 per axis
+    assert contact.angular_stiffness(gap) == pytest.approx(
+        contact(gap)[1] * (R_O ** 2 + R_I ** 2) / 4.0, abs=0.0, rel=2e-6)
+
+
+def test_coned_face_angular_contact_stiffness_converges_to_radial_quadrature():
+    # -dM_y/dgamma_y = -int p_c'(h(r)) r^2 sin^2(theta) dA = -pi int p_c'(h(r)) r^3 dr
+    gap = 0.8e-6
+    exact = quad(lambda r: -math.pi * r ** 3 * contact_pressure_slope(
+        CONTACT, gap + CONING * (r - R_I)), R_I, R_O, epsabs=0.0, epsrel=1e-12)[0]
+    errors = []
+    for radial in (4, 8, 16):
+        contact, _ = _face_contact(CONED, radial, 12 * radial)
+        errors.append(abs(contact.angular_stiffness(gap) / exact - 1.0))
+    assert errors[1] < 2e-6
+    assert np.polyfit(np.log([1 / 4, 1 / 8, 1 / 16]), np.log(errors), 1)[0] == pytest.approx(
+        4.0, abs=0.3)
+    # the coned face touches at r_i, where r^2 is smallest: below the uniform spread
+    stiffness = contact(gap)[1]
+    assert exact < 0.95 * stiffness * (R_O ** 2 + R_I ** 2) / 4.0
+
+
+def test_wavy_face_angular_contact_stiffness_matches_a_tensor_rule_per_axis():
+    # three waves: K_yy = K_zz and the contact couples no tilt with z or with the other tilt.
+    # Independent rule: Gauss-Legendre in r, the periodic trapezoid (spectral) in theta
+    gap = 1.0e-6
+    nodes, weights = np.polynomial.legendre.leggauss(60)
+    r = R_I + (R_O - R_I) * (nodes + 1.0) / 2.0
+    theta = np.linspace(0.0, 2.0 * math.pi, 720, endpoint=False)
+    r, theta = np.meshgrid(r, theta, indexing="ij")
+    local = gap + CONING * (r - R_I) + WAVY.waviness_amplitude * np.cos(3 * theta)
+    density = (-contact_pressure_slope(CONTACT, local) * r * weights[:, None]
+               * (R_O - R_I) / 2.0 * (2.0 * math.pi / theta.shape[1]))
+    x, y = r * np.cos(theta), r * np.sin(theta)
+    about_y, about_z = np.sum(density * y ** 2), np.sum(density * x ** 2)
+    assert about_y == pytest.approx(about_z, rel=1e-10)
+    for coupling in (y, x * y):
+        assert abs(np.sum(density * coupling)) < 1e-10 * about_y
+    contact, _ = _face_contact(WAVY, 8, 96)
+    assert contact.angular_stiffness(gap) == pytest.approx(about_y, abs=0.0, rel=2e-6)
+
+
 def _wavy_contact_load(gap):
     """F_c (N) of the wavy face at h0 = `gap` by double quadrature of p_c over one wave (2π/3,
     a third of the load)."""
@@ -206,7 +258,7 @@ def _wavy_contact_load(gap):
         return float(contact_pressure(CONTACT, local)) * r
 
     return 3.0 * dblquad(pressure, R_I, R_O, 0.0, 2.0 * math.pi / 3.0, epsabs=0.0,
-                         epsrel=1e-10)[0]
+                         epsrel=1e-9)[0]
 
 
 def test_wavy_face_contact_matches_double_quadrature():

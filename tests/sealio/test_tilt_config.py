@@ -37,6 +37,7 @@ def film(speed, angular=1.0e3, damping=2.0e3, contact_model="hertz_series", **fi
     kappa = speed * damping / 2
     values = dict(contact_model=contact_model, stiffness=2.5e8, damping=2.0e7,
                   contact_stiffness=4.32e8, opening_force=715.3, minimum_gap=2.0e-6,
+                  angular_contact_stiffness=4.32e8 * (R_O**2 + R_I**2) / 4,
                   film_stiffness_matrix=np.array([[2.5e8, 0, 0], [0, angular, kappa],
                                                   [0, -kappa, angular]]),
                   film_damping_matrix=np.diag([2.0e7, damping, damping]))
@@ -77,25 +78,24 @@ def test_bad_tilt_keys_stop_the_run_naming_the_key(key, value):
     assert error.value.key.startswith(f"dynamics.{key}")
 
 
-def test_the_adapter_joins_the_film_matrices_and_the_series_angular_contact():
-    element = FilmOverrides().element(film(300.0), (R_I, R_O))
+def test_the_adapter_joins_the_film_matrices_and_the_contact_angular_stiffness():
+    element = FilmOverrides().element(film(300.0), tilt=True)
     assert element.arrangement == "series" and element.has_tilt
-    assert element.angular_contact_stiffness == pytest.approx(4.32e8 * (R_O**2 + R_I**2) / 4,
-                                                              rel=1e-15)
+    assert element.angular_contact_stiffness == film(300.0).angular_contact_stiffness
     np.testing.assert_array_equal(element.film_stiffness_matrix, film(300.0).film_stiffness_matrix)
     assert element.film_load == 715.3
     # an imposed k_nx3 lumps film and contact: it has no tilt rows (the config check refuses it)
     with pytest.raises(ConfigError, match="tilt rows") as error:
-        FilmOverrides(axial_film_stiffness=6.6e5).element(film(300.0), (R_I, R_O))
+        FilmOverrides(axial_film_stiffness=6.6e5).element(film(300.0), tilt=True)
     assert error.value.key == "dynamics.axial_film_stiffness"
-    damped = FilmOverrides(axial_film_damping=1.0e7).element(film(300.0), (R_I, R_O))
+    damped = FilmOverrides(axial_film_damping=1.0e7).element(film(300.0), tilt=True)
     assert damped.film_damping_matrix[0][0] == 1.0e7 and damped.film_damping_matrix[1][1] == 2e3
     # without face radii (the paper model) the element is the axial one, matrices or not
     assert not FilmOverrides().element(film(300.0)).has_tilt
     bare = film(300.0)
     del bare.film_stiffness_matrix
     with pytest.raises(ConfigError, match="film_stiffness_matrix") as error:
-        FilmOverrides().element(bare, (R_I, R_O))
+        FilmOverrides().element(bare, tilt=True)
     assert error.value.key == "dynamics.model"
 
 
@@ -113,7 +113,7 @@ def test_the_map_finds_the_onset_between_its_speeds_and_the_study_file_keeps_it(
     assert onset.whirl == "forward"
     # the least stable root is neutral there: the model at the onset, film interpolated
     inputs = dynamics_inputs(cfg)
-    element = FilmOverrides().element(film(onset.speed), (R_I, R_O))
+    element = FilmOverrides().element(film(onset.speed), tilt=True)
     model = stages._model_of(inputs, shaft)(element, onset.speed)
     growth, row = growth_rate(natural_modes(model))
     assert abs(growth) <= 1e-7 * abs(natural_modes(model).eigenvalues[row, 0])
