@@ -193,11 +193,20 @@ def resonance_note(study: Path) -> str:
     lines = []
     for k, order in enumerate(orders):
         for mode in np.flatnonzero(near[:, k, :].any(axis=0)):
-            speeds = rpm[near[:, k, mode]]
+            # the mode's frequency where it is near: over the whole map it may sweep far
+            flagged = near[:, k, mode]
+            speeds, frequency = rpm[flagged], damped[flagged, mode]
+            first = int(np.flatnonzero(flagged)[0])
             lines.append(f"- {order:g}× within {margin:.0%} of mode {mode + 1} "
-                         f"({dominant[0, mode]}, {np.nanmean(damped[:, mode]):.1f} Hz) at "
-                         f"{speeds.min():g}–{speeds.max():g} r/min ({speeds.size} map speeds)")
+                         f"({dominant[first, mode]}, {_span(frequency, '.1f')} Hz there) at "
+                         f"{_span(speeds, 'g')} r/min ({speeds.size} map speed{'s' if speeds.size > 1 else ''})")
     return "\n".join(lines or ["- no near-resonance over the map"]) + "\n"
+
+
+def _span(values: np.ndarray, spec: str) -> str:
+    """"a–b" of the smallest and largest value, or "a" where they print alike."""
+    low, high = format(float(np.nanmin(values)), spec), format(float(np.nanmax(values)), spec)
+    return low if low == high else f"{low}–{high}"
 
 
 def tilt_note(study: Path) -> str:

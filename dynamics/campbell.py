@@ -140,7 +140,11 @@ class CampbellTable(Quantities):
 def track_modes(modes_per_speed, mass: np.ndarray):
     """Slot of every mode at every speed: (speed x slot) indices into each speed's modes (-1:
     absent) and the MAC of each step; slots are the first speed's rows (structural rows first,
-    then the internal poles, extended if a later speed has more)."""
+    then the internal poles, extended if a later speed has more).
+
+    The MAC compares the damped shapes (complex, mass-weighted, |aᴴ M b|² of unit shapes): a
+    ring's forward and backward tilt whirl share one undamped shape pair, whose basis the
+    eigensolver picks at will, but their damped shapes (y + i z and y − i z) are orthogonal."""
     from scipy.optimize import linear_sum_assignment  # here, not at the top: slow to import
 
     structural = max(int((~m.internal_pole).sum()) for m in modes_per_speed)
@@ -157,25 +161,62 @@ def track_modes(modes_per_speed, mass: np.ndarray):
         if previous is None:
             index[s, :rows.size] = rows
             mac[s, :rows.size] = 1.0
-            previous = {slot: modes.shapes[:, row] for slot, row in enumerate(rows)}
+            previous = {slot: _unit(modes.damped_shapes[:, row], mass)
+                        for slot, row in enumerate(rows)}
             continue
         known = sorted(previous)
         reference = np.column_stack([previous[slot] for slot in known])
-        score = np.abs(reference.T @ mass @ modes.shapes[:, rows]) ** 2  # (known, rows)
+        candidates = np.column_stack([_unit(modes.damped_shapes[:, row], mass) for row in rows])
+        score = np.abs(reference.conj().T @ mass @ candidates) ** 2  # (known, rows)
         slot_of, row_of = linear_sum_assignment(-score)
         placed = set()
         for a, b in zip(slot_of, row_of):
             index[s, known[a]] = rows[b]
             mac[s, known[a]] = score[a, b]
-            previous[known[a]] = modes.shapes[:, rows[b]]
+            previous[known[a]] = candidates[:, b]
             placed.add(b)
         free = [slot for slot in range(structural) if slot not in previous]
         for b in (b for b in range(rows.size) if b not in placed):
             slot = free.pop(0)
             index[s, slot] = rows[b]
             mac[s, slot] = np.nan
-            previous[slot] = modes.shapes[:, rows[b]]
+            previous[slot] = candidates[:, b]
+    _order_repeated_roots(index, mac, modes_per_speed, structural)
     return index, mac
+
+
+def _unit(shape: np.ndarray, mass: np.ndarray) -> np.ndarray:
+    """``shape`` scaled to xᴴ M x = 1 (a zero shape as it is)."""
+    norm = math.sqrt(max(float(np.real(shape.conj() @ mass @ shape)), 0.0))
+    return shape / norm if norm > 0.0 else shape
+
+
+#: Two rows whose undamped frequencies differ by less than this, relative, are one repeated root.
+REPEATED = 1e-6
+
+
+def _order_repeated_roots(index, mac, modes_per_speed, structural) -> None:
+    """Number the slots of a repeated root at the first speed (e.g. the two tilts of a ring at
+    rest) by their frequencies where speed splits them, lower first, in place: the eigensolver
+    returns any basis of a repeated root's space, so that numbering is otherwise round-off's.
+    ``index`` and ``mac`` as ``track_modes`` returns them."""
+    def frequencies(field):
+        values = np.full(index.shape, np.nan)
+        for s, modes in enumerate(modes_per_speed):
+            present = index[s] >= 0
+            values[s, present] = getattr(modes, field)[index[s, present]]
+        return values
+
+    undamped, damped = frequencies("undamped_frequency"), frequencies("damped_frequency")
+    for a in range(structural - 1):
+        b = a + 1
+        scale = max(undamped[0, a], undamped[0, b])
+        if not scale > 0.0 or abs(undamped[0, a] - undamped[0, b]) > REPEATED * scale:
+            continue
+        apart = np.flatnonzero(np.abs(damped[:, a] - damped[:, b]) > REPEATED * scale)
+        if apart.size and damped[apart[0], a] > damped[apart[0], b]:
+            index[:, [a, b]] = index[:, [b, a]]
+            mac[:, [a, b]] = mac[:, [b, a]]
 
 
 def campbell_from_modes(speeds_rad_s, modes_per_speed: list[Modes], mass: np.ndarray, orders,

@@ -197,3 +197,25 @@ def test_a_speed_without_the_internal_state_leaves_its_track_empty():
     assert table.internal_pole[-1]
     assert table.kind[1, -1] == "" and math.isnan(table.damped_frequency[1, -1])
     assert table.kind[0, -1] == "creep"
+
+
+def test_forward_and_backward_whirl_keep_their_tracks_whatever_basis_the_solver_returns():
+    # a gyroscopic rotor on an isotropic mount: its two tilts share one undamped frequency at
+    # every speed, so the undamped shapes are any basis of that pair (steered here, speed by
+    # speed, by a round-off-sized anisotropy); speed splits the damped roots into a backward and
+    # a forward whirl, each of which must stay on its own track, the backward (lower) one first
+    I_t, I_p, K_r = 1.7e-3, 0.0154, 5.0e4
+    speeds = np.linspace(0.0, 300.0, 7)
+    rng = np.random.default_rng(7)
+    for _ in range(6):
+        models = []
+        for w in speeds:
+            direction = rng.normal(size=(2, 2))
+            models.append(LinearModel(("ay2", "az2"), np.eye(2) * I_t,
+                                      np.array([[0.0, I_p * w], [-I_p * w, 0.0]]),
+                                      np.eye(2) * K_r + 1e-14 * K_r * (direction + direction.T)))
+        table = campbell(speeds, models, orders=[1], margin=0.05)
+        backward, forward = table.damped_frequency[:, 0], table.damped_frequency[:, 1]
+        assert np.all(np.diff(backward) < 0) and np.all(np.diff(forward) > 0)
+        assert set(table.whirl[1:, 0]) == {"backward"} and set(table.whirl[1:, 1]) == {"forward"}
+        assert np.nanmin(table.tracking_mac[2:]) > 0.99
