@@ -35,12 +35,13 @@ group-components:
 # Per rule: wall time in minutes (x attempt), memory in MB, CPUs (every job is single-threaded).
 # runtime = 3 x (slowest measured script time + 30 s of per-job cost), whole minutes;
 # mem_mb = 2 x 185 MB (the job's two Snakemake processes) + 3 x largest measured script RSS,
-# rounded up to 100 MB; measured on the test, default and envelope studies (docs/cluster.md).
+# rounded up to 100 MB; measured on the test, default and envelope studies (docs/cluster.md):
+# python workflow/cluster/resources.py results/<study> ... prints these lines.
 set-resources:
   mesh: {runtime: "2 * attempt", mem_mb: 700, cpus_per_task: 1}
   shaft: {runtime: "2 * attempt", mem_mb: 700, cpus_per_task: 1}
-  film: {runtime: "2 * attempt", mem_mb: 800, cpus_per_task: 1}
-  map_film: {runtime: "3 * attempt", mem_mb: 800, cpus_per_task: 1}
+  film: {runtime: "2 * attempt", mem_mb: 1200, cpus_per_task: 1}
+  map_film: {runtime: "6 * attempt", mem_mb: 2000, cpus_per_task: 1}
   dynamics: {runtime: "2 * attempt", mem_mb: 1000, cpus_per_task: 1}
   study: {runtime: "2 * attempt", mem_mb: 700, cpus_per_task: 1}
   speed_figures: {runtime: "3 * attempt", mem_mb: 1000, cpus_per_task: 1}
