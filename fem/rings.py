@@ -118,7 +118,9 @@ class RingTemperature:
     temperature_mean: float = quantity("K", "face temperature, area-weighted over the strip")
     temperature_max: float = quantity(
         "K", "highest ring temperature: at the ring nodes and the face temperature's radii")
-    heat_generated: float = quantity("W", "heat entering the faces, integral of flux 2 pi r dr")
+    heat_into_faces: float = quantity(
+        "W", "heat entering the faces (the film's, less what the leakage carries), integral of "
+             "flux 2 pi r dr")
     heat_rotating_ring: float = quantity("W", "heat into the rotating ring (to the liquid)")
     heat_stationary_ring: float = quantity("W", "heat into the stationary ring (to the liquid)")
     rotating_points: np.ndarray = quantity(
@@ -398,7 +400,7 @@ class RingConduction:
             radii=radii, face_flux=flux, face_temperature=face,
             sealed_temperature=sealed, temperature_mean=sealed + mean,
             temperature_max=max(sealed + float(theta.max()), float(face.max())),
-            heat_generated=heat,
+            heat_into_faces=heat,
             heat_rotating_ring=reaction["rotating"], heat_stationary_ring=reaction["stationary"],
             **fields)
 
@@ -406,4 +408,4 @@ class RingConduction:
         """H (W/K): the heat of a uniform face flux over the area-weighted mean rise of the face
         temperature it causes (face → sealed liquid; the global model's ``conductance: auto``)."""
         state = self.solve([self.model.inner_radius], [1.0], 1.0)
-        return state.heat_generated / (state.temperature_mean - 1.0)
+        return state.heat_into_faces / (state.temperature_mean - 1.0)

@@ -378,8 +378,8 @@ class ThermalFilm:
             return RingsPath(conduction, self.radii, sealed)
         uniform = conduction.solve(self.radii[[0, -1]], [1.0, 1.0], sealed)
         return GlobalConductance(
-            uniform.heat_generated / (uniform.temperature_mean - sealed), sealed,
-            uniform.heat_rotating_ring / uniform.heat_generated)
+            uniform.heat_into_faces / (uniform.temperature_mean - sealed), sealed,
+            uniform.heat_rotating_ring / uniform.heat_into_faces)
 
     def viscosity_field(self, temperature: np.ndarray) -> Callable:
         """μ(x, y) = μ(T_f(r)) for face temperatures (K) at ``radii``."""

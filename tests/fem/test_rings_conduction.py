@@ -161,9 +161,9 @@ def test_heat_into_the_two_rings_is_the_face_heat_to_round_off(rings):
     # the flux piecewise linear between RADII: 2π ∫ Φ r dr segment by segment, exactly
     r0, r1, f0, f1 = RADII[:-1], RADII[1:], HEAT_FLUX[:-1], HEAT_FLUX[1:]
     exact = 2 * math.pi * np.sum((r1 - r0) * (f0 * (2 * r0 + r1) + f1 * (r0 + 2 * r1)) / 6)
-    assert state.heat_generated == pytest.approx(exact, rel=1e-13)
+    assert state.heat_into_faces == pytest.approx(exact, rel=1e-13)
     total = state.heat_rotating_ring + state.heat_stationary_ring
-    assert total == pytest.approx(state.heat_generated, rel=1e-10)
+    assert total == pytest.approx(state.heat_into_faces, rel=1e-10)
     assert state.heat_rotating_ring > 0 and state.heat_stationary_ring > 0
     # and node by node on the strip: the two faces' reactions add up to the flux's load there
     load = rings.model.flux_load(RADII)[0] @ HEAT_FLUX
@@ -191,8 +191,8 @@ def test_each_rings_reaction_is_what_its_wetted_surfaces_give_to_the_liquid(mode
 
 def test_an_adiabatic_rotating_ring_passes_all_heat_to_the_stationary_ring(model):
     state = model.conduction(0.0, 1000.0).solve(RADII, HEAT_FLUX, T_S)
-    assert abs(state.heat_rotating_ring) < 1e-10 * state.heat_generated
-    assert state.heat_stationary_ring == pytest.approx(state.heat_generated, rel=1e-10)
+    assert abs(state.heat_rotating_ring) < 1e-10 * state.heat_into_faces
+    assert state.heat_stationary_ring == pytest.approx(state.heat_into_faces, rel=1e-10)
 
 
 def test_face_response_matrix_reproduces_the_solve(rings):
@@ -204,15 +204,15 @@ def test_face_response_matrix_reproduces_the_solve(rings):
     warmer = rings.solve(RADII, HEAT_FLUX, T_S + 10.0)
     np.testing.assert_allclose(warmer.face_temperature - state.face_temperature, 10.0,
                                rtol=1e-11)
-    assert warmer.heat_generated == pytest.approx(state.heat_generated, rel=1e-14)
+    assert warmer.heat_into_faces == pytest.approx(state.heat_into_faces, rel=1e-14)
 
 
 def test_the_flux_is_constant_beyond_the_first_and_last_radius(rings):
     uniform = rings.solve([0.034], [3e5], T_S)
     inside = rings.solve([0.033, 0.035, 0.036], [3e5, 3e5, 3e5], T_S)
-    assert uniform.heat_generated == pytest.approx(3e5 * math.pi * (R_O ** 2 - R_I ** 2),
+    assert uniform.heat_into_faces == pytest.approx(3e5 * math.pi * (R_O ** 2 - R_I ** 2),
                                                    rel=1e-13)
-    assert inside.heat_generated == pytest.approx(uniform.heat_generated, rel=1e-13)
+    assert inside.heat_into_faces == pytest.approx(uniform.heat_into_faces, rel=1e-13)
     np.testing.assert_allclose(inside.stationary_temperature, uniform.stationary_temperature,
                                rtol=1e-12)
     # a step in the flux: 2π ∫ r dr of each constant end and of the linear ramp, exactly
@@ -220,7 +220,7 @@ def test_the_flux_is_constant_beyond_the_first_and_last_radius(rings):
     a, b = 0.033, 0.036
     ramp = 2 * math.pi * (b - a) * (1e5 * (2 * a + b) + 4e5 * (a + 2 * b)) / 6
     ends = math.pi * (1e5 * (a ** 2 - R_I ** 2) + 4e5 * (R_O ** 2 - b ** 2))
-    assert step.heat_generated == pytest.approx(ramp + ends, rel=1e-13)
+    assert step.heat_into_faces == pytest.approx(ramp + ends, rel=1e-13)
 
 
 def test_the_flux_between_radii_is_piecewise_linear_exactly(rings):
@@ -234,14 +234,14 @@ def test_the_flux_between_radii_is_piecewise_linear_exactly(rings):
     two = rings.solve(coarse, flux(coarse), T_S)
     nine = rings.solve(fine, flux(fine), T_S)
     np.testing.assert_allclose(nine.rotating_temperature, two.rotating_temperature, rtol=1e-12)
-    assert nine.heat_generated == pytest.approx(two.heat_generated, rel=1e-13)
+    assert nine.heat_into_faces == pytest.approx(two.heat_into_faces, rel=1e-13)
 
 
 def test_uniform_flux_conductance_is_heat_over_mean_rise(rings):
     state = rings.solve(RADII, np.full(RADII.size, 2e5), T_S)
     conductance = rings.uniform_flux_conductance()
     assert conductance == pytest.approx(
-        state.heat_generated / (state.temperature_mean - T_S), rel=1e-12)
+        state.heat_into_faces / (state.temperature_mean - T_S), rel=1e-12)
     assert state.temperature_max >= state.face_temperature.max()
 
 
@@ -362,7 +362,7 @@ def test_thin_rings_conduct_as_two_fins_in_parallel():
     assert conductance < sum(fins.values())
     state = rings.solve([a], [1e5], T_S)
     share = fins["rotating"] / sum(fins.values())
-    assert state.heat_rotating_ring / state.heat_generated == pytest.approx(share, abs=0.005)
+    assert state.heat_rotating_ring / state.heat_into_faces == pytest.approx(share, abs=0.005)
 
 
 def test_faces_beyond_the_strip_are_separate_boundaries():
@@ -384,4 +384,4 @@ def test_faces_beyond_the_strip_are_separate_boundaries():
                                               rel=1e-12)
     state = model.conduction(1600.0, 1100.0).solve(RADII, HEAT_FLUX, T_S)
     assert (state.heat_rotating_ring + state.heat_stationary_ring
-            == pytest.approx(state.heat_generated, rel=1e-10))
+            == pytest.approx(state.heat_into_faces, rel=1e-10))
