@@ -37,13 +37,16 @@ from typing import Callable, NamedTuple
 
 import numpy as np
 from scipy.optimize import brentq
+from skfem import ElementQuad1, asm
 
 from . import contact as asperity
+from . import forms
 from .convection import becker_convection
 from .operating import NoEquilibrium
 from .parameters import ParameterError, finite_number, positive_number
 from .result import FilmResult
 from .thickness import film_thickness
+from .transport import cell_edges, galerkin_transport, upwind
 from .viscosity import ViscosityLaw
 
 #: K: the thermal iteration ends when no face temperature changes by more than this.
@@ -140,20 +143,23 @@ class ThermalOptions:
 class FilmHeat:
     """The heat the film makes, at the quadrature points of its basis.
 
-    radius: r there, m; heat: Φ dA there, W (summing to ``total``); couette, poiseuille, contact:
-    the integrals of the three parts, W.
+    radius: where each point's heat is put, m (the point's radius; on the polar grid's vertex
+    rule, the radial middle of the quarter cell the corner stands for, ``heat_radius``); heat:
+    Φ dA there, W (summing to ``total``); couette, poiseuille, reformation, contact: the
+    integrals of the four parts, W (``film_heat``).
     """
 
     radius: np.ndarray
     heat: np.ndarray
     couette: float
     poiseuille: float
+    reformation: float
     contact: float
 
     @property
     def total(self) -> float:
         """∫ Φ dA, W."""
-        return self.couette + self.poiseuille + self.contact
+        return self.couette + self.poiseuille + self.reformation + self.contact
 
     def radial_loads(self, radii: np.ndarray) -> np.ndarray:
         """The heat as loads (W) on the hat functions of ``radii`` (m, ascending, covering the
@@ -172,14 +178,41 @@ def hat_loads(radii: np.ndarray, radius: np.ndarray, weights: np.ndarray) -> np.
             + np.bincount(cell + 1, weights * share, len(radii)))
 
 
+def heat_radius(basis, radius: np.ndarray) -> np.ndarray:
+    """Where the heat of the quadrature points at ``radius`` (m, (cells, points)) is put, m.
+
+    Gauss points (triangles) are inside their cells: their own radius. The polar grid's vertex
+    rule (``fem.assembly.film_basis``) has its points on the grid's circles only, and its weight
+    at a corner stands for the quarter of the cell at that corner: put at the radius of that
+    quarter's middle, r + (r' − r)/4 with r' the cell's other circle. On hats at the circles and
+    half-way between them (the thermal radii, 2R + 1) this is the heat spread evenly over the
+    quarter, exactly (the hats are linear over it); at the corners themselves it loaded every
+    other hat only, and the flux the hats' loads are of alternated in sign from radius to radius.
+    """
+    if not isinstance(basis.elem, ElementQuad1):
+        return radius
+    other = radius.min(axis=-1, keepdims=True) + radius.max(axis=-1, keepdims=True) - radius
+    return 0.75 * radius + 0.25 * other
+
+
 def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> FilmHeat:
     """Φ dA of a solved ``film`` of ``model`` (a ``fem.FilmModel``, its gap change included) at
     the quadrature points of its basis, with the viscosity field the film was solved with (None:
     ``fluid.viscosity``).
 
-    The parts use the same quadrature as the film's operator and torque: on the Reynolds film
-    ∫ Φ_viscous dA = ω T_viscous + p_o Q_o − p_i Q_i holds to round-off (pᵀ(A p − b) summed
-    over the Dirichlet nodes), the discrete form of ω T + (p_o − p_i) Q.
+    Φ = θ μ U²/h + (h³/(12μ)) |∇p|² + Φ_r + f p_c U, the parts at the quadrature of the film's
+    operator and torque, so that the identity ∫ Φ_viscous dA = ω T_viscous + p_o Q_o − p_i Q_i
+    (T_viscous the reported Couette + pressure torque, Q the reported leakages) is discrete, to
+    round-off, on every film. With R = A p − L θ the film's residual (Reynolds: L θ = b, the
+    Couette right-hand side) zero on the interior nodes and the leakage on the circles,
+    Σ_boundary p_k R_k = p_o Q_o − p_i Q_i = pᵀA p − pᵀL θ. The Couette part is ω T_Couette
+    (the same quadrature), the pressure flow's part pᵀA p (the conductance at the same points),
+    and the pressure torque's power ω T_p = ∫ (h/2) U·∇p dA = pᵀT 1 = pᵀL 1 (L 1 = T 1), so
+
+        ∫ Φ_viscous dA − ω T_viscous − Σ_boundary p_k R_k = Φ_r − pᵀL (1 − θ),
+
+    and Φ_r = pᵀL (1 − θ) closes it: the reformation work (``reformation_heat``), zero on a
+    film that does not cavitate.
     The asperity part is f p_c(h) |ω| r at each point (the reported contact torque takes the
     contact load at the mean radius, f F_c r_m: the two differ by the spread of p_c r).
     """
@@ -198,14 +231,42 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
     pressure_gradient = np.asarray(basis.interpolate(film.pressure).grad)
     couette = fraction * mu * (speed * radius) ** 2 / gap * weights
     poiseuille = gap ** 3 / (12.0 * mu) * np.sum(pressure_gradient ** 2, axis=0) * weights
+    reformation = reformation_heat(model, film, gap)
     if model.asperities is not None:
         contact = (model.contact.friction_coefficient
                    * asperity.contact_pressure(model.contact, gap) * speed * radius * weights)
     else:
         contact = np.zeros_like(weights)
-    return FilmHeat(radius=radius, heat=couette + poiseuille + contact,
+    return FilmHeat(radius=heat_radius(basis, radius),
+                    heat=couette + poiseuille + reformation + contact,
                     couette=float(couette.sum()), poiseuille=float(poiseuille.sum()),
-                    contact=float(contact.sum()))
+                    reformation=float(reformation.sum()), contact=float(contact.sum()))
+
+
+def reformation_heat(model, film: FilmResult, gap: np.ndarray) -> np.ndarray:
+    """Φ_r dA (W) at the quadrature points of the mass-conserving ``film`` of ``model``, the gap
+    ``gap`` (m) there: the pressure work of the void the film's transport carries into its full
+    film, pᵀL (1 − θ) in all (zero on a film without a cavity, and on the Reynolds film).
+
+    L (``fem.transport``, the film's own: the gap and sliding velocity at the same points) has
+    zero column sums, so pᵀL (1 − θ) = Σ_i (p_i − p_cav) [L (1 − θ)]_i, and only full nodes i
+    (p_i > p_cav, θ_i = 1) contribute: Σ_j L_ij (1 − θ_j) is the gas (void) volume flow that
+    the upwinded transport brings into i from the cavitated nodes j (L_ij >= 0 for j ≠ i), and
+    p_i − p_cav the pressure it is collapsed against there: each term is >= 0. It is a
+    discretisation term (the continuous film reforms at p_cav and does no such work): of first
+    order in the cell size (tests/fem/test_thermal_identity.py). Each node's work is spread over
+    its hat function, (W_i / ∫ φ_i dA) φ_i, at the quadrature points (P1 and Q1 hats are >= 0).
+    """
+    basis = model.basis
+    if not model.fluid.mass_conserving or np.all(film.film_fraction == 1.0):
+        return np.zeros(np.shape(gap))
+    x, y = np.asarray(basis.global_coordinates())
+    transport = upwind(galerkin_transport(basis, gap, film.speed * np.array([-y, x])),
+                       cell_edges(basis))
+    work = ((film.pressure - model.fluid.cavitation_pressure)
+            * (transport.matrix @ (1.0 - film.film_fraction)))
+    area = asm(forms.unit_source, basis)
+    return np.asarray(basis.interpolate(work / area)) * np.asarray(basis.dx)
 
 
 def leakage_sink(radii: np.ndarray, temperature: np.ndarray, sealed_temperature: float,
