@@ -6,8 +6,10 @@ Heat made in the film, per unit face area (physics.md section 5):
     Φ = θ μ U²/h + (h³/(12μ)) |∇p|² + f p_c U,        U = |ω| r,
 
 the shear of the liquid share θ of the gap, the pressure flow's dissipation, the asperity friction.
-Its integral is the rotating face's friction power plus the leakage's pressure work,
-∫ Φ dA = ω T + (p_o − p_i) Q (``film_heat``: the identity is discrete on the Reynolds film).
+Its viscous part integrates to the rotating face's friction power plus the leakage's pressure
+work, ∫ Φ dA = ω T + (p_o − p_i) Q; ``film_heat`` makes that identity discrete on every film
+(the mass-conserving one with the reformation work of its discrete transport, a first-order
+term), to round-off.
 The heat leaves through the rings (the heat path: ``GlobalConductance``, one conductance H in
 W/K, or ``RingsPath``, the meridian sections of both rings of ``fem.rings``) and with the
 leakage, which enters at the sealed liquid's temperature T_s and leaves at the film's:
@@ -198,21 +200,30 @@ def heat_radius(basis, radius: np.ndarray) -> np.ndarray:
 def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> FilmHeat:
     """Φ dA of a solved ``film`` of ``model`` (a ``fem.FilmModel``, its gap change included) at
     the quadrature points of its basis, with the viscosity field the film was solved with (None:
-    ``fluid.viscosity``).
+    ``fluid.viscosity``): the shear θ μ U²/h, the pressure flow's h³|∇p|²/(12μ), the reformation
+    work Φ_r of the mass-conserving film (``reformation_heat``), the asperity friction f p_c U.
 
-    Φ = θ μ U²/h + (h³/(12μ)) |∇p|² + Φ_r + f p_c U, the parts at the quadrature of the film's
-    operator and torque, so that the identity ∫ Φ_viscous dA = ω T_viscous + p_o Q_o − p_i Q_i
-    (T_viscous the reported Couette + pressure torque, Q the reported leakages) is discrete, to
-    round-off, on every film. With R = A p − L θ the film's residual (Reynolds: L θ = b, the
-    Couette right-hand side) zero on the interior nodes and the leakage on the circles,
-    Σ_boundary p_k R_k = p_o Q_o − p_i Q_i = pᵀA p − pᵀL θ. The Couette part is ω T_Couette
-    (the same quadrature), the pressure flow's part pᵀA p (the conductance at the same points),
-    and the pressure torque's power ω T_p = ∫ (h/2) U·∇p dA = pᵀT 1 = pᵀL 1 (L 1 = T 1), so
+    The viscous parts make the energy identity discrete, to round-off, on every film:
 
-        ∫ Φ_viscous dA − ω T_viscous − Σ_boundary p_k R_k = Φ_r − pᵀL (1 − θ),
+        ∫ Φ_viscous dA = |ω| T_viscous + (p_o − p_cav) Q_o − (p_i − p_cav) Q_i,
 
-    and Φ_r = pᵀL (1 − θ) closes it: the reformation work (``reformation_heat``), zero on a
-    film that does not cavitate.
+    T_viscous the torque the film reports (Couette + pressure part) and Q its leakages (the
+    mass-conserving film's Q_o = Q_i = Q: (p_o − p_i) Q; no cavitation pressure: p_cav = 0).
+    With A the conductance operator, L θ the Couette flow (``fem.transport``; Reynolds: the
+    right-hand side b = T 1) and the residual R = A p − L θ zero on every node whose pressure is
+    free, pᵀR = pᵀA p − pᵀL θ is the pressure work of what the held nodes exchange: p_o Q_o −
+    p_i Q_i on the circles, and p_cav (Q_i − Q_o) on the Reynolds film's cavitated nodes, the
+    liquid the Swift–Stieber condition creates there (1ᵀR = 0). The shear part is |ω| T_Couette
+    (the torque's quadrature), the pressure flow's part is pᵀA p (the operator's conductance and
+    quadrature), and the pressure torque's power |ω| T_pressure = ∫ (h/2) U·∇p dA = pᵀT 1 =
+    pᵀL 1 (L 1 = T 1: the reported torque is the one the transport counts), so
+
+        ∫ Φ_viscous dA − |ω| T_viscous − pᵀR = Φ_r − pᵀL (1 − θ),
+
+    and Φ_r = pᵀL (1 − θ) closes the identity: zero on a full film and on the Reynolds film
+    (θ ≡ 1). tests/fem/test_thermal_identity.py: below 1e-13 of the pressure terms measured.
+    (The torque's pressure part taken as pᵀL θ/|ω| would close it with no Φ_r, but converges at
+    first order where the reported torque converges at second: docs/model.md.)
     The asperity part is f p_c(h) |ω| r at each point (the reported contact torque takes the
     contact load at the mean radius, f F_c r_m: the two differ by the spread of p_c r).
     """

@@ -89,9 +89,9 @@ def test_the_heat_is_the_friction_power_plus_the_pressure_work_to_round_off(name
     if film.cavitation_fraction > 0.0 and model.fluid.mass_conserving:
         assert heat.reformation > 1e-2 * scale
     else:
-        assert heat.reformation == 0.0
+        assert abs(heat.reformation) <= 1e-14 * scale
     # every part is >= 0 where it is put: the shear, the pressure flow's, the void's collapse
-    assert np.min(heat.heat) >= 0.0
+    assert np.min(heat.heat) >= -1e-12 * np.max(heat.heat)
     assert heat.total == pytest.approx(np.sum(heat.heat), rel=1e-13)
 
 
