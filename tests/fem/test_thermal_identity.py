@@ -12,7 +12,8 @@ import pytest
 
 from fem import (AsperityContact, BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions)
 from fem.mesh import annulus_mesh
-from fem.thermal import film_heat, radial_mass
+from fem.thermal import Liquid, ThermalFilm, ThermalOptions, film_heat, radial_mass
+from fem.viscosity import WaltherViscosity
 from sealio.speeds import speed_rad_s
 
 PRESSURES = BoundaryPressures(1.0e5, 5.0e5)
@@ -129,3 +130,16 @@ def test_the_flux_the_rings_receive_from_a_jfo_film_is_positive_at_every_radius(
     assert loads.sum() == pytest.approx(heat.total, rel=1e-13)
     mean = heat.total / (np.pi * (0.0375 ** 2 - 0.0315 ** 2))
     assert np.all(np.abs(flux / mean - 1.0) < 0.2)
+
+
+def test_a_thermal_jfo_film_makes_its_friction_power_plus_the_pressure_work():
+    """End to end, at a thermal equilibrium (global H, 3000 r/min: μ follows the face
+    temperature): heat_generated = friction_power + (p_o − p_i) Q to 1e-12, where leaving out
+    the reformation work would miss by 7e-6 of the heat."""
+    model = FilmModel(WAVY, JFO, PRESSURES, GRID)
+    film, _ = ThermalFilm(model, WaltherViscosity(3.2e-5, 5.4e-6, 870.0), Liquid(),
+                          ThermalOptions("global", conductance=15.0)).solve(speed_rad_s(3000))
+    assert film.temperature_max > 313.15 + 20.0 and film.cavitation_fraction > 0.1
+    assert film.friction_torque_contact == 0.0  # the Hertz contact makes no heat
+    work = (PRESSURES.outer - PRESSURES.inner) * film.leakage_inner
+    assert film.heat_generated == pytest.approx(film.friction_power + work, rel=1e-12)
