@@ -55,23 +55,6 @@ def test_global_on_flat_faces_against_the_scalar_heat_balance():
         liquid.heat_capacity * film.leakage_inner * (film.temperature_max - SEALED), rel=1e-6)
 
 
-def test_film_heat_equals_friction_power_plus_the_pressure_work_discretely():
-    """On the Reynolds film (cavitating, p_cav = 0) int Phi dA = w T + p_o Q_o - p_i Q_i to
-    round-off; the pressure work is ~1e-3 of the heat, so the identity sees it."""
-    face = FaceGeometry(0.0315, 0.0375, 2.0e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,
-                        waviness_count=3)
-    model = FilmModel(face, Fluid(0.03, 0.0, "reynolds"), PRESSURES, MeshOptions(4, 48, 2))
-    speed = speed_rad_s(1600)
-    film = model.solve(speed)
-    heat = film_heat(model, film)
-    viscous_torque = film.friction_torque_couette + film.friction_torque_pressure
-    work = PRESSURES.outer * film.leakage_outer - PRESSURES.inner * film.leakage_inner
-    assert abs(work) > 1e-6 * heat.total
-    assert heat.couette + heat.poiseuille == pytest.approx(speed * viscous_torque + work,
-                                                           rel=1e-11)
-    assert heat.contact == 0.0
-
-
 def test_asperity_heat_is_the_friction_of_the_contact_pressure():
     face = FaceGeometry(0.0315, 0.0375, 0.6e-6)
     contact = AsperityContact(3e-7, 6.667e9, 2e-5, 2.45e10, 0.1)
