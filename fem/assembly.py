@@ -13,8 +13,9 @@ from skfem import Basis, ElementQuad1, ElementTriP1, ElementTriP2, MeshQuad1, as
 from skfem.mesh import Mesh
 
 from . import forms
-from .mesh import boundary_circles, boundary_vertices, distinct
+from .mesh import boundary_circles, boundary_vertices
 from .parameters import FaceGeometry, Fluid, ParameterError
+from .pattern import Pattern
 from .thickness import film_thickness
 
 ELEMENTS = {1: ElementTriP1, 2: ElementTriP2}
@@ -154,14 +155,10 @@ class QuadCells:
     def __init__(self, basis: Basis):
         self.basis = basis
         dofs = basis.element_dofs
-        size, local = basis.N, dofs.shape[0]
-        keys = (np.repeat(dofs, local, axis=0).astype(np.int64) * size
-                + np.tile(dofs, (local, 1))).ravel()
-        pattern = distinct(keys)
-        self._position = np.searchsorted(pattern, keys)
-        self._indices = (pattern % size).astype(np.int32)
-        self._indptr = np.concatenate(([0], np.cumsum(np.bincount(pattern // size,
-                                                                  minlength=size))))
+        local = dofs.shape[0]
+        self.pattern = Pattern.of(basis)
+        self._position = self.pattern.position(np.repeat(dofs, local, axis=0).ravel(),
+                                               np.tile(dofs, (local, 1)).ravel())
         self._gradients = np.array([field[0].grad for field in basis.basis])
         self._values = np.array([np.asarray(field[0]) for field in basis.basis])
         self._boundary = {}
@@ -184,9 +181,8 @@ class QuadCells:
 
     def matrix(self, local: np.ndarray) -> csr_matrix:
         """Σ over cells of the cell matrices ``local`` (4, 4, cells): (test, trial, cell)."""
-        data = np.bincount(self._position, local.reshape(-1), self._indices.size)
-        return csr_matrix((data, self._indices, self._indptr),
-                          shape=(self.basis.N, self.basis.N))
+        return self.pattern.matrix(np.bincount(self._position, local.reshape(-1),
+                                               self.pattern.nnz))
 
     def stiffness(self, conductance: np.ndarray) -> csr_matrix:
         """∫ k ∇φ_j·∇φ_i dA with k at the quadrature points (``forms.film_conductance``)."""

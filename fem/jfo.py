@@ -30,9 +30,10 @@ from scipy.sparse.linalg import splu
 
 from .assembly import GapChange, ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
 from .mesh import nested_dissection, polar_grid
+from .pattern import Pattern
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
 from .pressure import solve_pressure
-from .transport import UpwindedTransport, cell_edges, film_content_transport
+from .transport import UpwindedTransport, film_content_transport
 
 # complementarity residual accepted, relative to the pressure scale c (as fem.pressure)
 RELATIVE_TOLERANCE = 1e-9
@@ -112,39 +113,37 @@ class _Problem:
     """
 
     def __init__(self, conductance, transport, interior, boundary_pressure,
-                 cavitation_pressure, pressure_scale, ordered):
-        # A + iL: one slicing gives both interior blocks on their common pattern
-        combined = csr_matrix(conductance, dtype=complex) + 1j * csr_matrix(transport)
-        self.nodes = combined.shape[0]
+                 cavitation_pressure, pressure_scale, ordered, pattern=None):
+        pattern = Pattern.covering(conductance, transport) if pattern is None else pattern
+        values = (pattern.data(conductance), pattern.data(transport))
+        block = pattern.block(interior)
+        self.nodes = pattern.size
         self.interior = interior
         self.boundary_pressure = boundary_pressure
-        boundary = np.ones(self.nodes, dtype=bool)
-        boundary[interior] = False
-        rows = combined[interior]
-        coupling = rows[:, boundary]
-        self.source = (coupling.imag @ np.ones(boundary.sum())
-                       - coupling.real @ boundary_pressure[boundary])
-        block = csc_matrix(rows[:, interior])
-        block.sort_indices()
+        coupled = block.coupling
+        # θ = 1 on the boundary
+        self.source = np.bincount(block.coupling_rows, values[1][coupled] - values[0][coupled]
+                                  * boundary_pressure[block.coupling_columns], block.size)
         self._pattern = block
-        self._values = (block.data.real.copy(), block.data.imag.copy())
+        self._values = tuple(value[block.positions] for value in values)
         self.conductance, self.transport = (
-            csc_matrix((values, block.indices, block.indptr), shape=block.shape)
-            for values in self._values)
+            csc_matrix((value, block.indices, block.indptr), shape=(block.size, block.size))
+            for value in self._values)
         self.bound = cavitation_pressure
         self.scale = pressure_scale
         self.ordered = ordered
         # m³/s per unit of the scaled residual: the diagonal of either column kind
-        self.row_scale = pressure_scale * self.conductance.diagonal() + abs(
-            self.transport.diagonal())
+        self.row_scale = (pressure_scale * self._values[0][block.diagonal]
+                          + abs(self._values[1][block.diagonal]))
         # a node the sliding face carries no content through (none at standstill) cannot hold a
         # cavity: its column of L is zero, and its θ would be undetermined
-        self.transported = np.asarray(abs(self.transport).sum(axis=0)).ravel() > 0.0
-        self._column_of_entry = np.repeat(np.arange(self.size), np.diff(block.indptr))
+        self.transported = np.bincount(block.column_of_entry, abs(self._values[1]),
+                                       block.size) > 0.0
+        self._column_of_entry = block.column_of_entry
 
     @property
     def size(self) -> int:
-        return self.source.size
+        return self._pattern.size
 
     def residual(self, pressure, film_fraction):
         return self.conductance @ pressure - self.transport @ film_fraction - self.source
@@ -181,7 +180,7 @@ class _Problem:
         conductance, transport = self._values
         values = conductance * pressure_weight[column] - transport * content_weight[column]
         return csc_matrix((values, self._pattern.indices, self._pattern.indptr),
-                          shape=self._pattern.shape)
+                          shape=(self.size, self.size))
 
     def mixed_product(self, pressure_weight, content_weight, vector):
         """(A_II diag(u) − L_II diag(v)) x, for x one vector or columns of vectors."""
@@ -393,7 +392,8 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           pressure_scale: float, tolerance: float,
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
                           max_iterations: int = 50, ordered: bool = False,
-                          reuse: MassConservingSolution | None = None) -> MassConservingSolution:
+                          reuse: MassConservingSolution | None = None,
+                          pattern: Pattern | None = None) -> MassConservingSolution:
     """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (docs/model.md).
 
     conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
@@ -407,12 +407,14 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     reuse: a solution of a nearby problem on the same nodes in the same order (another gap,
     speed or viscosity): its final factorisation serves this problem's sets while iterative
     refinement on the exact matrices converges (``REFINED``), else they are factorised; the
-    solution is the same either way.
+    solution is the same either way. pattern: a ``fem.pattern.Pattern`` that holds the entries
+    of both matrices, whose interior block in this order is kept for the next solve (e.g. the
+    basis's); None: one covering the two matrices, for this solve only.
     Raises RuntimeError with the iteration counts and the complementarity residual if neither
     phase converges within ``max_iterations`` iterations each.
     """
     problem = _Problem(conductance, transport, np.asarray(interior), boundary_pressure,
-                       float(cavitation_pressure), float(pressure_scale), ordered)
+                       float(cavitation_pressure), float(pressure_scale), ordered, pattern)
     sets = _SetSolver(problem, None if reuse is None else reuse.reusable)
     cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
@@ -556,13 +558,14 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
     if ordering is None:
         return solve_complementarity(system.operator, transport.matrix, system.interior_dofs,
                                      boundary_pressure, bound, scale, RELATIVE_TOLERANCE * scale,
-                                     initial_guess, max_iterations, reuse=reuse)
+                                     initial_guess, max_iterations, reuse=reuse,
+                                     pattern=transport.pattern)
     guess = None if initial_guess is None else tuple(np.asarray(field)[ordering]
                                                      for field in initial_guess)
     solution = solve_complementarity(system.operator, transport.matrix,
                                      system.interior_dofs[ordering], boundary_pressure, bound,
                                      scale, RELATIVE_TOLERANCE * scale, guess, max_iterations,
-                                     ordered=True, reuse=reuse)
+                                     ordered=True, reuse=reuse, pattern=transport.pattern)
     return replace(solution,
                    solve_linearised=_Reordered(solution.solve_linearised, ordering),
                    solve_full_film=_Reordered(solution.solve_full_film, ordering))
@@ -600,9 +603,9 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
     Reynolds film the semismooth Newton phase converges in 6–8 sets and 1–6 factorisations.
     """
     def solve_level(level, guess):
-        basis, edges, ordering = _polar_level(face.inner_radius, face.outer_radius, level)
+        basis, ordering = _polar_level(face.inner_radius, face.outer_radius, level)
         system = assemble_reynolds(face, fluid, float(speed), basis, 0.0, viscosity, gap_change)
-        transport = film_content_transport(system, edges)
+        transport = film_content_transport(system)
         if guess is None:
             pressure, reynolds = solve_pressure(system, fluid, pressures)
             start = (pressure[system.interior_dofs], np.where(reynolds.active, 0.0, 1.0))
@@ -616,7 +619,7 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
 
 @lru_cache(maxsize=16)
 def _polar_level(inner_radius: float, outer_radius: float, level: MeshOptions):
-    """The basis, cell edges and elimination order of a coarse level's polar grid: the same for
-    every solve of a face (a balance, a speed map, a thermal iteration), so built once."""
-    basis = film_basis(polar_grid(inner_radius, outer_radius, level))
-    return basis, cell_edges(basis), nested_dissection(level)
+    """The basis and elimination order of a coarse level's polar grid: the same for every solve
+    of a face (a balance, a speed map, a thermal iteration), so built once (with the basis, its
+    ``fem.pattern.Pattern`` and the solver's interior block in that order)."""
+    return film_basis(polar_grid(inner_radius, outer_radius, level)), nested_dissection(level)

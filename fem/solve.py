@@ -31,7 +31,7 @@ from .parameters import (BoundaryPressures, FaceGeometry, Fluid, MeshOptions, Pa
 from .pressure import solve_pressure
 from .result import FilmResult
 from .thickness import film_thickness
-from .transport import cell_edges, film_content_transport
+from .transport import film_content_transport
 
 #: A film starts the next solve of a balance (instead of the coarse levels) when the gap moves by
 #: at most this fraction (measured: a 30 % first step costs 30 active-set iterations warm at
@@ -77,7 +77,6 @@ class FilmModel:
         self.basis = film_basis(mesh, order)
         self.asperities = (FaceContact.on_basis(contact, face, self.basis)
                            if isinstance(contact, AsperityContact) else None)
-        self._edges = cell_edges(self.basis) if fluid.mass_conserving else None
         # the polar grid (built here, or read back from its file) has a fill-reducing order
         self._ordering = (nested_dissection(self.options) if fluid.mass_conserving and (
             annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
@@ -197,7 +196,7 @@ class FilmModel:
 
     def _mass_conserving(self, system, face, speed, squeeze_rate, warm, viscosity) -> SolvedFilm:
         interior = system.interior_dofs
-        transport = film_content_transport(system, self._edges)
+        transport = film_content_transport(system)
         if warm is not None:
             guess = (warm.pressure[interior], warm.film_fraction[interior])
         else:

@@ -36,12 +36,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import coo_matrix, csr_matrix
+from scipy.sparse import csr_matrix
 from skfem import Basis, ElementQuad1, ElementTriP1, asm
 
 from . import forms
 from .assembly import QuadCells, ReynoldsSystem
-from .mesh import distinct
+from .pattern import Pattern
 
 # which of 0, −t_ij, −t_ji sets d_ij (branch 0: no diffusion on that edge)
 _FORWARD, _BACKWARD = 1, 2
@@ -51,20 +51,21 @@ _FORWARD, _BACKWARD = 1, 2
 class UpwindedTransport:
     """L = T + D on one P1 basis, and the pattern of D needed to differentiate it.
 
-    galerkin: T, m³/s. matrix: L = T + D, m³/s. edges: (2, n_edges) node pairs i < j sharing a
-    cell. branch: per edge, which of 0, −t_ij, −t_ji is the largest and so equals d_ij.
+    galerkin: T, m³/s. matrix: L = T + D, m³/s, both on ``pattern`` (the node pairs i < j that
+    share a cell, ``fem.pattern.Pattern``). branch: per edge of the pattern, which of 0, −t_ij,
+    −t_ji is the largest and so equals d_ij.
     """
 
     galerkin: csr_matrix
     matrix: csr_matrix
-    edges: np.ndarray
+    pattern: Pattern
     branch: np.ndarray
 
     def derivative(self, galerkin_derivative: csr_matrix) -> csr_matrix:
         """∂L for a change ∂T of the Galerkin transport with the upwinding pattern held (the
         derivative of L wherever no d_ij is at a tie of its maximum), m³/s per unit parameter."""
-        return galerkin_derivative + _diffusion(self.edges, _sampled_diffusion(
-            galerkin_derivative, self.edges, self.branch), galerkin_derivative.shape[0])
+        change = self.pattern.data(galerkin_derivative)
+        return self.pattern.matrix(change + _diffusion(self.pattern, change, self.branch))
 
 
 def galerkin_transport(basis: Basis, film_thickness: np.ndarray,
@@ -76,59 +77,42 @@ def galerkin_transport(basis: Basis, film_thickness: np.ndarray,
                sliding_velocity=sliding_velocity).tocsr()
 
 
-def cell_edges(basis: Basis) -> np.ndarray:
-    """(2, n_edges): the pairs of nodes i < j that share a cell of the P1 or Q1 ``basis`` (the
-    pairs where the transport can have entries), each once."""
+def cell_pattern(basis: Basis) -> Pattern:
+    """The pattern of the node pairs that share a cell of the P1 or Q1 ``basis`` (the pairs
+    where the transport can have entries; ``Pattern.of``)."""
     if not isinstance(basis.elem, (ElementTriP1, ElementQuad1)):
         raise ValueError("discrete upwinding needs nodal values at the vertices (ElementTriP1 "
                          f"or ElementQuad1), got {type(basis.elem).__name__}")
-    corners = basis.element_dofs
-    pairs = np.hstack([np.sort(corners[[i, j]], axis=0)
-                       for i in range(corners.shape[0]) for j in range(i + 1, corners.shape[0])])
-    keys = distinct(pairs[0].astype(np.int64) * basis.N + pairs[1])
-    return np.vstack(np.divmod(keys, basis.N))
+    return Pattern.of(basis)
 
 
-def upwind(galerkin: csr_matrix, edges: np.ndarray) -> UpwindedTransport:
+def upwind(galerkin: csr_matrix, pattern: Pattern) -> UpwindedTransport:
     """Discrete upwinding of a transport matrix ``galerkin`` (zero column sums) whose
-    off-diagonal entries lie on the node pairs ``edges`` (2, n_edges), i < j."""
-    galerkin = csr_matrix(galerkin)
-    forward = -_entries(galerkin, edges[0], edges[1])
-    backward = -_entries(galerkin, edges[1], edges[0])
-    branch = np.argmax(np.vstack((np.zeros_like(forward), forward, backward)), axis=0)
-    diffusion = _diffusion(edges, _sampled_diffusion(galerkin, edges, branch),
-                           galerkin.shape[0])
-    return UpwindedTransport(galerkin=galerkin, matrix=(galerkin + diffusion).tocsr(),
-                             edges=edges, branch=branch)
+    off-diagonal entries lie on the node pairs of ``pattern``."""
+    values = pattern.data(galerkin)
+    branch = np.argmax(np.vstack((np.zeros(pattern.forward.size), -values[pattern.forward],
+                                  -values[pattern.backward])), axis=0)
+    return UpwindedTransport(galerkin=pattern.matrix(values),
+                             matrix=pattern.matrix(values + _diffusion(pattern, values, branch)),
+                             pattern=pattern, branch=branch)
 
 
-def _entries(matrix: csr_matrix, rows: np.ndarray, columns: np.ndarray) -> np.ndarray:
-    return np.asarray(matrix[rows, columns]).ravel()
+def _diffusion(pattern: Pattern, galerkin: np.ndarray, branch: np.ndarray) -> np.ndarray:
+    """D on ``pattern``: the symmetric, zero-row-sum matrix whose off-diagonal entries d_ij are
+    those of the given branches evaluated on the Galerkin entries ``galerkin`` (linear in them
+    once the branch is fixed)."""
+    coefficient = np.select([branch == _FORWARD, branch == _BACKWARD],
+                            [-galerkin[pattern.forward], -galerkin[pattern.backward]], 0.0)
+    first, second = pattern.edges
+    diffusion = np.zeros(pattern.nnz)
+    diffusion[pattern.forward] = diffusion[pattern.backward] = coefficient
+    diffusion[pattern.diagonal] = -(np.bincount(first, coefficient, pattern.size)
+                                    + np.bincount(second, coefficient, pattern.size))
+    return diffusion
 
 
-def _sampled_diffusion(galerkin: csr_matrix, edges: np.ndarray, branch: np.ndarray) -> np.ndarray:
-    """d_ij of the given branches evaluated on ``galerkin`` (linear in it once the branch is
-    fixed)."""
-    forward = -_entries(galerkin, edges[0], edges[1])
-    backward = -_entries(galerkin, edges[1], edges[0])
-    return np.select([branch == _FORWARD, branch == _BACKWARD], [forward, backward], 0.0)
-
-
-def _diffusion(edges: np.ndarray, coefficient: np.ndarray, size: int) -> csr_matrix:
-    """The symmetric, zero-row-sum matrix with off-diagonal entries ``coefficient`` on
-    ``edges``."""
-    first, second = edges
-    diagonal = -np.bincount(first, coefficient, size) - np.bincount(second, coefficient, size)
-    nodes = np.arange(size)
-    return coo_matrix((np.concatenate((coefficient, coefficient, diagonal)),
-                       (np.concatenate((first, second, nodes)),
-                        np.concatenate((second, first, nodes)))),
-                      shape=(size, size)).tocsr()
-
-
-def film_content_transport(system: ReynoldsSystem,
-                           edges: np.ndarray | None = None) -> UpwindedTransport:
+def film_content_transport(system: ReynoldsSystem) -> UpwindedTransport:
     """The upwinded Couette transport of the film of an assembled Reynolds ``system`` (P1 or the
-    polar grid's Q1); ``edges``: its ``cell_edges``, when already in hand."""
+    polar grid's Q1)."""
     galerkin = galerkin_transport(system.basis, system.film_thickness, system.sliding_velocity)
-    return upwind(galerkin, cell_edges(system.basis) if edges is None else edges)
+    return upwind(galerkin, cell_pattern(system.basis))

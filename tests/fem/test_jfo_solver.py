@@ -16,7 +16,8 @@ from fem.assembly import assemble_reynolds, film_basis
 from fem import jfo
 from fem.jfo import solve_complementarity, solve_mass_conserving
 from fem.mesh import annulus_mesh, polar_grid
-from fem.transport import cell_edges, film_content_transport, upwind
+from fem.pattern import Pattern
+from fem.transport import cell_pattern, film_content_transport, upwind
 
 NODES = 10  # the first and the last are boundary nodes
 
@@ -77,7 +78,7 @@ def test_upwinding_matches_the_entrywise_definition_and_conserves():
     rng = np.random.default_rng(3)
     for _ in range(20):
         _, transport, edges, _ = _random_problem(rng)
-        upwinded = upwind(csr_matrix(transport), edges)
+        upwinded = upwind(csr_matrix(transport), Pattern(NODES, edges))
         low_order = upwinded.matrix.toarray()
         np.testing.assert_allclose(low_order, _dense_upwinding(transport), atol=1e-14)
         off_diagonal = low_order[~np.eye(NODES, dtype=bool)]
@@ -93,7 +94,7 @@ def test_upwinding_derivative_is_the_derivative_along_the_same_pattern():
     change[np.diag_indices(NODES)] = 0.0
     change[np.diag_indices(NODES)] = -change.sum(axis=0)
     step = 1e-7
-    derivative = upwind(csr_matrix(transport), edges).derivative(csr_matrix(change)).toarray()
+    derivative = upwind(csr_matrix(transport), Pattern(NODES, edges)).derivative(csr_matrix(change)).toarray()
     difference = (_dense_upwinding(transport + step * change)
                   - _dense_upwinding(transport - step * change)) / (2 * step)
     np.testing.assert_allclose(derivative, difference, atol=1e-7)
@@ -105,7 +106,7 @@ def test_solver_matches_the_unique_enumerated_solution():
     fallbacks, sizes = 0, set()
     for _ in range(150):
         conductance, transport, edges, boundary_pressure = _random_problem(rng)
-        low_order = upwind(csr_matrix(transport), edges).matrix
+        low_order = upwind(csr_matrix(transport), Pattern(NODES, edges)).matrix
         enumerated = _enumerated_solutions(conductance, low_order.toarray(), boundary_pressure)
         # the column W property: exactly one cavitated set solves the problem
         assert len(enumerated) == 1
@@ -131,7 +132,7 @@ def _partly_cavitated_solution(rng):
     interior = np.arange(1, NODES - 1)
     for _ in range(50):
         conductance, transport, edges, boundary_pressure = _random_problem(rng)
-        low_order = upwind(csr_matrix(transport), edges).matrix
+        low_order = upwind(csr_matrix(transport), Pattern(NODES, edges)).matrix
         solution = solve_complementarity(csr_matrix(conductance), low_order, interior,
                                          boundary_pressure, 0.0, 1.0, tolerance=1e-12)
         cavitated = solution.cavitated[interior]
@@ -166,7 +167,7 @@ def test_updated_set_solves_are_the_dense_solves_of_their_matrices():
     rng = np.random.default_rng(3)
     interior = np.arange(1, NODES - 1)
     conductance, transport, edges, boundary_pressure = _random_problem(rng)
-    low_order = upwind(csr_matrix(transport), edges).matrix
+    low_order = upwind(csr_matrix(transport), Pattern(NODES, edges)).matrix
     problem = jfo._Problem(csr_matrix(conductance), low_order, interior, boundary_pressure, 0.0,
                            1.0, ordered=False)
     sets = jfo._SetSolver(problem)
@@ -199,7 +200,7 @@ def test_upwinding_needs_p1():
     face = PARALLEL
     mesh = annulus_mesh(face.inner_radius, face.outer_radius, MeshOptions(2, 24, order=2))
     with pytest.raises(ValueError, match="P1"):
-        cell_edges(film_basis(mesh, 2))
+        cell_pattern(film_basis(mesh, 2))
 
 
 # -- the polar grid: finite volumes ------------------------------------------------------------

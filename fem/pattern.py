@@ -1,0 +1,162 @@
+"""The sparsity pattern of the film's matrices, indexed once per mesh.
+
+Every matrix of the film on one basis (the Reynolds operator, the Galerkin transport, its
+upwinding, their derivatives) has its entries on the node pairs that share a cell and on the
+diagonal. ``Pattern`` holds that CSR pattern with the positions of its entries, so that these
+matrices are data arrays on one pattern: the upwinding picks an edge's two entries by position
+(``fem.transport``), an assembly sums cell entries into positions (``fem.assembly.QuadCells``),
+and the solver's interior block in its elimination order is a gather of positions computed once
+(``Pattern.block``) instead of a sparse slicing per solve (``fem.jfo``).
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from skfem import Basis
+
+from .mesh import distinct
+
+#: Interior orders whose blocks a pattern keeps (a film's fine grid is solved in one order; the
+#: coarse levels have patterns of their own).
+_BLOCKS_KEPT = 4
+
+
+@dataclass(frozen=True, eq=False)
+class Block:
+    """The block of a pattern's matrices on the interior nodes in a given order, as CSC, and
+    its coupling to the other nodes.
+
+    indptr, indices: the CSC pattern of the block (interior numbering, rows sorted in each
+    column). positions: the pattern's entry of each stored block entry. column_of_entry: the
+    block column of each. diagonal: the block entry of each diagonal element, by node.
+    coupling: the pattern's entries in an interior row and a non-interior column, with that
+    row (interior numbering) and that column (node).
+    """
+
+    indptr: np.ndarray
+    indices: np.ndarray
+    positions: np.ndarray
+    column_of_entry: np.ndarray
+    diagonal: np.ndarray
+    coupling: np.ndarray
+    coupling_rows: np.ndarray
+    coupling_columns: np.ndarray
+
+    @property
+    def size(self) -> int:
+        return self.indptr.size - 1
+
+
+class Pattern:
+    """The CSR pattern of the diagonal and of the node pairs ``edges`` (2, n_edges; i < j, each
+    once) both ways, on ``size`` nodes: ``indices``, ``indptr``, and the entry positions of the
+    edges (``forward``: (i, j), ``backward``: (j, i)) and of the diagonal (``diagonal``, by node).
+    """
+
+    _of_basis: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+    def __init__(self, size: int, edges: np.ndarray):
+        edges = np.asarray(edges, dtype=np.int64).reshape(2, -1)
+        nodes = np.arange(size, dtype=np.int64)
+        self.size, self.edges = size, edges
+        self._keys = np.sort(np.concatenate((edges[0] * size + edges[1],
+                                             edges[1] * size + edges[0], nodes * size + nodes)))
+        # the index type scipy would choose, so that a matrix on the pattern shares its arrays
+        index = np.int32 if self._keys.size < np.iinfo(np.int32).max else np.int64
+        self.indices = (self._keys % size).astype(index)
+        self.indptr = np.concatenate(([0], np.cumsum(np.bincount(self._keys // size,
+                                                                 minlength=size)))).astype(index)
+        self.rows = np.repeat(nodes, np.diff(self.indptr))
+        self.forward = self.position(edges[0], edges[1])
+        self.backward = self.position(edges[1], edges[0])
+        self.diagonal = self.position(nodes, nodes)
+        self._blocks: dict[bytes, Block] = {}
+
+    @classmethod
+    def of(cls, basis: Basis) -> Pattern:
+        """The pattern of the node pairs sharing a cell of ``basis``, built on first use and kept
+        as long as the basis."""
+        pattern = cls._of_basis.get(basis)
+        if pattern is None:
+            corners = basis.element_dofs
+            pairs = np.hstack([np.sort(corners[[i, j]], axis=0)
+                               for i in range(corners.shape[0])
+                               for j in range(i + 1, corners.shape[0])]).astype(np.int64)
+            keys = distinct(pairs[0] * basis.N + pairs[1])
+            pattern = cls._of_basis[basis] = cls(basis.N, np.vstack(np.divmod(keys, basis.N)))
+        return pattern
+
+    @classmethod
+    def covering(cls, *matrices) -> Pattern:
+        """The pattern of the stored off-diagonal entries of ``matrices`` (square, one size),
+        made symmetric, with the diagonal."""
+        size = matrices[0].shape[0]
+        pairs = []
+        for matrix in matrices:
+            entries = matrix.tocoo()
+            off = entries.row != entries.col
+            low = np.minimum(entries.row[off], entries.col[off]).astype(np.int64)
+            pairs.append(low * size + np.maximum(entries.row[off], entries.col[off]))
+        keys = distinct(np.concatenate(pairs))
+        return cls(size, np.vstack(np.divmod(keys, size)))
+
+    @property
+    def nnz(self) -> int:
+        return self._keys.size
+
+    def position(self, rows: np.ndarray, columns: np.ndarray) -> np.ndarray:
+        """The entry positions of the pairs (rows, columns); ValueError if one is not in the
+        pattern."""
+        keys = np.asarray(rows, dtype=np.int64) * self.size + np.asarray(columns)
+        found = np.minimum(np.searchsorted(self._keys, keys), self.nnz - 1)
+        if not np.array_equal(self._keys[found], keys):
+            raise ValueError("matrix entries outside the pattern of the cells' node pairs")
+        return found
+
+    def data(self, matrix) -> np.ndarray:
+        """The entries of the sparse ``matrix`` at the pattern's positions (0 where it stores
+        none); ValueError if it stores one off the pattern."""
+        matrix = csr_matrix(matrix)
+        if (matrix.indices.size == self.nnz and np.array_equal(matrix.indptr, self.indptr)
+                and np.array_equal(matrix.indices, self.indices)):
+            return np.asarray(matrix.data, dtype=float)
+        entries = matrix.tocoo()
+        return np.bincount(self.position(entries.row, entries.col), entries.data, self.nnz)
+
+    def matrix(self, data: np.ndarray) -> csr_matrix:
+        """The CSR matrix of ``data`` on the pattern."""
+        return csr_matrix((data, self.indices, self.indptr), shape=(self.size, self.size))
+
+    def block(self, interior: np.ndarray) -> Block:
+        """The ``Block`` of the nodes ``interior``, in that order (kept for the last few
+        orders)."""
+        interior = np.asarray(interior)
+        key = interior.tobytes()
+        block = self._blocks.get(key)
+        if block is None:
+            if len(self._blocks) >= _BLOCKS_KEPT:
+                self._blocks.clear()
+            block = self._blocks[key] = self._block(interior)
+        return block
+
+    def _block(self, interior: np.ndarray) -> Block:
+        count = interior.size
+        number = np.full(self.size, -1, dtype=np.int64)
+        number[interior] = np.arange(count)
+        row, column = number[self.rows], number[self.indices]
+        inside = np.flatnonzero((row >= 0) & (column >= 0))
+        inside = inside[np.argsort(column[inside] * count + row[inside], kind="stable")]
+        block_rows, block_columns = row[inside], column[inside]
+        coupling = np.flatnonzero((row >= 0) & (column < 0))
+        return Block(
+            indptr=np.concatenate(([0], np.cumsum(np.bincount(block_columns, minlength=count)))
+                                  ).astype(self.indptr.dtype),
+            indices=block_rows.astype(self.indices.dtype),
+            positions=inside, column_of_entry=block_columns,
+            diagonal=np.flatnonzero(block_rows == block_columns),
+            coupling=coupling, coupling_rows=row[coupling],
+            coupling_columns=self.indices[coupling].astype(np.int64))
