@@ -208,6 +208,15 @@ class QuadCells:
         return np.einsum("ideq,deq->ieq", self._gradients, field)
 
 
+def conductance_action(basis: Basis, conductance: np.ndarray, pressure: np.ndarray
+                       ) -> np.ndarray:
+    """∫ k ∇p·∇φ_i dA per node i, with k at the quadrature points and p at the nodes
+    (``forms.conductance_action``; on the polar grid by ``QuadCells``)."""
+    if isinstance(basis.elem, ElementQuad1):
+        return QuadCells.of(basis).stiffness(conductance) @ pressure
+    return asm(forms.conductance_action, basis, pressure=pressure, conductance=conductance)
+
+
 def viscosity_at(fluid: Fluid, viscosity: ViscosityField | None, x: np.ndarray,
                  y: np.ndarray) -> np.ndarray:
     """μ (Pa s) at the points (x, y) (m): ``fluid.viscosity`` if ``viscosity`` is None, else the

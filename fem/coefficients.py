@@ -15,7 +15,7 @@ import numpy as np
 from skfem import asm
 
 from . import forms
-from .assembly import ReynoldsSystem
+from .assembly import ReynoldsSystem, conductance_action
 from .parameters import ParameterError
 from .transport import UpwindedTransport, galerkin_transport
 
@@ -85,9 +85,7 @@ def generalized_weights(system: ReynoldsSystem,
 
 
 def _interior_weights(system: ReynoldsSystem, coordinates) -> np.ndarray:
-    # rows contiguous: a dot product of strided rows sums in another order than k_e and c_e
-    # were always taken in, and would change them in the last digit
-    return np.ascontiguousarray(generalized_weights(system, coordinates)[:, system.interior_dofs])
+    return generalized_weights(system, coordinates)[:, system.interior_dofs]
 
 
 def generalized_forces(system: ReynoldsSystem, pressure: np.ndarray) -> np.ndarray:
@@ -142,20 +140,16 @@ def film_stiffness_matrix(system: ReynoldsSystem, pressure: np.ndarray,
     film_scale = (abs(opening_force(system, pressure)) / float(np.mean(system.film_thickness))
                   * np.outer([lever(shape) for shape in row_shapes],
                              [lever(shape) for shape in shapes]))
-    matrix = np.empty((len(rows), len(columns)))
-    for column, shape in enumerate(shapes):
-        conductance = asm(forms.conductance_action, system.basis, pressure=pressure,
-                          conductance=system.film_thickness ** 2 * shape
-                          / (4.0 * system.viscosity))
-        # one dot product per row, as k_e was always taken
-        conduction, transport = (
-            np.array([row @ change for row in weights])
-            for change in (solve_pressure_change(part[interior])
-                           for part in (conductance, transport_sensitivity(shape))))
-        entries = conduction - transport
-        scale = np.abs(conduction) + np.abs(transport) + film_scale[:, column]
-        matrix[:, column] = np.where(np.abs(entries) <= ROUND_OFF * scale, 0.0, entries)
-    return matrix
+    # the two parts of every column as right-hand sides of one solve
+    parts = solve_pressure_change(np.column_stack([
+        part[interior] for shape in shapes
+        for part in (conductance_action(system.basis, system.film_thickness ** 2 * shape
+                                        / (4.0 * system.viscosity), pressure),
+                     transport_sensitivity(shape))]))
+    conduction, transport = weights @ parts[:, 0::2], weights @ parts[:, 1::2]
+    entries = conduction - transport
+    scale = np.abs(conduction) + np.abs(transport) + film_scale
+    return np.where(np.abs(entries) <= ROUND_OFF * scale, 0.0, entries)
 
 
 def film_stiffness(system: ReynoldsSystem, pressure: np.ndarray,
@@ -198,8 +192,7 @@ def film_damping_matrix(system: ReynoldsSystem,
     with its content frozen, ``fem.jfo.MassConservingSolution.solve_full_film``). Symmetric.
     c_e (``squeeze_damping``) is the (z, z) entry."""
     weights = _interior_weights(system, coordinates)
-    responses = [solve_free(column) for column in weights]
-    return np.array([[float(row @ response) for response in responses] for row in weights])
+    return weights @ solve_free(np.ascontiguousarray(weights.T))
 
 
 def squeeze_damping(system: ReynoldsSystem,

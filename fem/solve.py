@@ -30,6 +30,7 @@ from .parameters import (BoundaryPressures, FaceGeometry, Fluid, MeshOptions, Pa
                          check_cavitation_bound, finite_number, positive_number)
 from .pressure import solve_pressure
 from .result import FilmResult
+from .serial import one_blas_thread
 from .thickness import film_thickness
 from .transport import film_content_transport
 
@@ -152,8 +153,9 @@ class FilmModel:
             raise ParameterError("squeeze_rate", squeeze_rate,
                                  "the mass-conserving film is solved steady: squeeze_rate must be "
                                  f"0 (its damping is the linearised response), got {squeeze_rate!r}")
-        solved = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity)
-        return film_result(Film(solved, self, closing_force))
+        with one_blas_thread():
+            solved = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity)
+            return film_result(Film(solved, self, closing_force))
 
     def _solved(self, speed, gap, squeeze_rate, warm, viscosity) -> SolvedFilm:
         """The film solved at one gap, with its stiffness; the other coefficients on demand."""
@@ -248,10 +250,11 @@ class FilmModel:
         if start is None:
             start = (warm.gap if warm is not None
                      else self._coarse_gap(speed, closing_force, viscosity))
-        point = balance_gap(solves, closing_force, min(max(start, lower), upper), lower, upper,
-                            self.asperities)
-        solved = replace(solves.last, timings=solves.timings)
-        return film_result(Film(solved, self, closing_force, point.iterations))
+        with one_blas_thread():
+            point = balance_gap(solves, closing_force, min(max(start, lower), upper), lower,
+                                upper, self.asperities)
+            solved = replace(solves.last, timings=solves.timings)
+            return film_result(Film(solved, self, closing_force, point.iterations))
 
     def _coarse_gap(self, speed: float, closing_force: float,
                     viscosity: ViscosityField | None) -> float:

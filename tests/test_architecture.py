@@ -16,7 +16,7 @@ from samples import REPOSITORY
 #:             {package: modules of this package that alone may import it})
 CONTRACTS = {
     "fem": ({"numpy", "scipy", "skfem", "fem"},
-            {"meshio": {"export"}, "matplotlib": {"figures"}}),
+            {"meshio": {"export"}, "matplotlib": {"figures"}, "threadpoolctl": {"serial"}}),
     "dynamics": ({"numpy", "scipy", "dynamics"},
                  {"skfem": {"shaft"}, "matplotlib": {"figures"}}),
     "sealio": ({"numpy", "h5py", "yaml", "jsonschema", "fem", "dynamics", "sealio"},
