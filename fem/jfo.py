@@ -208,6 +208,11 @@ class _Problem:
         corrections are of J_C D_C, in the unknowns D_C⁻¹ (p_F, θ_C)."""
         return np.where(cavitated, 1.0, self.scale)
 
+    def set_source(self, cavitated):
+        """b of a set's equations J_C (p_F, θ_C) = b: −R of p = p_cav on C, 0 on F, and θ = 1
+        on F, 0 on C."""
+        return -self.residual(np.where(cavitated, self.bound, 0.0), (~cavitated).astype(float))
+
     def scaled_mixed_matrix(self, cavitated):
         """J_C D_C (``unknown_scale``)."""
         return self.mixed_matrix(self.scale * (~cavitated), cavitated.astype(float))
@@ -267,15 +272,19 @@ class _SetSolver:
         return self._corrected_set(cavitated, np.zeros(0, dtype=int), [])
 
     def _corrected_set(self, cavitated, switched, new):
+        problem = self.problem
+        rhs = problem.set_source(cavitated)
+        # the new columns of Z and y = B⁻¹ b of the state in one back-substitution
+        solved = self._base.solve(np.asfortranarray(np.column_stack((
+            problem.column_change(np.array(new, dtype=int), ~cavitated[new]), rhs))))
         if new:
             first = len(self._column)
-            self._solutions[:, first:first + len(new)] = self._base.solve(
-                self.problem.column_change(np.array(new), ~cavitated[new]))
+            self._solutions[:, first:first + len(new)] = solved[:, :-1]
             self._column.update((node, first + offset) for offset, node in enumerate(new))
-        return _SetSolution(self.problem, cavitated, self._base, switched,
+        return _SetSolution(problem, cavitated, self._base, switched,
                             self._solutions[:, :len(self._column)],
                             np.array([self._column[node] for node in switched], dtype=int),
-                            self._exact)
+                            self._exact, rhs, solved[:, -1])
 
 
 class _NotRefined(Exception):
@@ -301,10 +310,14 @@ class _SetSolution:
 
     reusable: the operator a later solve may start from: this one if its base is exact, else
     that base (so that reuse never nests).
+    On an exact base the state is left without its step of iterative refinement (the low-rank
+    correction's round-off, far below the solver tolerance) until ``refine``: a set that does
+    not solve the problem only decides the next one. ``source``: the right-hand side b of the
+    state (``_Problem.set_source``) and ``based``: B⁻¹ b, when already in hand.
     """
 
     def __init__(self, problem: _Problem, cavitated, base, switched, solutions, columns,
-                 exact=True):
+                 exact=True, source=None, based=None):
         self.problem = problem
         self.cavitated = cavitated.copy()
         self._full_weight = (~cavitated).astype(float)
@@ -317,15 +330,31 @@ class _SetSolution:
             self._solutions, self._columns = solutions, columns
             self._capacitance = lu_factor(np.eye(switched.size)
                                           + solutions[switched][:, columns])
-        # p = p_cav on C and θ = 1 on F; the unknowns enter through J_C
-        known_pressure = np.where(cavitated, problem.bound, 0.0)
-        unknown = self.solve(-problem.residual(known_pressure, self._full_weight))
-        self.pressure = np.where(cavitated, problem.bound, unknown)
-        self.film_fraction = np.where(cavitated, unknown, 1.0)
+        self._rhs = problem.set_source(cavitated) if source is None else source
+        if exact:
+            self._state(self._corrected(self._rhs, based))
+            self.refined = not switched.size
+        else:
+            self._state(self.solve(self._rhs, based))
+            self.refined = True
 
-    def solve(self, rhs: np.ndarray) -> np.ndarray:
-        """x with J_C x = rhs (a vector, or vectors as columns)."""
-        solution = self._corrected(rhs)
+    def _state(self, unknown):
+        self._unknown = unknown
+        # p = p_cav on C and θ = 1 on F; the unknowns enter through J_C
+        self.pressure = np.where(self.cavitated, self.problem.bound, unknown)
+        self.film_fraction = np.where(self.cavitated, unknown, 1.0)
+
+    def refine(self) -> None:
+        """The state after its step of iterative refinement on J_C (once)."""
+        if not self.refined:
+            self._state(self._unknown + self._corrected(self._residual(self._rhs,
+                                                                       self._unknown)))
+            self.refined = True
+
+    def solve(self, rhs: np.ndarray, based: np.ndarray | None = None) -> np.ndarray:
+        """x with J_C x = rhs (a vector, or vectors as columns; ``based``: B⁻¹ rhs, when
+        already in hand)."""
+        solution = self._corrected(rhs, based)
         if self._exact:
             if self._switched.size:  # the low-rank correction's round-off
                 solution += self._corrected(self._residual(rhs, solution))
@@ -349,9 +378,9 @@ class _SetSolution:
         return rhs - self.problem.mixed_product(self._full_weight, self.cavitated.astype(float),
                                                 solution)
 
-    def _corrected(self, rhs):
-        """D_C (B + U E_Sᵀ)⁻¹ rhs."""
-        solution = self._base.solve(np.asfortranarray(rhs))
+    def _corrected(self, rhs, based=None):
+        """D_C (B + U E_Sᵀ)⁻¹ rhs (``based``: B⁻¹ rhs, when already in hand)."""
+        solution = self._base.solve(np.asfortranarray(rhs)) if based is None else based
         if self._switched.size:
             weights = np.zeros((self._solutions.shape[1],) + solution.shape[1:])
             weights[self._columns] = lu_solve(self._capacitance, solution[self._switched])
@@ -422,8 +451,7 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     best, best_merit = None, np.inf
     for iteration in range(1, max_iterations + 1):
         solved = sets.solve_set(cavitated)
-        residual = _max_abs(problem.complementarity(solved.pressure, solved.film_fraction))
-        if residual <= tolerance:
+        if _solves(problem, solved, tolerance):
             return _solution(problem, solved, iteration, 0, sets.factorisations)
         merit = problem.merit(solved.pressure, solved.film_fraction)
         if merit >= best_merit:
@@ -444,8 +472,9 @@ def _fischer_burmeister_newton(problem, sets, start, active_set_iterations, tole
                                         / problem.row_scale)
         if max(residual, mass) <= tolerance:
             solved = sets.solve_set(problem.cavitated_set(pressure, film_fraction))
-            certified = _max_abs(problem.complementarity(solved.pressure, solved.film_fraction))
-            if certified > tolerance:
+            if not _solves(problem, solved, tolerance):
+                certified = _max_abs(problem.complementarity(solved.pressure,
+                                                             solved.film_fraction))
                 raise RuntimeError(
                     f"mass-conserving cavitation: the cavitated set found after "
                     f"{active_set_iterations} active-set and {iteration} Fischer–Burmeister "
@@ -472,6 +501,18 @@ def _fischer_burmeister_newton(problem, sets, start, active_set_iterations, tole
         f"and {max_iterations} Fischer–Burmeister iterations: complementarity residual "
         f"{_max_abs(problem.complementarity(pressure, film_fraction)):.3e} Pa > tolerance "
         f"{tolerance:.3e} Pa")
+
+
+def _solves(problem, solved, tolerance) -> bool:
+    """Whether the state of the set ``solved`` solves the problem (complementarity residual
+    within ``tolerance``, Pa), refined first if it does (``_SetSolution.refine``)."""
+    def within():
+        return _max_abs(problem.complementarity(solved.pressure,
+                                                solved.film_fraction)) <= tolerance
+    if not within():
+        return False
+    solved.refine()
+    return within()
 
 
 def _newton_direction(problem, pressure, film_fraction):
