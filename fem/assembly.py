@@ -10,6 +10,7 @@ from typing import Callable
 import numpy as np
 from scipy.sparse import csr_matrix
 from skfem import Basis, ElementQuad1, ElementTriP1, ElementTriP2, MeshQuad1, asm
+from skfem.element import DiscreteField
 from skfem.mesh import Mesh
 
 from . import forms
@@ -184,11 +185,26 @@ class QuadCells:
         return self.pattern.matrix(np.bincount(self._position, local.reshape(-1),
                                                self.pattern.nnz))
 
+    # einsum's plain loops: its optimised paths (transposes and batched products) cost two to
+    # three times more at the default mesh's 3 072 cells (measured)
     def stiffness(self, conductance: np.ndarray) -> csr_matrix:
         """∫ k ∇φ_j·∇φ_i dA with k at the quadrature points (``forms.film_conductance``)."""
-        weight = conductance * self.basis.dx
         return self.matrix(np.einsum("ideq,jdeq,eq->ije", self._gradients, self._gradients,
-                                     weight, optimize=True))
+                                     conductance * self.basis.dx))
+
+    def stiffness_action(self, conductance: np.ndarray, values: np.ndarray) -> np.ndarray:
+        """``stiffness(conductance) @ values`` without the matrix: ∫ k ∇v·∇φ_i dA, v the field
+        of the nodal ``values``."""
+        return self._summed(np.einsum("ideq,deq,eq->ie", self._gradients,
+                                      self.interpolate(values).grad,
+                                      conductance * self.basis.dx))
+
+    def interpolate(self, values: np.ndarray) -> DiscreteField:
+        """The field of the nodal ``values`` and its gradient at the quadrature points
+        (``Basis.interpolate``)."""
+        corners = values[self.basis.element_dofs]
+        return DiscreteField(np.einsum("jeq,je->eq", self._values, corners),
+                             np.einsum("jdeq,je->deq", self._gradients, corners))
 
     def transport(self, flux: np.ndarray) -> csr_matrix:
         """∫ φ_j w·∇φ_i dA with the flux w (2, cells, points) at the quadrature points
@@ -200,8 +216,11 @@ class QuadCells:
         """∫ w·∇φ_i dA for a vector field w (2, cells, points) (``forms.couette_flow``), or with
         ``values`` ∫ w φ_i dA for a scalar w (``forms.unit_source``: w = 1)."""
         tested = self._values * field if values else self._along(field)
-        return np.bincount(self.basis.element_dofs.ravel(),
-                           (tested * self.basis.dx).sum(axis=2).ravel(), self.basis.N)
+        return self._summed((tested * self.basis.dx).sum(axis=2))
+
+    def _summed(self, local: np.ndarray) -> np.ndarray:
+        """Σ over cells of the cell vectors ``local`` (4, cells), per node."""
+        return np.bincount(self.basis.element_dofs.ravel(), local.ravel(), self.basis.N)
 
     def _along(self, field: np.ndarray) -> np.ndarray:
         """w·∇φ_i at the quadrature points, (4, cells, points)."""
@@ -213,8 +232,16 @@ def conductance_action(basis: Basis, conductance: np.ndarray, pressure: np.ndarr
     """∫ k ∇p·∇φ_i dA per node i, with k at the quadrature points and p at the nodes
     (``forms.conductance_action``; on the polar grid by ``QuadCells``)."""
     if isinstance(basis.elem, ElementQuad1):
-        return QuadCells.of(basis).stiffness(conductance) @ pressure
+        return QuadCells.of(basis).stiffness_action(conductance, pressure)
     return asm(forms.conductance_action, basis, pressure=pressure, conductance=conductance)
+
+
+def interpolate(basis: Basis, values: np.ndarray) -> DiscreteField:
+    """The field of the nodal ``values`` (and its gradient) at the quadrature points of
+    ``basis``, for a form's coefficients (on the polar grid by ``QuadCells``)."""
+    if isinstance(basis.elem, ElementQuad1):
+        return QuadCells.of(basis).interpolate(values)
+    return basis.interpolate(values)
 
 
 def viscosity_at(fluid: Fluid, viscosity: ViscosityField | None, x: np.ndarray,

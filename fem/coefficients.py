@@ -15,7 +15,7 @@ import numpy as np
 from skfem import asm
 
 from . import forms
-from .assembly import ReynoldsSystem, conductance_action
+from .assembly import ReynoldsSystem, conductance_action, interpolate
 from .parameters import ParameterError
 from .transport import UpwindedTransport, galerkin_transport
 
@@ -227,9 +227,9 @@ def friction_torque(system: ReynoldsSystem, speed: float, pressure: np.ndarray,
     fraction = (np.ones(system.basis.N) if film_fraction is None else film_fraction)
     couette = asm(forms.partial_film_couette_torque, system.basis, viscosity=system.viscosity,
                   speed=speed, film_thickness=system.film_thickness,
-                  film_fraction=system.basis.interpolate(fraction))
+                  film_fraction=interpolate(system.basis, fraction))
     poiseuille = asm(forms.poiseuille_torque, system.basis,
-                     pressure=system.basis.interpolate(pressure),
+                     pressure=interpolate(system.basis, pressure),
                      film_thickness=system.film_thickness)
     return float(couette), float(np.sign(speed) * poiseuille)
 

@@ -208,6 +208,16 @@ class _Problem:
         corrections are of J_C D_C, in the unknowns D_C⁻¹ (p_F, θ_C)."""
         return np.where(cavitated, 1.0, self.scale)
 
+    def full_film_matrix(self, cavitated) -> csc_matrix:
+        """A_II with each column of C reduced to its diagonal entry: block triangular with the
+        diagonal blocks A_FF and diag(A_CC), so that a right-hand side that is 0 on C gives
+        the solution of A_FF x_F = r_F on F (and x_C = −diag(A_CC)⁻¹ A_CF x_F, discarded) in
+        the order and pattern of the other factorisations."""
+        matrix = self.mixed_matrix((~cavitated).astype(float), np.zeros(self.size))
+        matrix.data[self._pattern.diagonal[cavitated]] = self._values[0][
+            self._pattern.diagonal[cavitated]]
+        return matrix
+
     def set_source(self, cavitated):
         """b of a set's equations J_C (p_F, θ_C) = b: −R of p = p_cav on C, 0 on F, and θ = 1
         on F, 0 on C."""
@@ -399,21 +409,20 @@ class _SetSolution:
 
 
 class _FullFilmSolver:
-    """A_FF⁻¹ on the full-film set, factorised when first needed."""
+    """A_FF⁻¹ on the full-film set, factorised when first needed
+    (``_Problem.full_film_matrix``)."""
 
     def __init__(self, problem: _Problem, cavitated: np.ndarray):
         self._problem = problem
-        self._full = ~cavitated
+        self._cavitated = cavitated
         self._lu = None
 
     def __call__(self, residual: np.ndarray) -> np.ndarray:
         if self._lu is None:
-            full = self._full
-            self._lu = self._problem.factorised(
-                csc_matrix(self._problem.conductance[full][:, full]))
-        solution = np.zeros_like(residual, dtype=float)
-        solution[self._full] = self._lu.solve(np.asfortranarray(residual[self._full]))
-        return solution
+            self._lu = self._problem.factorised(self._problem.full_film_matrix(self._cavitated))
+        cavitated = self._cavitated if residual.ndim == 1 else self._cavitated[:, None]
+        solution = self._lu.solve(np.asfortranarray(np.where(cavitated, 0.0, residual)))
+        return np.where(cavitated, 0.0, solution)
 
 
 def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interior: np.ndarray,
