@@ -47,10 +47,12 @@ _KINK_SLOPE = 1.0 - 1.0 / np.sqrt(2.0)
 
 #: A cavitated set is solved with the LU of an earlier set's matrix and a low-rank correction
 #: while it needs at most this many new back-substitutions (one per node switched since that
-#: factorisation) and differs from it in at most SWITCH_LIMIT nodes; else it is factorised. A
-#: back-substitution costs about 1/20 of a factorisation at 1.5e5 nodes and at 3e3.
-UPDATE_LIMIT = 16
-SWITCH_LIMIT = 64
+#: factorisation) and differs from it in at most SWITCH_LIMIT nodes; else it is factorised. On
+#: one BLAS thread (``fem.serial``) a block of 48 back-substitutions costs 0.75 of a
+#: factorisation at 3e3 nodes and 0.9 at 1.5e5 (one alone 1/20); with 48 rather than 16 the
+#: solve at 3.8e4 nodes took 20 % less (measured).
+UPDATE_LIMIT = 48
+SWITCH_LIMIT = 160
 
 #: A solve started from a nearby film reuses that film's final factorisation (of the matrix at
 #: the other gap, speed or viscosity) by iterative refinement on the exact matrix while the
