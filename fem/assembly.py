@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import weakref
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Callable
 
 import numpy as np
@@ -116,7 +117,7 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
         cells = QuadCells.of(basis)
         inner_dofs, outer_dofs = cells.boundary(face.inner_radius, face.outer_radius)
         operator = cells.stiffness(conductance)
-        area = cells.load(np.ones_like(gap), values=True)
+        area = cells.area
         couette = cells.load(0.5 * gap * velocity)
     else:
         inner_facets, outer_facets = boundary_circles(basis.mesh, face.inner_radius,
@@ -179,6 +180,13 @@ class QuadCells:
             vertices = boundary_vertices(self.basis.mesh, inner_radius, outer_radius)
             self._boundary[key] = tuple(self.basis.nodal_dofs[0][side] for side in vertices)
         return self._boundary[key]
+
+    @cached_property
+    def area(self) -> np.ndarray:
+        """∫ φ_i dA per node, m² (``forms.unit_source``)."""
+        area = self.load(np.ones_like(self.basis.dx), values=True)
+        area.flags.writeable = False
+        return area
 
     def matrix(self, local: np.ndarray) -> csr_matrix:
         """Σ over cells of the cell matrices ``local`` (4, 4, cells): (test, trial, cell)."""

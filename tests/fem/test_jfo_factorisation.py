@@ -8,16 +8,20 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from scipy.sparse import csr_matrix
+from scipy.sparse import csc_matrix, csr_matrix
 from skfem import asm
+from threadpoolctl import ThreadpoolController
 
 from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, jfo
 from fem import forms
-from fem.assembly import QuadCells, assemble_reynolds, film_basis
+from fem.assembly import (QuadCells, assemble_reynolds, conductance_action, film_basis,
+                          interpolate)
 from fem.jfo import solve_mass_conserving
 from fem.mesh import (annulus_mesh, boundary_circles, boundary_vertices, distinct,
                       is_polar_grid, nested_dissection, polar_grid, read_mesh)
 from fem.nested import nested_fields
+from fem.pattern import Pattern
+from fem.serial import one_blas_thread
 from fem.transport import film_content_transport, galerkin_transport
 from sealio.speeds import speed_rad_s
 
@@ -48,8 +52,54 @@ def test_polar_grid_assembly_is_the_scikit_fem_assembly_of_the_forms():
         assert abs(csr_matrix(mine) - reference).max() <= 1e-13 * scale
     np.testing.assert_allclose(system.area, area, rtol=1e-13)
     np.testing.assert_allclose(system.rhs, rhs, rtol=0.0, atol=1e-12 * np.abs(rhs).max())
+    # the action of an operator on a pressure, and a nodal field at the quadrature points
+    pressure = np.cos(3.0 * np.arctan2(*basis.doflocs[::-1])) * np.hypot(*basis.doflocs)
+    action = asm(forms.conductance_action, basis, pressure=pressure, conductance=gap)
+    np.testing.assert_allclose(conductance_action(basis, gap, pressure), action, rtol=0.0,
+                               atol=1e-13 * np.abs(action).max())
+    mine, reference = interpolate(basis, pressure), basis.interpolate(pressure)
+    np.testing.assert_allclose(np.asarray(mine), np.asarray(reference), rtol=1e-13)
+    np.testing.assert_allclose(mine.grad, reference.grad, rtol=0.0,
+                               atol=1e-13 * np.abs(reference.grad).max())
     # built once per basis
     assert QuadCells.of(basis) is QuadCells.of(basis)
+
+
+def test_pattern_blocks_are_the_sliced_matrices():
+    """The solver's interior block in an elimination order and its coupling to the boundary,
+    gathered by the pattern's positions, against scipy's slicing of the same matrix."""
+    basis = film_basis(polar_grid(R_I, R_O, MeshOptions(4, 24)))
+    system = assemble_reynolds(WAVY, FLUID, SPEED, basis)
+    pattern = Pattern.of(basis)
+    assert pattern is Pattern.of(basis) and pattern.nnz == system.operator.nnz
+    interior = system.interior_dofs[nested_dissection(MeshOptions(4, 24))]
+    block = pattern.block(interior)
+    assert pattern.block(interior.copy()) is block
+    data = pattern.data(system.operator)
+    gathered = csc_matrix((data[block.positions], block.indices, block.indptr))
+    sliced = system.operator[interior][:, interior]
+    assert abs(gathered - sliced).max() == 0.0
+    np.testing.assert_array_equal(gathered.diagonal(), data[block.positions][block.diagonal])
+    boundary = np.setdiff1d(np.arange(basis.N), interior)
+    coupling = np.zeros((interior.size, basis.N))
+    np.add.at(coupling, (block.coupling_rows, block.coupling_columns), data[block.coupling])
+    np.testing.assert_array_equal(coupling[:, boundary],
+                                  system.operator[interior][:, boundary].toarray())
+    # a matrix off the pattern's order reads the same; one off its pairs is refused
+    np.testing.assert_array_equal(pattern.data(system.operator.tocoo()), data)
+    far = csr_matrix(([1.0], ([0], [basis.N // 2])), shape=system.operator.shape)
+    with pytest.raises(ValueError, match="outside the pattern"):
+        pattern.data(far)
+
+
+def test_one_blas_thread_holds_the_blas_libraries_to_one_thread_and_restores_them():
+    controller = ThreadpoolController()
+    before = [pool.num_threads for pool in controller.select(user_api="blas").lib_controllers]
+    with one_blas_thread():
+        inside = ThreadpoolController().select(user_api="blas").lib_controllers
+        assert inside and all(pool.num_threads == 1 for pool in inside)
+    after = ThreadpoolController().select(user_api="blas").lib_controllers
+    assert [pool.num_threads for pool in after] == before
 
 
 def test_boundary_vertices_are_the_nodes_of_the_boundary_facets():
