@@ -63,17 +63,20 @@ class Pattern:
         edges = np.asarray(edges, dtype=np.int64).reshape(2, -1)
         nodes = np.arange(size, dtype=np.int64)
         self.size, self.edges = size, edges
-        self._keys = np.sort(np.concatenate((edges[0] * size + edges[1],
-                                             edges[1] * size + edges[0], nodes * size + nodes)))
+        keys = np.concatenate((edges[0] * size + edges[1], edges[1] * size + edges[0],
+                               nodes * size + nodes))
+        order = np.argsort(keys)
+        self._keys = keys[order]
         # the index type scipy would choose, so that a matrix on the pattern shares its arrays
         index = np.int32 if self._keys.size < np.iinfo(np.int32).max else np.int64
         self.indices = (self._keys % size).astype(index)
         self.indptr = np.concatenate(([0], np.cumsum(np.bincount(self._keys // size,
                                                                  minlength=size)))).astype(index)
         self.rows = np.repeat(nodes, np.diff(self.indptr))
-        self.forward = self.position(edges[0], edges[1])
-        self.backward = self.position(edges[1], edges[0])
-        self.diagonal = self.position(nodes, nodes)
+        position = np.empty_like(order)
+        position[order] = np.arange(order.size)
+        self.forward, self.backward, self.diagonal = np.split(
+            position, (edges.shape[1], 2 * edges.shape[1]))
         self._blocks: dict[bytes, Block] = {}
 
     @classmethod
