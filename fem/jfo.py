@@ -61,6 +61,10 @@ SWITCH_LIMIT = 160
 #: 1e-3 to 1e-2: 4 to 8 steps, a few back-substitutions instead of a factorisation.
 REFINED = 1e-13
 REFINEMENT_STEPS = 12
+#: ... or once a step no longer halves the residual, if it is below REFINED_FLOOR of the
+#: right-hand side: then it is at its own round-off, which an exact factorisation's solve
+#: leaves too (the tilt stiffness's right-hand sides stop at 1e-12 at 1.5e5 nodes, measured).
+REFINED_FLOOR = 1e-10
 
 
 @dataclass(frozen=True, eq=False)
@@ -304,14 +308,16 @@ class _NotRefined(Exception):
 
 
 class _ReusedBase:
-    """An earlier film's final operator as a base: B⁻¹ b = D⁻¹ J⁻¹ b in its unknowns' scale."""
+    """An earlier film's final operator as a base: B⁻¹ b = D⁻¹ J⁻¹ b in its unknowns' scale,
+    without that operator's own refinement step (the solves on this base refine on the new
+    matrix until converged, which takes its round-off too)."""
 
     def __init__(self, solution: _SetSolution):
         self.solution = solution
         self._scale = solution.problem.unknown_scale(solution.cavitated)
 
     def solve(self, rhs):
-        unknown = self.solution.solve(rhs)
+        unknown = self.solution._corrected(rhs)
         return unknown / (self._scale if unknown.ndim == 1 else self._scale[:, None])
 
 
@@ -373,7 +379,7 @@ class _SetSolution:
             return solution
         scale = np.max(np.abs(rhs), initial=0.0)
         residual = self._residual(rhs, solution)
-        size = np.max(np.abs(residual), initial=0.0)
+        size, accepted = np.max(np.abs(residual), initial=0.0), REFINED
         for _ in range(REFINEMENT_STEPS):
             if size <= REFINED * scale:
                 return solution
@@ -381,8 +387,9 @@ class _SetSolution:
             residual = self._residual(rhs, solution)
             size, last = np.max(np.abs(residual)), size
             if size > 0.5 * last:
+                accepted = REFINED_FLOOR
                 break
-        if size <= REFINED * scale:
+        if size <= accepted * scale:
             return solution
         raise _NotRefined
 
