@@ -27,10 +27,12 @@ best. With ``--radial R --circumferential C``:
   the limits apply to; the balanced job's is against the imposed-gap JFO job.
 
 ``sizes``: per polar grid, in a fresh process, the build of the mass-conserving ``FilmModel``,
-one imposed-gap solve of the default face at 1600 rpm (the first, and the best of ``--repeats``
-on the same model), and one ``spsolve`` of the Reynolds operator on the same grid's interior
-nodes (best of ``--repeats``), in process, wall and CPU; then the growth exponent k of the solve
-(time ∝ n^k, least squares over the grids of 9e3 nodes and more).
+one imposed-gap solve of the default face at 1600 rpm (cold, from the coarse levels: the first,
+and the best of ``--repeats`` on the same model), the same solve warm (started from the film 1 %
+slower, as in a speed map; best of ``--repeats``), and one ``spsolve`` of the Reynolds operator
+on the same grid's interior nodes (best of ``--repeats``), in process, wall and CPU; then the
+growth exponent k of the solve (time ∝ n^k, least squares over the grids of 9e3 nodes and
+more).
 """
 
 from __future__ import annotations
@@ -215,6 +217,10 @@ def compare(radial: int, circumferential: int, repeats: int) -> None:
               f"residual {figures['complementarity_residual']:.2e} Pa")
 
 
+#: The warm solve of ``sizes`` starts from the film at this fraction of the speed (a step of a
+#: speed map).
+WARM_STEP = 0.99
+
 #: The polar grids of ``sizes``: 3.3e3 (the default mesh) to 5.9e5 nodes.
 GRIDS = ((16, 192), (24, 384), (48, 768), (96, 1536), (136, 2176), (192, 3072))
 
@@ -244,11 +250,17 @@ def jfo_solve(radial: int, circumferential: int, repeats: int) -> dict:
     start = _clocks()
     model = FilmModel(face, fluid, pressures, MeshOptions(radial, circumferential, order=1))
     build = _since(start)
-    solves = []
+    solves, warm = [], []
     for _ in range(repeats):
         start = _clocks()
         film = model.solve(SPEED)
         solves.append(_since(start))
+    for _ in range(repeats):
+        # a speed map's step: started from the film 1 % slower, the model's last solve
+        nearby = model.solve(WARM_STEP * SPEED)
+        start = _clocks()
+        model.solve(SPEED, warm=nearby)
+        warm.append(_since(start))
     system = assemble_reynolds(face, fluid, SPEED, model.basis)
     interior = system.interior_dofs
     pressure = np.zeros(system.basis.N)
@@ -261,8 +273,8 @@ def jfo_solve(radial: int, circumferential: int, repeats: int) -> dict:
         spsolve(matrix, rhs)
         plain.append(_since(start))
     return {"nodes": int(system.basis.N), "build": build, "first": solves[0],
-            "solve": _best(solves), "spsolve": _best(plain), "load": film.load,
-            "iterations": film.active_set_iterations}
+            "solve": _best(solves), "warm": _best(warm), "spsolve": _best(plain),
+            "load": film.load, "iterations": film.active_set_iterations}
 
 
 def sizes(grids, repeats: int) -> None:
@@ -274,12 +286,13 @@ def sizes(grids, repeats: int) -> None:
                                      str(repeats)])
         figures = json.loads(output)
         rows.append(figures)
-        build, first, solve, plain = (Timing(*figures[key])
-                                      for key in ("build", "first", "solve", "spsolve"))
+        build, first, solve, warm, plain = (
+            Timing(*figures[key]) for key in ("build", "first", "solve", "warm", "spsolve"))
         print(f"polar grid {radial:4d} x {circumferential:5d}: {figures['nodes']:8d} nodes; "
               f"FilmModel {build.wall:6.3f} s wall {build.cpu:6.3f} s CPU; solve first "
               f"{first.wall:7.3f} s, best {solve.wall:7.3f} s wall {solve.cpu:7.3f} s CPU "
-              f"({figures['iterations']} iterations, W {figures['load']:.6g} N); spsolve "
+              f"({figures['iterations']} iterations, W {figures['load']:.6g} N); warm "
+              f"{warm.wall:7.3f} s wall {warm.cpu:7.3f} s CPU; spsolve "
               f"{plain.wall:7.3f} s wall {plain.cpu:7.3f} s CPU; solve / spsolve "
               f"{solve.wall / plain.wall:5.2f} wall {solve.cpu / plain.cpu:5.2f} CPU", flush=True)
     large = [row for row in rows if row["nodes"] >= 9e3]
