@@ -65,6 +65,12 @@ REFINEMENT_STEPS = 12
 #: right-hand side: then it is at its own round-off, which an exact factorisation's solve
 #: leaves too (the tilt stiffness's right-hand sides stop at 1e-12 at 1.5e5 nodes, measured).
 REFINED_FLOOR = 1e-10
+#: The linearisations of a film solved on a reused operator (the coefficients' right-hand
+#: sides, each refined) stay on it only if its state took at most this many refinement steps
+#: (a force balance's last Newton steps: 2–3); else the final set is factorised first (a 1 %
+#: speed step takes 6–7: the warm solve costs 30 % less at 3e3 and 4e4 nodes, the same at
+#: 1.5e5, measured).
+LINEARISED_REFINEMENT = 3
 
 
 @dataclass(frozen=True, eq=False)
@@ -87,7 +93,8 @@ class MassConservingSolution:
     of the cavity frozen (the liquid is incompressible, so an opening gap fills the cavity with
     gas rather than changing θh there at once): A_FF δp_F = −ḣ a_F, c_e = a_Fᵀ A_FF⁻¹ a_F
     (``fem.coefficients.squeeze_damping``). Factorised on first call.
-    reusable: the factorisation the solve ended on, in the solver's order of the interior nodes,
+    reusable: the final set's solution operator (its ``reusable`` the factorisation it ends on,
+    its own once a linearisation has factorised it), in the solver's order of the interior nodes,
     for a later solve of the same mesh to start from (``solve_complementarity``'s ``reuse``).
     """
 
@@ -327,7 +334,8 @@ class _SetSolution:
     ``solutions`` (Z, see ``_SetSolver``), refined on the exact J_C, and the state it gives.
 
     reusable: the operator a later solve may start from: this one if its base is exact, else
-    that base (so that reuse never nests).
+    that base (so that reuse never nests). The linearisations (``__call__``) on a reused base
+    factorise this set first when its state took more than ``LINEARISED_REFINEMENT`` steps.
     On an exact base the state is left without its step of iterative refinement (the low-rank
     correction's round-off, far below the solver tolerance) until ``refine``: a set that does
     not solve the problem only decides the next one. ``source``: the right-hand side b of the
@@ -343,7 +351,6 @@ class _SetSolution:
         self._base = base
         self._switched = switched
         self._exact = exact
-        self.reusable = self if exact else base.solution
         if switched.size:
             self._solutions, self._columns = solutions, columns
             self._capacitance = lu_factor(np.eye(switched.size)
@@ -351,10 +358,16 @@ class _SetSolution:
         self._rhs = problem.set_source(cavitated) if source is None else source
         if exact:
             self._state(self._corrected(self._rhs, based))
-            self.refined = not switched.size
+            self.refined, self._state_steps = not switched.size, 0
         else:
             self._state(self.solve(self._rhs, based))
-            self.refined = True
+            self.refined, self._state_steps = True, self._steps
+
+    @property
+    def reusable(self) -> _SetSolution:
+        """This set's operator if its base is exact (its own LU since ``_factorise``), else
+        that base's."""
+        return self if self._exact else self._base.solution
 
     def _state(self, unknown):
         self._unknown = unknown
@@ -373,6 +386,7 @@ class _SetSolution:
         """x with J_C x = rhs (a vector, or vectors as columns; ``based``: B⁻¹ rhs, when
         already in hand)."""
         solution = self._corrected(rhs, based)
+        self._steps = 0
         if self._exact:
             if self._switched.size:  # the low-rank correction's round-off
                 solution += self._corrected(self._residual(rhs, solution))
@@ -380,7 +394,7 @@ class _SetSolution:
         scale = np.max(np.abs(rhs), initial=0.0)
         residual = self._residual(rhs, solution)
         size, accepted = np.max(np.abs(residual), initial=0.0), REFINED
-        for _ in range(REFINEMENT_STEPS):
+        for self._steps in range(REFINEMENT_STEPS):
             if size <= REFINED * scale:
                 return solution
             solution += self._corrected(residual)
@@ -407,14 +421,20 @@ class _SetSolution:
         return solution * (self._scale if solution.ndim == 1 else self._scale[:, None])
 
     def __call__(self, residual: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        if not self._exact and self._state_steps > LINEARISED_REFINEMENT:
+            self._factorise()
         try:
             unknown = self.solve(residual)
         except _NotRefined:  # a right-hand side the reused factorisation does not refine
-            self._base = self.problem.factorised(self.problem.scaled_mixed_matrix(self.cavitated))
-            self._switched, self._exact = np.zeros(0, dtype=int), True
+            self._factorise()
             unknown = self.solve(residual)
         cavitated = self.cavitated if unknown.ndim == 1 else self.cavitated[:, None]
         return np.where(cavitated, 0.0, unknown), np.where(cavitated, unknown, 0.0)
+
+    def _factorise(self):
+        """This set's own LU as the base, for the solves from now on."""
+        self._base = self.problem.factorised(self.problem.scaled_mixed_matrix(self.cavitated))
+        self._switched, self._exact = np.zeros(0, dtype=int), True
 
 
 class _FullFilmSolver:
@@ -462,7 +482,7 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     """
     problem = _Problem(conductance, transport, np.asarray(interior), boundary_pressure,
                        float(cavitation_pressure), float(pressure_scale), ordered, pattern)
-    sets = _SetSolver(problem, None if reuse is None else reuse.reusable)
+    sets = _SetSolver(problem, None if reuse is None else reuse.reusable.reusable)
     cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
         cavitated = problem.cavitated_set(*initial_guess)
@@ -579,7 +599,7 @@ def _solution(problem, solved, active_set_iterations, newton_iterations, factori
         mass_residual=_max_abs(problem.residual(solved.pressure, solved.film_fraction)),
         solve_linearised=solved,
         solve_full_film=_FullFilmSolver(problem, solved.cavitated),
-        reusable=solved.reusable,
+        reusable=solved,
     )
 
 
