@@ -218,7 +218,7 @@ class QuadCells:
         """∫ φ_j w·∇φ_i dA with the flux w (2, cells, points) at the quadrature points
         (``forms.content_transport``, w = (h/2) U)."""
         return self.matrix(np.einsum("ieq,jeq,eq->ije", self._along(flux), self._values,
-                                     self.basis.dx, optimize=True))
+                                     self.basis.dx))
 
     def load(self, field: np.ndarray, values: bool = False) -> np.ndarray:
         """∫ w·∇φ_i dA for a vector field w (2, cells, points) (``forms.couette_flow``), or with
