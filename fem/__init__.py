@@ -9,6 +9,7 @@ Modules, in the order a solve uses them:
 - ``mesh``         structured periodic annulus (P1, curved P2), polar grid, external meshes
 - ``thickness``    film thickness h(r, θ) = h0 + β (r − r_i) + a cos(N θ)
 - ``forms``        the Reynolds terms as scikit-fem forms
+- ``pattern``      the sparsity pattern of a mesh's matrices, its solver blocks (once per mesh)
 - ``assembly``     the Reynolds system assembled on one basis
 - ``cavitation``   the Reynolds condition p >= p_cav as a bound-constrained QP (safeguarded PDAS)
 - ``pressure``     the Reynolds pressure on one system: linear or cavitating interior
@@ -16,6 +17,7 @@ Modules, in the order a solve uses them:
 - ``jfo``          mass-conserving cavitation (JFO / Elrod–Adams) as a complementarity problem
 - ``nested``       first guess of the cavitated zone from coarser structured films
 - ``coefficients`` load, centre of pressure, stiffness, damping, leakage, friction, k_nx3
+- ``serial``       BLAS on one thread while a film is solved
 - ``solve``        FilmModel, solve_film, solve_operating_point: inputs in, a SolvedFilm
 - ``outputs``      the output families that make a FilmResult of a SolvedFilm
 - ``result``       FilmResult, each field declared with its units (``quantities``)
