@@ -5,16 +5,19 @@ from __future__ import annotations
 
 import weakref
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Callable
 
 import numpy as np
 from scipy.sparse import csr_matrix
 from skfem import Basis, ElementQuad1, ElementTriP1, ElementTriP2, MeshQuad1, asm
+from skfem.element import DiscreteField
 from skfem.mesh import Mesh
 
 from . import forms
-from .mesh import boundary_circles, boundary_vertices, distinct
+from .mesh import boundary_circles, boundary_vertices
 from .parameters import FaceGeometry, Fluid, ParameterError
+from .pattern import Pattern
 from .thickness import film_thickness
 
 ELEMENTS = {1: ElementTriP1, 2: ElementTriP2}
@@ -114,7 +117,7 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
         cells = QuadCells.of(basis)
         inner_dofs, outer_dofs = cells.boundary(face.inner_radius, face.outer_radius)
         operator = cells.stiffness(conductance)
-        area = cells.load(np.ones_like(gap), values=True)
+        area = cells.area
         couette = cells.load(0.5 * gap * velocity)
     else:
         inner_facets, outer_facets = boundary_circles(basis.mesh, face.inner_radius,
@@ -154,14 +157,10 @@ class QuadCells:
     def __init__(self, basis: Basis):
         self.basis = basis
         dofs = basis.element_dofs
-        size, local = basis.N, dofs.shape[0]
-        keys = (np.repeat(dofs, local, axis=0).astype(np.int64) * size
-                + np.tile(dofs, (local, 1))).ravel()
-        pattern = distinct(keys)
-        self._position = np.searchsorted(pattern, keys)
-        self._indices = (pattern % size).astype(np.int32)
-        self._indptr = np.concatenate(([0], np.cumsum(np.bincount(pattern // size,
-                                                                  minlength=size))))
+        local = dofs.shape[0]
+        self.pattern = Pattern.of(basis)
+        self._position = self.pattern.position(np.repeat(dofs, local, axis=0).ravel(),
+                                               np.tile(dofs, (local, 1)).ravel())
         self._gradients = np.array([field[0].grad for field in basis.basis])
         self._values = np.array([np.asarray(field[0]) for field in basis.basis])
         self._boundary = {}
@@ -182,34 +181,75 @@ class QuadCells:
             self._boundary[key] = tuple(self.basis.nodal_dofs[0][side] for side in vertices)
         return self._boundary[key]
 
+    @cached_property
+    def area(self) -> np.ndarray:
+        """∫ φ_i dA per node, m² (``forms.unit_source``)."""
+        area = self.load(np.ones_like(self.basis.dx), values=True)
+        area.flags.writeable = False
+        return area
+
     def matrix(self, local: np.ndarray) -> csr_matrix:
         """Σ over cells of the cell matrices ``local`` (4, 4, cells): (test, trial, cell)."""
-        data = np.bincount(self._position, local.reshape(-1), self._indices.size)
-        return csr_matrix((data, self._indices, self._indptr),
-                          shape=(self.basis.N, self.basis.N))
+        return self.pattern.matrix(np.bincount(self._position, local.reshape(-1),
+                                               self.pattern.nnz))
 
+    # einsum's plain loops: its optimised paths (transposes and batched products) cost two to
+    # three times more at the default mesh's 3 072 cells (measured)
     def stiffness(self, conductance: np.ndarray) -> csr_matrix:
         """∫ k ∇φ_j·∇φ_i dA with k at the quadrature points (``forms.film_conductance``)."""
-        weight = conductance * self.basis.dx
         return self.matrix(np.einsum("ideq,jdeq,eq->ije", self._gradients, self._gradients,
-                                     weight, optimize=True))
+                                     conductance * self.basis.dx))
+
+    def stiffness_action(self, conductance: np.ndarray, values: np.ndarray) -> np.ndarray:
+        """``stiffness(conductance) @ values`` without the matrix: ∫ k ∇v·∇φ_i dA, v the field
+        of the nodal ``values``."""
+        return self._summed(np.einsum("ideq,deq,eq->ie", self._gradients,
+                                      self.interpolate(values).grad,
+                                      conductance * self.basis.dx))
+
+    def interpolate(self, values: np.ndarray) -> DiscreteField:
+        """The field of the nodal ``values`` and its gradient at the quadrature points
+        (``Basis.interpolate``)."""
+        corners = values[self.basis.element_dofs]
+        return DiscreteField(np.einsum("jeq,je->eq", self._values, corners),
+                             np.einsum("jdeq,je->deq", self._gradients, corners))
 
     def transport(self, flux: np.ndarray) -> csr_matrix:
         """∫ φ_j w·∇φ_i dA with the flux w (2, cells, points) at the quadrature points
         (``forms.content_transport``, w = (h/2) U)."""
         return self.matrix(np.einsum("ieq,jeq,eq->ije", self._along(flux), self._values,
-                                     self.basis.dx, optimize=True))
+                                     self.basis.dx))
 
     def load(self, field: np.ndarray, values: bool = False) -> np.ndarray:
         """∫ w·∇φ_i dA for a vector field w (2, cells, points) (``forms.couette_flow``), or with
         ``values`` ∫ w φ_i dA for a scalar w (``forms.unit_source``: w = 1)."""
         tested = self._values * field if values else self._along(field)
-        return np.bincount(self.basis.element_dofs.ravel(),
-                           (tested * self.basis.dx).sum(axis=2).ravel(), self.basis.N)
+        return self._summed((tested * self.basis.dx).sum(axis=2))
+
+    def _summed(self, local: np.ndarray) -> np.ndarray:
+        """Σ over cells of the cell vectors ``local`` (4, cells), per node."""
+        return np.bincount(self.basis.element_dofs.ravel(), local.ravel(), self.basis.N)
 
     def _along(self, field: np.ndarray) -> np.ndarray:
         """w·∇φ_i at the quadrature points, (4, cells, points)."""
         return np.einsum("ideq,deq->ieq", self._gradients, field)
+
+
+def conductance_action(basis: Basis, conductance: np.ndarray, pressure: np.ndarray
+                       ) -> np.ndarray:
+    """∫ k ∇p·∇φ_i dA per node i, with k at the quadrature points and p at the nodes
+    (``forms.conductance_action``; on the polar grid by ``QuadCells``)."""
+    if isinstance(basis.elem, ElementQuad1):
+        return QuadCells.of(basis).stiffness_action(conductance, pressure)
+    return asm(forms.conductance_action, basis, pressure=pressure, conductance=conductance)
+
+
+def interpolate(basis: Basis, values: np.ndarray) -> DiscreteField:
+    """The field of the nodal ``values`` (and its gradient) at the quadrature points of
+    ``basis``, for a form's coefficients (on the polar grid by ``QuadCells``)."""
+    if isinstance(basis.elem, ElementQuad1):
+        return QuadCells.of(basis).interpolate(values)
+    return basis.interpolate(values)
 
 
 def viscosity_at(fluid: Fluid, viscosity: ViscosityField | None, x: np.ndarray,

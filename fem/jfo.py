@@ -30,9 +30,10 @@ from scipy.sparse.linalg import splu
 
 from .assembly import GapChange, ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
 from .mesh import nested_dissection, polar_grid
+from .pattern import Pattern
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
 from .pressure import solve_pressure
-from .transport import UpwindedTransport, cell_edges, film_content_transport
+from .transport import UpwindedTransport, film_content_transport
 
 # complementarity residual accepted, relative to the pressure scale c (as fem.pressure)
 RELATIVE_TOLERANCE = 1e-9
@@ -46,10 +47,12 @@ _KINK_SLOPE = 1.0 - 1.0 / np.sqrt(2.0)
 
 #: A cavitated set is solved with the LU of an earlier set's matrix and a low-rank correction
 #: while it needs at most this many new back-substitutions (one per node switched since that
-#: factorisation) and differs from it in at most SWITCH_LIMIT nodes; else it is factorised. A
-#: back-substitution costs about 1/20 of a factorisation at 1.5e5 nodes and at 3e3.
-UPDATE_LIMIT = 16
-SWITCH_LIMIT = 64
+#: factorisation) and differs from it in at most SWITCH_LIMIT nodes; else it is factorised. On
+#: one BLAS thread (``fem.serial``) a block of 48 back-substitutions costs 0.75 of a
+#: factorisation at 3e3 nodes and 0.9 at 1.5e5 (one alone 1/20); with 48 rather than 16 the
+#: solve at 3.8e4 nodes took 20 % less (measured).
+UPDATE_LIMIT = 48
+SWITCH_LIMIT = 160
 
 #: A solve started from a nearby film reuses that film's final factorisation (of the matrix at
 #: the other gap, speed or viscosity) by iterative refinement on the exact matrix while the
@@ -58,6 +61,16 @@ SWITCH_LIMIT = 64
 #: 1e-3 to 1e-2: 4 to 8 steps, a few back-substitutions instead of a factorisation.
 REFINED = 1e-13
 REFINEMENT_STEPS = 12
+#: ... or once a step no longer halves the residual, if it is below REFINED_FLOOR of the
+#: right-hand side: then it is at its own round-off, which an exact factorisation's solve
+#: leaves too (the tilt stiffness's right-hand sides stop at 1e-12 at 1.5e5 nodes, measured).
+REFINED_FLOOR = 1e-10
+#: The linearisations of a film solved on a reused operator (the coefficients' right-hand
+#: sides, each refined) stay on it only if its state took at most this many refinement steps
+#: (a force balance's last Newton steps: 2–3); else the final set is factorised first (a 1 %
+#: speed step takes 6–7: the warm solve costs 30 % less at 3e3 and 4e4 nodes, the same at
+#: 1.5e5, measured).
+LINEARISED_REFINEMENT = 3
 
 
 @dataclass(frozen=True, eq=False)
@@ -80,7 +93,8 @@ class MassConservingSolution:
     of the cavity frozen (the liquid is incompressible, so an opening gap fills the cavity with
     gas rather than changing θh there at once): A_FF δp_F = −ḣ a_F, c_e = a_Fᵀ A_FF⁻¹ a_F
     (``fem.coefficients.squeeze_damping``). Factorised on first call.
-    reusable: the factorisation the solve ended on, in the solver's order of the interior nodes,
+    reusable: the final set's solution operator (its ``reusable`` the factorisation it ends on,
+    its own once a linearisation has factorised it), in the solver's order of the interior nodes,
     for a later solve of the same mesh to start from (``solve_complementarity``'s ``reuse``).
     """
 
@@ -112,39 +126,37 @@ class _Problem:
     """
 
     def __init__(self, conductance, transport, interior, boundary_pressure,
-                 cavitation_pressure, pressure_scale, ordered):
-        # A + iL: one slicing gives both interior blocks on their common pattern
-        combined = csr_matrix(conductance, dtype=complex) + 1j * csr_matrix(transport)
-        self.nodes = combined.shape[0]
+                 cavitation_pressure, pressure_scale, ordered, pattern=None):
+        pattern = Pattern.covering(conductance, transport) if pattern is None else pattern
+        values = (pattern.data(conductance), pattern.data(transport))
+        block = pattern.block(interior)
+        self.nodes = pattern.size
         self.interior = interior
         self.boundary_pressure = boundary_pressure
-        boundary = np.ones(self.nodes, dtype=bool)
-        boundary[interior] = False
-        rows = combined[interior]
-        coupling = rows[:, boundary]
-        self.source = (coupling.imag @ np.ones(boundary.sum())
-                       - coupling.real @ boundary_pressure[boundary])
-        block = csc_matrix(rows[:, interior])
-        block.sort_indices()
+        coupled = block.coupling
+        # θ = 1 on the boundary
+        self.source = np.bincount(block.coupling_rows, values[1][coupled] - values[0][coupled]
+                                  * boundary_pressure[block.coupling_columns], block.size)
         self._pattern = block
-        self._values = (block.data.real.copy(), block.data.imag.copy())
+        self._values = tuple(value[block.positions] for value in values)
         self.conductance, self.transport = (
-            csc_matrix((values, block.indices, block.indptr), shape=block.shape)
-            for values in self._values)
+            csc_matrix((value, block.indices, block.indptr), shape=(block.size, block.size))
+            for value in self._values)
         self.bound = cavitation_pressure
         self.scale = pressure_scale
         self.ordered = ordered
         # m³/s per unit of the scaled residual: the diagonal of either column kind
-        self.row_scale = pressure_scale * self.conductance.diagonal() + abs(
-            self.transport.diagonal())
+        self.row_scale = (pressure_scale * self._values[0][block.diagonal]
+                          + abs(self._values[1][block.diagonal]))
         # a node the sliding face carries no content through (none at standstill) cannot hold a
         # cavity: its column of L is zero, and its θ would be undetermined
-        self.transported = np.asarray(abs(self.transport).sum(axis=0)).ravel() > 0.0
-        self._column_of_entry = np.repeat(np.arange(self.size), np.diff(block.indptr))
+        self.transported = np.bincount(block.column_of_entry, abs(self._values[1]),
+                                       block.size) > 0.0
+        self._column_of_entry = block.column_of_entry
 
     @property
     def size(self) -> int:
-        return self.source.size
+        return self._pattern.size
 
     def residual(self, pressure, film_fraction):
         return self.conductance @ pressure - self.transport @ film_fraction - self.source
@@ -181,7 +193,7 @@ class _Problem:
         conductance, transport = self._values
         values = conductance * pressure_weight[column] - transport * content_weight[column]
         return csc_matrix((values, self._pattern.indices, self._pattern.indptr),
-                          shape=self._pattern.shape)
+                          shape=(self.size, self.size))
 
     def mixed_product(self, pressure_weight, content_weight, vector):
         """(A_II diag(u) − L_II diag(v)) x, for x one vector or columns of vectors."""
@@ -208,6 +220,21 @@ class _Problem:
         gives the columns of J_C D_C one size (m³/s): a set's factorisation and its low-rank
         corrections are of J_C D_C, in the unknowns D_C⁻¹ (p_F, θ_C)."""
         return np.where(cavitated, 1.0, self.scale)
+
+    def full_film_matrix(self, cavitated) -> csc_matrix:
+        """A_II with each column of C reduced to its diagonal entry: block triangular with the
+        diagonal blocks A_FF and diag(A_CC), so that a right-hand side that is 0 on C gives
+        the solution of A_FF x_F = r_F on F (and x_C = −diag(A_CC)⁻¹ A_CF x_F, discarded) in
+        the order and pattern of the other factorisations."""
+        matrix = self.mixed_matrix((~cavitated).astype(float), np.zeros(self.size))
+        matrix.data[self._pattern.diagonal[cavitated]] = self._values[0][
+            self._pattern.diagonal[cavitated]]
+        return matrix
+
+    def set_source(self, cavitated):
+        """b of a set's equations J_C (p_F, θ_C) = b: −R of p = p_cav on C, 0 on F, and θ = 1
+        on F, 0 on C."""
+        return -self.residual(np.where(cavitated, self.bound, 0.0), (~cavitated).astype(float))
 
     def scaled_mixed_matrix(self, cavitated):
         """J_C D_C (``unknown_scale``)."""
@@ -268,15 +295,19 @@ class _SetSolver:
         return self._corrected_set(cavitated, np.zeros(0, dtype=int), [])
 
     def _corrected_set(self, cavitated, switched, new):
+        problem = self.problem
+        rhs = problem.set_source(cavitated)
+        # the new columns of Z and y = B⁻¹ b of the state in one back-substitution
+        solved = self._base.solve(np.asfortranarray(np.column_stack((
+            problem.column_change(np.array(new, dtype=int), ~cavitated[new]), rhs))))
         if new:
             first = len(self._column)
-            self._solutions[:, first:first + len(new)] = self._base.solve(
-                self.problem.column_change(np.array(new), ~cavitated[new]))
+            self._solutions[:, first:first + len(new)] = solved[:, :-1]
             self._column.update((node, first + offset) for offset, node in enumerate(new))
-        return _SetSolution(self.problem, cavitated, self._base, switched,
+        return _SetSolution(problem, cavitated, self._base, switched,
                             self._solutions[:, :len(self._column)],
                             np.array([self._column[node] for node in switched], dtype=int),
-                            self._exact)
+                            self._exact, rhs, solved[:, -1])
 
 
 class _NotRefined(Exception):
@@ -284,14 +315,16 @@ class _NotRefined(Exception):
 
 
 class _ReusedBase:
-    """An earlier film's final operator as a base: B⁻¹ b = D⁻¹ J⁻¹ b in its unknowns' scale."""
+    """An earlier film's final operator as a base: B⁻¹ b = D⁻¹ J⁻¹ b in its unknowns' scale,
+    without that operator's own refinement step (the solves on this base refine on the new
+    matrix until converged, which takes its round-off too)."""
 
     def __init__(self, solution: _SetSolution):
         self.solution = solution
         self._scale = solution.problem.unknown_scale(solution.cavitated)
 
     def solve(self, rhs):
-        unknown = self.solution.solve(rhs)
+        unknown = self.solution._corrected(rhs)
         return unknown / (self._scale if unknown.ndim == 1 else self._scale[:, None])
 
 
@@ -301,11 +334,16 @@ class _SetSolution:
     ``solutions`` (Z, see ``_SetSolver``), refined on the exact J_C, and the state it gives.
 
     reusable: the operator a later solve may start from: this one if its base is exact, else
-    that base (so that reuse never nests).
+    that base (so that reuse never nests). The linearisations (``__call__``) on a reused base
+    factorise this set first when its state took more than ``LINEARISED_REFINEMENT`` steps.
+    On an exact base the state is left without its step of iterative refinement (the low-rank
+    correction's round-off, far below the solver tolerance) until ``refine``: a set that does
+    not solve the problem only decides the next one. ``source``: the right-hand side b of the
+    state (``_Problem.set_source``) and ``based``: B⁻¹ b, when already in hand.
     """
 
     def __init__(self, problem: _Problem, cavitated, base, switched, solutions, columns,
-                 exact=True):
+                 exact=True, source=None, based=None):
         self.problem = problem
         self.cavitated = cavitated.copy()
         self._full_weight = (~cavitated).astype(float)
@@ -313,36 +351,59 @@ class _SetSolution:
         self._base = base
         self._switched = switched
         self._exact = exact
-        self.reusable = self if exact else base.solution
         if switched.size:
             self._solutions, self._columns = solutions, columns
             self._capacitance = lu_factor(np.eye(switched.size)
                                           + solutions[switched][:, columns])
-        # p = p_cav on C and θ = 1 on F; the unknowns enter through J_C
-        known_pressure = np.where(cavitated, problem.bound, 0.0)
-        unknown = self.solve(-problem.residual(known_pressure, self._full_weight))
-        self.pressure = np.where(cavitated, problem.bound, unknown)
-        self.film_fraction = np.where(cavitated, unknown, 1.0)
+        self._rhs = problem.set_source(cavitated) if source is None else source
+        if exact:
+            self._state(self._corrected(self._rhs, based))
+            self.refined, self._state_steps = not switched.size, 0
+        else:
+            self._state(self.solve(self._rhs, based))
+            self.refined, self._state_steps = True, self._steps
 
-    def solve(self, rhs: np.ndarray) -> np.ndarray:
-        """x with J_C x = rhs (a vector, or vectors as columns)."""
-        solution = self._corrected(rhs)
+    @property
+    def reusable(self) -> _SetSolution:
+        """This set's operator if its base is exact (its own LU since ``_factorise``), else
+        that base's."""
+        return self if self._exact else self._base.solution
+
+    def _state(self, unknown):
+        self._unknown = unknown
+        # p = p_cav on C and θ = 1 on F; the unknowns enter through J_C
+        self.pressure = np.where(self.cavitated, self.problem.bound, unknown)
+        self.film_fraction = np.where(self.cavitated, unknown, 1.0)
+
+    def refine(self) -> None:
+        """The state after its step of iterative refinement on J_C (once)."""
+        if not self.refined:
+            self._state(self._unknown + self._corrected(self._residual(self._rhs,
+                                                                       self._unknown)))
+            self.refined = True
+
+    def solve(self, rhs: np.ndarray, based: np.ndarray | None = None) -> np.ndarray:
+        """x with J_C x = rhs (a vector, or vectors as columns; ``based``: B⁻¹ rhs, when
+        already in hand)."""
+        solution = self._corrected(rhs, based)
+        self._steps = 0
         if self._exact:
             if self._switched.size:  # the low-rank correction's round-off
                 solution += self._corrected(self._residual(rhs, solution))
             return solution
         scale = np.max(np.abs(rhs), initial=0.0)
         residual = self._residual(rhs, solution)
-        size = np.max(np.abs(residual), initial=0.0)
-        for _ in range(REFINEMENT_STEPS):
+        size, accepted = np.max(np.abs(residual), initial=0.0), REFINED
+        for self._steps in range(REFINEMENT_STEPS):
             if size <= REFINED * scale:
                 return solution
             solution += self._corrected(residual)
             residual = self._residual(rhs, solution)
             size, last = np.max(np.abs(residual)), size
             if size > 0.5 * last:
+                accepted = REFINED_FLOOR
                 break
-        if size <= REFINED * scale:
+        if size <= accepted * scale:
             return solution
         raise _NotRefined
 
@@ -350,9 +411,9 @@ class _SetSolution:
         return rhs - self.problem.mixed_product(self._full_weight, self.cavitated.astype(float),
                                                 solution)
 
-    def _corrected(self, rhs):
-        """D_C (B + U E_Sᵀ)⁻¹ rhs."""
-        solution = self._base.solve(np.asfortranarray(rhs))
+    def _corrected(self, rhs, based=None):
+        """D_C (B + U E_Sᵀ)⁻¹ rhs (``based``: B⁻¹ rhs, when already in hand)."""
+        solution = self._base.solve(np.asfortranarray(rhs)) if based is None else based
         if self._switched.size:
             weights = np.zeros((self._solutions.shape[1],) + solution.shape[1:])
             weights[self._columns] = lu_solve(self._capacitance, solution[self._switched])
@@ -360,32 +421,37 @@ class _SetSolution:
         return solution * (self._scale if solution.ndim == 1 else self._scale[:, None])
 
     def __call__(self, residual: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        if not self._exact and self._state_steps > LINEARISED_REFINEMENT:
+            self._factorise()
         try:
             unknown = self.solve(residual)
         except _NotRefined:  # a right-hand side the reused factorisation does not refine
-            self._base = self.problem.factorised(self.problem.scaled_mixed_matrix(self.cavitated))
-            self._switched, self._exact = np.zeros(0, dtype=int), True
+            self._factorise()
             unknown = self.solve(residual)
         cavitated = self.cavitated if unknown.ndim == 1 else self.cavitated[:, None]
         return np.where(cavitated, 0.0, unknown), np.where(cavitated, unknown, 0.0)
 
+    def _factorise(self):
+        """This set's own LU as the base, for the solves from now on."""
+        self._base = self.problem.factorised(self.problem.scaled_mixed_matrix(self.cavitated))
+        self._switched, self._exact = np.zeros(0, dtype=int), True
+
 
 class _FullFilmSolver:
-    """A_FF⁻¹ on the full-film set, factorised when first needed."""
+    """A_FF⁻¹ on the full-film set, factorised when first needed
+    (``_Problem.full_film_matrix``)."""
 
     def __init__(self, problem: _Problem, cavitated: np.ndarray):
         self._problem = problem
-        self._full = ~cavitated
+        self._cavitated = cavitated
         self._lu = None
 
     def __call__(self, residual: np.ndarray) -> np.ndarray:
         if self._lu is None:
-            full = self._full
-            self._lu = self._problem.factorised(
-                csc_matrix(self._problem.conductance[full][:, full]))
-        solution = np.zeros_like(residual, dtype=float)
-        solution[self._full] = self._lu.solve(np.asfortranarray(residual[self._full]))
-        return solution
+            self._lu = self._problem.factorised(self._problem.full_film_matrix(self._cavitated))
+        cavitated = self._cavitated if residual.ndim == 1 else self._cavitated[:, None]
+        solution = self._lu.solve(np.asfortranarray(np.where(cavitated, 0.0, residual)))
+        return np.where(cavitated, 0.0, solution)
 
 
 def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interior: np.ndarray,
@@ -393,7 +459,8 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           pressure_scale: float, tolerance: float,
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
                           max_iterations: int = 50, ordered: bool = False,
-                          reuse: MassConservingSolution | None = None) -> MassConservingSolution:
+                          reuse: MassConservingSolution | None = None,
+                          pattern: Pattern | None = None) -> MassConservingSolution:
     """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (docs/model.md).
 
     conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
@@ -407,21 +474,22 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     reuse: a solution of a nearby problem on the same nodes in the same order (another gap,
     speed or viscosity): its final factorisation serves this problem's sets while iterative
     refinement on the exact matrices converges (``REFINED``), else they are factorised; the
-    solution is the same either way.
+    solution is the same either way. pattern: a ``fem.pattern.Pattern`` that holds the entries
+    of both matrices, whose interior block in this order is kept for the next solve (e.g. the
+    basis's); None: one covering the two matrices, for this solve only.
     Raises RuntimeError with the iteration counts and the complementarity residual if neither
     phase converges within ``max_iterations`` iterations each.
     """
     problem = _Problem(conductance, transport, np.asarray(interior), boundary_pressure,
-                       float(cavitation_pressure), float(pressure_scale), ordered)
-    sets = _SetSolver(problem, None if reuse is None else reuse.reusable)
+                       float(cavitation_pressure), float(pressure_scale), ordered, pattern)
+    sets = _SetSolver(problem, None if reuse is None else reuse.reusable.reusable)
     cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
         cavitated = problem.cavitated_set(*initial_guess)
     best, best_merit = None, np.inf
     for iteration in range(1, max_iterations + 1):
         solved = sets.solve_set(cavitated)
-        residual = _max_abs(problem.complementarity(solved.pressure, solved.film_fraction))
-        if residual <= tolerance:
+        if _solves(problem, solved, tolerance):
             return _solution(problem, solved, iteration, 0, sets.factorisations)
         merit = problem.merit(solved.pressure, solved.film_fraction)
         if merit >= best_merit:
@@ -442,8 +510,9 @@ def _fischer_burmeister_newton(problem, sets, start, active_set_iterations, tole
                                         / problem.row_scale)
         if max(residual, mass) <= tolerance:
             solved = sets.solve_set(problem.cavitated_set(pressure, film_fraction))
-            certified = _max_abs(problem.complementarity(solved.pressure, solved.film_fraction))
-            if certified > tolerance:
+            if not _solves(problem, solved, tolerance):
+                certified = _max_abs(problem.complementarity(solved.pressure,
+                                                             solved.film_fraction))
                 raise RuntimeError(
                     f"mass-conserving cavitation: the cavitated set found after "
                     f"{active_set_iterations} active-set and {iteration} Fischer–Burmeister "
@@ -470,6 +539,18 @@ def _fischer_burmeister_newton(problem, sets, start, active_set_iterations, tole
         f"and {max_iterations} Fischer–Burmeister iterations: complementarity residual "
         f"{_max_abs(problem.complementarity(pressure, film_fraction)):.3e} Pa > tolerance "
         f"{tolerance:.3e} Pa")
+
+
+def _solves(problem, solved, tolerance) -> bool:
+    """Whether the state of the set ``solved`` solves the problem (complementarity residual
+    within ``tolerance``, Pa), refined first if it does (``_SetSolution.refine``)."""
+    def within():
+        return _max_abs(problem.complementarity(solved.pressure,
+                                                solved.film_fraction)) <= tolerance
+    if not within():
+        return False
+    solved.refine()
+    return within()
 
 
 def _newton_direction(problem, pressure, film_fraction):
@@ -518,7 +599,7 @@ def _solution(problem, solved, active_set_iterations, newton_iterations, factori
         mass_residual=_max_abs(problem.residual(solved.pressure, solved.film_fraction)),
         solve_linearised=solved,
         solve_full_film=_FullFilmSolver(problem, solved.cavitated),
-        reusable=solved.reusable,
+        reusable=solved,
     )
 
 
@@ -556,13 +637,14 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
     if ordering is None:
         return solve_complementarity(system.operator, transport.matrix, system.interior_dofs,
                                      boundary_pressure, bound, scale, RELATIVE_TOLERANCE * scale,
-                                     initial_guess, max_iterations, reuse=reuse)
+                                     initial_guess, max_iterations, reuse=reuse,
+                                     pattern=transport.pattern)
     guess = None if initial_guess is None else tuple(np.asarray(field)[ordering]
                                                      for field in initial_guess)
     solution = solve_complementarity(system.operator, transport.matrix,
                                      system.interior_dofs[ordering], boundary_pressure, bound,
                                      scale, RELATIVE_TOLERANCE * scale, guess, max_iterations,
-                                     ordered=True, reuse=reuse)
+                                     ordered=True, reuse=reuse, pattern=transport.pattern)
     return replace(solution,
                    solve_linearised=_Reordered(solution.solve_linearised, ordering),
                    solve_full_film=_Reordered(solution.solve_full_film, ordering))
@@ -600,9 +682,9 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
     Reynolds film the semismooth Newton phase converges in 6–8 sets and 1–6 factorisations.
     """
     def solve_level(level, guess):
-        basis, edges, ordering = _polar_level(face.inner_radius, face.outer_radius, level)
+        basis, ordering = _polar_level(face.inner_radius, face.outer_radius, level)
         system = assemble_reynolds(face, fluid, float(speed), basis, 0.0, viscosity, gap_change)
-        transport = film_content_transport(system, edges)
+        transport = film_content_transport(system)
         if guess is None:
             pressure, reynolds = solve_pressure(system, fluid, pressures)
             start = (pressure[system.interior_dofs], np.where(reynolds.active, 0.0, 1.0))
@@ -616,7 +698,7 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
 
 @lru_cache(maxsize=16)
 def _polar_level(inner_radius: float, outer_radius: float, level: MeshOptions):
-    """The basis, cell edges and elimination order of a coarse level's polar grid: the same for
-    every solve of a face (a balance, a speed map, a thermal iteration), so built once."""
-    basis = film_basis(polar_grid(inner_radius, outer_radius, level))
-    return basis, cell_edges(basis), nested_dissection(level)
+    """The basis and elimination order of a coarse level's polar grid: the same for every solve
+    of a face (a balance, a speed map, a thermal iteration), so built once (with the basis, its
+    ``fem.pattern.Pattern`` and the solver's interior block in that order)."""
+    return film_basis(polar_grid(inner_radius, outer_radius, level)), nested_dissection(level)

@@ -30,8 +30,9 @@ from .parameters import (BoundaryPressures, FaceGeometry, Fluid, MeshOptions, Pa
                          check_cavitation_bound, finite_number, positive_number)
 from .pressure import solve_pressure
 from .result import FilmResult
+from .serial import one_blas_thread
 from .thickness import film_thickness
-from .transport import cell_edges, film_content_transport
+from .transport import film_content_transport
 
 #: A film starts the next solve of a balance (instead of the coarse levels) when the gap moves by
 #: at most this fraction (measured: a 30 % first step costs 30 active-set iterations warm at
@@ -77,7 +78,6 @@ class FilmModel:
         self.basis = film_basis(mesh, order)
         self.asperities = (FaceContact.on_basis(contact, face, self.basis)
                            if isinstance(contact, AsperityContact) else None)
-        self._edges = cell_edges(self.basis) if fluid.mass_conserving else None
         # the polar grid (built here, or read back from its file) has a fill-reducing order
         self._ordering = (nested_dissection(self.options) if fluid.mass_conserving and (
             annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
@@ -153,8 +153,9 @@ class FilmModel:
             raise ParameterError("squeeze_rate", squeeze_rate,
                                  "the mass-conserving film is solved steady: squeeze_rate must be "
                                  f"0 (its damping is the linearised response), got {squeeze_rate!r}")
-        solved = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity)
-        return film_result(Film(solved, self, closing_force))
+        with one_blas_thread():
+            solved = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity)
+            return film_result(Film(solved, self, closing_force))
 
     def _solved(self, speed, gap, squeeze_rate, warm, viscosity) -> SolvedFilm:
         """The film solved at one gap, with its stiffness; the other coefficients on demand."""
@@ -197,7 +198,7 @@ class FilmModel:
 
     def _mass_conserving(self, system, face, speed, squeeze_rate, warm, viscosity) -> SolvedFilm:
         interior = system.interior_dofs
-        transport = film_content_transport(system, self._edges)
+        transport = film_content_transport(system)
         if warm is not None:
             guess = (warm.pressure[interior], warm.film_fraction[interior])
         else:
@@ -249,10 +250,11 @@ class FilmModel:
         if start is None:
             start = (warm.gap if warm is not None
                      else self._coarse_gap(speed, closing_force, viscosity))
-        point = balance_gap(solves, closing_force, min(max(start, lower), upper), lower, upper,
-                            self.asperities)
-        solved = replace(solves.last, timings=solves.timings)
-        return film_result(Film(solved, self, closing_force, point.iterations))
+        with one_blas_thread():
+            point = balance_gap(solves, closing_force, min(max(start, lower), upper), lower,
+                                upper, self.asperities)
+            solved = replace(solves.last, timings=solves.timings)
+            return film_result(Film(solved, self, closing_force, point.iterations))
 
     def _coarse_gap(self, speed: float, closing_force: float,
                     viscosity: ViscosityField | None) -> float:
