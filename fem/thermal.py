@@ -48,7 +48,7 @@ from .operating import NoEquilibrium
 from .parameters import ParameterError, finite_number, positive_number
 from .result import FilmResult
 from .thickness import film_thickness
-from .transport import cell_edges, galerkin_transport, upwind
+from .transport import cell_pattern, galerkin_transport, upwind
 from .viscosity import ViscosityLaw
 
 #: K: the thermal iteration ends when no face temperature changes by more than this.
@@ -273,7 +273,7 @@ def reformation_heat(model, film: FilmResult, gap: np.ndarray) -> np.ndarray:
         return np.zeros(np.shape(gap))
     x, y = np.asarray(basis.global_coordinates())
     transport = upwind(galerkin_transport(basis, gap, film.speed * np.array([-y, x])),
-                       cell_edges(basis))
+                       cell_pattern(basis))
     work = ((film.pressure - model.fluid.cavitation_pressure)
             * (transport.matrix @ (1.0 - film.film_fraction)))
     area = asm(forms.unit_source, basis)
