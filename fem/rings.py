@@ -343,7 +343,9 @@ class RingConduction:
     def strip_separation(self) -> np.ndarray:
         """(strip trace nodes × strip trace nodes) the face separation δ (m) at the strip's
         dofs for a unit load at each of them (the rings' thermoelasticity)."""
-        return self.model.separation_influence.T @ self.strip_rise
+        # einsum's own loop, not BLAS: this thin product (41 × 8e3 × 41) took 0.26 s instead of
+        # 0.01 s in multithreaded BLAS on 2 busy cores, once per speed of a map
+        return np.einsum("ij,ik->jk", self.model.separation_influence, self.strip_rise)
 
     def _strip_load(self, radii):
         radii = self.model.check_radii(radii)

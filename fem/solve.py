@@ -24,7 +24,7 @@ from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzCon
 from .jfo import level_solver, solve_mass_conserving
 from .mesh import film_mesh, is_polar_grid, nested_dissection
 from .nested import coarse_pressure, nested_fields
-from .operating import SMALLEST_GAP, NoEquilibrium, balance_gap, gap_bounds
+from .operating import SMALLEST_GAP, NoEquilibrium, OperatingPoint, balance_gap, gap_bounds
 from .outputs import Film, SolvedFilm, film_result
 from .parameters import (BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError,
                          check_cavitation_bound, finite_number, positive_number)
@@ -82,7 +82,9 @@ class FilmModel:
         self._ordering = (nested_dissection(self.options) if fluid.mass_conserving and (
             annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
                                              self.options)) else None)
-        self._last_film = None
+        # the last solve's factorisation, shared with the copies of ``with_gap_change`` (a film
+        # with a nearby gap change is a nearby film)
+        self._last_film = _LastFilm()
         self.gap_change: GapChange | None = None
         self.mesh_time = time.perf_counter() - started
 
@@ -209,8 +211,9 @@ class FilmModel:
         # a warm film is a nearby one: the last solve's factorisation serves it while it refines
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess,
                                          ordering=self._ordering,
-                                         reuse=self._last_film if warm is not None else None)
-        self._last_film = solution
+                                         reuse=self._last_film.solution if warm is not None
+                                         else None)
+        self._last_film.solution = solution
         pressure, fraction = solution.pressure, solution.film_fraction
         # the stiffness linearises at the solved state with the cavitated set held; the
         # damping is the squeeze response with the cavity's content frozen (docs/model.md)
@@ -244,6 +247,15 @@ class FilmModel:
         """
         speed = finite_number("speed", speed)
         closing_force = positive_number("closing_force", closing_force)
+        solved, point = self.balanced(speed, closing_force, start, warm, viscosity)
+        return film_result(Film(solved, self, closing_force, point.iterations))
+
+    def balanced(self, speed: float, closing_force: float, start: float | None = None,
+                 warm: FilmResult | SolvedFilm | None = None,
+                 viscosity: ViscosityField | None = None) -> tuple[SolvedFilm, OperatingPoint]:
+        """(the solved film, its ``fem.operating.OperatingPoint``) of ``balance``, before the
+        outputs (for an iteration that needs only the load and the state; ``warm`` may be a
+        ``SolvedFilm``); the film's timings are summed over the balance's solves."""
         lower, upper = self.gap_bounds()
         solves = _BalanceSolves(self, speed, warm, viscosity)
         if start is None:
@@ -251,8 +263,7 @@ class FilmModel:
                      else self._coarse_gap(speed, closing_force, viscosity))
         point = balance_gap(solves, closing_force, min(max(start, lower), upper), lower, upper,
                             self.asperities)
-        solved = replace(solves.last, timings=solves.timings)
-        return film_result(Film(solved, self, closing_force, point.iterations))
+        return replace(solves.last, timings=solves.timings), point
 
     def _coarse_gap(self, speed: float, closing_force: float,
                     viscosity: ViscosityField | None) -> float:
@@ -272,6 +283,12 @@ class FilmModel:
                                   viscosity=viscosity).gap
         except NoEquilibrium:  # the fine film gives the verdict, with its own numbers
             return self.face.film_thickness
+
+
+class _LastFilm:
+    """The last mass-conserving solution of a model and its gap-change copies (``reuse``)."""
+
+    solution = None
 
 
 class _BalanceSolves:

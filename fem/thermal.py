@@ -40,9 +40,12 @@ from scipy.optimize import brentq
 
 from . import contact as asperity
 from .convection import becker_convection
-from .operating import NoEquilibrium
+from .operating import RELATIVE_TOLERANCE, NoEquilibrium
+from .operating import _state as operating_state
+from .outputs import Film, film_result
 from .parameters import ParameterError, finite_number, positive_number
 from .result import FilmResult
+from .solve import _BalanceSolves
 from .thickness import film_thickness
 from .viscosity import ViscosityLaw
 
@@ -310,6 +313,119 @@ class RingsPath:
         return state.heat_rotating_ring, state.heat_stationary_ring
 
 
+class _Equilibrium(NamedTuple):
+    """A converged thermal iteration: the last film (``fem.outputs.SolvedFilm``) and the model
+    (with the gap change) it was solved on, the temperature (K) and face separation (m) at the
+    radii it was solved at, the temperature they give (K), the heat loads into the rings (W),
+    the leakage's sink (W), the film's heat (``FilmHeat``) and the iterations taken."""
+
+    film: object
+    model: object
+    temperature: np.ndarray
+    separation: np.ndarray
+    following: np.ndarray
+    loads: np.ndarray
+    sink: np.ndarray
+    heat: FilmHeat
+    iterations: int
+
+
+class _ImposedGap:
+    """The gap of an imposed-gap iteration: every film at ``gap`` (m), warm-started from the
+    last; ``loads``: W (N) of each film solved."""
+
+    def __init__(self, speed: float, gap: float):
+        self.speed, self.gap, self.loads = speed, gap, []
+        self.exact = True
+
+    def film(self, model, viscosity, last):
+        solves = _BalanceSolves(model, self.speed, last, viscosity)
+        solves(self.gap)
+        self.loads.append(solves.last.load)
+        return replace(solves.last, timings=solves.timings)
+
+    def balanced(self, model, held: bool) -> bool:
+        return True
+
+    def anticipate(self, viscosity: float, following: float) -> None:
+        pass
+
+    def result(self, solved, model) -> Film:
+        return Film(solved, model)
+
+
+class _BalancedGap:
+    """The gap of a balanced iteration, converged together with the temperature: one film per
+    thermal step at the current h0, then the force balance's own Newton step of h0 (on
+    ln F_open with k_e + k_asp, ``fem.operating``) for the next, until |F_open − F_close| <=
+    RELATIVE_TOLERANCE · F_close. A full balance (``FilmModel.balanced``: the bracketed search,
+    which also finds a seal that blows open or closes) instead where there is no gap to start
+    from (``start`` None), where the Newton step leaves the gap bounds, or where it failed to
+    halve the imbalance at an unchanged temperature."""
+
+    def __init__(self, speed: float, closing_force: float, start: float | None):
+        self.speed, self.closing_force, self.gap = speed, closing_force, start
+        self.exact = start is None
+        self.steps = -1  # gap steps: films solved − 1
+        self.state = self.compare = None
+        self.levels = []  # (the film's balance state, ln of its mean viscosity) per step
+
+    def film(self, model, viscosity, last):
+        if self.exact:
+            solved, point = model.balanced(self.speed, self.closing_force, self.gap, last,
+                                           viscosity)
+            self.steps += point.iterations + 1
+            self.compare = None
+        else:
+            solves = _BalanceSolves(model, self.speed, last, viscosity)
+            solves(self.gap)
+            solved = replace(solves.last, timings=solves.timings)
+            self.steps += 1
+        self.state = operating_state(lambda gap: (solved.load, solved.stiffness),
+                                     model.asperities, self.closing_force, solved.gap)
+        return solved
+
+    def balanced(self, model, held: bool) -> bool:
+        """Whether the last film balances the faces; if not, the next film's gap is set.
+        ``held``: the next film has the same temperature and face separation."""
+        residual, self.bounds = self.state.residual, model.gap_bounds()
+        if abs(residual) <= RELATIVE_TOLERANCE * self.closing_force:
+            self.gap, self.exact, self.compare = self.state.gap, False, None
+            return True
+        newton = self.state.newton()
+        stalled = self.compare is not None and abs(residual) > 0.5 * abs(self.compare)
+        self.exact = stalled or not self.bounds[0] < newton < self.bounds[1]
+        self.gap = self.state.gap if self.exact else newton
+        self.compare = residual if held and not self.exact else None
+        return False
+
+    def anticipate(self, viscosity: float, following: float) -> None:
+        """Move the next gap by what the next temperature does to the balance: the mean
+        viscosity goes from ``viscosity`` to ``following`` (Pa s), and F_open by
+        s ln(following/viscosity), s = ∂ln F_open/∂ln μ at a fixed gap, the secant of the
+        films so far once two of them differ in μ (the part of Δln F_open that their gaps'
+        difference, −k/F_open Δh0, does not explain; 0 before: then the next film finds it)."""
+        self.levels.append((self.state, math.log(viscosity)))
+        if self.exact or len(self.levels) < 2:
+            return
+        (one, level_one), (two, level_two) = self.levels[-2:]
+        if level_one == level_two:
+            return
+        stiffness = one.film_stiffness + one.contact_stiffness + two.film_stiffness \
+            + two.contact_stiffness
+        opening = [state.film_load + state.contact_load for state in (one, two)]
+        explained = -stiffness / (opening[0] + opening[1]) * (two.gap - one.gap)
+        slope = (math.log(opening[1] / opening[0]) - explained) / (level_two - level_one)
+        slope = min(max(slope, 0.0), 1.0)  # a load at most ∝ μ: the hydrodynamic film
+        shift = (slope * math.log(following / viscosity) * opening[1]
+                 / (two.film_stiffness + two.contact_stiffness))
+        if self.bounds[0] < self.gap + shift < self.bounds[1]:
+            self.gap += shift
+
+    def result(self, solved, model) -> Film:
+        return Film(solved, model, self.closing_force, self.steps)
+
+
 def isothermal(model, film: FilmResult, sealed_temperature: float) -> FilmResult:
     """``film`` (solved on ``model`` with ``fluid.viscosity``) with the thermal fields of the
     isothermal film: at the sealed temperature everywhere, its heat all into the rings (split
@@ -389,25 +505,19 @@ class ThermalFilm:
     def balance(self, speed: float, closing_force: float, warm: FilmResult | None = None):
         """(film, rings) at the gap balanced at the thermal equilibrium, ``speed`` in rad/s,
         ``closing_force`` in N; ``warm``: a thermal film of this model (e.g. the last speed's),
-        whose gap, temperature and coning change start the iteration. The film's
-        quasi_static_stiffness is −dW/dh0 of the imposed-gap equilibria at h0 (1 ±
-        QUASI_STATIC_STEP), the temperature (and the thermal coning) following the gap."""
-        def film_at(model, temperature, last):
-            return model.balance(speed, closing_force, warm=last,
-                                 viscosity=self.viscosity_field(temperature))
-        film, rings = self._equilibrium(speed, film_at, warm)
-        loads = [self.solve(speed, film.gap * (1.0 + sign * QUASI_STATIC_STEP), warm=film)[0].load
-                 for sign in (1.0, -1.0)]
-        return replace(film, quasi_static_stiffness=(loads[1] - loads[0])
-                       / (2.0 * QUASI_STATIC_STEP * film.gap)), rings
+        whose gap, temperature and face separation start the iteration. The gap converges with
+        the temperature (``_BalancedGap``); the film's quasi_static_stiffness is −dW/dh0 with
+        the temperature (and the thermal coning) following the gap (``_quasi_static``)."""
+        gap = _BalancedGap(speed, closing_force, None if warm is None else warm.gap)
+        film, rings, state = self._equilibrium(speed, gap, warm)
+        stiffness = film.stiffness if state is None else self._quasi_static(speed, state)
+        return replace(film, quasi_static_stiffness=stiffness), rings
 
     def solve(self, speed: float, gap: float | None = None, warm: FilmResult | None = None):
         """(film, rings) at the imposed ``gap`` (m; default face.film_thickness) at the thermal
         equilibrium; ``warm`` as in ``balance``."""
-        def film_at(model, temperature, last):
-            return model.solve(speed, gap, warm=last,
-                               viscosity=self.viscosity_field(temperature))
-        return self._equilibrium(speed, film_at, warm)
+        imposed = _ImposedGap(speed, self.model.face.film_thickness if gap is None else gap)
+        return self._equilibrium(speed, imposed, warm)[:2]
 
     def deformed(self, separation: np.ndarray):
         """The film model with the rings' face separation δ(r) − δ(r_i) (m, at ``radii``,
@@ -418,46 +528,93 @@ class ThermalFilm:
         return self.model.with_gap_change(
             lambda x, y: np.interp(np.hypot(x, y), radii, separation))
 
-    def _equilibrium(self, speed, film_at, warm):
+    def _radial(self, film: FilmResult, values: np.ndarray) -> np.ndarray:
+        """An axisymmetric nodal field of ``film`` at ``radii``, linear between the nodes' radii."""
+        radius = np.hypot(film.points[:, 0], film.points[:, 1])
+        order = np.argsort(radius, kind="stable")
+        return np.interp(self.radii, radius[order], np.asarray(values)[order])
+
+    def _start(self, warm: FilmResult | None):
+        """(temperature, separation) at ``radii`` the iteration starts from: the sealed
+        temperature and none, or ``warm``'s (its face separation is its film thickness less the
+        face's own at its gap)."""
         sealed = self.options.sealed_temperature
         temperature, separation = np.full(len(self.radii), sealed), np.zeros(len(self.radii))
         if warm is not None and np.all(np.isfinite(warm.temperature)):
-            temperature = np.interp(self.radii, np.hypot(*warm.points.T[:2]), warm.temperature)
-            if self.options.deformation:  # the warm film's coning: a start of the separation
-                separation = float(warm.coning_change) * (self.radii - self.radii[0])
+            temperature = self._radial(warm, warm.temperature)
+            if self.options.deformation:
+                face = replace(self.model.face, film_thickness=warm.gap)
+                own = film_thickness(face, warm.points[:, 0], warm.points[:, 1])
+                separation = self._radial(warm, warm.film_thickness - own)
+                separation = separation - separation[0]
+        return temperature, separation
+
+    def _equilibrium(self, speed, gap, warm):
+        """(film, rings, the converged ``_Equilibrium`` or None at rest) with ``gap`` (an
+        ``_ImposedGap`` or a ``_BalancedGap``), started from ``warm``."""
+        sealed = self.options.sealed_temperature
         if speed == 0.0:  # no sliding, no heat: the faces sit at the sealed temperature
             temperature = np.full(len(self.radii), sealed)
-            film = film_at(self.model, temperature, warm)
-            heat = film_heat(self.model, film, self.viscosity_field(temperature))
+            viscosity = self.viscosity_field(temperature)
+            gap.exact = True
+            solved = gap.film(self.model, viscosity, warm)
+            heat = film_heat(self.model, solved, viscosity)
             none = np.zeros(len(self.radii))
-            return self._thermal(film, temperature, none, none, heat, 1, None, 0.0), None
+            film = film_result(gap.result(solved, self.model))
+            return self._thermal(film, temperature, none, none, heat, 1, None, 0.0), None, None
         path = self.path(speed)
-        film, temperature, loads, sink, heat, iterations, coning = self._fixed_point(
-            path, film_at, temperature, separation, warm)
-        note = self.law.out_of_range(temperature)
+        state = self._fixed_point(path, gap, *self._start(warm), warm)
+        note = self.law.out_of_range(state.following)
         if note is not None:
             warnings.warn(note, stacklevel=3)
         rings = None
         if isinstance(path, RingsPath):
-            state = path.rings(loads)
-            rings = RingsState(state, self.rings.deformation(state)
+            rings_temperature = path.rings(state.loads)
+            rings = RingsState(rings_temperature, self.rings.deformation(rings_temperature)
                                if self.options.deformation else None)
-        return (self._thermal(film, temperature, loads, sink, heat, iterations, rings, coning),
-                rings)
+        coning = path.coning_change(state.loads) if self.options.deformation else 0.0
+        film = film_result(gap.result(state.film, state.model))
+        return (self._thermal(film, state.following, state.loads, state.sink, state.heat,
+                              state.iterations, rings, coning), rings, state)
 
-    def _fixed_point(self, path, film_at, temperature, separation, film):
-        """Iterate T → film(μ(T), δ) → heat → path → T (and the face separation δ) until
-        converged: (film, T_next, loads, sink, heat, iterations, coning change of δ). Each step
-        is ``_step``; δ, linear in the heat, is scaled as the rise is."""
+    def _quasi_static(self, speed: float, state: _Equilibrium) -> float:
+        """−dW/dh0 (N/m) with the temperature and the face separation following the gap.
+
+        W(h0, T(h0)) splits into the film's own dependence on h0 at the frozen temperature,
+        whose derivative is the converged film's k_e (exact, the linearised film), and the
+        thermal part, taken by one one-sided difference: the imposed-gap equilibrium at
+        h1 = h0 (1 + QUASI_STATIC_STEP) started from the converged state, whose first film is
+        W(h1, T0) and whose last is W(h1, T(h1)):
+
+            k_qs = k_e − (W(h1, T(h1)) − W(h1, T0)) / (h1 − h0).
+
+        The one-sided error is O(QUASI_STATIC_STEP) of the thermal part k_e − k_qs only (a
+        tenth of k_e on the default seal: ~1e-3 of k_qs), where a difference of W alone would be
+        O(QUASI_STATIC_STEP) of k_e itself; a hydrostatic film, whose load does not depend on
+        μ, gets k_e exactly."""
+        gap = state.film.gap * (1.0 + QUASI_STATIC_STEP)
+        imposed = _ImposedGap(speed, gap)
+        self._fixed_point(self.path(speed), imposed, state.temperature, state.separation,
+                          state.film)
+        thermal = imposed.loads[-1] - imposed.loads[0]
+        return state.film.stiffness - thermal / (gap - state.film.gap)
+
+    def _fixed_point(self, path, gap, temperature, separation, film) -> _Equilibrium:
+        """Iterate T → film(μ(T), δ, h0) → heat → path → T (and the face separation δ, and h0
+        by ``gap``) until converged. Each temperature step is ``_step``; δ, linear in the heat,
+        is scaled as the rise is. The temperature and δ are held once they are converged while
+        the gap still moves (a balance to 1e-8 of F_close sees changes of μ far below the
+        temperature tolerance)."""
         sealed = self.options.sealed_temperature
-        history = []
+        history, heat = [], None
         for iteration in range(1, MAX_THERMAL_ITERATIONS + 1):
             model = self.deformed(separation)
+            viscosity = self.viscosity_field(temperature)
             try:
-                film = film_at(model, temperature, film)
+                film = gap.film(model, viscosity, film)
             except NoEquilibrium as error:
                 if temperature.max() > sealed + 0.5 * LARGEST_RISE:
-                    raise self._runaway(temperature, film, f"the film fails: {error}") from None
+                    raise self._runaway(temperature, heat, f"the film fails: {error}") from None
                 raise
             except ParameterError as error:
                 if error.parameter != "gap_change":
@@ -465,25 +622,32 @@ class ThermalFilm:
                 # an imposed gap has no force balance to open it: the hot rings close the faces
                 raise NoEquilibrium(f"the rings' thermal deformation closes the gap: {error}; "
                                     "the faces touch at this imposed h0", remedy="thermal") from None
-            heat = film_heat(model, film, self.viscosity_field(temperature))
+            heat = film_heat(model, film, viscosity)
             sink = leakage_sink(self.radii, temperature, sealed,
-                                self.liquid.heat_capacity * film.leakage_inner)
+                                self.liquid.heat_capacity * film.leakage()[0])
             loads = heat.radial_loads(self.radii) - sink
             following = path.face_temperature(loads)
-            following_separation = separation
-            if self.options.deformation:
-                following_separation = path.separation(loads)
-            if (np.max(np.abs(following - temperature)) <= TEMPERATURE_TOLERANCE
-                    and np.max(np.abs(following_separation - separation)) <= GAP_TOLERANCE):
-                coning = path.coning_change(loads) if self.options.deformation else 0.0
-                return film, following, loads, sink, heat, iteration, coning
+            following_separation = (path.separation(loads) if self.options.deformation
+                                    else separation)
+            settled = (np.max(np.abs(following - temperature)) <= TEMPERATURE_TOLERANCE
+                       and np.max(np.abs(following_separation - separation)) <= GAP_TOLERANCE)
+            if gap.balanced(model, held=settled) and settled:
+                return _Equilibrium(film, model, temperature, separation, following, loads,
+                                    sink, heat, iteration)
+            if settled:
+                continue
+            # the heat, mostly shear ∝ 1/h, at the gap the next film has: the step then sees
+            # the rise of the balanced film (a gap that lags the temperature slows the secant)
+            opening = film.gap / gap.gap
+            following = sealed + (following - sealed) * opening
             history.append((float(self.law(np.mean(temperature))),
                             float(np.mean(following)) - sealed))
             temperature = self._step(following, history)
+            gap.anticipate(history[-1][0], float(self.law(np.mean(temperature))))
             rise = history[-1][1]
             scale = (float(np.mean(temperature)) - sealed) / rise if rise > 0.0 else 0.0
-            separation = following_separation * scale
-        raise self._runaway(temperature, film, f"no thermal equilibrium in "
+            separation = following_separation * opening * scale
+        raise self._runaway(temperature, heat, f"no thermal equilibrium in "
                             f"{MAX_THERMAL_ITERATIONS} iterations")
 
     def _step(self, following, history) -> np.ndarray:
@@ -512,9 +676,8 @@ class ThermalFilm:
         target = brentq(excess, sealed, hottest, xtol=1e-3 * TEMPERATURE_TOLERANCE)
         return sealed + (following - sealed) * (target - sealed) / rise
 
-    def _runaway(self, temperature, film, reason) -> NoEquilibrium:
-        last = ("" if film is None else
-                f" (last film: {film.friction_power:.4g} W at h0 = {film.gap:.4g} m)")
+    def _runaway(self, temperature, heat, reason) -> NoEquilibrium:
+        last = "" if heat is None else f" (last film: {heat.total:.4g} W of heat)"
         return NoEquilibrium(
             f"thermal runaway: {reason}, face up to {float(np.max(temperature)):.6g} K{last}: "
             "the film makes heat faster than the rings remove it; raise the conductance or the "
