@@ -5,6 +5,7 @@ the mass-conserving film's solve over the polar grid sizes against one spsolve o
     python benchmarks/bench_film.py --radial 48 --circumferential 768 --repeats 3  # 1.5e5 unknowns
     python benchmarks/bench_film.py sizes --repeats 3     # polar grids 16 x 192 ... 192 x 3072
     python benchmarks/bench_film.py sizes --grids 250x4000 --repeats 1   # 1e6 nodes, by hand
+    python benchmarks/bench_film.py thermal --repeats 2   # thermal films in one process
 
 Each measurement of the first form is a separate process, timed from the outside
 (``timing.measure_command``: wall time, and the CPU time of the process and its children, the
@@ -25,6 +26,12 @@ best. With ``--radial R --circumferential C``:
   results/bench/film/1600rpm.h5`` (its mesh made beforehand, untimed): Snakemake start-up,
   config check, mesh read, solve, HDF5 result and ParaView files written. These are the figures
   the limits apply to; the balanced job's is against the imposed-gap JFO job.
+
+``thermal``: in one process, at the default mesh (config/config.yaml's 16 × 192), the balanced
+film of ``sealio.stages.thermal_film_at`` at 1600 rpm from cold (the model built beforehand,
+best of ``--repeats``, CPU time) of each thermal case against the isothermal balanced film; then
+the film loop of a map, ``sealio.stages.map_films`` over 1000–1180 rpm in steps of 20 (each speed
+warm-started from the last), per speed, against the isothermal one.
 
 ``sizes``: per polar grid, in a fresh process, the build of the mass-conserving ``FilmModel``,
 one imposed-gap solve of the default face at 1600 rpm (the first, and the best of ``--repeats``
@@ -124,18 +131,10 @@ def baseline(radial: int, circumferential: int) -> dict:
 
 def film(case: str, radial: int, circumferential: int) -> dict:
     """One bare film of `case` at 1600 rpm: its stage timings and solver figures."""
-    import yaml
-
     from sealio import stages
-    from sealio.config import load_config
 
-    repository = Path(__file__).resolve().parents[1]
-    cfg = yaml.safe_load((repository / "config" / "config.yaml").read_text())
-    for section, values in yaml.safe_load(CASES[case][0]).items():
-        cfg[section] = {**cfg.get(section, {}), **values}  # merged as --configfile would
-    cfg["mesh"] = dict(zip(("radial", "circumferential", "order"),
-                           mesh_of(case, radial, circumferential)))
-    cfg = load_config(cfg, repository / "workflow" / "schemas" / "config.schema.yaml")
+    cfg = study_config(case, dict(zip(("radial", "circumferential", "order"),
+                                      mesh_of(case, radial, circumferential))))
     started = time.perf_counter()
     result = stages.film_at(cfg, stages.film_model(cfg), SPEED_RPM)
     return {"unknowns": result.unknowns, "in_process": time.perf_counter() - started,
@@ -213,6 +212,65 @@ def compare(radial: int, circumferential: int, repeats: int) -> None:
               f"{figures['stiffness']:.6g} N/m, c_e = {figures['damping']:.6g} N s/m, leakage "
               f"{figures['leakage']:.4g} m3/s, cavitated {figures['cavitation_fraction']:.3f}, "
               f"residual {figures['complementarity_residual']:.2e} Pa")
+
+
+#: The cases of ``thermal``: the isothermal balanced film and the thermal ones (issue 15's
+#: limits on the ratio: global 1.5, rings 2.5, rings + coning 2.5).
+THERMAL_CASES = ("JFO, balanced gap", "JFO, balanced, global", "JFO, balanced, rings",
+                 "JFO, balanced, rings + coning")
+#: The speeds (rpm) of the map's film loop in ``thermal``.
+MAP_SPEEDS = tuple(range(1000, 1200, 20))
+
+
+def study_config(case: str, mesh: dict | None = None) -> dict:
+    """The validated config of `case`: config/config.yaml with the case's lines merged as
+    --configfile would, and ``mesh`` (None: the config's own)."""
+    import yaml
+
+    from sealio.config import load_config
+
+    repository = Path(__file__).resolve().parents[1]
+    cfg = yaml.safe_load((repository / "config" / "config.yaml").read_text())
+    for section, values in yaml.safe_load(CASES[case][0]).items():
+        cfg[section] = {**cfg.get(section, {}), **values}
+    if mesh is not None:
+        cfg["mesh"] = mesh
+    return load_config(cfg, repository / "workflow" / "schemas" / "config.schema.yaml")
+
+
+def thermal(repeats: int) -> None:
+    """The thermal films against the isothermal one, in this process (see the module)."""
+    from sealio import stages
+
+    rows = {}
+    for case in THERMAL_CASES:
+        cfg = study_config(case)
+        model = stages.film_model(cfg)
+        single = []
+        for _ in range(repeats):
+            start = _clocks()
+            film, _ = stages.thermal_film_at(cfg, model, SPEED_RPM)
+            single.append(_since(start))
+        stages.map_films(cfg, MAP_SPEEDS[:1])  # the rings' meshes and factorisations cached
+        sweep = []
+        for _ in range(repeats):
+            start = _clocks()
+            films = stages.map_films(cfg, MAP_SPEEDS)
+            sweep.append(_since(start))
+        rows[case] = (_best(single), _best(sweep), film, films)
+    base_single, base_sweep = rows[THERMAL_CASES[0]][:2]
+    print(f"thermal films in one process (default mesh, best of {repeats}; CPU time, ratios to "
+          f"the isothermal balanced film)")
+    for case, (single, sweep, film, films) in rows.items():
+        limit = CASES[case][1] if case != THERMAL_CASES[0] else 1.0
+        per_speed = sweep.cpu / len(MAP_SPEEDS)
+        iterations = "/".join(str(f.thermal_iterations) for f in (film, films[-1]))
+        print(f"{case:>32}: {SPEED_RPM} rpm cold {single.cpu:6.2f} s CPU ({single.wall:6.2f} s "
+              f"wall), {single.cpu / base_single.cpu:4.2f}x (limit {limit:g}x); map "
+              f"{per_speed:6.3f} s CPU per speed, {sweep.cpu / base_sweep.cpu:4.2f}x; "
+              f"thermal iterations cold/warm {iterations}; h0 {film.gap:.6e} m, T_max "
+              f"{film.temperature_max:.4f} K, k_e {film.stiffness:.5e}, k_qs "
+              f"{film.quasi_static_stiffness:.5e} N/m", flush=True)
 
 
 #: The polar grids of ``sizes``: 3.3e3 (the default mesh) to 5.9e5 nodes.
@@ -295,7 +353,7 @@ def sizes(grids, repeats: int) -> None:
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("mode", nargs="?", default="compare",
-                        choices=["compare", "baseline", "film", "sizes", "solve"])
+                        choices=["compare", "baseline", "film", "sizes", "solve", "thermal"])
     parser.add_argument("--radial", type=int, default=8)
     parser.add_argument("--circumferential", type=int, default=96)
     parser.add_argument("--case", choices=sorted(CASES), default="JFO, imposed gap")
@@ -309,6 +367,8 @@ def main(argv=None) -> None:
         print(json.dumps(baseline(arguments.radial, arguments.circumferential)))
     elif arguments.mode == "film":
         print(json.dumps(film(arguments.case, arguments.radial, arguments.circumferential)))
+    elif arguments.mode == "thermal":
+        thermal(arguments.repeats)
     elif arguments.mode == "sizes":
         sizes([tuple(int(n) for n in grid.split("x")) for grid in arguments.grids],
               arguments.repeats)

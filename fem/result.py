@@ -138,7 +138,8 @@ class FilmResult:
     quasi_static_stiffness: float = quantity(
         "N/m", "-dW/dh0 with the temperature following the gap (nan: not computed)")
     thermal_iterations: int = quantity(
-        "1", "film solves of the thermal fixed point (0: no thermal model)")
+        "1", "steps of the thermal fixed point, one film each (a full force balance "
+        "where the gap is searched; 0: no thermal model)")
     timings: dict = quantity("s", "wall-clock time of the solver stages "
                              "(mesh, assembly, solve, coefficients)", default_factory=dict)
 

@@ -19,7 +19,10 @@ sets μ(T_f(r)), which sets the film, its gap and its heat: a fixed point on the
 the heat path's radii, solved by Picard iteration relaxed by a fitted scalar model of the heat's
 viscosity dependence (``ThermalFilm._step``; plain Picard locks into a two-state cycle at
 3000 r/min on the default seal), each film warm-started from the last, until
-the temperature changes by less than ``TEMPERATURE_TOLERANCE``. No fixed point below
+the temperature changes by less than ``TEMPERATURE_TOLERANCE``. A balanced gap converges with
+the temperature (``_BalancedGap``): one film per thermal step and a Newton step of h0 on the
+force balance, to the balance's own tolerance, a full balance only where Newton is not to be
+trusted. No fixed point below
 ``LARGEST_RISE`` above T_s (the heat grows faster with T than the rings remove it) is a thermal
 runaway: a ``fem.operating.NoEquilibrium`` with remedy "thermal".
 
@@ -334,9 +337,9 @@ class _ImposedGap:
     """The gap of an imposed-gap iteration: every film at ``gap`` (m), warm-started from the
     last; ``loads``: W (N) of each film solved."""
 
-    def __init__(self, speed: float, gap: float):
+    def __init__(self, speed: float, gap: float, exponent: float = 1.0):
         self.speed, self.gap, self.loads = speed, gap, []
-        self.exact = True
+        self.exact, self.exponent = True, exponent
 
     def film(self, model, viscosity, last):
         solves = _BalanceSolves(model, self.speed, last, viscosity)
@@ -363,12 +366,16 @@ class _BalancedGap:
     from (``start`` None), where the Newton step leaves the gap bounds, or where it failed to
     halve the imbalance at an unchanged temperature."""
 
-    def __init__(self, speed: float, closing_force: float, start: float | None):
+    def __init__(self, speed: float, closing_force: float, start: float | None,
+                 exponent: float = 1.0, slope: float | None = None):
         self.speed, self.closing_force, self.gap = speed, closing_force, start
         self.exact = start is None
         self.steps = -1  # gap steps: films solved − 1
         self.state = self.compare = None
         self.levels = []  # (the film's balance state, ln of its mean viscosity) per step
+        #: the heat's viscosity exponent of ``ThermalFilm._step`` and s of ``anticipate``, so
+        #: far (the last speed's to start a map speed)
+        self.exponent, self.slope = exponent, slope
 
     def film(self, model, viscosity, last):
         if self.exact:
@@ -403,22 +410,24 @@ class _BalancedGap:
         """Move the next gap by what the next temperature does to the balance: the mean
         viscosity goes from ``viscosity`` to ``following`` (Pa s), and F_open by
         s ln(following/viscosity), s = ∂ln F_open/∂ln μ at a fixed gap, the secant of the
-        films so far once two of them differ in μ (the part of Δln F_open that their gaps'
-        difference, −k/F_open Δh0, does not explain; 0 before: then the next film finds it)."""
+        last two films once they differ in μ (the part of Δln F_open that their gaps'
+        difference, −k/F_open Δh0, does not explain; before that the last speed's s, or
+        none: then the next film finds it)."""
         self.levels.append((self.state, math.log(viscosity)))
-        if self.exact or len(self.levels) < 2:
+        if len(self.levels) >= 2 and self.levels[-2][1] != self.levels[-1][1]:
+            (one, level_one), (two, level_two) = self.levels[-2:]
+            stiffness = (one.film_stiffness + one.contact_stiffness + two.film_stiffness
+                         + two.contact_stiffness)
+            opening = [state.film_load + state.contact_load for state in (one, two)]
+            explained = -stiffness / (opening[0] + opening[1]) * (two.gap - one.gap)
+            slope = (math.log(opening[1] / opening[0]) - explained) / (level_two - level_one)
+            self.slope = min(max(slope, 0.0), 1.0)  # a load at most ∝ μ: the hydrodynamic film
+        if self.exact or self.slope is None:
             return
-        (one, level_one), (two, level_two) = self.levels[-2:]
-        if level_one == level_two:
-            return
-        stiffness = one.film_stiffness + one.contact_stiffness + two.film_stiffness \
-            + two.contact_stiffness
-        opening = [state.film_load + state.contact_load for state in (one, two)]
-        explained = -stiffness / (opening[0] + opening[1]) * (two.gap - one.gap)
-        slope = (math.log(opening[1] / opening[0]) - explained) / (level_two - level_one)
-        slope = min(max(slope, 0.0), 1.0)  # a load at most ∝ μ: the hydrodynamic film
-        shift = (slope * math.log(following / viscosity) * opening[1]
-                 / (two.film_stiffness + two.contact_stiffness))
+        state = self.state
+        shift = (self.slope * math.log(following / viscosity)
+                 * (state.film_load + state.contact_load)
+                 / (state.film_stiffness + state.contact_stiffness))
         if self.bounds[0] < self.gap + shift < self.bounds[1]:
             self.gap += shift
 
@@ -461,6 +470,8 @@ class ThermalFilm:
         self.radii = np.linspace(model.face.inner_radius, model.face.outer_radius,
                                  2 * model.options.radial + 1)
         self._paths = {}
+        self._sensitivities = (1.0, None)  # (exponent, slope) of the last balance's iteration
+        self._imposed_exponent = 1.0  # and of the quasi-static stiffness's imposed gaps
 
     def convection(self, speed: float) -> tuple[float, float]:
         """(h_c rotating, h_c stationary), W/(m² K): as given, or Becker's correlation at
@@ -508,8 +519,12 @@ class ThermalFilm:
         whose gap, temperature and face separation start the iteration. The gap converges with
         the temperature (``_BalancedGap``); the film's quasi_static_stiffness is −dW/dh0 with
         the temperature (and the thermal coning) following the gap (``_quasi_static``)."""
-        gap = _BalancedGap(speed, closing_force, None if warm is None else warm.gap)
+        if warm is None:
+            gap = _BalancedGap(speed, closing_force, None)
+        else:  # a map's next speed: the last balance's sensitivities start this one
+            gap = _BalancedGap(speed, closing_force, warm.gap, *self._sensitivities)
         film, rings, state = self._equilibrium(speed, gap, warm)
+        self._sensitivities = gap.exponent, gap.slope
         stiffness = film.stiffness if state is None else self._quasi_static(speed, state)
         return replace(film, quasi_static_stiffness=stiffness), rings
 
@@ -578,26 +593,24 @@ class ThermalFilm:
                               state.iterations, rings, coning), rings, state)
 
     def _quasi_static(self, speed: float, state: _Equilibrium) -> float:
-        """−dW/dh0 (N/m) with the temperature and the face separation following the gap.
-
-        W(h0, T(h0)) splits into the film's own dependence on h0 at the frozen temperature,
-        whose derivative is the converged film's k_e (exact, the linearised film), and the
-        thermal part, taken by one one-sided difference: the imposed-gap equilibrium at
-        h1 = h0 (1 + QUASI_STATIC_STEP) started from the converged state, whose first film is
-        W(h1, T0) and whose last is W(h1, T(h1)):
-
-            k_qs = k_e − (W(h1, T(h1)) − W(h1, T0)) / (h1 − h0).
-
-        The one-sided error is O(QUASI_STATIC_STEP) of the thermal part k_e − k_qs only (a
-        tenth of k_e on the default seal: ~1e-3 of k_qs), where a difference of W alone would be
-        O(QUASI_STATIC_STEP) of k_e itself; a hydrostatic film, whose load does not depend on
-        μ, gets k_e exactly."""
-        gap = state.film.gap * (1.0 + QUASI_STATIC_STEP)
-        imposed = _ImposedGap(speed, gap)
-        self._fixed_point(self.path(speed), imposed, state.temperature, state.separation,
-                          state.film)
-        thermal = imposed.loads[-1] - imposed.loads[0]
-        return state.film.stiffness - thermal / (gap - state.film.gap)
+        """−dW/dh0 (N/m) with the temperature and the face separation following the gap: the
+        central difference of the imposed-gap equilibria at h0 (1 ± QUASI_STATIC_STEP), each
+        from the converged film, the first from its temperature and separation, the second
+        from theirs extrapolated linearly through the first's (one film fewer), each with
+        the heat's viscosity exponent of the one before (``_step``). A one-sided
+        difference from the converged film's exact k_e plus the thermal part was measured
+        2–6 % off (its O(step) error is in a strongly curved thermal part), the central one
+        within 1e-4 of its step → 0 limit."""
+        path, loads, start = self.path(speed), [], (state.temperature, state.separation)
+        for sign in (1.0, -1.0):
+            imposed = _ImposedGap(speed, state.film.gap * (1.0 + sign * QUASI_STATIC_STEP),
+                                  self._imposed_exponent)
+            above = self._fixed_point(path, imposed, *start, state.film)
+            loads.append(imposed.loads[-1])
+            self._imposed_exponent = imposed.exponent
+            start = (2.0 * state.temperature - above.temperature,
+                     2.0 * state.separation - above.separation)
+        return (loads[1] - loads[0]) / (2.0 * QUASI_STATIC_STEP * state.film.gap)
 
     def _fixed_point(self, path, gap, temperature, separation, film) -> _Equilibrium:
         """Iterate T → film(μ(T), δ, h0) → heat → path → T (and the face separation δ, and h0
@@ -642,7 +655,7 @@ class ThermalFilm:
             following = sealed + (following - sealed) * opening
             history.append((float(self.law(np.mean(temperature))),
                             float(np.mean(following)) - sealed))
-            temperature = self._step(following, history)
+            temperature, gap.exponent = self._step(following, history, gap.exponent)
             gap.anticipate(history[-1][0], float(self.law(np.mean(temperature))))
             rise = history[-1][1]
             scale = (float(np.mean(temperature)) - sealed) / rise if rise > 0.0 else 0.0
@@ -650,19 +663,21 @@ class ThermalFilm:
         raise self._runaway(temperature, heat, f"no thermal equilibrium in "
                             f"{MAX_THERMAL_ITERATIONS} iterations")
 
-    def _step(self, following, history) -> np.ndarray:
+    def _step(self, following, history, exponent: float = 1.0) -> tuple[np.ndarray, float]:
         """The next temperatures: the rise the path gives, ``following`` − T_s, rescaled to the
         root of the scalar model rise(T) = R_k (μ(T)/μ_k)^n, R_k the mean rise the path gives
         at the mean viscosity μ_k of this iterate, n fitted through the last two iterates
-        (a secant on ln rise against ln μ; 1 at the first: the shear heat at a fixed gap).
+        (a secant on ln rise against ln μ; at the first, ``exponent``: 1, the shear heat at a
+        fixed gap, or the last speed's n). Returns (the temperatures, n).
         Plain Picard (T = following) overshoots by the slope of that model, −2 and more at
         3000 r/min, and cycles; the model's root absorbs the steep viscosity law."""
         sealed = self.options.sealed_temperature
         viscosity, rise = history[-1]
         if rise <= 0.0:
-            return np.full_like(following, sealed)
-        exponent = 1.0
-        if len(history) > 1 and history[-2][0] != viscosity and history[-2][1] > 0.0:
+            return np.full_like(following, sealed), exponent
+        # two iterates a few tolerances apart differ in rise by the gap's steps as much as by μ
+        if (len(history) > 1 and history[-2][1] > 0.0
+                and abs(math.log(viscosity / history[-2][0])) > self._resolved(following)):
             exponent = math.log(rise / history[-2][1]) / math.log(viscosity / history[-2][0])
             exponent = min(max(exponent, 0.0), 2.0)
 
@@ -674,7 +689,14 @@ class ThermalFilm:
             raise self._runaway(following, None, "the heat, extrapolated, outgrows the rings' "
                                 f"removal up to T_s + {LARGEST_RISE:g} K")
         target = brentq(excess, sealed, hottest, xtol=1e-3 * TEMPERATURE_TOLERANCE)
-        return sealed + (following - sealed) * (target - sealed) / rise
+        return sealed + (following - sealed) * (target - sealed) / rise, exponent
+
+    def _resolved(self, temperature: np.ndarray) -> float:
+        """|Δ ln μ| of a mean temperature change of 10 TEMPERATURE_TOLERANCE at ``temperature``
+        (K): below it the secant of ``_step`` fits noise."""
+        mean = float(np.mean(temperature))
+        step = 10.0 * TEMPERATURE_TOLERANCE
+        return abs(math.log(float(self.law(mean + step)) / float(self.law(mean))))
 
     def _runaway(self, temperature, heat, reason) -> NoEquilibrium:
         last = "" if heat is None else f" (last film: {heat.total:.4g} W of heat)"

@@ -30,15 +30,29 @@ def film_model(cfg: dict, annulus=None) -> FilmModel:
                      annulus)
 
 
-def film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = None) -> FilmResult:
+def film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = None,
+            solver: ThermalFilm | None = None) -> FilmResult:
     """The film at `rpm`: at the balanced gap (operating.gap: balanced) or the imposed one, at
     the temperature of thermal.model, started from `warm` (a film of the same model, e.g. the
-    previous speed's) when given. Raises fem.NoEquilibrium for a seal without a balanced gap
-    or without a thermal equilibrium."""
-    return thermal_film_at(cfg, model, rpm, warm)[0]
+    previous speed's) when given; `solver`: the `thermal_solver` of `model` (None: a new one).
+    Raises fem.NoEquilibrium for a seal without a balanced gap or without a thermal
+    equilibrium."""
+    return thermal_film_at(cfg, model, rpm, warm, solver)[0]
 
 
-def thermal_film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = None):
+def thermal_solver(cfg: dict, model: FilmModel) -> ThermalFilm | None:
+    """The thermal film of thermal.model on `model` (None: isothermal); one solver for the
+    speeds of a map keeps the rings' factorisations and the last speed's sensitivities."""
+    thermal = thermal_inputs(cfg)
+    if thermal.options.model == "isothermal":
+        return None
+    needs_rings = thermal.options.model == "rings" or thermal.options.conductance == "auto"
+    return ThermalFilm(model, thermal.law, thermal.liquid, thermal.options,
+                       rings_model(cfg) if needs_rings else None)
+
+
+def thermal_film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = None,
+                    solver: ThermalFilm | None = None):
     """(film, rings) at `rpm` as `film_at` gives the film; rings: the rings' temperature
     (`fem.rings.RingTemperature`) of thermal.model rings, else None."""
     inputs, thermal = film_inputs(cfg), thermal_inputs(cfg)
@@ -49,10 +63,8 @@ def thermal_film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = 
             film = (model.balance(speed, inputs.closing_force, warm=warm) if balanced else
                     model.solve(speed, warm=warm, closing_force=inputs.closing_force))
             return isothermal(model, film, thermal.options.sealed_temperature), None
-        needs_rings = (thermal.options.model == "rings"
-                       or thermal.options.conductance == "auto")
-        solver = ThermalFilm(model, thermal.law, thermal.liquid, thermal.options,
-                             rings_model(cfg) if needs_rings else None)
+        if solver is None:
+            solver = thermal_solver(cfg, model)
         if balanced:
             return solver.balance(speed, inputs.closing_force, warm=warm)
         film, rings = solver.solve(speed, warm=warm)
@@ -63,12 +75,13 @@ def thermal_film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = 
 
 
 def map_films(cfg: dict, speeds_rpm, annulus=None, on_film=None) -> list[FilmResult]:
-    """The films of a batch of speeds (rpm) on one model, each started from the one before;
-    `on_film(rpm, film)` is called after each (progress)."""
+    """The films of a batch of speeds (rpm) on one model (and one thermal solver), each
+    started from the one before; `on_film(rpm, film)` is called after each (progress)."""
     model = film_model(cfg, annulus)
+    solver = thermal_solver(cfg, model)
     films, warm = [], None
     for rpm in speeds_rpm:
-        warm = film_at(cfg, model, rpm, warm)
+        warm = film_at(cfg, model, rpm, warm, solver)
         films.append(warm)
         if on_film is not None:
             on_film(rpm, warm)

@@ -257,3 +257,79 @@ def test_rings_that_close_an_imposed_gap_stop_with_the_thermal_remedy(monkeypatc
         thermal.solve(speed_rad_s(3000))
     assert error.value.remedy == "thermal"
 
+
+
+@pytest.fixture(scope="module")
+def coned_balance_at_3000():
+    """The default face (JFO, asperity contact, 4 x 48 cells) balanced at 3000 r/min with the
+    rings and their thermal coning, fixed convection: the solver and its film."""
+    model = FilmModel(DEFAULT_FACE, Fluid(0.03), PRESSURES, MeshOptions(4, 48), GW)
+    options = replace(FIXED_CONVECTION, deformation=True)
+    solver = ThermalFilm(model, VG32, Liquid(), options, RingsModel(0.0315, 0.0375))
+    speed, closing = speed_rad_s(3000), 715.3
+    film, rings = solver.balance(speed, closing)
+    return solver, speed, closing, film, rings
+
+
+def test_the_coupled_iteration_is_the_balance_at_its_own_temperature(coned_balance_at_3000):
+    """The gap converged with the temperature (one film per thermal step) against the old
+    definition: the force balance (fem.operating, from scratch) of the film with the converged
+    temperature field and face separation frozen gives the same gap, and that film's heat
+    through the rings gives back the same face temperature (the fixed point)."""
+    solver, speed, closing, film, rings = coned_balance_at_3000
+    assert film.temperature_max - SEALED > 30.0 and abs(film.coning_change) > 1e-5
+    temperature = np.interp(solver.radii, rings.temperature.radii,
+                            rings.temperature.face_temperature)
+    separation = np.interp(solver.radii, rings.deformation.radii,
+                           rings.deformation.face_separation)
+    frozen = solver.deformed(separation - separation[0])
+    viscosity = solver.viscosity_field(temperature)
+    balanced = frozen.balance(speed, closing, viscosity=viscosity)
+    assert abs(film.balance_residual) <= 1e-8 * closing
+    # the film was solved within 1e-4 K of the reported temperature: W moves by ~1e-6
+    assert balanced.gap == pytest.approx(film.gap, rel=1e-5)
+    assert balanced.load == pytest.approx(film.load, rel=1e-5)
+    path = solver.path(speed)
+    from fem.thermal import leakage_sink
+    heat = film_heat(frozen, balanced, viscosity)
+    loads = heat.radial_loads(solver.radii) - leakage_sink(
+        solver.radii, temperature, SEALED, Liquid().heat_capacity * balanced.leakage_inner)
+    np.testing.assert_allclose(path.face_temperature(loads), temperature, atol=2e-3)
+    np.testing.assert_allclose(path.separation(loads), separation - separation[0], atol=1e-11)
+
+
+def test_a_warm_start_from_the_next_speed_converges_to_the_cold_equilibrium(
+        coned_balance_at_3000):
+    """A map speed starts from the last speed's temperature, face separation and gap: the same
+    equilibrium as from cold, in fewer films."""
+    solver, speed, closing, film, _ = coned_balance_at_3000
+    next_speed = speed_rad_s(3050)
+    warm, _ = solver.balance(next_speed, closing, warm=film)
+    cold, _ = solver.balance(next_speed, closing)
+    assert warm.thermal_iterations < cold.thermal_iterations
+    assert warm.gap == pytest.approx(cold.gap, rel=1e-5)
+    np.testing.assert_allclose(warm.temperature, cold.temperature, atol=1e-3)
+    assert warm.coning_change == pytest.approx(cold.coning_change, rel=1e-4)
+
+
+def test_quasi_static_stiffness_from_an_extrapolated_start(coned_balance_at_3000):
+    """The second imposed-gap equilibrium of the central difference starts from the first's
+    temperature and separation extrapolated through the converged film's: the same k_qs as
+    both started from the converged film (ThermalFilm.solve), to the temperature tolerance's
+    effect (1e-4 K moves W by ~1e-6, over a 1 % gap step: ~1e-4)."""
+    solver, speed, closing, film, _ = coned_balance_at_3000
+    step = 1e-2
+    loads = [solver.solve(speed, film.gap * (1.0 + sign * step), warm=film)[0].load
+             for sign in (1.0, -1.0)]
+    central = (loads[1] - loads[0]) / (2.0 * step * film.gap)
+    assert abs(film.stiffness - central) > 0.02 * film.stiffness  # a real thermal part
+    assert film.quasi_static_stiffness == pytest.approx(central, rel=1e-3)
+
+
+def test_a_balanced_seal_that_cannot_shed_its_heat_is_a_thermal_runaway():
+    model = FilmModel(DEFAULT_FACE, Fluid(0.03), PRESSURES, MeshOptions(4, 48), GW)
+    film = ThermalFilm(model, VG32, Liquid(), ThermalOptions("global", conductance=0.05))
+    with pytest.raises(NoEquilibrium) as error:
+        film.balance(speed_rad_s(3000), 715.3)
+    assert error.value.remedy == "thermal"
+    assert "conductance" in str(error.value) and "\n" not in str(error.value)
