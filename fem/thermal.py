@@ -69,6 +69,13 @@ GAP_TOLERANCE = 1e-12
 #: Relative gap step of the quasi-static stiffness (central difference at h0 (1 ± step)).
 QUASI_STATIC_STEP = 1e-2
 
+#: (K, m): the imposed-gap equilibria of the quasi-static stiffness end at these changes of the
+#: temperature and the separation instead. The difference needs W to δW ≈ 1e-3 k 2 step h0
+#: (1e-2 N on the default seal); W moves by ~3 N/K and k_e 1e-11 m = 3e-3 N, so that 1e-3 K
+#: keeps k_qs within ~3e-4 of the fixed point's tolerance (measured: 1e-4) and saves the films
+#: that would only confirm the last.
+QUASI_STATIC_TOLERANCES = (1e-3, 1e-11)
+
 THERMAL_MODELS = ("isothermal", "global", "rings")
 
 
@@ -335,11 +342,13 @@ class _Equilibrium(NamedTuple):
 
 class _ImposedGap:
     """The gap of an imposed-gap iteration: every film at ``gap`` (m), warm-started from the
-    last; ``loads``: W (N) of each film solved."""
+    last; ``loads``: W (N) of each film solved; ``tolerances``: (K, m) on the changes of the
+    temperature and the face separation that end the iteration."""
 
-    def __init__(self, speed: float, gap: float, exponent: float = 1.0):
+    def __init__(self, speed: float, gap: float, exponent: float = 1.0,
+                 tolerances: tuple[float, float] = (TEMPERATURE_TOLERANCE, GAP_TOLERANCE)):
         self.speed, self.gap, self.loads = speed, gap, []
-        self.exact, self.exponent = True, exponent
+        self.exact, self.exponent, self.tolerances = True, exponent, tolerances
 
     def film(self, model, viscosity, last):
         solves = _BalanceSolves(model, self.speed, last, viscosity)
@@ -376,6 +385,7 @@ class _BalancedGap:
         #: the heat's viscosity exponent of ``ThermalFilm._step`` and s of ``anticipate``, so
         #: far (the last speed's to start a map speed)
         self.exponent, self.slope = exponent, slope
+        self.tolerances = (TEMPERATURE_TOLERANCE, GAP_TOLERANCE)
 
     def film(self, model, viscosity, last):
         if self.exact:
@@ -597,14 +607,15 @@ class ThermalFilm:
         central difference of the imposed-gap equilibria at h0 (1 ± QUASI_STATIC_STEP), each
         from the converged film, the first from its temperature and separation, the second
         from theirs extrapolated linearly through the first's (one film fewer), each with
-        the heat's viscosity exponent of the one before (``_step``). A one-sided
+        the heat's viscosity exponent of the one before (``_step``), each converged to
+        QUASI_STATIC_TOLERANCES. A one-sided
         difference from the converged film's exact k_e plus the thermal part was measured
         2–6 % off (its O(step) error is in a strongly curved thermal part), the central one
         within 1e-4 of its step → 0 limit."""
         path, loads, start = self.path(speed), [], (state.temperature, state.separation)
         for sign in (1.0, -1.0):
             imposed = _ImposedGap(speed, state.film.gap * (1.0 + sign * QUASI_STATIC_STEP),
-                                  self._imposed_exponent)
+                                  self._imposed_exponent, QUASI_STATIC_TOLERANCES)
             above = self._fixed_point(path, imposed, *start, state.film)
             loads.append(imposed.loads[-1])
             self._imposed_exponent = imposed.exponent
@@ -642,8 +653,9 @@ class ThermalFilm:
             following = path.face_temperature(loads)
             following_separation = (path.separation(loads) if self.options.deformation
                                     else separation)
-            settled = (np.max(np.abs(following - temperature)) <= TEMPERATURE_TOLERANCE
-                       and np.max(np.abs(following_separation - separation)) <= GAP_TOLERANCE)
+            settled = (np.max(np.abs(following - temperature)) <= gap.tolerances[0]
+                       and np.max(np.abs(following_separation - separation))
+                       <= gap.tolerances[1])
             if gap.balanced(model, held=settled) and settled:
                 return _Equilibrium(film, model, temperature, separation, following, loads,
                                     sink, heat, iteration)
