@@ -388,19 +388,22 @@ class _BalancedGap:
         self.tolerances = (TEMPERATURE_TOLERANCE, GAP_TOLERANCE)
 
     def film(self, model, viscosity, last):
+        if not self.exact:  # the separation moved since the step was taken: its bounds too
+            lower, upper = model.gap_bounds()
+            self.exact = not lower < self.gap < upper
         if self.exact:
             solved, point = model.balanced(self.speed, self.closing_force, self.gap, last,
                                            viscosity)
             self.steps += point.iterations + 1
             self.compare = None
-        else:
-            solves = _BalanceSolves(model, self.speed, last, viscosity)
-            solves(self.gap)
-            solved = replace(solves.last, timings=solves.timings)
-            self.steps += 1
-        self.state = operating_state(lambda gap: (solved.load, solved.stiffness),
-                                     model.asperities, self.closing_force, solved.gap)
-        return solved
+            self.state = operating_state(lambda gap: (solved.load, solved.stiffness),
+                                         model.asperities, self.closing_force, solved.gap)
+            return solved
+        # a film that fails is a NoEquilibrium naming the gap, as in the balance
+        solves = _BalanceSolves(model, self.speed, last, viscosity)
+        self.state = operating_state(solves, model.asperities, self.closing_force, self.gap)
+        self.steps += 1
+        return replace(solves.last, timings=solves.timings)
 
     def balanced(self, model, held: bool) -> bool:
         """Whether the last film balances the faces; if not, the next film's gap is set.
