@@ -82,9 +82,7 @@ class FilmModel:
         self._ordering = (nested_dissection(self.options) if fluid.mass_conserving and (
             annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
                                              self.options)) else None)
-        # the last solve's factorisation, shared with the copies of ``with_gap_change`` (a film
-        # with a nearby gap change is a nearby film)
-        self._last_film = _LastFilm()
+        self._last_film = None
         self.gap_change: GapChange | None = None
         self.mesh_time = time.perf_counter() - started
 
@@ -211,9 +209,8 @@ class FilmModel:
         # a warm film is a nearby one: the last solve's factorisation serves it while it refines
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess,
                                          ordering=self._ordering,
-                                         reuse=self._last_film.solution if warm is not None
-                                         else None)
-        self._last_film.solution = solution
+                                         reuse=self._last_film if warm is not None else None)
+        self._last_film = solution
         pressure, fraction = solution.pressure, solution.film_fraction
         # the stiffness linearises at the solved state with the cavitated set held; the
         # damping is the squeeze response with the cavity's content frozen (docs/model.md)
@@ -283,12 +280,6 @@ class FilmModel:
                                   viscosity=viscosity).gap
         except NoEquilibrium:  # the fine film gives the verdict, with its own numbers
             return self.face.film_thickness
-
-
-class _LastFilm:
-    """The last mass-conserving solution of a model and its gap-change copies (``reuse``)."""
-
-    solution = None
 
 
 class _BalanceSolves:
