@@ -290,7 +290,6 @@ def test_the_coupled_iteration_is_the_balance_at_its_own_temperature(coned_balan
     assert balanced.gap == pytest.approx(film.gap, rel=1e-5)
     assert balanced.load == pytest.approx(film.load, rel=1e-5)
     path = solver.path(speed)
-    from fem.thermal import leakage_sink
     heat = film_heat(frozen, balanced, viscosity)
     loads = heat.radial_loads(solver.radii) - leakage_sink(
         solver.radii, temperature, SEALED, Liquid().heat_capacity * balanced.leakage_inner)
