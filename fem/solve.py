@@ -24,7 +24,7 @@ from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzCon
 from .jfo import level_solver, solve_mass_conserving
 from .mesh import film_mesh, is_polar_grid, nested_dissection
 from .nested import coarse_pressure, nested_fields
-from .operating import SMALLEST_GAP, NoEquilibrium, balance_gap, gap_bounds
+from .operating import SMALLEST_GAP, NoEquilibrium, OperatingPoint, balance_gap, gap_bounds
 from .outputs import Film, SolvedFilm, film_result
 from .parameters import (BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError,
                          check_cavitation_bound, finite_number, positive_number)
@@ -245,6 +245,16 @@ class FilmModel:
         """
         speed = finite_number("speed", speed)
         closing_force = positive_number("closing_force", closing_force)
+        solved, point = self.balanced(speed, closing_force, start, warm, viscosity)
+        with one_blas_thread():
+            return film_result(Film(solved, self, closing_force, point.iterations))
+
+    def balanced(self, speed: float, closing_force: float, start: float | None = None,
+                 warm: FilmResult | SolvedFilm | None = None,
+                 viscosity: ViscosityField | None = None) -> tuple[SolvedFilm, OperatingPoint]:
+        """(the solved film, its ``fem.operating.OperatingPoint``) of ``balance``, before the
+        outputs (for an iteration that needs only the load and the state; ``warm`` may be a
+        ``SolvedFilm``); the film's timings are summed over the balance's solves."""
         lower, upper = self.gap_bounds()
         solves = _BalanceSolves(self, speed, warm, viscosity)
         if start is None:
@@ -253,8 +263,7 @@ class FilmModel:
         with one_blas_thread():
             point = balance_gap(solves, closing_force, min(max(start, lower), upper), lower,
                                 upper, self.asperities)
-            solved = replace(solves.last, timings=solves.timings)
-            return film_result(Film(solved, self, closing_force, point.iterations))
+        return replace(solves.last, timings=solves.timings), point
 
     def _coarse_gap(self, speed: float, closing_force: float,
                     viscosity: ViscosityField | None) -> float:

@@ -21,7 +21,10 @@ sets μ(T_f(r)), which sets the film, its gap and its heat: a fixed point on the
 the heat path's radii, solved by Picard iteration relaxed by a fitted scalar model of the heat's
 viscosity dependence (``ThermalFilm._step``; plain Picard locks into a two-state cycle at
 3000 r/min on the default seal), each film warm-started from the last, until
-the temperature changes by less than ``TEMPERATURE_TOLERANCE``. No fixed point below
+the temperature changes by less than ``TEMPERATURE_TOLERANCE``. A balanced gap converges with
+the temperature (``_BalancedGap``): one film per thermal step and a Newton step of h0 on the
+force balance, to the balance's own tolerance, a full balance only where Newton is not to be
+trusted. No fixed point below
 ``LARGEST_RISE`` above T_s (the heat grows faster with T than the rings remove it) is a thermal
 runaway: a ``fem.operating.NoEquilibrium`` with remedy "thermal".
 
@@ -44,9 +47,12 @@ from skfem import ElementQuad1, asm
 from . import contact as asperity
 from . import forms
 from .convection import becker_convection
-from .operating import NoEquilibrium
+from .operating import RELATIVE_TOLERANCE, NoEquilibrium
+from .operating import _state as operating_state
+from .outputs import Film, film_result
 from .parameters import ParameterError, finite_number, positive_number
 from .result import FilmResult
+from .solve import _BalanceSolves
 from .thickness import film_thickness
 from .transport import cell_pattern, galerkin_transport, upwind
 from .viscosity import ViscosityLaw
@@ -67,6 +73,13 @@ GAP_TOLERANCE = 1e-12
 
 #: Relative gap step of the quasi-static stiffness (central difference at h0 (1 ± step)).
 QUASI_STATIC_STEP = 1e-2
+
+#: (K, m): the imposed-gap equilibria of the quasi-static stiffness end at these changes of the
+#: temperature and the separation instead. The difference needs W to δW ≈ 1e-3 k 2 step h0
+#: (1e-2 N on the default seal); W moves by ~3 N/K and k_e 1e-11 m = 3e-3 N, so that 1e-3 K
+#: keeps k_qs within ~3e-4 of the fixed point's tolerance (measured: 1e-4) and saves the films
+#: that would only confirm the last.
+QUASI_STATIC_TOLERANCES = (1e-3, 1e-11)
 
 THERMAL_MODELS = ("isothermal", "global", "rings")
 
@@ -382,6 +395,140 @@ class RingsPath:
         return state.heat_rotating_ring, state.heat_stationary_ring
 
 
+class _Equilibrium(NamedTuple):
+    """A converged thermal iteration: the last film (``fem.outputs.SolvedFilm``) and the model
+    (with the gap change) it was solved on, the temperature (K) and face separation (m) at the
+    radii it was solved at, the temperature they give (K), the heat loads into the rings (W),
+    the leakage's sink (W), the film's heat (``FilmHeat``) and the iterations taken."""
+
+    film: object
+    model: object
+    temperature: np.ndarray
+    separation: np.ndarray
+    following: np.ndarray
+    loads: np.ndarray
+    sink: np.ndarray
+    heat: FilmHeat
+    iterations: int
+
+
+def _film_solves(model, speed, last, viscosity) -> _BalanceSolves:
+    """The solves of one film of the iteration on ``model``, warm from ``last``, without the
+    reuse of the model's last factorisation: measured at the default mesh (3.3e3 nodes), its
+    iterative refinement costs more than a fresh factorisation (a `rings` map 0.65 against
+    1.1 s a speed); the warm start itself is kept."""
+    model._last_film = None
+    return _BalanceSolves(model, speed, last, viscosity)
+
+
+class _ImposedGap:
+    """The gap of an imposed-gap iteration: every film at ``gap`` (m), warm-started from the
+    last; ``loads``: W (N) of each film solved; ``tolerances``: (K, m) on the changes of the
+    temperature and the face separation that end the iteration."""
+
+    def __init__(self, speed: float, gap: float, exponent: float = 1.0,
+                 tolerances: tuple[float, float] = (TEMPERATURE_TOLERANCE, GAP_TOLERANCE)):
+        self.speed, self.gap, self.loads = speed, gap, []
+        self.exact, self.exponent, self.tolerances = True, exponent, tolerances
+
+    def film(self, model, viscosity, last):
+        solves = _film_solves(model, self.speed, last, viscosity)
+        solves(self.gap)
+        self.loads.append(solves.last.load)
+        return replace(solves.last, timings=solves.timings)
+
+    def balanced(self, model, held: bool) -> bool:
+        return True
+
+    def anticipate(self, viscosity: float, following: float) -> None:
+        pass
+
+    def result(self, solved, model) -> Film:
+        return Film(solved, model)
+
+
+class _BalancedGap:
+    """The gap of a balanced iteration, converged together with the temperature: one film per
+    thermal step at the current h0, then the force balance's own Newton step of h0 (on
+    ln F_open with k_e + k_asp, ``fem.operating``) for the next, until |F_open − F_close| <=
+    RELATIVE_TOLERANCE · F_close. A full balance (``FilmModel.balanced``: the bracketed search,
+    which also finds a seal that blows open or closes) instead where there is no gap to start
+    from (``start`` None), where the Newton step leaves the gap bounds, or where it failed to
+    halve the imbalance at an unchanged temperature."""
+
+    def __init__(self, speed: float, closing_force: float, start: float | None,
+                 exponent: float = 1.0, slope: float | None = None):
+        self.speed, self.closing_force, self.gap = speed, closing_force, start
+        self.exact = start is None
+        self.steps = -1  # gap steps: films solved − 1
+        self.state = self.compare = None
+        self.levels = []  # (the film's balance state, ln of its mean viscosity) per step
+        #: the heat's viscosity exponent of ``ThermalFilm._step`` and s of ``anticipate``, so
+        #: far (the last speed's to start a map speed)
+        self.exponent, self.slope = exponent, slope
+        self.tolerances = (TEMPERATURE_TOLERANCE, GAP_TOLERANCE)
+
+    def film(self, model, viscosity, last):
+        if not self.exact:  # the separation moved since the step was taken: its bounds too
+            lower, upper = model.gap_bounds()
+            self.exact = not lower < self.gap < upper
+        if self.exact:
+            solved, point = model.balanced(self.speed, self.closing_force, self.gap, last,
+                                           viscosity)
+            self.steps += point.iterations + 1
+            self.compare = None
+            self.state = operating_state(lambda gap: (solved.load, solved.stiffness),
+                                         model.asperities, self.closing_force, solved.gap)
+            return solved
+        # a film that fails is a NoEquilibrium naming the gap, as in the balance
+        solves = _film_solves(model, self.speed, last, viscosity)
+        self.state = operating_state(solves, model.asperities, self.closing_force, self.gap)
+        self.steps += 1
+        return replace(solves.last, timings=solves.timings)
+
+    def balanced(self, model, held: bool) -> bool:
+        """Whether the last film balances the faces; if not, the next film's gap is set.
+        ``held``: the next film has the same temperature and face separation."""
+        residual, self.bounds = self.state.residual, model.gap_bounds()
+        if abs(residual) <= RELATIVE_TOLERANCE * self.closing_force:
+            self.gap, self.exact, self.compare = self.state.gap, False, None
+            return True
+        newton = self.state.newton()
+        stalled = self.compare is not None and abs(residual) > 0.5 * abs(self.compare)
+        self.exact = stalled or not self.bounds[0] < newton < self.bounds[1]
+        self.gap = self.state.gap if self.exact else newton
+        self.compare = residual if held and not self.exact else None
+        return False
+
+    def anticipate(self, viscosity: float, following: float) -> None:
+        """Move the next gap by what the next temperature does to the balance: the mean
+        viscosity goes from ``viscosity`` to ``following`` (Pa s), and F_open by
+        s ln(following/viscosity), s = ∂ln F_open/∂ln μ at a fixed gap, the secant of the
+        last two films once they differ in μ (the part of Δln F_open that their gaps'
+        difference, −k/F_open Δh0, does not explain; before that the last speed's s, or
+        none: then the next film finds it)."""
+        self.levels.append((self.state, math.log(viscosity)))
+        if len(self.levels) >= 2 and self.levels[-2][1] != self.levels[-1][1]:
+            (one, level_one), (two, level_two) = self.levels[-2:]
+            stiffness = (one.film_stiffness + one.contact_stiffness + two.film_stiffness
+                         + two.contact_stiffness)
+            opening = [state.film_load + state.contact_load for state in (one, two)]
+            explained = -stiffness / (opening[0] + opening[1]) * (two.gap - one.gap)
+            slope = (math.log(opening[1] / opening[0]) - explained) / (level_two - level_one)
+            self.slope = min(max(slope, 0.0), 1.0)  # a load at most ∝ μ: the hydrodynamic film
+        if self.exact or self.slope is None:
+            return
+        state = self.state
+        shift = (self.slope * math.log(following / viscosity)
+                 * (state.film_load + state.contact_load)
+                 / (state.film_stiffness + state.contact_stiffness))
+        if self.bounds[0] < self.gap + shift < self.bounds[1]:
+            self.gap += shift
+
+    def result(self, solved, model) -> Film:
+        return Film(solved, model, self.closing_force, self.steps)
+
+
 def isothermal(model, film: FilmResult, sealed_temperature: float) -> FilmResult:
     """``film`` (solved on ``model`` with ``fluid.viscosity``) with the thermal fields of the
     isothermal film: at the sealed temperature everywhere, its heat all into the rings (split
@@ -417,6 +564,8 @@ class ThermalFilm:
         self.radii = np.linspace(model.face.inner_radius, model.face.outer_radius,
                                  2 * model.options.radial + 1)
         self._paths = {}
+        self._sensitivities = (1.0, None)  # (exponent, slope) of the last balance's iteration
+        self._imposed_exponent = 1.0  # and of the quasi-static stiffness's imposed gaps
 
     def convection(self, speed: float) -> tuple[float, float]:
         """(h_c rotating, h_c stationary), W/(m² K): as given, or Becker's correlation at
@@ -461,25 +610,23 @@ class ThermalFilm:
     def balance(self, speed: float, closing_force: float, warm: FilmResult | None = None):
         """(film, rings) at the gap balanced at the thermal equilibrium, ``speed`` in rad/s,
         ``closing_force`` in N; ``warm``: a thermal film of this model (e.g. the last speed's),
-        whose gap, temperature and coning change start the iteration. The film's
-        quasi_static_stiffness is −dW/dh0 of the imposed-gap equilibria at h0 (1 ±
-        QUASI_STATIC_STEP), the temperature (and the thermal coning) following the gap."""
-        def film_at(model, temperature, last):
-            return model.balance(speed, closing_force, warm=last,
-                                 viscosity=self.viscosity_field(temperature))
-        film, rings = self._equilibrium(speed, film_at, warm)
-        loads = [self.solve(speed, film.gap * (1.0 + sign * QUASI_STATIC_STEP), warm=film)[0].load
-                 for sign in (1.0, -1.0)]
-        return replace(film, quasi_static_stiffness=(loads[1] - loads[0])
-                       / (2.0 * QUASI_STATIC_STEP * film.gap)), rings
+        whose gap, temperature and face separation start the iteration. The gap converges with
+        the temperature (``_BalancedGap``); the film's quasi_static_stiffness is −dW/dh0 with
+        the temperature (and the thermal coning) following the gap (``_quasi_static``)."""
+        if warm is None:
+            gap = _BalancedGap(speed, closing_force, None)
+        else:  # a map's next speed: the last balance's sensitivities start this one
+            gap = _BalancedGap(speed, closing_force, warm.gap, *self._sensitivities)
+        film, rings, state = self._equilibrium(speed, gap, warm)
+        self._sensitivities = gap.exponent, gap.slope
+        stiffness = film.stiffness if state is None else self._quasi_static(speed, state)
+        return replace(film, quasi_static_stiffness=stiffness), rings
 
     def solve(self, speed: float, gap: float | None = None, warm: FilmResult | None = None):
         """(film, rings) at the imposed ``gap`` (m; default face.film_thickness) at the thermal
         equilibrium; ``warm`` as in ``balance``."""
-        def film_at(model, temperature, last):
-            return model.solve(speed, gap, warm=last,
-                               viscosity=self.viscosity_field(temperature))
-        return self._equilibrium(speed, film_at, warm)
+        imposed = _ImposedGap(speed, self.model.face.film_thickness if gap is None else gap)
+        return self._equilibrium(speed, imposed, warm)[:2]
 
     def deformed(self, separation: np.ndarray):
         """The film model with the rings' face separation δ(r) − δ(r_i) (m, at ``radii``,
@@ -490,46 +637,92 @@ class ThermalFilm:
         return self.model.with_gap_change(
             lambda x, y: np.interp(np.hypot(x, y), radii, separation))
 
-    def _equilibrium(self, speed, film_at, warm):
+    def _radial(self, film: FilmResult, values: np.ndarray) -> np.ndarray:
+        """An axisymmetric nodal field of ``film`` at ``radii``, linear between the nodes' radii."""
+        radius = np.hypot(film.points[:, 0], film.points[:, 1])
+        order = np.argsort(radius, kind="stable")
+        return np.interp(self.radii, radius[order], np.asarray(values)[order])
+
+    def _start(self, warm: FilmResult | None):
+        """(temperature, separation) at ``radii`` the iteration starts from: the sealed
+        temperature and none, or ``warm``'s (its face separation is its film thickness less the
+        face's own at its gap)."""
         sealed = self.options.sealed_temperature
         temperature, separation = np.full(len(self.radii), sealed), np.zeros(len(self.radii))
         if warm is not None and np.all(np.isfinite(warm.temperature)):
-            temperature = np.interp(self.radii, np.hypot(*warm.points.T[:2]), warm.temperature)
-            if self.options.deformation:  # the warm film's coning: a start of the separation
-                separation = float(warm.coning_change) * (self.radii - self.radii[0])
+            temperature = self._radial(warm, warm.temperature)
+            if self.options.deformation:
+                face = replace(self.model.face, film_thickness=warm.gap)
+                own = film_thickness(face, warm.points[:, 0], warm.points[:, 1])
+                separation = self._radial(warm, warm.film_thickness - own)
+                separation = separation - separation[0]
+        return temperature, separation
+
+    def _equilibrium(self, speed, gap, warm):
+        """(film, rings, the converged ``_Equilibrium`` or None at rest) with ``gap`` (an
+        ``_ImposedGap`` or a ``_BalancedGap``), started from ``warm``."""
+        sealed = self.options.sealed_temperature
         if speed == 0.0:  # no sliding, no heat: the faces sit at the sealed temperature
             temperature = np.full(len(self.radii), sealed)
-            film = film_at(self.model, temperature, warm)
-            heat = film_heat(self.model, film, self.viscosity_field(temperature))
+            viscosity = self.viscosity_field(temperature)
+            gap.exact = True
+            solved = gap.film(self.model, viscosity, warm)
+            heat = film_heat(self.model, solved, viscosity)
             none = np.zeros(len(self.radii))
-            return self._thermal(film, temperature, none, none, heat, 1, None, 0.0), None
+            film = film_result(gap.result(solved, self.model))
+            return self._thermal(film, temperature, none, none, heat, 1, None, 0.0), None, None
         path = self.path(speed)
-        film, temperature, loads, sink, heat, iterations, coning = self._fixed_point(
-            path, film_at, temperature, separation, warm)
-        note = self.law.out_of_range(temperature)
+        state = self._fixed_point(path, gap, *self._start(warm), warm)
+        note = self.law.out_of_range(state.following)
         if note is not None:
             warnings.warn(note, stacklevel=3)
         rings = None
         if isinstance(path, RingsPath):
-            state = path.rings(loads)
-            rings = RingsState(state, self.rings.deformation(state)
+            rings_temperature = path.rings(state.loads)
+            rings = RingsState(rings_temperature, self.rings.deformation(rings_temperature)
                                if self.options.deformation else None)
-        return (self._thermal(film, temperature, loads, sink, heat, iterations, rings, coning),
-                rings)
+        coning = path.coning_change(state.loads) if self.options.deformation else 0.0
+        film = film_result(gap.result(state.film, state.model))
+        return (self._thermal(film, state.following, state.loads, state.sink, state.heat,
+                              state.iterations, rings, coning), rings, state)
 
-    def _fixed_point(self, path, film_at, temperature, separation, film):
-        """Iterate T → film(μ(T), δ) → heat → path → T (and the face separation δ) until
-        converged: (film, T_next, loads, sink, heat, iterations, coning change of δ). Each step
-        is ``_step``; δ, linear in the heat, is scaled as the rise is."""
+    def _quasi_static(self, speed: float, state: _Equilibrium) -> float:
+        """−dW/dh0 (N/m) with the temperature and the face separation following the gap: the
+        central difference of the imposed-gap equilibria at h0 (1 ± QUASI_STATIC_STEP), each
+        from the converged film, the first from its temperature and separation, the second
+        from theirs extrapolated linearly through the first's (one film fewer), each with
+        the heat's viscosity exponent of the one before (``_step``), each converged to
+        QUASI_STATIC_TOLERANCES. A one-sided
+        difference from the converged film's exact k_e plus the thermal part was measured
+        2–6 % off (its O(step) error is in a strongly curved thermal part), the central one
+        within 1e-4 of its step → 0 limit."""
+        path, loads, start = self.path(speed), [], (state.temperature, state.separation)
+        for sign in (1.0, -1.0):
+            imposed = _ImposedGap(speed, state.film.gap * (1.0 + sign * QUASI_STATIC_STEP),
+                                  self._imposed_exponent, QUASI_STATIC_TOLERANCES)
+            above = self._fixed_point(path, imposed, *start, state.film)
+            loads.append(imposed.loads[-1])
+            self._imposed_exponent = imposed.exponent
+            start = (2.0 * state.temperature - above.temperature,
+                     2.0 * state.separation - above.separation)
+        return (loads[1] - loads[0]) / (2.0 * QUASI_STATIC_STEP * state.film.gap)
+
+    def _fixed_point(self, path, gap, temperature, separation, film) -> _Equilibrium:
+        """Iterate T → film(μ(T), δ, h0) → heat → path → T (and the face separation δ, and h0
+        by ``gap``) until converged. Each temperature step is ``_step``; δ, linear in the heat,
+        is scaled as the rise is. The temperature and δ are held once they are converged while
+        the gap still moves (a balance to 1e-8 of F_close sees changes of μ far below the
+        temperature tolerance)."""
         sealed = self.options.sealed_temperature
-        history = []
+        history, heat = [], None
         for iteration in range(1, MAX_THERMAL_ITERATIONS + 1):
             model = self.deformed(separation)
+            viscosity = self.viscosity_field(temperature)
             try:
-                film = film_at(model, temperature, film)
+                film = gap.film(model, viscosity, film)
             except NoEquilibrium as error:
                 if temperature.max() > sealed + 0.5 * LARGEST_RISE:
-                    raise self._runaway(temperature, film, f"the film fails: {error}") from None
+                    raise self._runaway(temperature, heat, f"the film fails: {error}") from None
                 raise
             except ParameterError as error:
                 if error.parameter != "gap_change":
@@ -537,40 +730,50 @@ class ThermalFilm:
                 # an imposed gap has no force balance to open it: the hot rings close the faces
                 raise NoEquilibrium(f"the rings' thermal deformation closes the gap: {error}; "
                                     "the faces touch at this imposed h0", remedy="thermal") from None
-            heat = film_heat(model, film, self.viscosity_field(temperature))
+            heat = film_heat(model, film, viscosity)
             sink = leakage_sink(self.radii, temperature, sealed,
-                                self.liquid.heat_capacity * film.leakage_inner)
+                                self.liquid.heat_capacity * film.leakage()[0])
             loads = heat.radial_loads(self.radii) - sink
             following = path.face_temperature(loads)
-            following_separation = separation
-            if self.options.deformation:
-                following_separation = path.separation(loads)
-            if (np.max(np.abs(following - temperature)) <= TEMPERATURE_TOLERANCE
-                    and np.max(np.abs(following_separation - separation)) <= GAP_TOLERANCE):
-                coning = path.coning_change(loads) if self.options.deformation else 0.0
-                return film, following, loads, sink, heat, iteration, coning
+            following_separation = (path.separation(loads) if self.options.deformation
+                                    else separation)
+            settled = (np.max(np.abs(following - temperature)) <= gap.tolerances[0]
+                       and np.max(np.abs(following_separation - separation))
+                       <= gap.tolerances[1])
+            if gap.balanced(model, held=settled) and settled:
+                return _Equilibrium(film, model, temperature, separation, following, loads,
+                                    sink, heat, iteration)
+            if settled:
+                continue
+            # the heat, mostly shear ∝ 1/h, at the gap the next film has: the step then sees
+            # the rise of the balanced film (a gap that lags the temperature slows the secant)
+            opening = film.gap / gap.gap
+            following = sealed + (following - sealed) * opening
             history.append((float(self.law(np.mean(temperature))),
                             float(np.mean(following)) - sealed))
-            temperature = self._step(following, history)
+            temperature, gap.exponent = self._step(following, history, gap.exponent)
+            gap.anticipate(history[-1][0], float(self.law(np.mean(temperature))))
             rise = history[-1][1]
             scale = (float(np.mean(temperature)) - sealed) / rise if rise > 0.0 else 0.0
-            separation = following_separation * scale
-        raise self._runaway(temperature, film, f"no thermal equilibrium in "
+            separation = following_separation * opening * scale
+        raise self._runaway(temperature, heat, f"no thermal equilibrium in "
                             f"{MAX_THERMAL_ITERATIONS} iterations")
 
-    def _step(self, following, history) -> np.ndarray:
+    def _step(self, following, history, exponent: float = 1.0) -> tuple[np.ndarray, float]:
         """The next temperatures: the rise the path gives, ``following`` − T_s, rescaled to the
         root of the scalar model rise(T) = R_k (μ(T)/μ_k)^n, R_k the mean rise the path gives
         at the mean viscosity μ_k of this iterate, n fitted through the last two iterates
-        (a secant on ln rise against ln μ; 1 at the first: the shear heat at a fixed gap).
+        (a secant on ln rise against ln μ; at the first, ``exponent``: 1, the shear heat at a
+        fixed gap, or the last speed's n). Returns (the temperatures, n).
         Plain Picard (T = following) overshoots by the slope of that model, −2 and more at
         3000 r/min, and cycles; the model's root absorbs the steep viscosity law."""
         sealed = self.options.sealed_temperature
         viscosity, rise = history[-1]
         if rise <= 0.0:
-            return np.full_like(following, sealed)
-        exponent = 1.0
-        if len(history) > 1 and history[-2][0] != viscosity and history[-2][1] > 0.0:
+            return np.full_like(following, sealed), exponent
+        # two iterates a few tolerances apart differ in rise by the gap's steps as much as by μ
+        if (len(history) > 1 and history[-2][1] > 0.0
+                and abs(math.log(viscosity / history[-2][0])) > self._resolved(following)):
             exponent = math.log(rise / history[-2][1]) / math.log(viscosity / history[-2][0])
             exponent = min(max(exponent, 0.0), 2.0)
 
@@ -582,11 +785,17 @@ class ThermalFilm:
             raise self._runaway(following, None, "the heat, extrapolated, outgrows the rings' "
                                 f"removal up to T_s + {LARGEST_RISE:g} K")
         target = brentq(excess, sealed, hottest, xtol=1e-3 * TEMPERATURE_TOLERANCE)
-        return sealed + (following - sealed) * (target - sealed) / rise
+        return sealed + (following - sealed) * (target - sealed) / rise, exponent
 
-    def _runaway(self, temperature, film, reason) -> NoEquilibrium:
-        last = ("" if film is None else
-                f" (last film: {film.friction_power:.4g} W at h0 = {film.gap:.4g} m)")
+    def _resolved(self, temperature: np.ndarray) -> float:
+        """|Δ ln μ| of a mean temperature change of 10 TEMPERATURE_TOLERANCE at ``temperature``
+        (K): below it the secant of ``_step`` fits noise."""
+        mean = float(np.mean(temperature))
+        step = 10.0 * TEMPERATURE_TOLERANCE
+        return abs(math.log(float(self.law(mean + step)) / float(self.law(mean))))
+
+    def _runaway(self, temperature, heat, reason) -> NoEquilibrium:
+        last = "" if heat is None else f" (last film: {heat.total:.4g} W of heat)"
         return NoEquilibrium(
             f"thermal runaway: {reason}, face up to {float(np.max(temperature)):.6g} K{last}: "
             "the film makes heat faster than the rings remove it; raise the conductance or the "
