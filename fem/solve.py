@@ -39,6 +39,12 @@ from .transport import film_content_transport
 #: 32 x 384 cells, against 6 from the coarse levels).
 WARM_STEP = 0.05
 
+#: A warm solve reuses the model's last factorisation (iterative refinement on it instead of a
+#: new LU, ``fem.jfo``) on meshes of at least this many nodes only: below, a fresh LU costs less.
+#: Measured per speed of an isothermal speed map, the film warm from the last speed: 2.5e3 and
+#: 9.6e3 nodes 10–15 % slower with the reuse, 3.8e4 4–8 % slower, 8.4e4 5 % and 1.5e5 20 % faster.
+REUSE_NODES = 60_000
+
 #: Fewer cells than this per wave of the waviness and the load is wrong by percents, the
 #: cavitated area by tens of percents (60 waves: 192 cells give 3 % less load than 768).
 CELLS_PER_WAVE = 8
@@ -207,10 +213,12 @@ class FilmModel:
                                                 viscosity, self.gap_change),
                                    *system.basis.doflocs[:, interior])
             guess = None if fields is None else tuple(fields)
-        # a warm film is a nearby one: the last solve's factorisation serves it while it refines
+        # a warm film is a nearby one: on a large mesh the last solve's factorisation serves it
+        # while it refines
+        reuse = warm is not None and system.basis.N >= REUSE_NODES
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess,
                                          ordering=self._ordering,
-                                         reuse=self._last_film if warm is not None else None)
+                                         reuse=self._last_film if reuse else None)
         self._last_film = solution
         pressure, fraction = solution.pressure, solution.film_fraction
         # the stiffness linearises at the solved state with the cavitated set held; the

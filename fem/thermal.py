@@ -412,15 +412,6 @@ class _Equilibrium(NamedTuple):
     iterations: int
 
 
-def _film_solves(model, speed, last, viscosity) -> _BalanceSolves:
-    """The solves of one film of the iteration on ``model``, warm from ``last``, without the
-    reuse of the model's last factorisation: measured at the default mesh (3.3e3 nodes), its
-    iterative refinement costs more than a fresh factorisation (a `rings` map 0.65 against
-    1.1 s a speed); the warm start itself is kept."""
-    model._last_film = None
-    return _BalanceSolves(model, speed, last, viscosity)
-
-
 class _ImposedGap:
     """The gap of an imposed-gap iteration: every film at ``gap`` (m), warm-started from the
     last; ``loads``: W (N) of each film solved; ``tolerances``: (K, m) on the changes of the
@@ -432,7 +423,7 @@ class _ImposedGap:
         self.exact, self.exponent, self.tolerances = True, exponent, tolerances
 
     def film(self, model, viscosity, last):
-        solves = _film_solves(model, self.speed, last, viscosity)
+        solves = _BalanceSolves(model, self.speed, last, viscosity)
         solves(self.gap)
         self.loads.append(solves.last.load)
         return replace(solves.last, timings=solves.timings)
@@ -481,7 +472,7 @@ class _BalancedGap:
                                          model.asperities, self.closing_force, solved.gap)
             return solved
         # a film that fails is a NoEquilibrium naming the gap, as in the balance
-        solves = _film_solves(model, self.speed, last, viscosity)
+        solves = _BalanceSolves(model, self.speed, last, viscosity)
         self.state = operating_state(solves, model.asperities, self.closing_force, self.gap)
         self.steps += 1
         return replace(solves.last, timings=solves.timings)
