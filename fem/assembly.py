@@ -125,7 +125,7 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
         inner_dofs = basis.get_dofs(inner_facets).all()
         outer_dofs = basis.get_dofs(outer_facets).all()
         operator = asm(forms.film_conductance, basis, conductance=conductance).tocsr()
-        area = asm(forms.unit_source, basis)
+        area = nodal_area(basis)
         couette = asm(forms.couette_flow, basis, film_thickness=gap, sliding_velocity=velocity)
     interior = np.ones(basis.N, dtype=bool)
     interior[inner_dofs] = interior[outer_dofs] = False
@@ -250,6 +250,14 @@ def interpolate(basis: Basis, values: np.ndarray) -> DiscreteField:
     if isinstance(basis.elem, ElementQuad1):
         return QuadCells.of(basis).interpolate(values)
     return basis.interpolate(values)
+
+
+def nodal_area(basis: Basis) -> np.ndarray:
+    """∫ φ_i dA per node of ``basis``, m² (``forms.unit_source``; on the polar grid kept by
+    ``QuadCells``)."""
+    if isinstance(basis.elem, ElementQuad1):
+        return QuadCells.of(basis).area
+    return asm(forms.unit_source, basis)
 
 
 def viscosity_at(fluid: Fluid, viscosity: ViscosityField | None, x: np.ndarray,

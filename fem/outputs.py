@@ -49,8 +49,9 @@ class SolvedFilm:
     ``stiffness_matrix()`` and ``damping_matrix()`` the film's 3×3 K and C over the generalised
     coordinates (z, ay, az) (``fem.coefficients.film_stiffness_matrix``, ``film_damping_matrix``;
     K[0, 0] is ``stiffness``, C[0, 0] c_e), ``leakage()`` (inner, outer) (m³/s), ``torque()``
-    (Couette, pressure) parts of the viscous friction torque (N m). ``timings``: seconds by
-    solver stage."""
+    (Couette, pressure) parts of the viscous friction torque (N m). ``transport``: the
+    mass-conserving film's upwinded transport L (``fem.transport``; None for the Reynolds film).
+    ``timings``: seconds by solver stage."""
 
     system: ReynoldsSystem
     face: FaceGeometry
@@ -65,6 +66,7 @@ class SolvedFilm:
     damping_matrix: Callable[[], np.ndarray]
     leakage: Callable[[], tuple[float, float]]
     torque: Callable[[], tuple[float, float]]
+    transport: object = None
     timings: dict = field(default_factory=dict)
 
     @property

@@ -235,7 +235,8 @@ class FilmModel:
                                                                     solution.solve_full_film),
             leakage=lambda: coefficients.mass_conserving_leakage(system, transport, pressure,
                                                                  fraction),
-            torque=lambda: coefficients.friction_torque(system, speed, pressure, fraction))
+            torque=lambda: coefficients.friction_torque(system, speed, pressure, fraction),
+            transport=transport)
 
     def balance(self, speed: float, closing_force: float, start: float | None = None,
                 warm: FilmResult | None = None,

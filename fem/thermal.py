@@ -42,16 +42,17 @@ from typing import Callable, NamedTuple
 
 import numpy as np
 from scipy.optimize import brentq
-from skfem import ElementQuad1, asm
+from skfem import ElementQuad1
 
 from . import contact as asperity
-from . import forms
+from .assembly import interpolate, nodal_area
 from .convection import becker_convection
 from .operating import RELATIVE_TOLERANCE, NoEquilibrium
 from .operating import _state as operating_state
 from .outputs import Film, film_result
 from .parameters import ParameterError, finite_number, positive_number
 from .result import FilmResult
+from .serial import one_blas_thread
 from .solve import _BalanceSolves
 from .thickness import film_thickness
 from .transport import cell_pattern, galerkin_transport, upwind
@@ -251,8 +252,8 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
           else np.broadcast_to(np.asarray(viscosity(x, y), dtype=float), x.shape))
     weights = np.asarray(basis.dx)
     speed = abs(film.speed)
-    fraction = np.asarray(basis.interpolate(film.film_fraction))
-    pressure_gradient = np.asarray(basis.interpolate(film.pressure).grad)
+    fraction = np.asarray(interpolate(basis, film.film_fraction))
+    pressure_gradient = np.asarray(interpolate(basis, film.pressure).grad)
     couette = fraction * mu * (speed * radius) ** 2 / gap * weights
     poiseuille = gap ** 3 / (12.0 * mu) * np.sum(pressure_gradient ** 2, axis=0) * weights
     reformation = reformation_heat(model, film, gap)
@@ -284,13 +285,15 @@ def reformation_heat(model, film: FilmResult, gap: np.ndarray) -> np.ndarray:
     basis = model.basis
     if not model.fluid.mass_conserving or np.all(film.film_fraction == 1.0):
         return np.zeros(np.shape(gap))
-    x, y = np.asarray(basis.global_coordinates())
-    transport = upwind(galerkin_transport(basis, gap, film.speed * np.array([-y, x])),
-                       cell_pattern(basis))
+    # a solved film (fem.outputs.SolvedFilm) carries its transport; a FilmResult's is made again
+    transport = getattr(film, "transport", None)
+    if transport is None:
+        x, y = np.asarray(basis.global_coordinates())
+        transport = upwind(galerkin_transport(basis, gap, film.speed * np.array([-y, x])),
+                           cell_pattern(basis))
     work = ((film.pressure - model.fluid.cavitation_pressure)
             * (transport.matrix @ (1.0 - film.film_fraction)))
-    area = asm(forms.unit_source, basis)
-    return np.asarray(basis.interpolate(work / area)) * np.asarray(basis.dx)
+    return np.asarray(interpolate(basis, work / nodal_area(basis))) * np.asarray(basis.dx)
 
 
 def leakage_sink(radii: np.ndarray, temperature: np.ndarray, sealed_temperature: float,
@@ -608,16 +611,19 @@ class ThermalFilm:
             gap = _BalancedGap(speed, closing_force, None)
         else:  # a map's next speed: the last balance's sensitivities start this one
             gap = _BalancedGap(speed, closing_force, warm.gap, *self._sensitivities)
-        film, rings, state = self._equilibrium(speed, gap, warm)
-        self._sensitivities = gap.exponent, gap.slope
-        stiffness = film.stiffness if state is None else self._quasi_static(speed, state)
+        # the films and the rings' solves are many small BLAS calls (fem.serial)
+        with one_blas_thread():
+            film, rings, state = self._equilibrium(speed, gap, warm)
+            self._sensitivities = gap.exponent, gap.slope
+            stiffness = film.stiffness if state is None else self._quasi_static(speed, state)
         return replace(film, quasi_static_stiffness=stiffness), rings
 
     def solve(self, speed: float, gap: float | None = None, warm: FilmResult | None = None):
         """(film, rings) at the imposed ``gap`` (m; default face.film_thickness) at the thermal
         equilibrium; ``warm`` as in ``balance``."""
         imposed = _ImposedGap(speed, self.model.face.film_thickness if gap is None else gap)
-        return self._equilibrium(speed, imposed, warm)[:2]
+        with one_blas_thread():
+            return self._equilibrium(speed, imposed, warm)[:2]
 
     def deformed(self, separation: np.ndarray):
         """The film model with the rings' face separation δ(r) − δ(r_i) (m, at ``radii``,
