@@ -43,6 +43,6 @@ set-resources:
   film: {runtime: "2 * attempt", mem_mb: 1200, cpus_per_task: 1}
   map_film: {runtime: "6 * attempt", mem_mb: 2000, cpus_per_task: 1}
   dynamics: {runtime: "2 * attempt", mem_mb: 1000, cpus_per_task: 1}
-  study: {runtime: "2 * attempt", mem_mb: 700, cpus_per_task: 1}
-  speed_figures: {runtime: "3 * attempt", mem_mb: 1000, cpus_per_task: 1}
+  study: {runtime: "2 * attempt", mem_mb: 800, cpus_per_task: 1}
+  speed_figures: {runtime: "3 * attempt", mem_mb: 1100, cpus_per_task: 1}
   study_figures: {runtime: "3 * attempt", mem_mb: 900, cpus_per_task: 1}
