@@ -55,7 +55,7 @@ from .result import FilmResult
 from .serial import one_blas_thread
 from .solve import _BalanceSolves
 from .thickness import film_thickness
-from .transport import cell_pattern, galerkin_transport, upwind
+from .transport import content_transport
 from .viscosity import ViscosityLaw
 
 #: K: the thermal iteration ends when no face temperature changes by more than this.
@@ -289,8 +289,7 @@ def reformation_heat(model, film: FilmResult, gap: np.ndarray) -> np.ndarray:
     transport = getattr(film, "transport", None)
     if transport is None:
         x, y = np.asarray(basis.global_coordinates())
-        transport = upwind(galerkin_transport(basis, gap, film.speed * np.array([-y, x])),
-                           cell_pattern(basis))
+        transport = content_transport(basis, gap, film.speed * np.array([-y, x]))
     work = ((film.pressure - model.fluid.cavitation_pressure)
             * (transport.matrix @ (1.0 - film.film_fraction)))
     return np.asarray(interpolate(basis, work / nodal_area(basis))) * np.asarray(basis.dx)

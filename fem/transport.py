@@ -111,8 +111,15 @@ def _diffusion(pattern: Pattern, galerkin: np.ndarray, branch: np.ndarray) -> np
     return diffusion
 
 
+def content_transport(basis: Basis, film_thickness: np.ndarray,
+                      sliding_velocity: np.ndarray) -> UpwindedTransport:
+    """The upwinded Couette transport of a film on the P1 or Q1 ``basis`` with h (m) and U (m/s)
+    at its quadrature points."""
+    return upwind(galerkin_transport(basis, film_thickness, sliding_velocity),
+                  cell_pattern(basis))
+
+
 def film_content_transport(system: ReynoldsSystem) -> UpwindedTransport:
     """The upwinded Couette transport of the film of an assembled Reynolds ``system`` (P1 or the
     polar grid's Q1)."""
-    galerkin = galerkin_transport(system.basis, system.film_thickness, system.sliding_velocity)
-    return upwind(galerkin, cell_pattern(system.basis))
+    return content_transport(system.basis, system.film_thickness, system.sliding_velocity)
