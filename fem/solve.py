@@ -49,7 +49,7 @@ REUSE_NODES = 60_000
 #: cavitated area by tens of percents (60 waves: 192 cells give 3 % less load than 768).
 CELLS_PER_WAVE = 8
 
-#: The coarse model of `FilmModel._coarse_gap`: this many times coarser, if it keeps at least
+#: The coarse model of `FilmModel.start_gap`: this many times coarser, if it keeps at least
 #: COARSE_RADIAL x COARSE_CIRCUMFERENTIAL cells (the default face's gap is within 0.3 % there).
 COARSENING = 4
 COARSE_RADIAL = 8
@@ -268,14 +268,14 @@ class FilmModel:
         solves = _BalanceSolves(self, speed, warm, viscosity)
         if start is None:
             start = (warm.gap if warm is not None
-                     else self._coarse_gap(speed, closing_force, viscosity))
+                     else self.start_gap(speed, closing_force, viscosity))
         with one_blas_thread():
             point = balance_gap(solves, closing_force, min(max(start, lower), upper), lower,
                                 upper, self.asperities)
         return replace(solves.last, timings=solves.timings), point
 
-    def _coarse_gap(self, speed: float, closing_force: float,
-                    viscosity: ViscosityField | None) -> float:
+    def start_gap(self, speed: float, closing_force: float,
+                  viscosity: ViscosityField | None = None) -> float:
         """A start for the balance of a fine model: the balanced gap of the same film on the
         structured mesh COARSENING times coarser both ways (within a fraction of a per cent of
         the fine one: the fine balance then takes small, warm-started steps), when that mesh

@@ -72,6 +72,9 @@ MAX_THERMAL_ITERATIONS = 60
 #: than this anywhere (the force balance's own resolution is ~1e-8 of the gap, 2e-14 m).
 GAP_TOLERANCE = 1e-12
 
+#: Films of the coupled iteration without a balanced one before the full balance takes over.
+COUPLED_STEPS = 20
+
 #: Relative gap step of the quasi-static stiffness (central difference at h0 (1 ± step)).
 QUASI_STATIC_STEP = 1e-2
 
@@ -444,17 +447,24 @@ class _BalancedGap:
     """The gap of a balanced iteration, converged together with the temperature: one film per
     thermal step at the current h0, then the force balance's own Newton step of h0 (on
     ln F_open with k_e + k_asp, ``fem.operating``) for the next, until |F_open − F_close| <=
-    RELATIVE_TOLERANCE · F_close. A full balance (``FilmModel.balanced``: the bracketed search,
-    which also finds a seal that blows open or closes) instead where there is no gap to start
-    from (``start`` None), where the Newton step leaves the gap bounds, or where it failed to
-    halve the imbalance at an unchanged temperature."""
+    RELATIVE_TOLERANCE · F_close, from ``start`` (m: the last map speed's gap, or from cold
+    ``FilmModel.start_gap``). A full balance (``FilmModel.balanced``: the bracketed search,
+    which also finds a seal that blows open or closes) instead where the Newton step leaves the
+    gap bounds, where it failed to halve the imbalance at an unchanged temperature, or after
+    COUPLED_STEPS films without a balanced one (a safeguard: 6–11 from cold on the default seal).
 
-    def __init__(self, speed: float, closing_force: float, start: float | None,
+    From cold this takes 7 films to the balance at the thermal equilibrium on the default seal
+    at 1600 r/min where the full isothermal balance first took 7 and the coupled iteration 5
+    more (measured); at 20 r/min, contact-dominated, the first Newton step leaves the bounds
+    and the full balance takes over: 2 films more than before."""
+
+    def __init__(self, speed: float, closing_force: float, start: float,
                  exponent: float = 1.0, slope: float | None = None):
         self.speed, self.closing_force, self.gap = speed, closing_force, start
-        self.exact = start is None
+        self.exact = False
         self.steps = -1  # gap steps: films solved − 1
         self.state = self.compare = None
+        self.unbalanced = 0  # films since the last balanced one
         self.levels = []  # (the film's balance state, ln of its mean viscosity) per step
         #: the heat's viscosity exponent of ``ThermalFilm._step`` and s of ``anticipate``, so
         #: far (the last speed's to start a map speed)
@@ -469,7 +479,7 @@ class _BalancedGap:
             solved, point = model.balanced(self.speed, self.closing_force, self.gap, last,
                                            viscosity)
             self.steps += point.iterations + 1
-            self.compare = None
+            self.compare, self.unbalanced = None, 0
             self.state = operating_state(lambda gap: (solved.load, solved.stiffness),
                                          model.asperities, self.closing_force, solved.gap)
             return solved
@@ -485,9 +495,12 @@ class _BalancedGap:
         residual, self.bounds = self.state.residual, model.gap_bounds()
         if abs(residual) <= RELATIVE_TOLERANCE * self.closing_force:
             self.gap, self.exact, self.compare = self.state.gap, False, None
+            self.unbalanced = 0
             return True
         newton = self.state.newton()
-        stalled = self.compare is not None and abs(residual) > 0.5 * abs(self.compare)
+        self.unbalanced += 1
+        stalled = ((self.compare is not None and abs(residual) > 0.5 * abs(self.compare))
+                   or self.unbalanced > COUPLED_STEPS)
         self.exact = stalled or not self.bounds[0] < newton < self.bounds[1]
         self.gap = self.state.gap if self.exact else newton
         self.compare = residual if held and not self.exact else None
@@ -607,7 +620,9 @@ class ThermalFilm:
         the temperature (``_BalancedGap``); the film's quasi_static_stiffness is −dW/dh0 with
         the temperature (and the thermal coning) following the gap (``_quasi_static``)."""
         if warm is None:
-            gap = _BalancedGap(speed, closing_force, None)
+            start = self.model.start_gap(speed, closing_force, self.viscosity_field(
+                np.full(len(self.radii), self.options.sealed_temperature)))
+            gap = _BalancedGap(speed, closing_force, start)
         else:  # a map's next speed: the last balance's sensitivities start this one
             gap = _BalancedGap(speed, closing_force, warm.gap, *self._sensitivities)
         # the films and the rings' solves are many small BLAS calls (fem.serial)
