@@ -27,6 +27,7 @@ Use::
 
     model = RingsModel(0.0315, 0.0375)                 # paper Table 1 rings, 8 cells on the strip
     rings = model.conduction(h_rotating, h_stationary)  # W/(m² K); factorised once
+    other = rings.at(h_rotating_2, h_stationary_2)      # other convection: no new factorisation
     A = rings.face_response(radii)                     # K per W/m²: T_f = T_s + A @ flux
     state = rings.solve(radii, flux, sealed_temperature)   # RingTemperature
     H = rings.uniform_flux_conductance()               # W/K, face → sealed liquid
@@ -49,6 +50,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
+from scipy.linalg import lu_factor, lu_solve
 from scipy.sparse.linalg import splu
 from skfem import BilinearForm, asm
 from skfem.helpers import dot, grad
@@ -202,6 +204,9 @@ class RingsModel:
             dofs = self.basis.element_dofs[:, self.rings.cells[ring]]
             self.nodes[ring] = np.unique(dofs)
             self.quad9[ring] = np.searchsorted(self.nodes[ring], dofs).T
+        #: the dofs on the wetted surfaces of either ring: where the convection enters K
+        self.wetted = np.unique(np.concatenate([self.exchange[ring].tocoo().row
+                                                for ring in RINGS]))
         self._elasticity = {}
         points, weights = self.trace.quadrature()
         offset = points - 0.5 * (self.inner_radius + self.outer_radius)
@@ -287,6 +292,20 @@ class RingsModel:
         return self.trace.evaluation(points).T @ weighted, 2 * math.pi * weighted.sum(axis=0)
 
 
+def _thin_product(influence: np.ndarray, rise: np.ndarray) -> np.ndarray:
+    """influenceᵀ @ rise of two tall thin arrays (dofs × a, dofs × b)."""
+    # einsum's own loop, not BLAS: this thin product (41 × 8e3 × 41) took 0.26 s instead of
+    # 0.01 s in multithreaded BLAS on 2 busy cores, once per speed of a map
+    return np.einsum("ij,ik->jk", influence, rise)
+
+
+def _unit_loads(size: int, dofs: np.ndarray) -> np.ndarray:
+    """(size × dofs) the unit load vectors of ``dofs``, as columns."""
+    unit = np.zeros((size, dofs.size))
+    unit[dofs, np.arange(dofs.size)] = 1.0
+    return unit
+
+
 def _hat_functions(radii: np.ndarray, points: np.ndarray) -> np.ndarray:
     """(points × radii) values of the piecewise-linear hat functions on ``radii``, constant
     beyond the first and the last radius."""
@@ -302,10 +321,11 @@ def _hat_functions(radii: np.ndarray, points: np.ndarray) -> np.ndarray:
 
 
 class RingConduction:
-    """The rings' conduction at given convection coefficients, factorised (see the module)."""
+    """The rings' conduction at given convection coefficients, factorised (see the module), or,
+    made by ``at`` from another one, solved through that one's factorisation."""
 
     def __init__(self, model: RingsModel, convection_rotating: float,
-                 convection_stationary: float):
+                 convection_stationary: float, base: RingConduction | None = None):
         self.model = model
         self.convection = {}
         for ring, value in zip(RINGS, (convection_rotating, convection_stationary)):
@@ -322,32 +342,84 @@ class RingConduction:
         self.ring_matrices = {ring: (model.conductivity[ring]
                                      + self.convection[ring] * model.exchange[ring]).tocsr()
                               for ring in RINGS}
-        self.matrix = (self.ring_matrices["rotating"] + self.ring_matrices["stationary"]).tocsc()
-        # symmetric: a symmetric fill-reducing ordering (half the fill of the default COLAMD)
-        self.factor = splu(self.matrix, permc_spec="MMD_AT_PLUS_A")
+        self._base = base
+        if base is None:
+            matrix = (self.ring_matrices["rotating"] + self.ring_matrices["stationary"]).tocsc()
+            # symmetric: a symmetric fill-reducing ordering (half the fill of the default COLAMD)
+            self.factor = splu(matrix, permc_spec="MMD_AT_PLUS_A")
+            return
+        # K = K_base + U Δ Uᵀ, U the unit columns of the wetted dofs W (only the convection
+        # differs): K⁻¹ b = y − Z (I + Δ Z_W)⁻¹ Δ y_W, y = K_base⁻¹ b, Z = K_base⁻¹ U (Woodbury)
+        wetted = model.wetted
+        self._change = sum((self.convection[ring] - base.convection[ring])
+                           * model.exchange[ring] for ring in RINGS)[wetted][:, wetted].toarray()
+        self._capacitance = lu_factor(np.eye(wetted.size)
+                                      + self._change @ base.wetted_rise[wetted])
+
+    def at(self, convection_rotating: float, convection_stationary: float) -> RingConduction:
+        """The same rings at other convection coefficients (W/(m² K)), solved through this
+        conduction's factorisation by a low-rank change on the wetted dofs (exact; a speed map's
+        next speed, whose Becker coefficients differ): a few dense operations of the wetted
+        dofs' size instead of a factorisation and the strip's back-substitutions."""
+        base = self if self._base is None else self._base
+        return RingConduction(self.model, convection_rotating, convection_stationary, base)
+
+    @cached_property
+    def wetted_rise(self) -> np.ndarray:
+        """(dofs × wetted dofs) the rise θ (K) for a unit load at each wetted dof: Z of ``at``,
+        once per factorised conduction."""
+        return self.rise(_unit_loads(self.model.basis.N, self.model.wetted))
+
+    @cached_property
+    def wetted_separation(self) -> np.ndarray:
+        """(strip trace nodes × wetted dofs) the face separation δ (m) at the strip's dofs for
+        a unit load at each wetted dof."""
+        return _thin_product(self.model.separation_influence, self.wetted_rise)
+
+    def _changed(self, based: np.ndarray) -> np.ndarray:
+        """C⁻¹ Δ y_W of K⁻¹ b = y − Z C⁻¹ Δ y_W (``at``), from y = K_base⁻¹ b (``based``; a
+        vector or columns)."""
+        return lu_solve(self._capacitance, self._change @ based[self.model.wetted])
 
     def rise(self, load: np.ndarray) -> np.ndarray:
         """θ = T − T_s (K) at the dofs for a load vector (or columns of them): one
         back-substitution each."""
-        return back_substitution(self.factor, load)
+        if self._base is None:
+            return back_substitution(self.factor, load)
+        based = self._base.rise(load)
+        return based - self._base.wetted_rise @ self._changed(based)
 
     @cached_property
     def strip_rise(self) -> np.ndarray:
         """(dofs × strip trace nodes) the rise θ (K) for a unit load at each of the strip's
         dofs: every face flux loads only those, so the responses below cost these few
         back-substitutions once, whatever the radii."""
-        dofs = self.model.trace.dofs
-        unit = np.zeros((self.model.basis.N, dofs.size))
-        unit[dofs, np.arange(dofs.size)] = 1.0
-        return self.rise(unit)
+        return self.rise(_unit_loads(self.model.basis.N, self.model.trace.dofs))
+
+    @cached_property
+    def _strip_change(self) -> np.ndarray:
+        """C⁻¹ Δ (K_base⁻¹ at the strip's unit loads)_W: what ``at`` changes in the strip's
+        responses below, through the base's own (no rise of every dof)."""
+        return self._changed(self._base.strip_rise)
+
+    @cached_property
+    def strip_temperature(self) -> np.ndarray:
+        """(strip trace nodes × strip trace nodes) the rise θ (K) at the strip's dofs for a
+        unit load at each of them."""
+        strip = self.model.trace.dofs
+        if self._base is None:
+            return self.strip_rise[strip]
+        return (self._base.strip_temperature
+                - self._base.wetted_rise[strip] @ self._strip_change)
 
     @cached_property
     def strip_separation(self) -> np.ndarray:
         """(strip trace nodes × strip trace nodes) the face separation δ (m) at the strip's
         dofs for a unit load at each of them (the rings' thermoelasticity)."""
-        # einsum's own loop, not BLAS: this thin product (41 × 8e3 × 41) took 0.26 s instead of
-        # 0.01 s in multithreaded BLAS on 2 busy cores, once per speed of a map
-        return np.einsum("ij,ik->jk", self.model.separation_influence, self.strip_rise)
+        if self._base is None:
+            return _thin_product(self.model.separation_influence, self.strip_rise)
+        return (self._base.strip_separation
+                - self._base.wetted_separation @ self._strip_change)
 
     def _strip_load(self, radii):
         radii = self.model.check_radii(radii)
@@ -358,7 +430,7 @@ class RingConduction:
         linear between ``radii`` (m, increasing, on the strip; constant beyond the ends)."""
         radii, load = self._strip_load(radii)
         strip = self.model.trace.dofs
-        return self.model.trace.evaluation(radii)[:, strip] @ self.strip_rise[strip] @ load
+        return self.model.trace.evaluation(radii)[:, strip] @ self.strip_temperature @ load
 
     def deformation_response(self, radii) -> tuple[np.ndarray, np.ndarray]:
         """(S, c): S (radii × radii, m per W/m²) the face separation δ(radii) = S @ flux and c

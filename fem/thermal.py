@@ -569,7 +569,8 @@ class ThermalFilm:
                                                                        options, rings)
         self.radii = np.linspace(model.face.inner_radius, model.face.outer_radius,
                                  2 * model.options.radial + 1)
-        self._paths = {}
+        # the last speed's (convection coefficients, heat path); the rings' conduction
+        self._path = self._conduction = None
         self._sensitivities = (1.0, None)  # (exponent, slope) of the last balance's iteration
         self._imposed_exponent = 1.0  # and of the quasi-static stiffness's imposed gaps
 
@@ -590,20 +591,24 @@ class ThermalFilm:
         return values[0], values[1]
 
     def path(self, speed: float):
-        """The heat path at ``speed`` (rad/s): ``GlobalConductance`` or ``RingsPath``."""
-        key = abs(speed)
-        if key not in self._paths:
-            self._paths[key] = self._path(speed)
-        return self._paths[key]
+        """The heat path at ``speed`` (rad/s): ``GlobalConductance`` or ``RingsPath``, made
+        again only where the convection coefficients differ from the last speed's."""
+        convection = None if self.rings is None else self.convection(speed)
+        if self._path is None or convection != self._path[0]:
+            self._path = convection, self._new_path(convection)
+        return self._path[1]
 
-    def _path(self, speed):
+    def _new_path(self, convection):
         sealed = self.options.sealed_temperature
         if self.options.model == "global" and self.options.conductance != "auto":
             return GlobalConductance(self.options.conductance, sealed)
-        conduction = self.rings.conduction(*self.convection(speed))
+        # a map's next speed (Becker's coefficients change with it) through the first
+        # speed's factorisation (``fem.rings.RingConduction.at``)
+        self._conduction = (self.rings.conduction(*convection) if self._conduction is None
+                            else self._conduction.at(*convection))
         if self.options.model == "rings":
-            return RingsPath(conduction, self.radii, sealed)
-        uniform = conduction.solve(self.radii[[0, -1]], [1.0, 1.0], sealed)
+            return RingsPath(self._conduction, self.radii, sealed)
+        uniform = self._conduction.solve(self.radii[[0, -1]], [1.0, 1.0], sealed)
         return GlobalConductance(
             uniform.heat_into_faces / (uniform.temperature_mean - sealed), sealed,
             uniform.heat_rotating_ring / uniform.heat_into_faces)

@@ -207,6 +207,32 @@ def test_face_response_matrix_reproduces_the_solve(rings):
     assert warmer.heat_into_faces == pytest.approx(state.heat_into_faces, rel=1e-14)
 
 
+@pytest.mark.parametrize("convection", [(2400.0, 700.0), (0.0, 1000.0), (16000.0, 11000.0)])
+def test_other_convection_through_the_factorisation_is_the_factorised_problem(model, rings,
+                                                                              convection):
+    """``at``'s low-rank change on the wetted dofs against a fresh factorisation of the same
+    coefficients: fields, face and deformation responses, and the rings' heat to round-off
+    (a tenfold change and one to an adiabatic rotating ring included)."""
+    changed, factorised = rings.at(*convection), model.conduction(*convection)
+    one, other = changed.solve(RADII, HEAT_FLUX, T_S), factorised.solve(RADII, HEAT_FLUX, T_S)
+    for ring in ("rotating", "stationary"):
+        np.testing.assert_allclose(getattr(one, f"{ring}_temperature") - T_S,
+                                   getattr(other, f"{ring}_temperature") - T_S, rtol=1e-9,
+                                   atol=1e-11 * (other.temperature_max - T_S))
+        assert getattr(one, f"heat_{ring}_ring") == pytest.approx(
+            getattr(other, f"heat_{ring}_ring"), rel=1e-9, abs=1e-11 * other.heat_into_faces)
+    np.testing.assert_allclose(changed.face_response(RADII), factorised.face_response(RADII),
+                               rtol=1e-10)
+    for part, expected in zip(changed.deformation_response(RADII),
+                              factorised.deformation_response(RADII)):
+        np.testing.assert_allclose(part, expected, rtol=1e-9, atol=1e-12 * np.abs(expected).max())
+    # and far from the base it is not the base's answer: the test can fail
+    assert not np.allclose(changed.face_response(RADII), rings.face_response(RADII), rtol=1e-3)
+    # a conduction made by ``at`` passes its own factorised base on
+    assert changed.at(1600.0, 1100.0).face_response(RADII) == pytest.approx(
+        rings.face_response(RADII), rel=1e-10)
+
+
 def test_the_flux_is_constant_beyond_the_first_and_last_radius(rings):
     uniform = rings.solve([0.034], [3e5], T_S)
     inside = rings.solve([0.033, 0.035, 0.036], [3e5, 3e5, 3e5], T_S)
