@@ -417,6 +417,19 @@ class _Equilibrium(NamedTuple):
     iterations: int
 
 
+class _Converged(NamedTuple):
+    """What a solved speed leaves for the next (``ThermalFilm._predicted``): its speed (rad/s),
+    gap h0 (m), the temperature (K) and face separation (m) at ``ThermalFilm.radii`` its last
+    film was solved at, and its quasi-static equilibria at h0 (1 ± QUASI_STATIC_STEP), each as
+    its (temperature, separation) changes from these (None: not solved)."""
+
+    speed: float
+    gap: float
+    temperature: np.ndarray
+    separation: np.ndarray
+    sides: tuple | None
+
+
 class _ImposedGap:
     """The gap of an imposed-gap iteration: every film at ``gap`` (m), warm-started from the
     last; ``loads``: W (N) of each film solved; ``tolerances``: (K, m) on the changes of the
@@ -572,6 +585,7 @@ class ThermalFilm:
         # the last speed's (convection coefficients, heat path); the rings' conduction
         self._path = self._conduction = None
         self._sensitivities = (1.0, None)  # (exponent, slope) of the last balance's iteration
+        self._history: list[_Converged] = []  # the last two speeds' equilibria, oldest first
         self._imposed_exponent = 1.0  # and of the quasi-static stiffness's imposed gaps
 
     def convection(self, speed: float) -> tuple[float, float]:
@@ -624,25 +638,77 @@ class ThermalFilm:
         whose gap, temperature and face separation start the iteration. The gap converges with
         the temperature (``_BalancedGap``); the film's quasi_static_stiffness is −dW/dh0 with
         the temperature (and the thermal coning) following the gap (``_quasi_static``)."""
-        if warm is None:
-            start = self.model.start_gap(speed, closing_force, self.viscosity_field(
-                np.full(len(self.radii), self.options.sealed_temperature)))
-            gap = _BalancedGap(speed, closing_force, start)
+        start = self._predicted(speed, warm)
+        if start is None:
+            gap = _BalancedGap(speed, closing_force, self.model.start_gap(
+                speed, closing_force, self.viscosity_field(
+                    np.full(len(self.radii), self.options.sealed_temperature))))
         else:  # a map's next speed: the last balance's sensitivities start this one
-            gap = _BalancedGap(speed, closing_force, warm.gap, *self._sensitivities)
+            gap = _BalancedGap(speed, closing_force, start.gap, *self._sensitivities)
         # the films and the rings' solves are many small BLAS calls (fem.serial)
         with one_blas_thread():
-            film, rings, state = self._equilibrium(speed, gap, warm)
+            film, rings, state = self._equilibrium(speed, gap, start, warm)
             self._sensitivities = gap.exponent, gap.slope
-            stiffness = film.stiffness if state is None else self._quasi_static(speed, state)
+            if state is None:
+                return replace(film, quasi_static_stiffness=film.stiffness), rings
+            stiffness, sides = self._quasi_static(speed, state, start)
+        self._remember(speed, state, sides)
         return replace(film, quasi_static_stiffness=stiffness), rings
 
     def solve(self, speed: float, gap: float | None = None, warm: FilmResult | None = None):
         """(film, rings) at the imposed ``gap`` (m; default face.film_thickness) at the thermal
         equilibrium; ``warm`` as in ``balance``."""
         imposed = _ImposedGap(speed, self.model.face.film_thickness if gap is None else gap)
+        start = self._predicted(speed, warm)
         with one_blas_thread():
-            return self._equilibrium(speed, imposed, warm)[:2]
+            film, rings, state = self._equilibrium(speed, imposed, start, warm)
+        if state is not None:
+            self._remember(speed, state, None)
+        return film, rings
+
+    def _predicted(self, speed: float, warm: FilmResult | None) -> _Converged | None:
+        """Where the iteration at ``speed`` (rad/s) starts: None from cold; with ``warm`` the
+        last speed's equilibrium, extrapolated linearly in speed through the one before (the
+        gap, the temperature and the face separation at ``radii``, the quasi-static
+        equilibria's changes from it) when ``warm`` is the last speed solved and that one's
+        step was no more than twice this one's, the same way; else ``warm``'s own fields.
+
+        A map steps the speed evenly, and the fields are smooth in it: the extrapolation lands
+        within a few 1e-3 K where the last speed is ~0.4 K away (20 r/min steps on the default
+        seal), which saves the iteration films and the quasi-static equilibria most of theirs
+        (measured in docs/performance.md). It only moves the start: the equilibrium is the one
+        the iteration's tolerances define either way."""
+        if warm is None:
+            self._history = []
+            return None
+        history = self._history
+        if not history or history[-1].speed != warm.speed or history[-1].gap != warm.gap:
+            self._history = []
+            temperature, separation = self._start(warm)
+            return _Converged(warm.speed, warm.gap, temperature, separation, None)
+        last = history[-1]
+        if len(history) < 2:
+            return last
+        before = history[-2]
+        step, last_step = speed - last.speed, last.speed - before.speed
+        if last_step == 0.0 or not 0.0 < step / last_step <= 2.0:
+            return last
+        share = step / last_step
+
+        def ahead(now, then):
+            return now + share * (now - then)
+        sides = None
+        if last.sides is not None and before.sides is not None:
+            sides = tuple(tuple(ahead(now, then) for now, then in zip(one, two))
+                          for one, two in zip(last.sides, before.sides))
+        return _Converged(speed, ahead(last.gap, before.gap),
+                          np.maximum(ahead(last.temperature, before.temperature),
+                                     self.options.sealed_temperature),
+                          ahead(last.separation, before.separation), sides)
+
+    def _remember(self, speed: float, state: _Equilibrium, sides) -> None:
+        self._history = [*self._history[-1:], _Converged(
+            speed, state.film.gap, state.temperature, state.separation, sides)]
 
     def deformed(self, separation: np.ndarray):
         """The film model with the rings' face separation δ(r) − δ(r_i) (m, at ``radii``,
@@ -659,10 +725,10 @@ class ThermalFilm:
         order = np.argsort(radius, kind="stable")
         return np.interp(self.radii, radius[order], np.asarray(values)[order])
 
-    def _start(self, warm: FilmResult | None):
-        """(temperature, separation) at ``radii`` the iteration starts from: the sealed
-        temperature and none, or ``warm``'s (its face separation is its film thickness less the
-        face's own at its gap)."""
+    def _start(self, warm: FilmResult):
+        """(temperature, separation) at ``radii`` of the film ``warm`` (its face separation is
+        its film thickness less the face's own at its gap), or the sealed temperature and none
+        if it has no temperature (an isothermal film)."""
         sealed = self.options.sealed_temperature
         temperature, separation = np.full(len(self.radii), sealed), np.zeros(len(self.radii))
         if warm is not None and np.all(np.isfinite(warm.temperature)):
@@ -674,9 +740,10 @@ class ThermalFilm:
                 separation = separation - separation[0]
         return temperature, separation
 
-    def _equilibrium(self, speed, gap, warm):
+    def _equilibrium(self, speed, gap, start, warm):
         """(film, rings, the converged ``_Equilibrium`` or None at rest) with ``gap`` (an
-        ``_ImposedGap`` or a ``_BalancedGap``), started from ``warm``."""
+        ``_ImposedGap`` or a ``_BalancedGap``), started from ``start`` (``_predicted``) and the
+        film ``warm``."""
         sealed = self.options.sealed_temperature
         if speed == 0.0:  # no sliding, no heat: the faces sit at the sealed temperature
             temperature = np.full(len(self.radii), sealed)
@@ -688,7 +755,10 @@ class ThermalFilm:
             film = film_result(gap.result(solved, self.model))
             return self._thermal(film, temperature, none, none, heat, 1, None, 0.0), None, None
         path = self.path(speed)
-        state = self._fixed_point(path, gap, *self._start(warm), warm)
+        if start is None:
+            start = _Converged(speed, gap.gap, np.full(len(self.radii), sealed),
+                               np.zeros(len(self.radii)), None)
+        state = self._fixed_point(path, gap, start.temperature, start.separation, warm)
         note = self.law.out_of_range(state.following)
         if note is not None:
             warnings.warn(note, stacklevel=3)
@@ -702,26 +772,34 @@ class ThermalFilm:
         return (self._thermal(film, state.following, state.loads, state.sink, state.heat,
                               state.iterations, rings, coning), rings, state)
 
-    def _quasi_static(self, speed: float, state: _Equilibrium) -> float:
-        """−dW/dh0 (N/m) with the temperature and the face separation following the gap: the
-        central difference of the imposed-gap equilibria at h0 (1 ± QUASI_STATIC_STEP), each
-        from the converged film, the first from its temperature and separation, the second
-        from theirs extrapolated linearly through the first's (one film fewer), each with
-        the heat's viscosity exponent of the one before (``_step``), each converged to
-        QUASI_STATIC_TOLERANCES. A one-sided
-        difference from the converged film's exact k_e plus the thermal part was measured
-        2–6 % off (its O(step) error is in a strongly curved thermal part), the central one
-        within 1e-4 of its step → 0 limit."""
-        path, loads, start = self.path(speed), [], (state.temperature, state.separation)
-        for sign in (1.0, -1.0):
+    def _quasi_static(self, speed: float, state: _Equilibrium, start: _Converged | None):
+        """(−dW/dh0 in N/m with the temperature and the face separation following the gap, the
+        two equilibria's (temperature, separation) changes from ``state``'s): the central
+        difference of the imposed-gap equilibria at h0 (1 ± QUASI_STATIC_STEP), each from the
+        converged film and converged to QUASI_STATIC_TOLERANCES, with the heat's viscosity
+        exponent of the one before (``_step``). Each starts from ``state``'s temperature and
+        separation plus the change ``start`` predicts for it (``_predicted``), else the first
+        from ``state``'s own and the second from the first's change reversed (one film fewer).
+        A one-sided difference from the converged film's exact k_e plus the thermal part was
+        measured 2–6 % off (its O(step) error is in a strongly curved thermal part), the
+        central one within 1e-4 of its step → 0 limit."""
+        path, loads, sides = self.path(speed), [], []
+        predicted = None if start is None else start.sides
+        change = (np.zeros_like(state.temperature), np.zeros_like(state.separation))
+        for index, sign in enumerate((1.0, -1.0)):
+            if predicted is not None:
+                change = predicted[index]
             imposed = _ImposedGap(speed, state.film.gap * (1.0 + sign * QUASI_STATIC_STEP),
                                   self._imposed_exponent, QUASI_STATIC_TOLERANCES)
-            above = self._fixed_point(path, imposed, *start, state.film)
+            side = self._fixed_point(path, imposed, state.temperature + change[0],
+                                     state.separation + change[1], state.film)
             loads.append(imposed.loads[-1])
             self._imposed_exponent = imposed.exponent
-            start = (2.0 * state.temperature - above.temperature,
-                     2.0 * state.separation - above.separation)
-        return (loads[1] - loads[0]) / (2.0 * QUASI_STATIC_STEP * state.film.gap)
+            sides.append((side.temperature - state.temperature,
+                          side.separation - state.separation))
+            change = (-sides[-1][0], -sides[-1][1])
+        stiffness = (loads[1] - loads[0]) / (2.0 * QUASI_STATIC_STEP * state.film.gap)
+        return stiffness, tuple(sides)
 
     def _fixed_point(self, path, gap, temperature, separation, film) -> _Equilibrium:
         """Iterate T → film(μ(T), δ, h0) → heat → path → T (and the face separation δ, and h0
