@@ -315,3 +315,48 @@ def test_a_balanced_seal_that_cannot_shed_its_heat_is_a_thermal_runaway():
         film.balance(speed_rad_s(3000), 715.3)
     assert error.value.remedy == "thermal"
     assert "conductance" in str(error.value) and "\n" not in str(error.value)
+
+
+def test_a_map_speed_extrapolated_from_the_last_two_is_the_cold_equilibrium(
+        coned_balance_at_3000):
+    """From the third speed of a map on, the iteration starts from the last two speeds'
+    equilibria extrapolated in speed (``ThermalFilm._predicted``): a start nearer the
+    equilibrium than the last speed's own, and the same equilibrium as from cold (gap, face
+    temperature, quasi-static stiffness, to the iteration's tolerances)."""
+    _, _, closing, _, _ = coned_balance_at_3000
+    model = FilmModel(DEFAULT_FACE, Fluid(0.03), PRESSURES, MeshOptions(4, 48), GW)
+    options = replace(FIXED_CONVECTION, deformation=True)
+    rings = RingsModel(0.0315, 0.0375)
+    solver = ThermalFilm(model, VG32, Liquid(), options, rings)
+    speeds = [speed_rad_s(rpm) for rpm in (2900, 2950, 3000)]
+    film = None
+    for speed in speeds[:2]:
+        film, _ = solver.balance(speed, closing, warm=film)
+    start = solver._predicted(speeds[2], film)
+    mapped, _ = solver.balance(speeds[2], closing, warm=film)
+    cold, _ = ThermalFilm(model, VG32, Liquid(), options, rings).balance(speeds[2], closing)
+    assert mapped.gap == pytest.approx(cold.gap, rel=1e-5)
+    np.testing.assert_allclose(mapped.temperature, cold.temperature, atol=1e-3)
+    assert mapped.quasi_static_stiffness == pytest.approx(cold.quasi_static_stiffness, rel=1e-3)
+    # the extrapolated start is nearer than the last speed's (a 50 r/min step: ~1.5 K of rise),
+    # compared at the films' node radii (every other of the thermal radii)
+    def at_nodes(result):
+        return solver._radial(result, result.temperature)[::2]
+    converged, last = at_nodes(mapped), at_nodes(film)
+    assert np.max(np.abs(last - converged)) > 0.3
+    assert (np.max(np.abs(start.temperature[::2] - converged))
+            < 0.1 * np.max(np.abs(last - converged)))
+    assert abs(start.gap - mapped.gap) < 0.1 * abs(film.gap - mapped.gap)
+
+
+def test_the_full_balance_takes_over_an_iteration_that_does_not_balance(monkeypatch,
+                                                                         coned_balance_at_3000):
+    """The safeguard of the coupled iteration (``COUPLED_STEPS`` films without a balanced one,
+    then the bracketed balance): forced after every unbalanced film, the same equilibrium."""
+    solver, speed, closing, film, _ = coned_balance_at_3000
+    monkeypatch.setattr("fem.thermal.COUPLED_STEPS", 0)
+    guarded, _ = ThermalFilm(solver.model, VG32, Liquid(), solver.options,
+                             solver.rings).balance(speed, closing)
+    assert guarded.gap == pytest.approx(film.gap, rel=1e-5)
+    np.testing.assert_allclose(guarded.temperature, film.temperature, atol=1e-3)
+    assert guarded.balance_iterations > film.balance_iterations  # the full balances were run
