@@ -78,12 +78,19 @@ COUPLED_STEPS = 20
 #: Relative gap step of the quasi-static stiffness (central difference at h0 (1 ± step)).
 QUASI_STATIC_STEP = 1e-2
 
-#: (K, m): the imposed-gap equilibria of the quasi-static stiffness end at these changes of the
-#: temperature and the separation instead. The difference needs W to δW ≈ 1e-3 k 2 step h0
-#: (1e-2 N on the default seal); W moves by ~3 N/K and k_e 1e-11 m = 3e-3 N, so that 1e-3 K
-#: keeps k_qs within ~3e-4 of the fixed point's tolerance (measured: 1e-4) and saves the films
-#: that would only confirm the last.
-QUASI_STATIC_TOLERANCES = (1e-3, 1e-11)
+#: The imposed-gap equilibria of the quasi-static stiffness also end once the load's remaining
+#: change is below this fraction of the frozen difference k_e 2 QUASI_STATIC_STEP h0 (a share of
+#: k_qs's error): the remaining change is dW/dT̄ times the mean temperature change the next
+#: step would make, dW/dT̄ the secant of two films of the iteration (or of the other side, or
+#: of the last speed's), and the load is taken with it. Measured against the equilibria at
+#: 1e-7 K (default seal, 1600 r/min cold and a 1000–1180 r/min map): k_qs within 2.5e-4 (1e-4
+#: and below for the most), 10–14 films from cold where a 1e-3 K temperature tolerance took
+#: 12–15 for the same accuracy (1.9e-4), and 1e-4 of the load (2–5e-5) 12–15.
+QUASI_STATIC_LOAD = 1e-3
+
+#: K: the secant dW/dT̄ of two films is refitted only where their mean temperatures differ by
+#: more than this (below, the balance's own 1e-8 of W is a noticeable part of the difference).
+RESOLVED_MEAN = 1e-3
 
 THERMAL_MODELS = ("isothermal", "global", "rings")
 
@@ -432,13 +439,16 @@ class _Converged(NamedTuple):
 
 class _ImposedGap:
     """The gap of an imposed-gap iteration: every film at ``gap`` (m), warm-started from the
-    last; ``loads``: W (N) of each film solved; ``tolerances``: (K, m) on the changes of the
-    temperature and the face separation that end the iteration."""
+    last; ``loads``: W (N) of each film solved (the last one corrected as the iteration ends
+    by its load, ``load_settled``). ``load_tolerance``: N, or None (the temperature and
+    separation tolerances alone end it); ``slope``: dW/dT̄ (N/K) to start from, or None."""
 
     def __init__(self, speed: float, gap: float, exponent: float = 1.0,
-                 tolerances: tuple[float, float] = (TEMPERATURE_TOLERANCE, GAP_TOLERANCE)):
-        self.speed, self.gap, self.loads = speed, gap, []
-        self.exact, self.exponent, self.tolerances = True, exponent, tolerances
+                 load_tolerance: float | None = None, slope: float | None = None):
+        self.speed, self.gap, self.loads, self.means = speed, gap, [], []
+        self.exact, self.exponent = True, exponent
+        self.tolerances = (TEMPERATURE_TOLERANCE, GAP_TOLERANCE)
+        self.load_tolerance, self.slope = load_tolerance, slope
 
     def film(self, model, viscosity, last):
         solves = _BalanceSolves(model, self.speed, last, viscosity)
@@ -451,6 +461,22 @@ class _ImposedGap:
 
     def anticipate(self, viscosity: float, following: float) -> None:
         pass
+
+    def load_settled(self, mean: float, following: float) -> bool:
+        """Whether the load of the last film, solved at the mean temperature ``mean`` (K), is
+        within ``load_tolerance`` of the equilibrium's, the next step going to ``following``
+        (K): then the last load takes the change dW/dT̄ (following − mean)."""
+        self.means.append(mean)
+        if len(self.means) > 1 and abs(self.means[-1] - self.means[-2]) > RESOLVED_MEAN:
+            self.slope = ((self.loads[-1] - self.loads[-2])
+                          / (self.means[-1] - self.means[-2]))
+        if self.load_tolerance is None or self.slope is None:
+            return False
+        change = self.slope * (following - mean)
+        if abs(change) > self.load_tolerance:
+            return False
+        self.loads[-1] += change
+        return True
 
     def result(self, solved, model) -> Film:
         return Film(solved, model)
@@ -517,6 +543,9 @@ class _BalancedGap:
         self.exact = stalled or not self.bounds[0] < newton < self.bounds[1]
         self.gap = self.state.gap if self.exact else newton
         self.compare = residual if held and not self.exact else None
+        return False
+
+    def load_settled(self, mean: float, following: float) -> bool:
         return False
 
     def anticipate(self, viscosity: float, following: float) -> None:
@@ -586,7 +615,8 @@ class ThermalFilm:
         self._path = self._conduction = None
         self._sensitivities = (1.0, None)  # (exponent, slope) of the last balance's iteration
         self._history: list[_Converged] = []  # the last two speeds' equilibria, oldest first
-        self._imposed_exponent = 1.0  # and of the quasi-static stiffness's imposed gaps
+        # and of the quasi-static stiffness's imposed gaps, with their load's dW/dT̄ (N/K)
+        self._imposed_exponent, self._load_slope = 1.0, None
 
     def convection(self, speed: float) -> tuple[float, float]:
         """(h_c rotating, h_c stationary), W/(m² K): as given, or Becker's correlation at
@@ -776,25 +806,27 @@ class ThermalFilm:
         """(−dW/dh0 in N/m with the temperature and the face separation following the gap, the
         two equilibria's (temperature, separation) changes from ``state``'s): the central
         difference of the imposed-gap equilibria at h0 (1 ± QUASI_STATIC_STEP), each from the
-        converged film and converged to QUASI_STATIC_TOLERANCES, with the heat's viscosity
-        exponent of the one before (``_step``). Each starts from ``state``'s temperature and
-        separation plus the change ``start`` predicts for it (``_predicted``), else the first
-        from ``state``'s own and the second from the first's change reversed (one film fewer).
-        A one-sided difference from the converged film's exact k_e plus the thermal part was
-        measured 2–6 % off (its O(step) error is in a strongly curved thermal part), the
-        central one within 1e-4 of its step → 0 limit."""
+        converged film, with the heat's viscosity exponent and the load's secant dW/dT̄ of the
+        one before, each converged to QUASI_STATIC_LOAD (``_ImposedGap.load_settled``). Each
+        starts from ``state``'s temperature and separation plus the change ``start`` predicts
+        for it (``_predicted``), else the first from ``state``'s own and the second from the
+        first's change reversed (one film fewer). A one-sided difference from the converged
+        film's exact k_e plus the thermal part was measured 2–6 % off (its O(step) error is in
+        a strongly curved thermal part), the central one within 1e-4 of its step → 0 limit."""
         path, loads, sides = self.path(speed), [], []
         predicted = None if start is None else start.sides
         change = (np.zeros_like(state.temperature), np.zeros_like(state.separation))
+        tolerance = (QUASI_STATIC_LOAD * abs(state.film.stiffness) * 2.0 * QUASI_STATIC_STEP
+                     * state.film.gap)
         for index, sign in enumerate((1.0, -1.0)):
             if predicted is not None:
                 change = predicted[index]
             imposed = _ImposedGap(speed, state.film.gap * (1.0 + sign * QUASI_STATIC_STEP),
-                                  self._imposed_exponent, QUASI_STATIC_TOLERANCES)
+                                  self._imposed_exponent, tolerance, self._load_slope)
             side = self._fixed_point(path, imposed, state.temperature + change[0],
                                      state.separation + change[1], state.film)
             loads.append(imposed.loads[-1])
-            self._imposed_exponent = imposed.exponent
+            self._imposed_exponent, self._load_slope = imposed.exponent, imposed.slope
             sides.append((side.temperature - state.temperature,
                           side.separation - state.separation))
             change = (-sides[-1][0], -sides[-1][1])
@@ -842,6 +874,7 @@ class ThermalFilm:
             # the heat, mostly shear ∝ 1/h, at the gap the next film has: the step then sees
             # the rise of the balanced film (a gap that lags the temperature slows the secant)
             opening = film.gap / gap.gap
+            solved_at = temperature, separation
             following = sealed + (following - sealed) * opening
             history.append((float(self.law(np.mean(temperature))),
                             float(np.mean(following)) - sealed))
@@ -849,6 +882,9 @@ class ThermalFilm:
             gap.anticipate(history[-1][0], float(self.law(np.mean(temperature))))
             rise = history[-1][1]
             scale = (float(np.mean(temperature)) - sealed) / rise if rise > 0.0 else 0.0
+            if gap.load_settled(float(np.mean(solved_at[0])), float(np.mean(temperature))):
+                return _Equilibrium(film, model, *solved_at, following, loads, sink, heat,
+                                    iteration)
             separation = following_separation * opening * scale
         raise self._runaway(temperature, heat, f"no thermal equilibrium in "
                             f"{MAX_THERMAL_ITERATIONS} iterations")

@@ -360,3 +360,27 @@ def test_the_full_balance_takes_over_an_iteration_that_does_not_balance(monkeypa
     assert guarded.gap == pytest.approx(film.gap, rel=1e-5)
     np.testing.assert_allclose(guarded.temperature, film.temperature, atol=1e-3)
     assert guarded.balance_iterations > film.balance_iterations  # the full balances were run
+
+
+def test_an_imposed_gap_iteration_ends_on_its_loads_remaining_change():
+    """``_ImposedGap.load_settled`` on a load linear in the mean temperature, W = a + b T̄: the
+    secant of two films is b, and an iteration accepted at a step's mean temperature change
+    small enough takes the load of where that step goes, a + b T̄_next, exactly."""
+    from fem.thermal import _ImposedGap
+
+    a, b = 700.0, -3.0
+    imposed = _ImposedGap(100.0, 2e-6, load_tolerance=0.05)
+    imposed.loads.append(a + b * 350.0)
+    assert not imposed.load_settled(350.0, 349.0)   # no secant yet
+    imposed.loads.append(a + b * 349.0)
+    assert not imposed.load_settled(349.0, 348.9)   # 0.3 N still to go
+    assert imposed.slope == pytest.approx(b, rel=1e-12)
+    imposed.loads.append(a + b * 348.9)
+    assert imposed.load_settled(348.9, 348.89)      # 0.03 N
+    assert imposed.loads[-1] == pytest.approx(a + b * 348.89, rel=1e-14)
+    # a secant over mean temperatures closer than RESOLVED_MEAN is not refitted
+    close = _ImposedGap(100.0, 2e-6, load_tolerance=0.05, slope=-2.0)
+    close.loads += [a + b * 350.0, a + b * 350.0 + 1e-6]
+    close.load_settled(350.0, 350.0)
+    close.load_settled(350.0 + 1e-5, 350.0 + 1e-5)
+    assert close.slope == -2.0
