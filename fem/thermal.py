@@ -742,12 +742,16 @@ class ThermalFilm:
 
     def deformed(self, separation: np.ndarray):
         """The film model with the rings' face separation δ(r) − δ(r_i) (m, at ``radii``,
-        piecewise linear between them) added to the gap (``FilmModel.with_gap_change``)."""
+        piecewise linear between them) added to the gap (``FilmModel.with_gap_change``), on
+        top of the model's own gap change if it has one."""
         if not np.any(separation):
             return self.model
-        radii = self.radii
-        return self.model.with_gap_change(
-            lambda x, y: np.interp(np.hypot(x, y), radii, separation))
+        radii, own = self.radii, self.model.gap_change
+
+        def change(x, y):
+            thermal = np.interp(np.hypot(x, y), radii, separation)
+            return thermal if own is None else own(x, y) + thermal
+        return self.model.with_gap_change(change)
 
     def _radial(self, film: FilmResult, values: np.ndarray) -> np.ndarray:
         """An axisymmetric nodal field of ``film`` at ``radii``, linear between the nodes' radii."""

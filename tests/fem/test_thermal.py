@@ -384,3 +384,22 @@ def test_an_imposed_gap_iteration_ends_on_its_loads_remaining_change():
     close.load_settled(350.0, 350.0)
     close.load_settled(350.0 + 1e-5, 350.0 + 1e-5)
     assert close.slope == -2.0
+
+
+def test_the_thermal_coning_adds_to_the_models_own_gap_change():
+    """A model with a gap change of its own (a coning β' (r − r_i)) keeps it under the rings'
+    separation: the same thermal equilibrium as the face of coning β + β' (before, the
+    separation replaced the model's change)."""
+    extra = 0.5e-4
+    options = replace(FIXED_CONVECTION, deformation=True)
+    rings = RingsModel(0.0315, 0.0375)
+    changed = FilmModel(DEFAULT_FACE, Fluid(0.03), PRESSURES, MeshOptions(4, 48),
+                        GW).with_gap_change(lambda x, y: extra * (np.hypot(x, y) - 0.0315))
+    coned = FilmModel(replace(DEFAULT_FACE, coning=DEFAULT_FACE.coning + extra), Fluid(0.03),
+                      PRESSURES, MeshOptions(4, 48), GW)
+    speed, closing = speed_rad_s(3000), 715.3
+    one, _ = ThermalFilm(changed, VG32, Liquid(), options, rings).balance(speed, closing)
+    two, _ = ThermalFilm(coned, VG32, Liquid(), options, rings).balance(speed, closing)
+    assert abs(one.coning_change) > 1e-5
+    for name in ("gap", "temperature_max", "coning_change", "minimum_gap", "heat_generated"):
+        assert getattr(one, name) == pytest.approx(getattr(two, name), rel=1e-5), name
