@@ -254,12 +254,17 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
     basis = model.basis
     x, y = np.asarray(basis.global_coordinates())
     radius = np.hypot(x, y)
-    face = replace(model.face, film_thickness=film.gap)
-    gap = film_thickness(face, x, y)
-    if model.gap_change is not None:
-        gap = gap + model.gap_change(x, y)
-    mu = (np.full(x.shape, model.fluid.viscosity) if viscosity is None
-          else np.broadcast_to(np.asarray(viscosity(x, y), dtype=float), x.shape))
+    # a solved film (fem.outputs.SolvedFilm) carries its system: the gap and μ it was solved with
+    system = getattr(film, "system", None)
+    if system is not None:
+        gap, mu = system.film_thickness, system.viscosity
+    else:
+        face = replace(model.face, film_thickness=film.gap)
+        gap = film_thickness(face, x, y)
+        if model.gap_change is not None:
+            gap = gap + model.gap_change(x, y)
+        mu = (np.full(x.shape, model.fluid.viscosity) if viscosity is None
+              else np.broadcast_to(np.asarray(viscosity(x, y), dtype=float), x.shape))
     weights = np.asarray(basis.dx)
     speed = abs(film.speed)
     fraction = np.asarray(interpolate(basis, film.film_fraction))

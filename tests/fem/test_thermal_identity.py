@@ -96,6 +96,23 @@ def test_the_heat_is_the_friction_power_plus_the_pressure_work_to_round_off(name
     assert heat.total == pytest.approx(np.sum(heat.heat), rel=1e-13)
 
 
+@pytest.mark.parametrize("name", ["jfo viscosity field", "jfo gap change", "jfo contact",
+                                  "reynolds cavitation pressure"])
+def test_a_solved_films_heat_reads_its_own_system(name):
+    """The heat of a solved film (``fem.outputs.SolvedFilm``, as the thermal iteration has it)
+    takes the gap and μ at the quadrature points from its Reynolds system; those of a
+    ``FilmResult`` are evaluated again from the face, the gap change and the viscosity field:
+    the same heat, part by part."""
+    build, speed, viscosity, gap = FILMS[name]
+    model = build()
+    solved = model._solved(speed, gap, 0.0, None, viscosity)
+    result = model.solve(speed, gap, viscosity=viscosity)
+    one, two = film_heat(model, solved, viscosity), film_heat(model, result, viscosity)
+    np.testing.assert_allclose(one.heat, two.heat, rtol=1e-12, atol=1e-15 * np.max(two.heat))
+    for part in ("couette", "poiseuille", "reformation", "contact"):
+        assert getattr(one, part) == pytest.approx(getattr(two, part), rel=1e-12, abs=1e-18)
+
+
 def test_the_jfo_heat_by_radius_converges_at_second_order_and_the_reformation_work_vanishes():
     """On the wavy default face (half of it in partial film): the loads ∫ Φ ψ_k dA on 7 fixed
     radii from the polar grids of 6, 12, 24 radial cells against 48 converge at second order
