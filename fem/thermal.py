@@ -1,19 +1,8 @@
-"""The film at its own temperature: the heat it makes, where that heat goes, and the film, the heat
-balance and the force balance converged together.
+"""The film at its own temperature: the film, the heat balance and the force balance converged
+together.
 
-Heat made in the film, per unit face area (physics.md section 5):
-
-    Φ = θ μ U²/h + (h³/(12μ)) |∇p|² + f p_c U,        U = |ω| r,
-
-the shear of the liquid share θ of the gap, the pressure flow's dissipation, the asperity friction.
-Its viscous part integrates to the rotating face's friction power plus the leakage's pressure
-work, ∫ Φ dA = ω T + (p_o − p_i) Q; ``film_heat`` makes that identity discrete on every film
-(the mass-conserving one with the reformation work of its discrete transport, a first-order
-term), to round-off.
-The heat leaves through the rings (the heat path: ``GlobalConductance``, one conductance H in
-W/K, or ``RingsPath``, the meridian sections of both rings of ``fem.rings``) and with the
-leakage, which enters at the sealed liquid's temperature T_s and leaves at the film's:
-ρ c_p Q (T_exit − T_s). With thermal coning the rings' face separation joins the gap
+The film makes its heat (``fem.film_heat``); it leaves through the rings or one conductance and
+with the leakage (``fem.heat_path``). With thermal coning the rings' face separation joins the gap
 (``fem.FilmModel.with_gap_change``) inside the same iteration.
 
 The face temperature T_f(r) (radial only: the rotating ring turns far faster than heat diffuses)
@@ -42,11 +31,10 @@ from typing import Callable, NamedTuple
 
 import numpy as np
 from scipy.optimize import brentq
-from skfem import ElementQuad1
 
-from . import contact as asperity
-from .assembly import interpolate, nodal_area
 from .convection import becker_convection
+from .film_heat import FilmHeat, film_heat
+from .heat_path import GlobalConductance, RingsPath, leakage_sink, strip_mean
 from .operating import RELATIVE_TOLERANCE, NoEquilibrium
 from .operating import _state as operating_state
 from .outputs import Film, film_result
@@ -55,7 +43,6 @@ from .result import FilmResult
 from .serial import one_blas_thread
 from .solve import _BalanceSolves
 from .thickness import film_thickness
-from .transport import content_transport
 from .viscosity import ViscosityLaw
 
 #: K: the thermal iteration ends when no face temperature changes by more than this.
@@ -165,251 +152,12 @@ class ThermalOptions:
                                  f"model {self.model!r}")
 
 
-@dataclass(frozen=True)
-class FilmHeat:
-    """The heat the film makes, at the quadrature points of its basis.
-
-    radius: where each point's heat is put, m (the point's radius; on the polar grid's vertex
-    rule, the radial middle of the quarter cell the corner stands for, ``heat_radius``); heat:
-    Φ dA there, W (summing to ``total``); couette, poiseuille, reformation, contact: the
-    integrals of the four parts, W (``film_heat``).
-    """
-
-    radius: np.ndarray
-    heat: np.ndarray
-    couette: float
-    poiseuille: float
-    reformation: float
-    contact: float
-
-    @property
-    def total(self) -> float:
-        """∫ Φ dA, W."""
-        return self.couette + self.poiseuille + self.reformation + self.contact
-
-    def radial_loads(self, radii: np.ndarray) -> np.ndarray:
-        """The heat as loads (W) on the hat functions of ``radii`` (m, ascending, covering the
-        face): ∫ Φ ψ_k(r) dA. They sum to ``total``: the transfer conserves heat exactly."""
-        return hat_loads(radii, self.radius, self.heat)
-
-
-def hat_loads(radii: np.ndarray, radius: np.ndarray, weights: np.ndarray) -> np.ndarray:
-    """Σ_q w_q ψ_k(r_q) for the piecewise-linear hat functions ψ_k of the nodes ``radii``
-    (ascending): the loads of point weights ``weights`` at ``radius`` (clipped to the nodes)."""
-    radius = np.clip(np.ravel(radius), radii[0], radii[-1])
-    weights = np.ravel(weights)
-    cell = np.clip(np.searchsorted(radii, radius, side="right") - 1, 0, len(radii) - 2)
-    share = (radius - radii[cell]) / (radii[cell + 1] - radii[cell])
-    return (np.bincount(cell, weights * (1.0 - share), len(radii))
-            + np.bincount(cell + 1, weights * share, len(radii)))
-
-
-def heat_radius(basis, radius: np.ndarray) -> np.ndarray:
-    """Where the heat of the quadrature points at ``radius`` (m, (cells, points)) is put, m.
-
-    Gauss points (triangles) are inside their cells: their own radius. The polar grid's vertex
-    rule (``fem.assembly.film_basis``) has its points on the grid's circles only, and its weight
-    at a corner stands for the quarter of the cell at that corner: put at the radius of that
-    quarter's middle, r + (r' − r)/4 with r' the cell's other circle. On hats at the circles and
-    half-way between them (the thermal radii, 2R + 1) this is the heat spread evenly over the
-    quarter, exactly (the hats are linear over it); at the corners themselves it loaded every
-    other hat only, and the flux the hats' loads are of alternated in sign from radius to radius.
-    """
-    if not isinstance(basis.elem, ElementQuad1):
-        return radius
-    other = radius.min(axis=-1, keepdims=True) + radius.max(axis=-1, keepdims=True) - radius
-    return 0.75 * radius + 0.25 * other
-
-
-def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> FilmHeat:
-    """Φ dA of a solved ``film`` of ``model`` (a ``fem.FilmModel``, its gap change included) at
-    the quadrature points of its basis, with the viscosity field the film was solved with (None:
-    ``fluid.viscosity``): the shear θ μ U²/h, the pressure flow's h³|∇p|²/(12μ), the reformation
-    work Φ_r of the mass-conserving film (``reformation_heat``), the asperity friction f p_c U.
-
-    The viscous parts make the energy identity discrete, to round-off, on every film:
-
-        ∫ Φ_viscous dA = |ω| T_viscous + (p_o − p_cav) Q_o − (p_i − p_cav) Q_i,
-
-    T_viscous the torque the film reports (Couette + pressure part) and Q its leakages (the
-    mass-conserving film's Q_o = Q_i = Q: (p_o − p_i) Q; no cavitation pressure: p_cav = 0).
-    With A the conductance operator, L θ the Couette flow (``fem.transport``; Reynolds: the
-    right-hand side b = T 1) and the residual R = A p − L θ zero on every node whose pressure is
-    free, pᵀR = pᵀA p − pᵀL θ is the pressure work of what the held nodes exchange: p_o Q_o −
-    p_i Q_i on the circles, and p_cav (Q_i − Q_o) on the Reynolds film's cavitated nodes, the
-    liquid the Swift–Stieber condition creates there (1ᵀR = 0). The shear part is |ω| T_Couette
-    (the torque's quadrature), the pressure flow's part is pᵀA p (the operator's conductance and
-    quadrature), and the pressure torque's power |ω| T_pressure = ∫ (h/2) U·∇p dA = pᵀT 1 =
-    pᵀL 1 (L 1 = T 1: the reported torque is the one the transport counts), so
-
-        ∫ Φ_viscous dA − |ω| T_viscous − pᵀR = Φ_r − pᵀL (1 − θ),
-
-    and Φ_r = pᵀL (1 − θ) closes the identity: zero on a full film and on the Reynolds film
-    (θ ≡ 1). tests/fem/test_thermal_identity.py: below 1e-13 of the pressure terms measured.
-    (The torque's pressure part taken as pᵀL θ/|ω| would close it with no Φ_r, but converges at
-    first order where the reported torque converges at second: docs/model.md.)
-    The asperity part is f p_c(h) |ω| r at each point (the reported contact torque takes the
-    contact load at the mean radius, f F_c r_m: the two differ by the spread of p_c r).
-    """
-    basis = model.basis
-    x, y = np.asarray(basis.global_coordinates())
-    radius = np.hypot(x, y)
-    # a solved film (fem.outputs.SolvedFilm) carries its system: the gap and μ it was solved with
-    system = getattr(film, "system", None)
-    if system is not None:
-        gap, mu = system.film_thickness, system.viscosity
-    else:
-        face = replace(model.face, film_thickness=film.gap)
-        gap = film_thickness(face, x, y)
-        if model.gap_change is not None:
-            gap = gap + model.gap_change(x, y)
-        mu = (np.full(x.shape, model.fluid.viscosity) if viscosity is None
-              else np.broadcast_to(np.asarray(viscosity(x, y), dtype=float), x.shape))
-    weights = np.asarray(basis.dx)
-    speed = abs(film.speed)
-    fraction = np.asarray(interpolate(basis, film.film_fraction))
-    pressure_gradient = np.asarray(interpolate(basis, film.pressure).grad)
-    couette = fraction * mu * (speed * radius) ** 2 / gap * weights
-    poiseuille = gap ** 3 / (12.0 * mu) * np.sum(pressure_gradient ** 2, axis=0) * weights
-    reformation = reformation_heat(model, film, gap)
-    if model.asperities is not None:
-        contact = (model.contact.friction_coefficient
-                   * asperity.contact_pressure(model.contact, gap) * speed * radius * weights)
-    else:
-        contact = np.zeros_like(weights)
-    return FilmHeat(radius=heat_radius(basis, radius),
-                    heat=couette + poiseuille + reformation + contact,
-                    couette=float(couette.sum()), poiseuille=float(poiseuille.sum()),
-                    reformation=float(reformation.sum()), contact=float(contact.sum()))
-
-
-def reformation_heat(model, film: FilmResult, gap: np.ndarray) -> np.ndarray:
-    """Φ_r dA (W) at the quadrature points of the mass-conserving ``film`` of ``model``, the gap
-    ``gap`` (m) there: the pressure work of the void the film's transport carries into its full
-    film, pᵀL (1 − θ) in all (zero on a film without a cavity, and on the Reynolds film).
-
-    L (``fem.transport``, the film's own: the gap and sliding velocity at the same points) has
-    zero column sums, so pᵀL (1 − θ) = Σ_i (p_i − p_cav) [L (1 − θ)]_i, and only full nodes i
-    (p_i > p_cav, θ_i = 1) contribute: Σ_j L_ij (1 − θ_j) is the gas (void) volume flow that
-    the upwinded transport brings into i from the cavitated nodes j (L_ij >= 0 for j ≠ i), and
-    p_i − p_cav the pressure it is collapsed against there: each term is >= 0. It is a
-    discretisation term (the continuous film reforms at p_cav and does no such work): of first
-    order in the cell size (tests/fem/test_thermal_identity.py). Each node's work is spread over
-    its hat function, (W_i / ∫ φ_i dA) φ_i, at the quadrature points (P1 and Q1 hats are >= 0).
-    """
-    basis = model.basis
-    if not model.fluid.mass_conserving or np.all(film.film_fraction == 1.0):
-        return np.zeros(np.shape(gap))
-    # a solved film (fem.outputs.SolvedFilm) carries its transport; a FilmResult's is made again
-    transport = getattr(film, "transport", None)
-    if transport is None:
-        x, y = np.asarray(basis.global_coordinates())
-        transport = content_transport(basis, gap, film.speed * np.array([-y, x]))
-    work = ((film.pressure - model.fluid.cavitation_pressure)
-            * (transport.matrix @ (1.0 - film.film_fraction)))
-    return np.asarray(interpolate(basis, work / nodal_area(basis))) * np.asarray(basis.dx)
-
-
-def leakage_sink(radii: np.ndarray, temperature: np.ndarray, sealed_temperature: float,
-                 capacity_flow: float) -> np.ndarray:
-    """The heat (W) the leakage takes up at each node of ``radii``: it enters at T_s on the
-    side it comes from and takes the film temperature node by node (upwind), so the loads sum to
-    ρ c_p Q (T_exit − T_s). ``capacity_flow``: ρ c_p Q, W/K, Q positive radially inwards."""
-    flow = abs(capacity_flow)
-    upstream = np.empty_like(temperature)
-    if capacity_flow >= 0.0:  # in at r_o, out at r_i
-        upstream[:-1], upstream[-1] = temperature[1:], sealed_temperature
-    else:
-        upstream[1:], upstream[0] = temperature[:-1], sealed_temperature
-    return flow * (temperature - upstream)
-
-
-class GlobalConductance:
-    """One face temperature: T = T_s + (heat into the rings) / H at every radius.
-
-    conductance: H, W/K. rotating_share: the share of the heat the rotating ring takes (from
-    the rings' response to a uniform flux with ``auto``; None: not known).
-    """
-
-    def __init__(self, conductance: float, sealed_temperature: float,
-                 rotating_share: float | None = None):
-        self.conductance = positive_number("conductance", conductance)
-        self.sealed_temperature = sealed_temperature
-        self.rotating_share = rotating_share
-
-    def face_temperature(self, loads: np.ndarray) -> np.ndarray:
-        """T_f (K) at the loads' radii for heat loads (W) into the rings there."""
-        return np.full(len(loads),
-                       self.sealed_temperature + float(np.sum(loads)) / self.conductance)
-
-    def ring_heat(self, loads: np.ndarray) -> tuple[float, float]:
-        """(into the rotating ring, into the stationary ring), W; NaN without a known share."""
-        total = float(np.sum(loads))
-        share = math.nan if self.rotating_share is None else self.rotating_share
-        return share * total, (1.0 - share) * total
-
-
-def radial_mass(radii: np.ndarray) -> np.ndarray:
-    """M_kl = ∫ ψ_k ψ_l 2πr dr of the hat functions of ``radii`` (m), m²: loads = M flux."""
-    r0, r1 = radii[:-1], radii[1:]
-    width = (r1 - r0) * 2.0 * math.pi / 12.0
-    mass = np.zeros((len(radii), len(radii)))
-    cells = np.arange(len(radii) - 1)
-    np.add.at(mass, (cells, cells), width * (3.0 * r0 + r1))
-    np.add.at(mass, (cells + 1, cells + 1), width * (r0 + 3.0 * r1))
-    np.add.at(mass, (cells, cells + 1), width * (r0 + r1))
-    np.add.at(mass, (cells + 1, cells), width * (r0 + r1))
-    return mass
-
-
 class RingsState(NamedTuple):
     """The rings at the thermal equilibrium: their temperature (``fem.rings.RingTemperature``)
     and, with thermal coning, their deformation (``fem.rings.RingDeformation``, else None)."""
 
     temperature: object
     deformation: object
-
-
-class RingsPath:
-    """The rings' conduction (``fem.rings.RingConduction``) as the heat path: the loads (W) on
-    the hat functions of ``radii`` are the flux (W/m², piecewise linear) whose loads they are
-    (solving the radial mass matrix: the heat is kept exactly), and T_f = T_s + A flux."""
-
-    def __init__(self, conduction, radii: np.ndarray, sealed_temperature: float):
-        self.conduction, self.radii = conduction, np.asarray(radii, dtype=float)
-        self.sealed_temperature = sealed_temperature
-        self.mass = radial_mass(self.radii)
-        self.response = np.linalg.solve(self.mass.T, conduction.face_response(self.radii).T).T
-        self._coning = None
-
-    def face_temperature(self, loads: np.ndarray) -> np.ndarray:
-        return self.sealed_temperature + self.response @ loads
-
-    def rings(self, loads: np.ndarray):
-        """The rings' temperature (``fem.rings.RingTemperature``) for the loads (W)."""
-        return self.conduction.solve(self.radii, np.linalg.solve(self.mass, loads),
-                                     self.sealed_temperature)
-
-    def _deformation(self):
-        if self._coning is None:  # the elasticity is solved only with thermal coning
-            separation, coning = self.conduction.deformation_response(self.radii)
-            separation = separation - separation[:1]  # δ(r) − δ(r_i): h0 stays the gap at r_i
-            self._separation = np.linalg.solve(self.mass.T, separation.T).T
-            self._coning = np.linalg.solve(self.mass.T, coning)
-        return self._separation, self._coning
-
-    def coning_change(self, loads: np.ndarray) -> float:
-        """The rings' thermoelastic coning change (rad, the least-squares slope of the face
-        separation) for the loads (W)."""
-        return float(self._deformation()[1] @ loads)
-
-    def separation(self, loads: np.ndarray) -> np.ndarray:
-        """The face separation δ(r) − δ(r_i) (m) at ``radii`` for the loads (W): > 0 opens."""
-        return self._deformation()[0] @ loads
-
-    def ring_heat(self, loads: np.ndarray) -> tuple[float, float]:
-        state = self.rings(loads)
-        return state.heat_rotating_ring, state.heat_stationary_ring
 
 
 class _Equilibrium(NamedTuple):
@@ -959,11 +707,3 @@ class ThermalFilm:
             heat_generated=heat.total, heat_rotating_ring=rotating,
             heat_stationary_ring=stationary, heat_leakage=float(np.sum(sink)),
             coning_change=coning, thermal_iterations=iterations)
-
-
-def strip_mean(radii: np.ndarray, temperature: np.ndarray) -> float:
-    """∫ T 2πr dr / ∫ 2πr dr over the strip, T piecewise linear on ``radii`` (m): exact."""
-    r0, r1 = radii[:-1], radii[1:]
-    t0, t1 = temperature[:-1], temperature[1:]
-    integral = np.sum((r1 - r0) / 6.0 * (t0 * (2.0 * r0 + r1) + t1 * (r0 + 2.0 * r1)))
-    return float(integral / (0.5 * (radii[-1] ** 2 - radii[0] ** 2)))

@@ -11,8 +11,9 @@ from scipy.optimize import brentq
 from fem import (AsperityContact, BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions,
                  NoEquilibrium, ParameterError)
 from fem.contact import contact_pressure
-from fem.thermal import (Liquid, ThermalFilm, ThermalOptions,
-                         film_heat, hat_loads, leakage_sink, strip_mean)
+from fem.film_heat import film_heat, hat_loads
+from fem.heat_path import leakage_sink, strip_mean
+from fem.thermal import Liquid, ThermalFilm, ThermalOptions
 from fem.rings import RingsModel
 from fem.viscosity import WaltherViscosity
 from sealio.speeds import speed_rad_s
