@@ -164,7 +164,7 @@ Response = Callable[[float], tuple[float, float]]
 
 
 @dataclass(frozen=True)
-class _State:
+class BalanceState:
     """F_open and its parts at one trial gap (m, N, N/m); residual = F_open − F_close."""
 
     gap: float
@@ -203,7 +203,7 @@ def balance_gap(film: Response, closing_force: float, start: float, lower: float
     returned is the last one evaluated, so a film callable that keeps its last solve has the
     film of the operating point in hand.
 
-    Newton with the total stiffness k_e + k_asp (on ln F_open, see ``_State.newton``),
+    Newton with the total stiffness k_e + k_asp (on ln F_open, see ``BalanceState.newton``),
     safeguarded: until a sign change of R = F_open − F_close is found the gap moves the way R
     says (R > 0: the faces are pushed apart, open the gap), by Newton within a reach of
     EXPANSION times the distance to ``lower``, else by that geometric step; the limit itself is
@@ -222,8 +222,8 @@ def balance_gap(film: Response, closing_force: float, start: float, lower: float
                          f"got {start!r}")
     tolerance = positive_number("tolerance", tolerance)
 
-    def evaluate(gap: float) -> _State:
-        return _state(film, contact, closing_force, gap)
+    def evaluate(gap: float) -> BalanceState:
+        return balance_state(film, contact, closing_force, gap)
 
     state = evaluate(float(start))
     pushed = pulled = previous = None  # latest states with R > 0 / R < 0; the state before
@@ -253,7 +253,11 @@ def balance_gap(film: Response, closing_force: float, start: float, lower: float
         iterations=len(steps), steps=tuple(steps))
 
 
-def _state(film: Response, contact: Response | None, closing_force: float, gap: float) -> _State:
+def balance_state(film: Response, contact: Response | None, closing_force: float,
+                  gap: float) -> BalanceState:
+    """The balance's state at ``gap`` (m): the film's and the contact's load (N) and stiffness
+    (N/m) there and F_open − F_close, whose ``newton`` is the balance's next step; a film that
+    fails or gives a non-finite force is a NoEquilibrium naming the gap."""
     try:
         film_load, film_stiffness = film(gap)
     except (ValueError, RuntimeError, ArithmeticError) as error:
@@ -267,11 +271,11 @@ def _state(film: Response, contact: Response | None, closing_force: float, gap: 
             f"k_e = {film_stiffness!r} N/m, F_c = {contact_load!r} N, "
             f"k_asp = {contact_stiffness!r} N/m")
     residual = film_load + contact_load - closing_force
-    return _State(gap, float(film_load), float(film_stiffness), float(contact_load),
+    return BalanceState(gap, float(film_load), float(film_stiffness), float(contact_load),
                   float(contact_stiffness), float(residual))
 
 
-def _search_step(state: _State, lower: float, upper: float,
+def _search_step(state: BalanceState, lower: float, upper: float,
                  closing_force: float) -> tuple[float, str]:
     """The next gap before a sign change is known (see ``balance_gap``); NoEquilibrium at a
     limit that still has the sign of the start."""
@@ -305,7 +309,7 @@ def _search_step(state: _State, lower: float, upper: float,
     return reach, "expansion"
 
 
-def _bracketed_step(state: _State, pushed: _State, pulled: _State,
+def _bracketed_step(state: BalanceState, pushed: BalanceState, pulled: BalanceState,
                     newton_halved: bool) -> tuple[float, str]:
     low, high = sorted((pushed.gap, pulled.gap))
     newton = state.newton()

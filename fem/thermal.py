@@ -36,7 +36,7 @@ from .convection import becker_convection
 from .film_heat import FilmHeat, film_heat
 from .heat_path import GlobalConductance, RingsPath, leakage_sink, strip_mean
 from .operating import RELATIVE_TOLERANCE, NoEquilibrium
-from .operating import _state as operating_state
+from .operating import balance_state
 from .outputs import Film, film_result
 from .parameters import ParameterError, finite_number, positive_number
 from .result import FilmResult
@@ -272,12 +272,12 @@ class _BalancedGap:
                                            viscosity)
             self.steps += point.iterations + 1
             self.compare, self.unbalanced = None, 0
-            self.state = operating_state(lambda gap: (solved.load, solved.stiffness),
+            self.state = balance_state(lambda gap: (solved.load, solved.stiffness),
                                          model.asperities, self.closing_force, solved.gap)
             return solved
         # a film that fails is a NoEquilibrium naming the gap, as in the balance
         solves = _BalanceSolves(model, self.speed, last, viscosity)
-        self.state = operating_state(solves, model.asperities, self.closing_force, self.gap)
+        self.state = balance_state(solves, model.asperities, self.closing_force, self.gap)
         self.steps += 1
         return replace(solves.last, timings=solves.timings)
 
