@@ -36,8 +36,9 @@ class CampbellTable(Quantities):
         "Hz", "undamped natural frequency of the conservative model (nan: internal pole or a "
         "mode absent at that speed)", ("speed", "mode"))
     dominant_dof: np.ndarray = quantity("-", "coordinate with the largest share of the mode's "
-                                        "kinetic energy (xi: the film's internal pole)",
-                                        ("speed", "mode"))
+                                        "kinetic energy, a y/z pair's shares together and the "
+                                        "pair named by its y coordinate (xi: the film's "
+                                        "internal pole)", ("speed", "mode"))
     orders: np.ndarray = quantity("1", "excitation orders, multiples of the shaft speed",
                                   ("order",))
     margin: float = quantity("1", "near-resonance margin, a fraction of the damped frequency")

@@ -181,14 +181,16 @@ def _mode_labels(frequencies, dominant, tolerance: float = 0.02,
                  spacing: float = 0.08) -> list[tuple[float, float, str]]:
     """(frequency, label height, "y3, z3") per cluster of modes within `tolerance` of each other.
 
-    The dominant coordinates of a y/z pair (equal frequencies) share one label; label heights are
+    Close modes share one label, each coordinate named once (a y/z pair's two modes have one
+    dominant coordinate, ``dynamics.modes.dominant_coordinates``); label heights are
     pushed apart to at least `spacing` decades, so that close modes do not overprint.
     """
     clusters: list[tuple[float, list[str]]] = []
     for frequency, name in sorted((f, n) for f, n in zip(frequencies, dominant)
                                   if np.isfinite(f) and f > 0):
         if clusters and frequency < clusters[-1][0] * (1.0 + tolerance):
-            clusters[-1][1].append(name)
+            if name not in clusters[-1][1]:  # a y/z pair's two modes share one name
+                clusters[-1][1].append(name)
         else:
             clusters.append((frequency, [name]))
     labels, height = [], -np.inf

@@ -243,8 +243,9 @@ class Modes(Quantities):
     energy_fraction: np.ndarray = quantity(
         "1", "each coordinate's share of the mode's kinetic energy", ("dof", "mode"))
     dominant_dof: tuple[str, ...] = quantity(
-        "-", "coordinate with the largest share of the mode's kinetic energy (xi: the film "
-        "element's internal pole)", ("mode",))
+        "-", "coordinate with the largest share of the mode's kinetic energy, a y/z pair's "
+        "shares together and the pair named by its y coordinate (xi: the film element's "
+        "internal pole)", ("mode",))
     eigenvalues: np.ndarray = quantity(
         "1/s", "the state-space roots of the row, least stable first (an internal pole: the "
         "root and nan)", ("mode", "root"))
@@ -494,6 +495,20 @@ def _row_numbers(roots: np.ndarray, internal: bool, rho: float, zero_root: float
     return _Numbers(kind, frequency, float(zeta), delta, decay, unstable, order)
 
 
+def dominant_coordinates(energy: np.ndarray, pairs) -> np.ndarray:
+    """Per mode (column of ``energy``, the coordinates' shares of its kinetic energy), the index
+    of the coordinate with the largest share, each lateral pair (``pairs``: (y index, z index),
+    ``lateral_pairs``) counted as one, at its y index. A pair's y and z whirl together, and
+    where they share a frequency (an axisymmetric ring's two tilts) the eigensolver returns any
+    basis of their space, so the split between them, and a label by the larger, would be its
+    round-off's."""
+    pooled = np.array(energy, dtype=float)
+    for y, z in pairs:
+        pooled[y] += pooled[z]
+        pooled[z] = -np.inf
+    return np.argmax(pooled, axis=0)
+
+
 def _modes(dof, M, rows: list[_Row]) -> Modes:
     n, count = len(dof), len(rows)
     undamped = np.empty(count)
@@ -520,7 +535,7 @@ def _modes(dof, M, rows: list[_Row]) -> Modes:
         shapes[:, k] = shape
     energy = shapes * (M @ shapes)
     dominant = tuple(INTERNAL if rows[k].internal else dof[i]
-                     for k, i in enumerate(np.argmax(energy, axis=0)))
+                     for k, i in enumerate(dominant_coordinates(energy, pairs)))
 
     def column(name, dtype=float):
         return np.array([getattr(x, name) for x in numbers], dtype=dtype)

@@ -150,3 +150,24 @@ def test_table_and_plot():
 def test_unphysical_models_are_rejected(M, C, K, word):
     with pytest.raises(ValueError, match=word):
         natural_modes(linear_model(["a", "b"], M, C, K))
+
+
+@pytest.mark.parametrize("angle", [0.0, 0.3, np.pi / 4, 1.2, np.pi / 2])
+def test_a_lateral_pair_is_dominant_as_one_whatever_basis_the_eigensolver_returns(angle):
+    """A repeated y/z root's shapes are any rotation of its space; the pair's shares count
+    together and name it by its y coordinate, so that the label is the same for every basis (a
+    largest single share would say y1 or z1 as the rotation falls), and a mode elsewhere keeps
+    its own coordinate."""
+    from dynamics.coordinates import lateral_pairs
+    from dynamics.modes import dominant_coordinates
+
+    dof = ("x1", "y1", "z1", "ay1", "az1")
+    c, s = np.cos(angle), np.sin(angle)
+    # columns: an axial mode, the radial pair rotated by `angle`, a tilt mode mostly in az1
+    energy = np.array([[0.9, 0.05, 0.05, 0.0],
+                       [0.1, 0.9 * c**2, 0.9 * s**2, 0.1],
+                       [0.0, 0.9 * s**2, 0.9 * c**2, 0.0],
+                       [0.0, 0.05, 0.0, 0.2],
+                       [0.0, 0.0, 0.0, 0.7]])
+    names = [dof[i] for i in dominant_coordinates(energy, lateral_pairs(dof))]
+    assert names == ["x1", "y1", "y1", "ay1"]

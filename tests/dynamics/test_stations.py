@@ -87,9 +87,12 @@ def test_station_comparison_of_the_two_readings():
     assert comparison.radial_frequency.shape == (2, 3)
     for r, reading in enumerate(comparison.reading):
         modes = natural_modes(build_model(paper_parameters(), SHAFT_K, None, shaft_model=reading))
+        # each radial y/z pair (one frequency) is named by its y coordinate
         radial = [k for k, name in enumerate(modes.dominant_dof) if name.startswith("y")]
-        assert comparison.radial_frequency[r] == pytest.approx(modes.undamped_frequency[radial],
-                                                               rel=1e-12)
+        assert comparison.radial_frequency[r] == pytest.approx(
+            modes.undamped_frequency[radial][::2], rel=1e-12)
+        assert modes.undamped_frequency[radial][1::2] == pytest.approx(
+            modes.undamped_frequency[radial][::2], rel=1e-9)
     # k_ey2 now holds the shaft at L1, not at L1 + L2: the shaft is softer at the rotating ring
     assert comparison.static_y3[0] > comparison.static_y3[1] > 0
     assert comparison.radial_frequency[0, 0] < comparison.radial_frequency[1, 0]

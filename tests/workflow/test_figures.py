@@ -65,10 +65,11 @@ def test_cells_of_another_shape_are_rejected():
 
 
 def test_mode_labels_merge_pairs_and_keep_labels_apart():
-    frequencies = [948.0, 97.3, 948.0, 1029.4, 23240.9]
-    dominant = ["y3", "x1", "z3", "x3", "theta2"]
+    # a y/z pair (one dominant name, dynamics.modes.dominant_coordinates) and two close modes
+    frequencies = [948.0, 97.3, 948.0, 1029.4, 23240.9, 1040.0]
+    dominant = ["y3", "x1", "y3", "x3", "theta2", "ay1"]
     labels = _mode_labels(frequencies, dominant, tolerance=0.02, spacing=0.08)
-    assert [names for _, _, names in labels] == ["x1", "y3, z3", "x3", "theta2"]
+    assert [names for _, _, names in labels] == ["x1", "y3", "x3, ay1", "theta2"]
     heights = np.log10([height for _, height, _ in labels])
     assert np.all(np.diff(heights) >= 0.08 - 1e-12)
     # a label is only ever moved up, and only as far as the spacing asks
