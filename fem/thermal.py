@@ -597,9 +597,12 @@ class ThermalFilm:
         the gap still moves (a balance to 1e-8 of F_close sees changes of μ far below the
         temperature tolerance)."""
         sealed = self.options.sealed_temperature
-        history, heat = [], None
+        history, heat, deformed = [], None, None
         for iteration in range(1, MAX_THERMAL_ITERATIONS + 1):
-            model = self.deformed(separation)
+            if deformed is None or not np.array_equal(separation, deformed[0]):
+                # held while the gap finishes: the same deformed model (its contact and bounds)
+                deformed = separation, self.deformed(separation)
+            model = deformed[1]
             viscosity = self.viscosity_field(temperature)
             try:
                 film = gap.film(model, viscosity, film)
