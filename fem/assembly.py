@@ -12,6 +12,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from skfem import Basis, ElementQuad1, ElementTriP1, ElementTriP2, MeshQuad1, asm
 from skfem.element import DiscreteField
+from skfem.mapping import MappingIsoparametric
 from skfem.mesh import Mesh
 
 from . import forms
@@ -89,8 +90,23 @@ def film_basis(mesh: Mesh, order: int = 1) -> Basis:
     by cell by ``QuadCells``.
     """
     if isinstance(mesh, MeshQuad1):
-        return Basis(mesh, ElementQuad1(), quadrature=VERTEX_QUADRATURE)
+        return Basis(mesh, ElementQuad1(), quadrature=VERTEX_QUADRATURE,
+                     mapping=_OnceInvertedMapping(mesh, ElementQuad1(), mesh.bndelem))
     return Basis(mesh, ELEMENTS[order](), intorder=2 * order)
+
+
+class _OnceInvertedMapping(MappingIsoparametric):
+    """scikit-fem's isoparametric mapping with the inverse Jacobian at the last points asked
+    for kept: a basis asks for it once per basis function at the same points (four times on a
+    quadrilateral), which was half of building the basis of a large polar grid (measured)."""
+
+    _kept = None
+
+    def invDF(self, X, tind=None):
+        key = (X.shape, X.tobytes(), None if tind is None else np.asarray(tind).tobytes())
+        if self._kept is None or self._kept[0] != key:
+            self._kept = (key, super().invDF(X, tind))
+        return self._kept[1]
 
 
 def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Basis,
@@ -156,11 +172,8 @@ class QuadCells:
 
     def __init__(self, basis: Basis):
         self.basis = basis
-        dofs = basis.element_dofs
-        local = dofs.shape[0]
         self.pattern = Pattern.of(basis)
-        self._position = self.pattern.position(np.repeat(dofs, local, axis=0).ravel(),
-                                               np.tile(dofs, (local, 1)).ravel())
+        self._position = self.pattern.cell_positions(basis.element_dofs).ravel()
         self._gradients = np.array([field[0].grad for field in basis.basis])
         self._values = np.array([np.asarray(field[0]) for field in basis.basis])
         self._boundary = {}

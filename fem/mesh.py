@@ -34,8 +34,8 @@ _DISSECTION_LEAF = 16
 
 def _grid(inner_radius: float, outer_radius: float, options: MeshOptions):
     """Vertices (2, n) on ``radial + 1`` circles of ``circumferential`` angles (radius-major),
-    their radii and angles, and the corners a, b, c, d of every polar cell (j, k): a at (j, k),
-    b one step out, c one step out and on, d one step on (counter-clockwise a, b, c, d)."""
+    their radii and angles, the circle and angle indices (j, k) of every polar cell, and its
+    corners (``_polar_cells``)."""
     inner, outer = check_radii(inner_radius, outer_radius)
     n_r, n_theta = options.radial, options.circumferential
     ring = np.arange(n_theta)
@@ -43,17 +43,41 @@ def _grid(inner_radius: float, outer_radius: float, options: MeshOptions):
     angle = np.tile(2.0 * np.pi * ring / n_theta, n_r + 1)
     vertices = np.vstack((radius * np.cos(angle), radius * np.sin(angle)))
     j, k = np.meshgrid(np.arange(n_r), ring, indexing="ij")
-    a = j * n_theta + k
-    corners = (a, a + n_theta, (j + 1) * n_theta + (k + 1) % n_theta,
-               j * n_theta + (k + 1) % n_theta)
-    return vertices, radius, angle, (j, k), corners
+    return vertices, radius, angle, (j, k), _polar_cells(n_r, n_theta)
 
 
 def polar_grid(inner_radius: float, outer_radius: float, options: MeshOptions) -> MeshQuad1:
     """The structured annulus as ``MeshQuad1`` cells, one radial by one circumferential step
     each, with the vertices of ``annulus_mesh`` (m); corners counter-clockwise a, b, c, d."""
     vertices, _, _, _, corners = _grid(inner_radius, outer_radius, options)
-    return MeshQuad1(vertices, np.vstack([corner.ravel() for corner in corners]))
+    return MeshQuad1(vertices, corners)
+
+
+def _polar_cells(radial: int, circumferential: int) -> np.ndarray:
+    """The corners of every polar cell (j, k), circle-major, (4, cells): a at (j, k), b one
+    step out, c one step out and on, d one step on (counter-clockwise a, b, c, d)."""
+    j, k = np.meshgrid(np.arange(radial), np.arange(circumferential), indexing="ij")
+    a = j * circumferential + k
+    following = j * circumferential + (k + 1) % circumferential
+    return np.vstack([corner.ravel() for corner in (a, a + circumferential,
+                                                    following + circumferential, following)])
+
+
+def polar_shape(mesh: Mesh) -> tuple[int, int] | None:
+    """(radial, circumferential) if the cells of ``mesh`` are those of a polar grid
+    (``polar_grid``: its numbering and corners, whatever the vertices' positions), else None:
+    the node pairs that share a cell then follow from the two counts (``fem.pattern``)."""
+    if not isinstance(mesh, MeshQuad1) or mesh.t.shape[1] == 0:
+        return None
+    circumferential = int(mesh.t[1, 0] - mesh.t[0, 0])
+    if circumferential < 3 or mesh.nvertices % circumferential:
+        return None
+    radial = mesh.nvertices // circumferential - 1
+    if radial < 1 or mesh.t.shape[1] != radial * circumferential:
+        return None
+    if not np.array_equal(mesh.t, _polar_cells(radial, circumferential)):
+        return None
+    return radial, circumferential
 
 
 @lru_cache(maxsize=32)
@@ -104,8 +128,7 @@ def is_polar_grid(mesh: Mesh, inner_radius: float, outer_radius: float,
     1e-9 of the outer radius: its structure (``nested_dissection``) then holds."""
     if not isinstance(mesh, MeshQuad1):
         return False
-    vertices, _, _, _, corners = _grid(inner_radius, outer_radius, options)
-    cells = np.vstack([corner.ravel() for corner in corners])
+    vertices, _, _, _, cells = _grid(inner_radius, outer_radius, options)
     return (mesh.p.shape == vertices.shape and mesh.t.shape == cells.shape
             and np.array_equal(mesh.t, cells)
             and np.allclose(mesh.p, vertices, rtol=0.0, atol=1e-9 * outer_radius))
@@ -125,7 +148,7 @@ def annulus_mesh(inner_radius: float, outer_radius: float,
     curved ``MeshTri2`` for order 2."""
     vertices, radius, angle, (j, k), corners = _grid(inner_radius, outer_radius, options)
     along_ac = ((j + k) % 2 == 0).ravel()
-    a, b, c, d = (corner.ravel() for corner in corners)
+    a, b, c, d = corners
     triangles = np.hstack((
         np.where(along_ac, [a, b, c], [a, b, d]),
         np.where(along_ac, [a, c, d], [b, c, d]),
@@ -177,11 +200,21 @@ def boundary_vertices(mesh: MeshQuad1, inner_radius: float, outer_radius: float
                       ) -> tuple[np.ndarray, np.ndarray]:
     """Vertex indices on the inner and on the outer circle of a quadrilateral mesh, as
     ``boundary_circles`` tells its facets apart, with the same check: from the cell edges that
-    only one cell has, without scikit-fem's facet structures (cheap on a large polar grid)."""
-    corners = mesh.t
-    ends = np.sort(np.stack((corners, np.roll(corners, -1, axis=0))), axis=0).reshape(2, -1)
-    keys, count = distinct(ends[0].astype(np.int64) * mesh.nvertices + ends[1], counts=True)
-    edges = np.vstack(np.divmod(keys[count == 1], mesh.nvertices))
+    only one cell has (on a polar grid, ``polar_shape``, its first and last circle), without
+    scikit-fem's facet structures (cheap on a large polar grid)."""
+    shape = polar_shape(mesh)
+    if shape is not None:  # the first and the last circle of a polar grid, edge by edge
+        radial, circumferential = shape
+        ring = np.arange(circumferential)
+        edges = np.hstack([np.vstack((circle * circumferential + ring,
+                                      circle * circumferential + (ring + 1) % circumferential))
+                           for circle in (0, radial)])
+    else:
+        corners = mesh.t
+        ends = np.sort(np.stack((corners, np.roll(corners, -1, axis=0))), axis=0).reshape(2, -1)
+        keys, count = distinct(ends[0].astype(np.int64) * mesh.nvertices + ends[1],
+                               counts=True)
+        edges = np.vstack(np.divmod(keys[count == 1], mesh.nvertices))
     on_inner = _on_inner_circle(mesh.p, edges, inner_radius, outer_radius)
     return distinct(edges[:, on_inner].ravel()), distinct(edges[:, ~on_inner].ravel())
 

@@ -13,12 +13,13 @@ from __future__ import annotations
 
 import weakref
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from scipy.sparse import csr_matrix
 from skfem import Basis
 
-from .mesh import distinct
+from .mesh import distinct, polar_shape
 
 #: Interior orders whose blocks a pattern keeps (a film's fine grid is solved in one order; the
 #: coarse levels have patterns of their own).
@@ -62,29 +63,86 @@ class Pattern:
     def __init__(self, size: int, edges: np.ndarray):
         edges = np.asarray(edges, dtype=np.int64).reshape(2, -1)
         nodes = np.arange(size, dtype=np.int64)
-        self.size, self.edges = size, edges
         keys = np.concatenate((edges[0] * size + edges[1], edges[1] * size + edges[0],
                                nodes * size + nodes))
         order = np.argsort(keys)
-        self._keys = keys[order]
-        # the index type scipy would choose, so that a matrix on the pattern shares its arrays
-        index = np.int32 if self._keys.size < np.iinfo(np.int32).max else np.int64
-        self.indices = (self._keys % size).astype(index)
-        self.indptr = np.concatenate(([0], np.cumsum(np.bincount(self._keys // size,
-                                                                 minlength=size)))).astype(index)
-        self.rows = np.repeat(nodes, np.diff(self.indptr))
         position = np.empty_like(order)
         position[order] = np.arange(order.size)
-        self.forward, self.backward, self.diagonal = np.split(
-            position, (edges.shape[1], 2 * edges.shape[1]))
+        rows, columns = np.divmod(keys[order], size)
+        self._hold(size, rows, columns, *np.split(position, (edges.shape[1], 2 * edges.shape[1])))
+        self._slots = None
+
+    def _hold(self, size, rows, columns, forward, backward, diagonal):
+        """The pattern of the entries (``rows``, ``columns``), sorted by row and column, and the
+        positions of the edges both ways and of the diagonal."""
+        self.size, self.rows = size, rows
+        # the index type scipy would choose, so that a matrix on the pattern shares its arrays
+        index = np.int32 if rows.size < np.iinfo(np.int32).max else np.int64
+        self.indices = columns.astype(index)
+        self.indptr = np.concatenate(([0], np.cumsum(np.bincount(rows, minlength=size)))
+                                     ).astype(index)
+        self.forward, self.backward, self.diagonal = forward, backward, diagonal
+        self.edges = np.vstack((rows[forward], columns[forward]))
         self._blocks: dict[bytes, Block] = {}
+
+    @classmethod
+    def polar(cls, radial: int, circumferential: int) -> Pattern:
+        """The pattern of the polar grid of ``radial`` × ``circumferential`` cells
+        (``fem.mesh.polar_grid``: node j·circumferential + k on circle j at angle k), built
+        from the grid's structure rather than from its cells: every node couples with the
+        nodes one circle and one angle step away (nine, six on r_i and r_o). The same pattern
+        as ``Pattern.of`` its basis, entry for entry."""
+        if circumferential < 3:
+            raise ValueError(f"a polar grid has at least 3 angles, got {circumferential}")
+        size = (radial + 1) * circumferential
+        steps = np.array([(dj, dk) for dj in (-1, 0, 1) for dk in (-1, 0, 1)])  # by slot
+        # a row's columns ascend with the circle step, then with the angle, which is k - 1,
+        # k, k + 1 but for the first angle (k + 1 wraps round to the end) and the last (k - 1
+        # wraps round to the start): the rank of each slot among a row's nine, by angle class
+        angle_rank = np.array([[2, 0, 1], [0, 1, 2], [1, 2, 0]])  # k = 0, inner k, k = C - 1
+        angle_class = np.ones(circumferential, dtype=np.int64)
+        angle_class[0], angle_class[-1] = 0, 2
+        circle_present = np.ones((radial + 1, 3), dtype=bool)
+        circle_present[0, 0] = circle_present[-1, 2] = False
+        count = 3 * circle_present.sum(axis=1)  # entries per row, by circle
+        first = np.concatenate(([0], np.cumsum(np.repeat(count, circumferential))[:-1]))
+        # rank of each slot among the row's present ones: the circle steps present before it
+        circle_rank = np.cumsum(circle_present, axis=1) - circle_present
+        rank = (3 * circle_rank[:, None, :, None]
+                + angle_rank[angle_class][None, :, None, :]).reshape(size, 9)
+        present = np.repeat(circle_present, 3, axis=1)[:, None, :].repeat(
+            circumferential, axis=1).reshape(size, 9)
+        slots = np.where(present, first.reshape(size, 1) + rank, -1)
+        circle = np.arange(radial + 1)[:, None, None] + steps[:, 0]
+        angle = (np.arange(circumferential)[:, None] + steps[:, 1]) % circumferential
+        neighbour = (circle * circumferential + angle[None]).reshape(size, 9)
+        entries = slots[present]
+        nnz = entries.size
+        columns, slot_of_entry = np.empty(nnz, dtype=np.int64), np.empty(nnz, dtype=np.int64)
+        columns[entries] = neighbour[present]
+        slot_of_entry[entries] = np.nonzero(present)[1]
+        rows = np.repeat(np.arange(size, dtype=np.int64), np.repeat(count, circumferential))
+        forward = np.flatnonzero(columns > rows)
+        backward = slots[columns[forward], 8 - slot_of_entry[forward]]
+        pattern = cls.__new__(cls)
+        pattern._hold(size, rows, columns, forward, backward, slots[:, 4])
+        pattern._slots = (slots, circumferential)
+        return pattern
+
+    @cached_property
+    def _keys(self) -> np.ndarray:
+        """row × size + column of every entry, ascending."""
+        return self.rows * self.size + self.indices
 
     @classmethod
     def of(cls, basis: Basis) -> Pattern:
         """The pattern of the node pairs sharing a cell of ``basis``, built on first use and kept
         as long as the basis."""
         pattern = cls._of_basis.get(basis)
-        if pattern is None:
+        shape = polar_shape(basis.mesh) if pattern is None else None
+        if shape is not None and basis.N == basis.mesh.nvertices:
+            pattern = cls._of_basis[basis] = cls.polar(*shape)
+        elif pattern is None:
             corners = basis.element_dofs
             pairs = np.hstack([np.sort(corners[[i, j]], axis=0)
                                for i in range(corners.shape[0])
@@ -109,7 +167,7 @@ class Pattern:
 
     @property
     def nnz(self) -> int:
-        return self._keys.size
+        return self.indices.size
 
     def position(self, rows: np.ndarray, columns: np.ndarray) -> np.ndarray:
         """The entry positions of the pairs (rows, columns); ValueError if one is not in the
@@ -119,6 +177,25 @@ class Pattern:
         if not np.array_equal(self._keys[found], keys):
             raise ValueError("matrix entries outside the pattern of the cells' node pairs")
         return found
+
+    def cell_positions(self, cells: np.ndarray) -> np.ndarray:
+        """The entry positions of every (test, trial) pair of corners of every cell, shape
+        (corners², cells) in the order (test, trial): where the cell matrices of ``cells``
+        (corners, cells) land. On a polar grid's pattern (``polar``; ``cells`` its cells, as
+        ``fem.mesh.polar_grid`` numbers them) from the steps between the corners, else by
+        ``position``."""
+        corners = cells.shape[0]
+        if self._slots is None:
+            return self.position(np.repeat(cells, corners, axis=0).ravel(),
+                                 np.tile(cells, (corners, 1)).ravel()).reshape(corners ** 2, -1)
+        slots, circumferential = self._slots
+        if cells.shape != (4, self.size - circumferential):
+            raise ValueError("the cells of a polar grid's pattern are the grid's own")
+        # the corners a, b, c, d of cell (j, k) at (j, k), (j + 1, k), (j + 1, k + 1), (j, k + 1)
+        offsets = np.array([(0, 0), (1, 0), (1, 1), (0, 1)])
+        step = offsets[None, :, :] - offsets[:, None, :]  # (test, trial, circle and angle)
+        slot = (3 * (step[..., 0] + 1) + step[..., 1] + 1).reshape(-1)
+        return slots[np.repeat(cells, corners, axis=0), slot[:, None]]
 
     def data(self, matrix) -> np.ndarray:
         """The entries of the sparse ``matrix`` at the pattern's positions (0 where it stores

@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from scipy.sparse import csc_matrix, csr_matrix
-from skfem import asm
+from skfem import MeshQuad1, asm
 from threadpoolctl import ThreadpoolController
 
 from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, jfo
@@ -18,7 +18,8 @@ from fem.assembly import (QuadCells, assemble_reynolds, conductance_action, film
                           interpolate)
 from fem.jfo import solve_mass_conserving
 from fem.mesh import (annulus_mesh, boundary_circles, boundary_vertices, distinct,
-                      is_polar_grid, nested_dissection, polar_grid, read_mesh)
+                      is_polar_grid, nested_dissection, polar_grid, polar_shape,
+                      read_mesh)
 from fem.nested import nested_fields
 from fem.pattern import Pattern
 from fem.serial import one_blas_thread
@@ -90,6 +91,44 @@ def test_pattern_blocks_are_the_sliced_matrices():
     far = csr_matrix(([1.0], ([0], [basis.N // 2])), shape=system.operator.shape)
     with pytest.raises(ValueError, match="outside the pattern"):
         pattern.data(far)
+
+
+@pytest.mark.parametrize("options", [MeshOptions(1, 3), MeshOptions(2, 4), MeshOptions(3, 24),
+                                     MeshOptions(16, 192)])
+def test_polar_pattern_is_the_pattern_of_the_cells_node_pairs(options):
+    """The pattern a polar grid's structure gives (``Pattern.polar``) against the one of the
+    node pairs that share a cell, sorted (the general path), entry for entry, and where the
+    cell matrices land."""
+    mesh = polar_grid(R_I, R_O, options)
+    assert polar_shape(mesh) == (options.radial, options.circumferential)
+    cells = mesh.t
+    pairs = np.hstack([np.sort(cells[[i, j]], axis=0) for i in range(4) for j in range(i + 1, 4)])
+    keys = distinct(pairs[0].astype(np.int64) * mesh.nvertices + pairs[1])
+    general = Pattern(mesh.nvertices, np.vstack(np.divmod(keys, mesh.nvertices)))
+    polar = Pattern.polar(options.radial, options.circumferential)
+    for name in ("indices", "indptr", "rows", "forward", "backward", "diagonal", "edges"):
+        mine, reference = getattr(polar, name), getattr(general, name)
+        assert mine.dtype == reference.dtype
+        np.testing.assert_array_equal(mine, reference)
+    np.testing.assert_array_equal(polar.cell_positions(cells), general.cell_positions(cells))
+    assert Pattern.of(film_basis(mesh)).cell_positions(cells).shape == (16, cells.shape[1])
+    with pytest.raises(ValueError, match="the grid's own"):
+        polar.cell_positions(cells[:, 1:])
+
+
+def test_polar_shape_is_none_for_other_cells():
+    mesh = polar_grid(R_I, R_O, MeshOptions(3, 24))
+    renumbered = MeshQuad1(mesh.p, mesh.t[:, ::-1])
+    assert polar_shape(renumbered) is None and polar_shape(annulus_mesh(R_I, R_O,
+                                                                        MeshOptions(3, 24))) is None
+    # the general path on those cells: the same pattern, boundary and assembly
+    assert Pattern.of(film_basis(renumbered)).nnz == Pattern.of(film_basis(mesh)).nnz
+    for mine, reference in zip(boundary_vertices(renumbered, R_I, R_O),
+                               boundary_vertices(mesh, R_I, R_O)):
+        np.testing.assert_array_equal(mine, reference)
+    operators = [assemble_reynolds(WAVY, FLUID, SPEED, film_basis(grid)).operator
+                 for grid in (renumbered, mesh)]
+    assert abs(operators[0] - operators[1]).max() <= 1e-13 * abs(operators[1]).max()
 
 
 def test_one_blas_thread_holds_the_blas_libraries_to_one_thread_and_restores_them():
