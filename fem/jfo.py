@@ -54,6 +54,20 @@ _KINK_SLOPE = 1.0 - 1.0 / np.sqrt(2.0)
 UPDATE_LIMIT = 48
 SWITCH_LIMIT = 160
 
+#: The first set from a guess also holds the nodes where the guess's film fraction is below
+#: 1 − STARTING_PARTIAL_FILM: a coarse grid's pressure interpolated next to r_i or r_o takes
+#: half the boundary's pressure across the coarse cell, which hides the thin partial film
+#: (θ 0.94–0.99) the fine grid has there, and the semismooth Newton sets then grow that cavity
+#: by one node per wave each (measured on the default mesh over 4 faces, 2 sealed pressures,
+#: 800–3000 r/min: 2–6 sets on the fine grid instead of 4–17; 0.1 finds no more than
+#: ``cavitated_set`` alone, 1e-3 overshoots and takes more sets).
+STARTING_PARTIAL_FILM = 0.01
+#: The semismooth Newton phase goes on past a set whose merit is no lower than the best one's
+#: up to this many times (the best set starts the Fischer–Burmeister phase), and stops at a set
+#: it has solved before: a set that overshoots is corrected by the next (the same sweep: the
+#: Fischer–Burmeister phase, one factorisation per step, taken 0 instead of 8–19 times).
+MERIT_STALLS = 3
+
 #: A solve started from a nearby film reuses that film's final factorisation (of the matrix at
 #: the other gap, speed or viscosity) by iterative refinement on the exact matrix while the
 #: residual falls below REFINED of the right-hand side within REFINEMENT_STEPS steps, each at
@@ -179,6 +193,13 @@ class _Problem:
         """The semismooth Newton choice: C = {i: c (1 − θ_i) > p_i − p_cav}, among the nodes
         that carry content."""
         return (self.scale * (1.0 - film_fraction) > pressure - self.bound) & self.transported
+
+    def starting_set(self, pressure, film_fraction):
+        """The first set from a guess (p, θ) of another film (a coarser grid's, interpolated,
+        or a nearby film's): ``cavitated_set``, and every node the guess has in a partial film,
+        θ < 1 − STARTING_PARTIAL_FILM."""
+        return self.cavitated_set(pressure, film_fraction) | (
+            (film_fraction < 1.0 - STARTING_PARTIAL_FILM) & self.transported)
 
     def merit(self, pressure, film_fraction):
         """Ψ = ½‖R/s‖² + ½‖φ‖², dimensionless."""
@@ -485,17 +506,23 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     sets = _SetSolver(problem, None if reuse is None else reuse.reusable.reusable)
     cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
-        cavitated = problem.cavitated_set(*initial_guess)
-    best, best_merit = None, np.inf
+        cavitated = problem.starting_set(*initial_guess)
+    best, best_merit, stalls, visited = None, np.inf, 0, set()
     for iteration in range(1, max_iterations + 1):
+        visited.add(np.packbits(cavitated).tobytes())
         solved = sets.solve_set(cavitated)
         if _solves(problem, solved, tolerance):
             return _solution(problem, solved, iteration, 0, sets.factorisations)
         merit = problem.merit(solved.pressure, solved.film_fraction)
-        if merit >= best_merit:
-            break
-        best, best_merit = solved, merit
+        if merit < best_merit:
+            best, best_merit = solved, merit
+        else:
+            stalls += 1
+            if stalls > MERIT_STALLS:
+                break
         cavitated = problem.cavitated_set(solved.pressure, solved.film_fraction)
+        if np.packbits(cavitated).tobytes() in visited:  # a cycle of sets
+            break
     return _fischer_burmeister_newton(problem, sets, best, iteration, tolerance, max_iterations)
 
 

@@ -251,8 +251,10 @@ def test_damping_matches_central_differences_of_the_frozen_cavity_squeeze(wavy, 
 
 def test_warm_start_gives_the_cold_start_solution_in_fewer_iterations():
     """The nested start (two coarser polar grids) and a warm start from a neighbouring speed
-    each give the cold-start solution; measured on 16×192: 24 factorisations cold (2
-    active-set, 22 Fischer–Burmeister), 8 nested, 3 warm from 1150 r/min."""
+    each give the cold-start solution, in fewer iterations than from the full film; measured
+    on 16×192: cold 10 sets and 8 factorisations (24 before ``fem.jfo.MERIT_STALLS``: 2 sets,
+    22 Fischer–Burmeister steps), nested 3 sets (8 before ``fem.jfo.STARTING_PARTIAL_FILM``),
+    warm from 1150 r/min 3."""
     options = MeshOptions(16, 192)
     assert [(level.radial, level.circumferential)
             for level in coarse_levels(replace(options, order=1))] == [(4, 48), (8, 96)]
@@ -266,7 +268,7 @@ def test_warm_start_gives_the_cold_start_solution_in_fewer_iterations():
     warm = model.solve(SPEED, warm=model.solve(speed_rad_s(1150)))
     np.testing.assert_allclose(warm.pressure, cold.pressure, rtol=0, atol=1e-9 * P_O)
     np.testing.assert_allclose(warm.film_fraction, cold.film_fraction, rtol=0, atol=1e-12)
-    assert warm.active_set_iterations < nested.active_set_iterations
+    assert warm.active_set_iterations <= nested.active_set_iterations < cold.iterations
 
 
 def test_partial_film_shears_only_its_liquid(wavy, kind):

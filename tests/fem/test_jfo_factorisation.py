@@ -217,6 +217,9 @@ def test_nested_dissection_gives_the_minimum_degree_solution_with_less_fill():
 
 def test_low_rank_updates_give_the_solution_of_a_factorisation_per_set(monkeypatch):
     system, transport, guess = _fine_problem()
+    # the first set from the guess's cavitated set alone, without its partial film: a long
+    # tail of sets that grow a cavity by a node per wave each
+    monkeypatch.setattr(jfo, "STARTING_PARTIAL_FILM", 1.0)
     updated = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess)
     monkeypatch.setattr(jfo, "UPDATE_LIMIT", -1)
     factorised = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess)

@@ -100,7 +100,10 @@ def test_upwinding_derivative_is_the_derivative_along_the_same_pattern():
     np.testing.assert_allclose(derivative, difference, atol=1e-7)
 
 
-def test_solver_matches_the_unique_enumerated_solution():
+@pytest.mark.parametrize("stalls", [jfo.MERIT_STALLS, 0])
+def test_solver_matches_the_unique_enumerated_solution(stalls, monkeypatch):
+    # with no stall of the merit allowed, the Fischer–Burmeister phase takes over more often
+    monkeypatch.setattr(jfo, "MERIT_STALLS", stalls)
     rng = np.random.default_rng(0)
     interior = np.arange(1, NODES - 1)
     fallbacks, sizes = 0, set()
@@ -123,7 +126,8 @@ def test_solver_matches_the_unique_enumerated_solution():
         sizes.add(int(cavitated.sum()))
     # cavities of many sizes, and the Fischer–Burmeister phase is exercised too
     assert len(sizes) >= interior.size - 1
-    assert fallbacks >= 3
+    if stalls == 0:
+        assert fallbacks >= 3
 
 
 def _partly_cavitated_solution(rng):
