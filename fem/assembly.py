@@ -201,6 +201,13 @@ class QuadCells:
         area.flags.writeable = False
         return area
 
+    def nodal(self, at_points: np.ndarray) -> np.ndarray:
+        """The nodal values of a continuous field given at the quadrature points (cells,
+        points): with the vertex rule the points of a cell are its corners."""
+        values = np.empty(self.basis.N)
+        values[self.basis.element_dofs.T] = at_points
+        return values
+
     def matrix(self, local: np.ndarray) -> csr_matrix:
         """Σ over cells of the cell matrices ``local`` (4, 4, cells): (test, trial, cell)."""
         return self.pattern.matrix(np.bincount(self._position, local.reshape(-1),

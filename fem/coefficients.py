@@ -12,10 +12,10 @@ import weakref
 from typing import Callable
 
 import numpy as np
-from skfem import asm
+from skfem import ElementQuad1, asm
 
 from . import forms
-from .assembly import ReynoldsSystem, conductance_action, interpolate
+from .assembly import QuadCells, ReynoldsSystem, conductance_action, interpolate
 from .parameters import ParameterError
 from .transport import UpwindedTransport, galerkin_transport
 
@@ -177,10 +177,18 @@ def content_sensitivity(system: ReynoldsSystem, transport: UpwindedTransport,
                         ) -> np.ndarray:
     """∂(L θ)/∂q, m²/s per unit q, of the upwinded transport L = T + D (``fem.transport``) for
     a gap change of shape s = ∂h/∂q at the quadrature points (None: 1, a uniform change of h0):
-    T of the gap s, and D following the upwinding pattern of T."""
+    T of the gap s, and D following the upwinding pattern of T. On the polar grid's vertex rule
+    the entry T_ij of a gap is read at node j alone, so T(s) = T(h) diag(s/h) with s and h at
+    the nodes: a scaling of the film's own T instead of an assembly."""
     gap = np.ones_like(system.film_thickness) if shape is None else shape
-    return transport.derivative(galerkin_transport(system.basis, gap, system.sliding_velocity)
-                                ) @ film_fraction
+    if isinstance(system.basis.elem, ElementQuad1):
+        cells = QuadCells.of(system.basis)
+        pattern = transport.pattern
+        ratio = cells.nodal(gap) / cells.nodal(system.film_thickness)
+        change = pattern.matrix(pattern.data(transport.galerkin) * ratio[pattern.indices])
+    else:
+        change = galerkin_transport(system.basis, gap, system.sliding_velocity)
+    return transport.derivative(change) @ film_fraction
 
 
 def film_damping_matrix(system: ReynoldsSystem,

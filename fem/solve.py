@@ -160,11 +160,15 @@ class FilmModel:
                                  "the mass-conserving film is solved steady: squeeze_rate must be "
                                  f"0 (its damping is the linearised response), got {squeeze_rate!r}")
         with one_blas_thread():
-            solved = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity)
+            # the result has the whole stiffness matrix: its columns in one solve
+            solved = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity,
+                                  coefficients.COORDINATES)
             return film_result(Film(solved, self, closing_force))
 
-    def _solved(self, speed, gap, squeeze_rate, warm, viscosity) -> SolvedFilm:
-        """The film solved at one gap, with its stiffness; the other coefficients on demand."""
+    def _solved(self, speed, gap, squeeze_rate, warm, viscosity,
+                stiffness_columns=("z",)) -> SolvedFilm:
+        """The film solved at one gap, with its stiffness (the ``stiffness_columns`` of its
+        matrix at once, ``_stiffness``); the other coefficients on demand."""
         face = self.face if gap is None else replace(self.face, film_thickness=gap)
         timings = {"mesh": self.mesh_time}
         started = time.perf_counter()
@@ -173,11 +177,12 @@ class FilmModel:
         timings["assembly"] = time.perf_counter() - started
         started = time.perf_counter()
         solver = self._mass_conserving if self.fluid.mass_conserving else self._reynolds
-        solved = solver(system, face, speed, squeeze_rate, warm, viscosity)
+        solved = solver(system, face, speed, squeeze_rate, warm, viscosity, stiffness_columns)
         timings["solve"] = time.perf_counter() - started
         return replace(solved, timings=timings)
 
-    def _reynolds(self, system, face, speed, squeeze_rate, warm, viscosity) -> SolvedFilm:
+    def _reynolds(self, system, face, speed, squeeze_rate, warm, viscosity,
+                  stiffness_columns) -> SolvedFilm:
         interior = system.interior_dofs
         if warm is not None:
             guess = warm.pressure[interior]
@@ -193,7 +198,7 @@ class FilmModel:
         cavitated[interior] = solution.active
         stiffness, stiffness_matrix = _stiffness(
             system, pressure, partial(coefficients.couette_sensitivity, system),
-            solution.solve_free)
+            solution.solve_free, stiffness_columns)
         return SolvedFilm(
             system, face, speed, pressure, np.ones(system.basis.N), cavitated,
             stiffness=stiffness, stiffness_matrix=stiffness_matrix,
@@ -202,7 +207,8 @@ class FilmModel:
             leakage=lambda: coefficients.leakage(system, pressure),
             torque=lambda: coefficients.friction_torque(system, speed, pressure))
 
-    def _mass_conserving(self, system, face, speed, squeeze_rate, warm, viscosity) -> SolvedFilm:
+    def _mass_conserving(self, system, face, speed, squeeze_rate, warm, viscosity,
+                         stiffness_columns) -> SolvedFilm:
         interior = system.interior_dofs
         transport = film_content_transport(system)
         if warm is not None:
@@ -226,7 +232,7 @@ class FilmModel:
         stiffness, stiffness_matrix = _stiffness(
             system, pressure,
             partial(coefficients.content_sensitivity, system, transport, fraction),
-            lambda residual: solution.solve_linearised(residual)[0])
+            lambda residual: solution.solve_linearised(residual)[0], stiffness_columns)
         return SolvedFilm(
             system, face, speed, pressure, fraction, solution.cavitated,
             stiffness=stiffness, stiffness_matrix=stiffness_matrix,
@@ -316,17 +322,20 @@ class _BalanceSolves:
         return solved.load, solved.stiffness
 
 
-def _stiffness(system, pressure, transport_sensitivity, solve_pressure_change):
-    """(k_e, the film's stiffness matrix on demand) of a solved film: the z column is taken
-    with k_e (a balance needs only k_e; the matrix is wanted at the final gap), the tilt columns
-    when the matrix is asked for (``fem.coefficients.film_stiffness_matrix``)."""
+def _stiffness(system, pressure, transport_sensitivity, solve_pressure_change, columns):
+    """(k_e, the film's stiffness matrix on demand) of a solved film: the ``columns`` (z first;
+    ``fem.coefficients.COORDINATES``) are taken with k_e, the others when the matrix is asked
+    for (``fem.coefficients.film_stiffness_matrix``): a balance needs only k_e, and the matrix
+    at its final gap; an imposed solve takes them all in one solve."""
     arguments = (system, pressure, transport_sensitivity, solve_pressure_change)
-    axial = coefficients.film_stiffness_matrix(*arguments, columns=("z",))
+    first = coefficients.film_stiffness_matrix(*arguments, columns=columns)
+    rest = coefficients.COORDINATES[len(columns):]
 
     def matrix():
-        return np.hstack((axial, coefficients.film_stiffness_matrix(
-            *arguments, columns=coefficients.COORDINATES[1:])))
-    return float(axial[0, 0]), matrix
+        if not rest:
+            return first
+        return np.hstack((first, coefficients.film_stiffness_matrix(*arguments, columns=rest)))
+    return float(first[0, 0]), matrix
 
 
 def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, speed: float,

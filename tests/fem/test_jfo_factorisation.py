@@ -282,3 +282,21 @@ def test_a_nearby_film_reuses_the_factorisation_and_gives_the_same_solution():
     plain = solve_mass_conserving(far, far_transport, FLUID, PRESSURES, warm, ordering=ordering)
     assert refactorised.factorisations >= 1
     np.testing.assert_allclose(refactorised.pressure, plain.pressure, rtol=0.0, atol=1e-9 * 5e5)
+
+
+def test_content_sensitivity_on_the_polar_grid_is_that_of_the_assembled_transport():
+    """∂(L θ)/∂q of a tilt's gap shape by scaling the film's own T (the vertex rule) against the
+    assembled Galerkin transport of that shape, upwinded the film's way."""
+    from fem.coefficients import content_sensitivity, gap_shape
+
+    basis = film_basis(polar_grid(R_I, R_O, MeshOptions(6, 48)))
+    system = assemble_reynolds(WAVY, FLUID, SPEED, basis)
+    transport = film_content_transport(system)
+    fraction = 0.5 + 0.5 * np.cos(np.arctan2(*basis.doflocs[::-1])) ** 2
+    x, y = np.asarray(basis.global_coordinates())
+    for shape in (None, gap_shape("ay", x, y), gap_shape("az", x, y)):
+        gap = np.ones_like(x) if shape is None else shape
+        assembled = transport.derivative(galerkin_transport(basis, gap, system.sliding_velocity))
+        expected = assembled @ fraction
+        np.testing.assert_allclose(content_sensitivity(system, transport, fraction, shape),
+                                   expected, rtol=0.0, atol=1e-13 * np.abs(expected).max())
