@@ -32,7 +32,6 @@ from .assembly import GapChange, ReynoldsSystem, ViscosityField, assemble_reynol
 from .mesh import nested_dissection, polar_grid
 from .pattern import Pattern
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
-from .pressure import solve_pressure
 from .transport import UpwindedTransport, film_content_transport
 
 # complementarity residual accepted, relative to the pressure scale c (as fem.pressure)
@@ -495,7 +494,8 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     nodes. boundary_pressure: Pa at every node, read on the non-interior ones (θ = 1 there).
     pressure_scale: c, Pa. tolerance: complementarity residual accepted, Pa.
     initial_guess: (p, θ) at the interior nodes, in the order of ``interior`` (e.g. a coarse
-    film interpolated), which sets the first cavitated set; None: start from the full film.
+    film interpolated), which sets the first cavitated set (``_Problem.starting_set``); None:
+    start from the full film, whose merit the next sets need not beat.
     ordered: ``interior`` lists the nodes in a fill-reducing elimination order, which every
     factorisation keeps (else each is ordered by minimum degree). The interior vectors of the
     solution's ``solve_linearised`` and ``solve_full_film`` are in the order of ``interior``.
@@ -520,8 +520,11 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
         solved = sets.solve_set(cavitated)
         if _solves(problem, solved, tolerance):
             return _solution(problem, solved, iteration, 0, sets.factorisations)
-        merit = problem.merit(solved.pressure, solved.film_fraction)
-        if merit < best_merit:
+        # the full film (no guess) is no baseline: its merit is below that of the sets its
+        # negative pressures lead to
+        merit = (problem.merit(solved.pressure, solved.film_fraction)
+                 if initial_guess is not None or iteration > 1 else np.inf)
+        if merit < best_merit or best is None:
             best, best_merit = solved, merit
         else:
             stalls += 1
@@ -710,20 +713,17 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
     polar grid (``fem.mesh.polar_grid``) with the ``viscosity`` field and the ``gap_change`` of
     the fine film, returned as (p in Pa, θ) at its vertices, shape (2, vertices).
 
-    The coarsest level starts from the Reynolds (Swift–Stieber) film of its system, θ = 0 in
-    that film's cavity: from the full film the first semismooth Newton set overshoots and the
-    Fischer–Burmeister phase takes over (11–17 factorisations on the default face), from the
-    Reynolds film the semismooth Newton phase converges in 6–8 sets and 1–6 factorisations.
+    The coarsest level starts from the full film (``solve_complementarity`` without a guess):
+    over the faces and speeds of ``STARTING_PARTIAL_FILM`` one set and one factorisation more
+    (the full film's) than from the Reynolds (Swift–Stieber) film, without that film's own
+    active-set solve, which cost more (measured).
     """
     def solve_level(level, guess):
         basis, ordering = _polar_level(face.inner_radius, face.outer_radius, level)
         system = assemble_reynolds(face, fluid, float(speed), basis, 0.0, viscosity, gap_change)
         transport = film_content_transport(system)
-        if guess is None:
-            pressure, reynolds = solve_pressure(system, fluid, pressures)
-            start = (pressure[system.interior_dofs], np.where(reynolds.active, 0.0, 1.0))
-        else:
-            start = tuple(guess(*system.basis.doflocs[:, system.interior_dofs]))
+        start = (None if guess is None
+                 else tuple(guess(*system.basis.doflocs[:, system.interior_dofs])))
         solution = solve_mass_conserving(system, transport, fluid, pressures, start,
                                          ordering=ordering)
         return np.vstack((solution.pressure, solution.film_fraction))

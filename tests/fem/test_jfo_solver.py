@@ -102,8 +102,10 @@ def test_upwinding_derivative_is_the_derivative_along_the_same_pattern():
 
 @pytest.mark.parametrize("stalls", [jfo.MERIT_STALLS, 0])
 def test_solver_matches_the_unique_enumerated_solution(stalls, monkeypatch):
-    # with no stall of the merit allowed, the Fischer–Burmeister phase takes over more often
+    # with no stall of the merit allowed and the full film given as a guess (its merit then
+    # the first to beat), the Fischer–Burmeister phase takes over more often
     monkeypatch.setattr(jfo, "MERIT_STALLS", stalls)
+    full_film = None if stalls else (np.ones(NODES - 2), np.ones(NODES - 2))
     rng = np.random.default_rng(0)
     interior = np.arange(1, NODES - 1)
     fallbacks, sizes = 0, set()
@@ -115,7 +117,8 @@ def test_solver_matches_the_unique_enumerated_solution(stalls, monkeypatch):
         assert len(enumerated) == 1
         pressure, film_fraction, cavitated = enumerated[0]
         solution = solve_complementarity(csr_matrix(conductance), low_order, interior,
-                                         boundary_pressure, 0.0, 1.0, tolerance=1e-12)
+                                         boundary_pressure, 0.0, 1.0, tolerance=1e-12,
+                                         initial_guess=full_film)
         np.testing.assert_allclose(solution.pressure[interior], pressure, atol=1e-10)
         np.testing.assert_allclose(solution.film_fraction[interior], film_fraction, atol=1e-10)
         np.testing.assert_array_equal(solution.cavitated[interior], cavitated)
