@@ -25,11 +25,12 @@ from typing import Callable
 
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
+from scipy.linalg.lapack import dgbtrf, dgbtrs
 from scipy.sparse import csc_matrix, csr_matrix
 from scipy.sparse.linalg import splu
 
 from .assembly import GapChange, ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
-from .mesh import nested_dissection, polar_grid
+from .mesh import elimination_order, polar_grid
 from .pattern import Pattern
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
 from .transport import UpwindedTransport, film_content_transport
@@ -135,11 +136,12 @@ class _Problem:
 
     The interior nodes are numbered in the order of ``interior``; ``ordered``: that order is a
     fill-reducing one (e.g. ``fem.mesh.nested_dissection``) and every factorisation keeps it,
-    else SuperLU orders each matrix by minimum degree.
+    else SuperLU orders each matrix by minimum degree; ``banded``: it is a band order
+    (``fem.mesh.folded_band``) and every matrix is factorised as a dense band (``_BandLU``).
     """
 
     def __init__(self, conductance, transport, interior, boundary_pressure,
-                 cavitation_pressure, pressure_scale, ordered, pattern=None):
+                 cavitation_pressure, pressure_scale, ordered, pattern=None, banded=False):
         pattern = Pattern.covering(conductance, transport) if pattern is None else pattern
         values = (pattern.data(conductance), pattern.data(transport))
         block = pattern.block(interior)
@@ -157,7 +159,7 @@ class _Problem:
             for value in self._values)
         self.bound = cavitation_pressure
         self.scale = pressure_scale
-        self.ordered = ordered
+        self.ordered, self.banded = ordered, banded
         # m³/s per unit of the scaled residual: the diagonal of either column kind
         self.row_scale = (pressure_scale * self._values[0][block.diagonal]
                           + abs(self._values[1][block.diagonal]))
@@ -267,11 +269,38 @@ class _Problem:
         return self.mixed_matrix(self.scale * (~cavitated), cavitated.astype(float))
 
     def factorised(self, matrix: csc_matrix):
+        if self.banded:
+            return _BandLU(matrix)
         # the matrices are structurally symmetric (the mesh graph) and diagonally dominant by
         # columns, so the diagonal pivots of a symmetric ordering pass the threshold and the
         # ordering's fill is kept (COLAMD with partial pivoting fills about 2.6 times more)
         return splu(matrix, permc_spec="NATURAL" if self.ordered else "MMD_AT_PLUS_A",
                     diag_pivot_thresh=0.1, options={"SymmetricMode": True})
+
+
+class _BandLU:
+    """The LU of a sparse matrix in a band order, as a dense band (LAPACK's dgbtrf, partial
+    pivoting), with SuperLU's ``solve``: on a thin polar grid in its folded band order
+    (``fem.mesh.elimination_order``) it factorises several times faster than SuperLU in the
+    nested dissection order, for back-substitutions as fast."""
+
+    def __init__(self, matrix: csc_matrix):
+        size = matrix.shape[0]
+        rows = matrix.indices
+        columns = np.repeat(np.arange(size), np.diff(matrix.indptr))
+        self._lower = max(int(np.max(rows - columns, initial=0)), 0)
+        self._upper = max(int(np.max(columns - rows, initial=0)), 0)
+        # LAPACK's band storage, with room for the fill of the row interchanges
+        band = np.zeros((2 * self._lower + self._upper + 1, size), order="F")
+        band[self._lower + self._upper + rows - columns, columns] = matrix.data
+        self._factor, self._pivots, info = dgbtrf(band, self._lower, self._upper,
+                                                  overwrite_ab=True)
+        if info > 0:
+            raise RuntimeError(f"band LU: the matrix is singular (zero pivot {info})")
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        solution, _ = dgbtrs(self._factor, self._lower, self._upper, rhs, self._pivots)
+        return solution
 
 
 class _SetSolver:
@@ -487,7 +516,8 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
                           max_iterations: int = 50, ordered: bool = False,
                           reuse: MassConservingSolution | None = None,
-                          pattern: Pattern | None = None) -> MassConservingSolution:
+                          pattern: Pattern | None = None,
+                          banded: bool = False) -> MassConservingSolution:
     """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (docs/model.md).
 
     conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
@@ -497,7 +527,8 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     film interpolated), which sets the first cavitated set (``_Problem.starting_set``); None:
     start from the full film, whose merit the next sets need not beat.
     ordered: ``interior`` lists the nodes in a fill-reducing elimination order, which every
-    factorisation keeps (else each is ordered by minimum degree). The interior vectors of the
+    factorisation keeps (else each is ordered by minimum degree); banded: that order is a band
+    order, and every matrix is factorised as a dense band. The interior vectors of the
     solution's ``solve_linearised`` and ``solve_full_film`` are in the order of ``interior``.
     reuse: a solution of a nearby problem on the same nodes in the same order (another gap,
     speed or viscosity): its final factorisation serves this problem's sets while iterative
@@ -509,7 +540,8 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     phase converges within ``max_iterations`` iterations each.
     """
     problem = _Problem(conductance, transport, np.asarray(interior), boundary_pressure,
-                       float(cavitation_pressure), float(pressure_scale), ordered, pattern)
+                       float(cavitation_pressure), float(pressure_scale), ordered, pattern,
+                       banded)
     sets = _SetSolver(problem, None if reuse is None else reuse.reusable.reusable)
     cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
@@ -649,7 +681,8 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
                           max_iterations: int = 50,
                           ordering: np.ndarray | None = None,
-                          reuse: MassConservingSolution | None = None) -> MassConservingSolution:
+                          reuse: MassConservingSolution | None = None,
+                          banded: bool = False) -> MassConservingSolution:
     """The JFO film of an assembled P1 ``system`` (steady: its squeeze term is not used) with the
     upwinded ``transport`` of its film (``fem.transport.film_content_transport``).
 
@@ -657,8 +690,9 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
     (required). The pressure scale c is the largest of |p_i|, |p_o|, |p_cav| and 1 Pa, the
     tolerance ``RELATIVE_TOLERANCE`` times c. ``initial_guess``: (p in Pa, θ) at the interior
     nodes. ``ordering``: a fill-reducing elimination order of the interior nodes (positions in
-    ``system.interior_dofs``; ``fem.mesh.nested_dissection`` on the polar grid), computed once
-    per mesh; None: minimum degree at every factorisation. The interior vectors of the solution's
+    ``system.interior_dofs``; ``fem.mesh.elimination_order`` on the polar grid), computed once
+    per mesh; None: minimum degree at every factorisation. ``banded``: ``ordering`` is a band
+    order, factorised as a dense band (``fem.mesh.folded_band``). The interior vectors of the solution's
     linearisations are in the order of ``system.interior_dofs`` either way. ``reuse``: a solution
     of a nearby film on the same mesh and ``ordering`` (``solve_complementarity``). RuntimeError
     if the solver does not converge (``solve_complementarity``).
@@ -681,7 +715,8 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
     solution = solve_complementarity(system.operator, transport.matrix,
                                      system.interior_dofs[ordering], boundary_pressure, bound,
                                      scale, RELATIVE_TOLERANCE * scale, guess, max_iterations,
-                                     ordered=True, reuse=reuse, pattern=transport.pattern)
+                                     ordered=True, reuse=reuse, pattern=transport.pattern,
+                                     banded=banded)
     return replace(solution,
                    solve_linearised=_Reordered(solution.solve_linearised, ordering),
                    solve_full_film=_Reordered(solution.solve_full_film, ordering))
@@ -719,20 +754,21 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
     active-set solve, which cost more (measured).
     """
     def solve_level(level, guess):
-        basis, ordering = _polar_level(face.inner_radius, face.outer_radius, level)
+        basis, (ordering, banded) = _polar_level(face.inner_radius, face.outer_radius, level)
         system = assemble_reynolds(face, fluid, float(speed), basis, 0.0, viscosity, gap_change)
         transport = film_content_transport(system)
         start = (None if guess is None
                  else tuple(guess(*system.basis.doflocs[:, system.interior_dofs])))
         solution = solve_mass_conserving(system, transport, fluid, pressures, start,
-                                         ordering=ordering)
+                                         ordering=ordering, banded=banded)
         return np.vstack((solution.pressure, solution.film_fraction))
     return solve_level
 
 
 @lru_cache(maxsize=16)
 def _polar_level(inner_radius: float, outer_radius: float, level: MeshOptions):
-    """The basis and elimination order of a coarse level's polar grid: the same for every solve
+    """The basis and elimination order (``fem.mesh.elimination_order``: the order, and whether
+    it is a band order) of a coarse level's polar grid: the same for every solve
     of a face (a balance, a speed map, a thermal iteration), so built once (with the basis, its
     ``fem.pattern.Pattern`` and the solver's interior block in that order)."""
-    return film_basis(polar_grid(inner_radius, outer_radius, level)), nested_dissection(level)
+    return film_basis(polar_grid(inner_radius, outer_radius, level)), elimination_order(level)

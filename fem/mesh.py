@@ -102,6 +102,39 @@ def nested_dissection(options: MeshOptions) -> np.ndarray:
     return ordering
 
 
+#: A polar grid of at most this many radial cells is factorised in its folded band order
+#: (``folded_band``) as a dense band (LAPACK), above in the nested dissection order by SuperLU.
+#: Measured on the default face's final mixed matrices (one BLAS thread): 16 × 192 cells, the
+#: band LU 1.4 ms against 5.6 ms, a solve 0.18 against 0.20 ms; 8 × 96, 0.28 against 1.4 ms;
+#: 24 × 384, 16 against 32 ms with solves 1.3 times slower; 48 × 768, 70 against 137 ms but
+#: solves 2.5–3 times slower (and the band's storage grows as radial² × circumferential).
+BAND_RADIAL = 24
+
+
+def elimination_order(options: MeshOptions) -> tuple[np.ndarray, bool]:
+    """(an elimination order of the interior nodes of the polar grid of ``options``, whether
+    it is a band order to factorise as a dense band): ``folded_band`` up to ``BAND_RADIAL``
+    radial cells, else ``nested_dissection`` (``fem.jfo.solve_mass_conserving``)."""
+    if options.radial <= BAND_RADIAL:
+        return folded_band(options), True
+    return nested_dissection(options), False
+
+
+@lru_cache(maxsize=32)
+def folded_band(options: MeshOptions) -> np.ndarray:
+    """The interior nodes of the polar grid of ``options`` angle by angle, the ring folded
+    (angles 0, C − 1, 1, C − 2, ...) so that neighbouring angles, the last and the first
+    included, are at most two apart: the nine-point matrices have half-bandwidths of at most
+    2 (radial − 1) + 1 in this order. Positions into the interior numbering (as
+    ``nested_dissection``), cached."""
+    rows, columns = options.radial - 1, options.circumferential
+    half = np.arange((columns + 1) // 2)
+    folded = np.column_stack((half, columns - 1 - half)).ravel()[:columns]
+    ordering = (np.arange(rows)[None, :] * columns + folded[:, None]).ravel()
+    ordering.flags.writeable = False
+    return ordering
+
+
 @lru_cache(maxsize=256)
 def _dissected_block(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
     """(row, column) within a ``height`` x ``width`` block of the grid, in nested dissection

@@ -22,7 +22,7 @@ from . import coefficients
 from .assembly import GapChange, ViscosityField, assemble_reynolds, film_basis
 from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzContact
 from .jfo import level_solver, solve_mass_conserving
-from .mesh import film_mesh, is_polar_grid, nested_dissection
+from .mesh import elimination_order, film_mesh, is_polar_grid
 from .nested import coarse_pressure, nested_fields
 from .operating import SMALLEST_GAP, NoEquilibrium, OperatingPoint, balance_gap, gap_bounds
 from .outputs import Film, SolvedFilm, film_result
@@ -85,9 +85,10 @@ class FilmModel:
         self.asperities = (FaceContact.on_basis(contact, face, self.basis)
                            if isinstance(contact, AsperityContact) else None)
         # the polar grid (built here, or read back from its file) has a fill-reducing order
-        self._ordering = (nested_dissection(self.options) if fluid.mass_conserving and (
-            annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
-                                             self.options)) else None)
+        self._ordering, self._banded = (
+            elimination_order(self.options) if fluid.mass_conserving and (
+                annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
+                                                 self.options)) else (None, False))
         self._last_film = None
         self.gap_change: GapChange | None = None
         self.mesh_time = time.perf_counter() - started
@@ -223,7 +224,7 @@ class FilmModel:
         # while it refines
         reuse = warm is not None and system.basis.N >= REUSE_NODES
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess,
-                                         ordering=self._ordering,
+                                         ordering=self._ordering, banded=self._banded,
                                          reuse=self._last_film if reuse else None)
         self._last_film = solution
         pressure, fraction = solution.pressure, solution.film_fraction

@@ -17,9 +17,9 @@ from fem import forms
 from fem.assembly import (QuadCells, assemble_reynolds, conductance_action, film_basis,
                           interpolate)
 from fem.jfo import solve_mass_conserving
-from fem.mesh import (annulus_mesh, boundary_circles, boundary_vertices, distinct,
-                      is_polar_grid, nested_dissection, polar_grid, polar_shape,
-                      read_mesh)
+from fem.mesh import (BAND_RADIAL, annulus_mesh, boundary_circles, boundary_vertices, distinct,
+                      elimination_order, folded_band, is_polar_grid, nested_dissection,
+                      polar_grid, polar_shape, read_mesh)
 from fem.nested import nested_fields
 from fem.pattern import Pattern
 from fem.serial import one_blas_thread
@@ -170,6 +170,44 @@ def test_nested_dissection_orders_every_interior_node_once_with_the_cut_last(opt
     np.testing.assert_array_equal(ordering[-rows:], np.arange(rows) * options.circumferential)
 
 
+@pytest.mark.parametrize("options", [MeshOptions(2, 3), MeshOptions(3, 5), MeshOptions(16, 192)])
+def test_folded_band_orders_every_interior_node_once_within_its_bandwidth(options):
+    ordering = folded_band(options)
+    rows = options.radial - 1
+    np.testing.assert_array_equal(np.sort(ordering), np.arange(rows * options.circumferential))
+    basis = film_basis(polar_grid(R_I, R_O, options))
+    system = assemble_reynolds(WAVY, FLUID, SPEED, basis)
+    interior = system.interior_dofs[ordering]
+    block = system.operator[interior][:, interior].tocoo()
+    assert np.max(np.abs(block.row - block.col)) <= 2 * rows + 1
+    assert elimination_order(options)[1] == (options.radial <= BAND_RADIAL)
+
+
+def test_band_factorisation_solves_as_superlu_does():
+    """The dense band LU (LAPACK) of a mixed matrix in the folded band order against SuperLU's
+    of the same matrix, one right-hand side and a block of them."""
+    options = MeshOptions(8, 96)
+    basis = film_basis(polar_grid(R_I, R_O, options))
+    system = assemble_reynolds(WAVY, FLUID, SPEED, basis)
+    transport = film_content_transport(system)
+    interior = system.interior_dofs[folded_band(options)]
+    banded = jfo._Problem(system.operator, transport.matrix, interior, np.zeros(basis.N), 0.0,
+                          5e5, ordered=True, banded=True)
+    plain = jfo._Problem(system.operator, transport.matrix, interior, np.zeros(basis.N), 0.0,
+                         5e5, ordered=False)
+    cavitated = np.random.default_rng(3).random(interior.size) < 0.4
+    matrix = banded.scaled_mixed_matrix(cavitated)
+    rhs = np.random.default_rng(4).standard_normal((interior.size, 3))
+    for right in (rhs[:, 0], np.asfortranarray(rhs)):
+        expected = plain.factorised(matrix).solve(right)
+        np.testing.assert_allclose(banded.factorised(matrix).solve(right), expected, rtol=0.0,
+                                   atol=1e-10 * np.abs(expected).max())
+    singular = matrix.copy()
+    singular.data[:] = 0.0
+    with pytest.raises(RuntimeError, match="singular"):
+        banded.factorised(singular)
+
+
 def _fine_problem(options=MeshOptions(16, 192, order=1)):
     """The system of ``options``' polar grid and the guess of its coarse levels (as FilmModel)."""
     basis = film_basis(polar_grid(R_I, R_O, options))
@@ -300,3 +338,21 @@ def test_content_sensitivity_on_the_polar_grid_is_that_of_the_assembled_transpor
         expected = assembled @ fraction
         np.testing.assert_allclose(content_sensitivity(system, transport, fraction, shape),
                                    expected, rtol=0.0, atol=1e-13 * np.abs(expected).max())
+
+
+def test_the_band_order_gives_the_film_of_the_nested_dissection_order():
+    options = MeshOptions(16, 192, order=1)
+    system, transport, guess = _fine_problem(options)
+    banded = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess,
+                                   ordering=folded_band(options), banded=True)
+    dissected = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess,
+                                      ordering=nested_dissection(options))
+    np.testing.assert_array_equal(banded.cavitated, dissected.cavitated)
+    np.testing.assert_allclose(banded.pressure, dissected.pressure, rtol=0.0, atol=1e-9 * 5e5)
+    np.testing.assert_allclose(banded.film_fraction, dissected.film_fraction, rtol=0.0,
+                               atol=1e-9)
+    residual = system.area[system.interior_dofs]
+    for mine, reference in ((banded.solve_linearised(residual)[0],
+                             dissected.solve_linearised(residual)[0]),
+                            (banded.solve_full_film(residual), dissected.solve_full_film(residual))):
+        np.testing.assert_allclose(mine, reference, rtol=1e-9, atol=1e-12 * np.abs(reference).max())
