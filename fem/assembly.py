@@ -222,10 +222,12 @@ class QuadCells:
 
     def stiffness_action(self, conductance: np.ndarray, values: np.ndarray) -> np.ndarray:
         """``stiffness(conductance) @ values`` without the matrix: ∫ k ∇v·∇φ_i dA, v the field
-        of the nodal ``values``."""
-        return self._summed(np.einsum("ideq,deq,eq->ie", self._gradients,
-                                      self.interpolate(values).grad,
-                                      conductance * self.basis.dx))
+        of the nodal ``values``; for conductances stacked (k, cells, points), one row each."""
+        tested = np.einsum("ideq,deq->ieq", self._gradients, self.interpolate(values).grad)
+        if conductance.ndim == 2:
+            return self._summed((tested * (conductance * self.basis.dx)).sum(axis=2))
+        return np.array([self._summed((tested * (part * self.basis.dx)).sum(axis=2))
+                         for part in conductance])
 
     def interpolate(self, values: np.ndarray) -> DiscreteField:
         """The field of the nodal ``values`` and its gradient at the quadrature points
@@ -258,9 +260,12 @@ class QuadCells:
 def conductance_action(basis: Basis, conductance: np.ndarray, pressure: np.ndarray
                        ) -> np.ndarray:
     """∫ k ∇p·∇φ_i dA per node i, with k at the quadrature points and p at the nodes
-    (``forms.conductance_action``; on the polar grid by ``QuadCells``)."""
+    (``forms.conductance_action``; on the polar grid by ``QuadCells``); for conductances
+    stacked (k, cells, points), one row each (the gradient of p interpolated once)."""
     if isinstance(basis.elem, ElementQuad1):
         return QuadCells.of(basis).stiffness_action(conductance, pressure)
+    if np.ndim(conductance) == 3:
+        return np.array([conductance_action(basis, part, pressure) for part in conductance])
     return asm(forms.conductance_action, basis, pressure=pressure, conductance=conductance)
 
 

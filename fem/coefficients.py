@@ -141,11 +141,12 @@ def film_stiffness_matrix(system: ReynoldsSystem, pressure: np.ndarray,
                   * np.outer([lever(shape) for shape in row_shapes],
                              [lever(shape) for shape in shapes]))
     # the two parts of every column as right-hand sides of one solve
+    conduction_parts = conductance_action(
+        system.basis, np.array([system.film_thickness ** 2 * shape / (4.0 * system.viscosity)
+                                for shape in shapes]), pressure)
     parts = solve_pressure_change(np.column_stack([
-        part[interior] for shape in shapes
-        for part in (conductance_action(system.basis, system.film_thickness ** 2 * shape
-                                        / (4.0 * system.viscosity), pressure),
-                     transport_sensitivity(shape))]))
+        part[interior] for shape, conduction_part in zip(shapes, conduction_parts)
+        for part in (conduction_part, transport_sensitivity(shape))]))
     conduction, transport = weights @ parts[:, 0::2], weights @ parts[:, 1::2]
     entries = conduction - transport
     scale = np.abs(conduction) + np.abs(transport) + film_scale

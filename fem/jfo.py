@@ -408,8 +408,9 @@ class _SetSolution:
         self._exact = exact
         if switched.size:
             self._solutions, self._columns = solutions, columns
+            # finite by construction: scipy's finiteness checks cost more than these small LUs
             self._capacitance = lu_factor(np.eye(switched.size)
-                                          + solutions[switched][:, columns])
+                                          + solutions[switched][:, columns], check_finite=False)
         self._rhs = problem.set_source(cavitated) if source is None else source
         if exact:
             self._state(self._corrected(self._rhs, based))
@@ -471,7 +472,8 @@ class _SetSolution:
         solution = self._base.solve(np.asfortranarray(rhs)) if based is None else based
         if self._switched.size:
             weights = np.zeros((self._solutions.shape[1],) + solution.shape[1:])
-            weights[self._columns] = lu_solve(self._capacitance, solution[self._switched])
+            weights[self._columns] = lu_solve(self._capacitance, solution[self._switched],
+                                              check_finite=False)
             solution -= self._solutions @ weights
         return solution * (self._scale if solution.ndim == 1 else self._scale[:, None])
 

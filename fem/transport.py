@@ -101,8 +101,8 @@ def _diffusion(pattern: Pattern, galerkin: np.ndarray, branch: np.ndarray) -> np
     """D on ``pattern``: the symmetric, zero-row-sum matrix whose off-diagonal entries d_ij are
     those of the given branches evaluated on the Galerkin entries ``galerkin`` (linear in them
     once the branch is fixed)."""
-    coefficient = np.select([branch == _FORWARD, branch == _BACKWARD],
-                            [-galerkin[pattern.forward], -galerkin[pattern.backward]], 0.0)
+    coefficient = -galerkin[np.where(branch == _BACKWARD, pattern.backward, pattern.forward)]
+    coefficient[branch == 0] = 0.0
     first, second = pattern.edges
     diffusion = np.zeros(pattern.nnz)
     diffusion[pattern.forward] = diffusion[pattern.backward] = coefficient
