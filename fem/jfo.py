@@ -9,9 +9,10 @@ pressure and θ = 1. On a cavitated set C (p = p_cav) and its complement F (θ =
 are linear in (p_F, θ_C), with the mixed matrix J_C = [A_{I,F} | −L_{I,C}], a non-singular
 M-matrix: the discrete problem has exactly one solution.
 
-Solver: semismooth Newton on the min function (primal-dual active set), each iterate accepted
-only if it lowers a Fischer–Burmeister merit, with damped Newton on the Fischer–Burmeister
-equations as the fallback. Consecutive sets differ in a few columns of J_C: one LU serves the
+Solver: semismooth Newton on the min function (primal-dual active set), safeguarded by a
+Fischer–Burmeister merit (the phase ends after ``MERIT_STALLS`` sets that do not lower the best
+one, or at a repeated set), with damped Newton on the Fischer–Burmeister equations from the best
+set as the fallback. Consecutive sets differ in a few columns of J_C: one LU serves the
 next sets through low-rank (Sherman–Morrison–Woodbury) corrections while few nodes have switched
 (``_SetSolver``). The discretisation, the uniqueness proof and the convergence argument:
 docs/model.md, "The mass-conserving film: discrete problem and solver".
