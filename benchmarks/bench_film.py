@@ -37,7 +37,8 @@ warm-started from the last), per speed, against the isothermal one.
 one imposed-gap solve of the default face at 1600 rpm (cold, from the coarse levels: the first,
 and the best of ``--repeats`` on the same model), the same solve warm (started from the film 1 %
 slower, as in a speed map; best of ``--repeats``), and one ``spsolve`` of the Reynolds operator
-on the same grid's interior nodes (best of ``--repeats``), in process, wall and CPU; then the
+on the same grid's interior nodes (best of ``--repeats``; a grid whose solve takes less than a
+second is repeated more, up to ``MORE_REPEATS``), in process, wall and CPU; then the
 growth exponent k of the solve (time ∝ n^k, least squares over the grids of 9e3 nodes and
 more).
 """
@@ -279,6 +280,10 @@ def thermal(repeats: int) -> None:
 #: speed map).
 WARM_STEP = 0.99
 
+#: ``sizes`` repeats the solves of a grid (cold, warm, spsolve) up to this many times, as many as
+#: a second of cold solves holds (at least ``--repeats``).
+MORE_REPEATS = 20
+
 #: The polar grids of ``sizes``: 3.3e3 (the default mesh) to 5.9e5 nodes.
 GRIDS = ((16, 192), (24, 384), (48, 768), (96, 1536), (136, 2176), (192, 3072))
 
@@ -310,6 +315,13 @@ def jfo_solve(radial: int, circumferential: int, repeats: int) -> dict:
     build = _since(start)
     solves, warm = [], []
     for _ in range(repeats):
+        start = _clocks()
+        film = model.solve(SPEED)
+        solves.append(_since(start))
+    # a small grid's solve takes tens of milliseconds, which the other process on the shared
+    # cores can double: more repeats there, up to a second of solves
+    repeats = max(repeats, min(MORE_REPEATS, int(1.0 / max(solves[-1].cpu, 1e-3))))
+    for _ in range(repeats - len(solves)):
         start = _clocks()
         film = model.solve(SPEED)
         solves.append(_since(start))
