@@ -12,6 +12,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from skfem import Basis, ElementQuad1, ElementTriP1, ElementTriP2, MeshQuad1, asm
 from skfem.element import DiscreteField
+from skfem.mapping import MappingIsoparametric
 from skfem.mesh import Mesh
 
 from . import forms
@@ -89,8 +90,23 @@ def film_basis(mesh: Mesh, order: int = 1) -> Basis:
     by cell by ``QuadCells``.
     """
     if isinstance(mesh, MeshQuad1):
-        return Basis(mesh, ElementQuad1(), quadrature=VERTEX_QUADRATURE)
+        return Basis(mesh, ElementQuad1(), quadrature=VERTEX_QUADRATURE,
+                     mapping=_OnceInvertedMapping(mesh, ElementQuad1(), mesh.bndelem))
     return Basis(mesh, ELEMENTS[order](), intorder=2 * order)
+
+
+class _OnceInvertedMapping(MappingIsoparametric):
+    """scikit-fem's isoparametric mapping with the inverse Jacobian at the last points asked
+    for kept: a basis asks for it once per basis function at the same points (four times on a
+    quadrilateral), which was half of building the basis of a large polar grid (measured)."""
+
+    _kept = None
+
+    def invDF(self, X, tind=None):
+        key = (X.shape, X.tobytes(), None if tind is None else np.asarray(tind).tobytes())
+        if self._kept is None or self._kept[0] != key:
+            self._kept = (key, super().invDF(X, tind))
+        return self._kept[1]
 
 
 def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Basis,
@@ -156,11 +172,8 @@ class QuadCells:
 
     def __init__(self, basis: Basis):
         self.basis = basis
-        dofs = basis.element_dofs
-        local = dofs.shape[0]
         self.pattern = Pattern.of(basis)
-        self._position = self.pattern.position(np.repeat(dofs, local, axis=0).ravel(),
-                                               np.tile(dofs, (local, 1)).ravel())
+        self._position = self.pattern.cell_positions(basis.element_dofs).ravel()
         self._gradients = np.array([field[0].grad for field in basis.basis])
         self._values = np.array([np.asarray(field[0]) for field in basis.basis])
         self._boundary = {}
@@ -188,6 +201,13 @@ class QuadCells:
         area.flags.writeable = False
         return area
 
+    def nodal(self, at_points: np.ndarray) -> np.ndarray:
+        """The nodal values of a continuous field given at the quadrature points (cells,
+        points): with the vertex rule the points of a cell are its corners."""
+        values = np.empty(self.basis.N)
+        values[self.basis.element_dofs.T] = at_points
+        return values
+
     def matrix(self, local: np.ndarray) -> csr_matrix:
         """Σ over cells of the cell matrices ``local`` (4, 4, cells): (test, trial, cell)."""
         return self.pattern.matrix(np.bincount(self._position, local.reshape(-1),
@@ -202,10 +222,12 @@ class QuadCells:
 
     def stiffness_action(self, conductance: np.ndarray, values: np.ndarray) -> np.ndarray:
         """``stiffness(conductance) @ values`` without the matrix: ∫ k ∇v·∇φ_i dA, v the field
-        of the nodal ``values``."""
-        return self._summed(np.einsum("ideq,deq,eq->ie", self._gradients,
-                                      self.interpolate(values).grad,
-                                      conductance * self.basis.dx))
+        of the nodal ``values``; for conductances stacked (k, cells, points), one row each."""
+        tested = np.einsum("ideq,deq->ieq", self._gradients, self.interpolate(values).grad)
+        if conductance.ndim == 2:
+            return self._summed((tested * (conductance * self.basis.dx)).sum(axis=2))
+        return np.array([self._summed((tested * (part * self.basis.dx)).sum(axis=2))
+                         for part in conductance])
 
     def interpolate(self, values: np.ndarray) -> DiscreteField:
         """The field of the nodal ``values`` and its gradient at the quadrature points
@@ -238,9 +260,12 @@ class QuadCells:
 def conductance_action(basis: Basis, conductance: np.ndarray, pressure: np.ndarray
                        ) -> np.ndarray:
     """∫ k ∇p·∇φ_i dA per node i, with k at the quadrature points and p at the nodes
-    (``forms.conductance_action``; on the polar grid by ``QuadCells``)."""
+    (``forms.conductance_action``; on the polar grid by ``QuadCells``); for conductances
+    stacked (k, cells, points), one row each (the gradient of p interpolated once)."""
     if isinstance(basis.elem, ElementQuad1):
         return QuadCells.of(basis).stiffness_action(conductance, pressure)
+    if np.ndim(conductance) == 3:
+        return np.array([conductance_action(basis, part, pressure) for part in conductance])
     return asm(forms.conductance_action, basis, pressure=pressure, conductance=conductance)
 
 

@@ -12,10 +12,10 @@ import weakref
 from typing import Callable
 
 import numpy as np
-from skfem import asm
+from skfem import ElementQuad1, asm
 
 from . import forms
-from .assembly import ReynoldsSystem, conductance_action, interpolate
+from .assembly import QuadCells, ReynoldsSystem, conductance_action, interpolate
 from .parameters import ParameterError
 from .transport import UpwindedTransport, galerkin_transport
 
@@ -141,11 +141,12 @@ def film_stiffness_matrix(system: ReynoldsSystem, pressure: np.ndarray,
                   * np.outer([lever(shape) for shape in row_shapes],
                              [lever(shape) for shape in shapes]))
     # the two parts of every column as right-hand sides of one solve
+    conduction_parts = conductance_action(
+        system.basis, np.array([system.film_thickness ** 2 * shape / (4.0 * system.viscosity)
+                                for shape in shapes]), pressure)
     parts = solve_pressure_change(np.column_stack([
-        part[interior] for shape in shapes
-        for part in (conductance_action(system.basis, system.film_thickness ** 2 * shape
-                                        / (4.0 * system.viscosity), pressure),
-                     transport_sensitivity(shape))]))
+        part[interior] for shape, conduction_part in zip(shapes, conduction_parts)
+        for part in (conduction_part, transport_sensitivity(shape))]))
     conduction, transport = weights @ parts[:, 0::2], weights @ parts[:, 1::2]
     entries = conduction - transport
     scale = np.abs(conduction) + np.abs(transport) + film_scale
@@ -177,10 +178,18 @@ def content_sensitivity(system: ReynoldsSystem, transport: UpwindedTransport,
                         ) -> np.ndarray:
     """∂(L θ)/∂q, m²/s per unit q, of the upwinded transport L = T + D (``fem.transport``) for
     a gap change of shape s = ∂h/∂q at the quadrature points (None: 1, a uniform change of h0):
-    T of the gap s, and D following the upwinding pattern of T."""
+    T of the gap s, and D following the upwinding pattern of T. On the polar grid's vertex rule
+    the entry T_ij of a gap is read at node j alone, so T(s) = T(h) diag(s/h) with s and h at
+    the nodes: a scaling of the film's own T instead of an assembly."""
     gap = np.ones_like(system.film_thickness) if shape is None else shape
-    return transport.derivative(galerkin_transport(system.basis, gap, system.sliding_velocity)
-                                ) @ film_fraction
+    if isinstance(system.basis.elem, ElementQuad1):
+        cells = QuadCells.of(system.basis)
+        pattern = transport.pattern
+        ratio = cells.nodal(gap) / cells.nodal(system.film_thickness)
+        change = pattern.matrix(pattern.data(transport.galerkin) * ratio[pattern.indices])
+    else:
+        change = galerkin_transport(system.basis, gap, system.sliding_velocity)
+    return transport.derivative(change) @ film_fraction
 
 
 def film_damping_matrix(system: ReynoldsSystem,

@@ -9,9 +9,10 @@ pressure and θ = 1. On a cavitated set C (p = p_cav) and its complement F (θ =
 are linear in (p_F, θ_C), with the mixed matrix J_C = [A_{I,F} | −L_{I,C}], a non-singular
 M-matrix: the discrete problem has exactly one solution.
 
-Solver: semismooth Newton on the min function (primal-dual active set), each iterate accepted
-only if it lowers a Fischer–Burmeister merit, with damped Newton on the Fischer–Burmeister
-equations as the fallback. Consecutive sets differ in a few columns of J_C: one LU serves the
+Solver: semismooth Newton on the min function (primal-dual active set), safeguarded by a
+Fischer–Burmeister merit (the phase ends after ``MERIT_STALLS`` sets that do not lower the best
+one, or at a repeated set), with damped Newton on the Fischer–Burmeister equations from the best
+set as the fallback. Consecutive sets differ in a few columns of J_C: one LU serves the
 next sets through low-rank (Sherman–Morrison–Woodbury) corrections while few nodes have switched
 (``_SetSolver``). The discretisation, the uniqueness proof and the convergence argument:
 docs/model.md, "The mass-conserving film: discrete problem and solver".
@@ -25,14 +26,14 @@ from typing import Callable
 
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
+from scipy.linalg.lapack import dgbtrf, dgbtrs
 from scipy.sparse import csc_matrix, csr_matrix
 from scipy.sparse.linalg import splu
 
 from .assembly import GapChange, ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
-from .mesh import nested_dissection, polar_grid
+from .mesh import elimination_order, polar_grid
 from .pattern import Pattern
 from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
-from .pressure import solve_pressure
 from .transport import UpwindedTransport, film_content_transport
 
 # complementarity residual accepted, relative to the pressure scale c (as fem.pressure)
@@ -53,6 +54,20 @@ _KINK_SLOPE = 1.0 - 1.0 / np.sqrt(2.0)
 #: solve at 3.8e4 nodes took 20 % less (measured).
 UPDATE_LIMIT = 48
 SWITCH_LIMIT = 160
+
+#: The first set from a guess also holds the nodes where the guess's film fraction is below
+#: 1 − STARTING_PARTIAL_FILM: a coarse grid's pressure interpolated next to r_i or r_o takes
+#: half the boundary's pressure across the coarse cell, which hides the thin partial film
+#: (θ 0.94–0.99) the fine grid has there, and the semismooth Newton sets then grow that cavity
+#: by one node per wave each (measured on the default mesh over 4 faces, 2 sealed pressures,
+#: 800–3000 r/min: 2–6 sets on the fine grid instead of 4–17; 0.1 finds no more than
+#: ``cavitated_set`` alone, 1e-3 overshoots and takes more sets).
+STARTING_PARTIAL_FILM = 0.01
+#: The semismooth Newton phase goes on past a set whose merit is no lower than the best one's
+#: up to this many times (the best set starts the Fischer–Burmeister phase), and stops at a set
+#: it has solved before: a set that overshoots is corrected by the next (the same sweep: the
+#: Fischer–Burmeister phase, one factorisation per step, taken 0 instead of 8–19 times).
+MERIT_STALLS = 3
 
 #: A solve started from a nearby film reuses that film's final factorisation (of the matrix at
 #: the other gap, speed or viscosity) by iterative refinement on the exact matrix while the
@@ -122,11 +137,12 @@ class _Problem:
 
     The interior nodes are numbered in the order of ``interior``; ``ordered``: that order is a
     fill-reducing one (e.g. ``fem.mesh.nested_dissection``) and every factorisation keeps it,
-    else SuperLU orders each matrix by minimum degree.
+    else SuperLU orders each matrix by minimum degree; ``banded``: it is a band order
+    (``fem.mesh.folded_band``) and every matrix is factorised as a dense band (``_BandLU``).
     """
 
     def __init__(self, conductance, transport, interior, boundary_pressure,
-                 cavitation_pressure, pressure_scale, ordered, pattern=None):
+                 cavitation_pressure, pressure_scale, ordered, pattern=None, banded=False):
         pattern = Pattern.covering(conductance, transport) if pattern is None else pattern
         values = (pattern.data(conductance), pattern.data(transport))
         block = pattern.block(interior)
@@ -144,7 +160,7 @@ class _Problem:
             for value in self._values)
         self.bound = cavitation_pressure
         self.scale = pressure_scale
-        self.ordered = ordered
+        self.ordered, self.banded = ordered, banded
         # m³/s per unit of the scaled residual: the diagonal of either column kind
         self.row_scale = (pressure_scale * self._values[0][block.diagonal]
                           + abs(self._values[1][block.diagonal]))
@@ -179,6 +195,13 @@ class _Problem:
         """The semismooth Newton choice: C = {i: c (1 − θ_i) > p_i − p_cav}, among the nodes
         that carry content."""
         return (self.scale * (1.0 - film_fraction) > pressure - self.bound) & self.transported
+
+    def starting_set(self, pressure, film_fraction):
+        """The first set from a guess (p, θ) of another film (a coarser grid's, interpolated,
+        or a nearby film's): ``cavitated_set``, and every node the guess has in a partial film,
+        θ < 1 − STARTING_PARTIAL_FILM."""
+        return self.cavitated_set(pressure, film_fraction) | (
+            (film_fraction < 1.0 - STARTING_PARTIAL_FILM) & self.transported)
 
     def merit(self, pressure, film_fraction):
         """Ψ = ½‖R/s‖² + ½‖φ‖², dimensionless."""
@@ -221,15 +244,21 @@ class _Problem:
         corrections are of J_C D_C, in the unknowns D_C⁻¹ (p_F, θ_C)."""
         return np.where(cavitated, 1.0, self.scale)
 
-    def full_film_matrix(self, cavitated) -> csc_matrix:
-        """A_II with each column of C reduced to its diagonal entry: block triangular with the
-        diagonal blocks A_FF and diag(A_CC), so that a right-hand side that is 0 on C gives
-        the solution of A_FF x_F = r_F on F (and x_C = −diag(A_CC)⁻¹ A_CF x_F, discarded) in
-        the order and pattern of the other factorisations."""
-        matrix = self.mixed_matrix((~cavitated).astype(float), np.zeros(self.size))
-        matrix.data[self._pattern.diagonal[cavitated]] = self._values[0][
-            self._pattern.diagonal[cavitated]]
-        return matrix
+    def full_film_block(self, cavitated) -> csc_matrix:
+        """A_FF: A_II on the full-film nodes F = not ``cavitated``, in their order here (the
+        elimination order restricted to F), gathered from the pattern's entries. Factorised on
+        its own, it fills less than A_II with the columns of C reduced to their diagonal (the
+        same solution on F): 2.8 against 8.5 ms at 3e3 nodes, 0.30 against 0.49 s at 1.5e5
+        (measured)."""
+        free = ~cavitated
+        number = np.cumsum(free) - 1
+        rows, columns = self._pattern.indices, self._column_of_entry
+        kept = np.flatnonzero(free[rows] & free[columns])
+        size = int(free.sum())
+        indptr = np.concatenate(([0], np.cumsum(np.bincount(number[columns[kept]],
+                                                            minlength=size))))
+        return csc_matrix((self._values[0][kept], number[rows[kept]], indptr),
+                          shape=(size, size))
 
     def set_source(self, cavitated):
         """b of a set's equations J_C (p_F, θ_C) = b: −R of p = p_cav on C, 0 on F, and θ = 1
@@ -241,11 +270,38 @@ class _Problem:
         return self.mixed_matrix(self.scale * (~cavitated), cavitated.astype(float))
 
     def factorised(self, matrix: csc_matrix):
+        if self.banded:
+            return _BandLU(matrix)
         # the matrices are structurally symmetric (the mesh graph) and diagonally dominant by
         # columns, so the diagonal pivots of a symmetric ordering pass the threshold and the
         # ordering's fill is kept (COLAMD with partial pivoting fills about 2.6 times more)
         return splu(matrix, permc_spec="NATURAL" if self.ordered else "MMD_AT_PLUS_A",
                     diag_pivot_thresh=0.1, options={"SymmetricMode": True})
+
+
+class _BandLU:
+    """The LU of a sparse matrix in a band order, as a dense band (LAPACK's dgbtrf, partial
+    pivoting), with SuperLU's ``solve``: on a thin polar grid in its folded band order
+    (``fem.mesh.elimination_order``) it factorises several times faster than SuperLU in the
+    nested dissection order, for back-substitutions as fast."""
+
+    def __init__(self, matrix: csc_matrix):
+        size = matrix.shape[0]
+        rows = matrix.indices
+        columns = np.repeat(np.arange(size), np.diff(matrix.indptr))
+        self._lower = max(int(np.max(rows - columns, initial=0)), 0)
+        self._upper = max(int(np.max(columns - rows, initial=0)), 0)
+        # LAPACK's band storage, with room for the fill of the row interchanges
+        band = np.zeros((2 * self._lower + self._upper + 1, size), order="F")
+        band[self._lower + self._upper + rows - columns, columns] = matrix.data
+        self._factor, self._pivots, info = dgbtrf(band, self._lower, self._upper,
+                                                  overwrite_ab=True)
+        if info > 0:
+            raise RuntimeError(f"band LU: the matrix is singular (zero pivot {info})")
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        solution, _ = dgbtrs(self._factor, self._lower, self._upper, rhs, self._pivots)
+        return solution
 
 
 class _SetSolver:
@@ -353,8 +409,9 @@ class _SetSolution:
         self._exact = exact
         if switched.size:
             self._solutions, self._columns = solutions, columns
+            # finite by construction: scipy's finiteness checks cost more than these small LUs
             self._capacitance = lu_factor(np.eye(switched.size)
-                                          + solutions[switched][:, columns])
+                                          + solutions[switched][:, columns], check_finite=False)
         self._rhs = problem.set_source(cavitated) if source is None else source
         if exact:
             self._state(self._corrected(self._rhs, based))
@@ -416,7 +473,8 @@ class _SetSolution:
         solution = self._base.solve(np.asfortranarray(rhs)) if based is None else based
         if self._switched.size:
             weights = np.zeros((self._solutions.shape[1],) + solution.shape[1:])
-            weights[self._columns] = lu_solve(self._capacitance, solution[self._switched])
+            weights[self._columns] = lu_solve(self._capacitance, solution[self._switched],
+                                              check_finite=False)
             solution -= self._solutions @ weights
         return solution * (self._scale if solution.ndim == 1 else self._scale[:, None])
 
@@ -439,7 +497,7 @@ class _SetSolution:
 
 class _FullFilmSolver:
     """A_FF⁻¹ on the full-film set, factorised when first needed
-    (``_Problem.full_film_matrix``)."""
+    (``_Problem.full_film_block``)."""
 
     def __init__(self, problem: _Problem, cavitated: np.ndarray):
         self._problem = problem
@@ -448,10 +506,11 @@ class _FullFilmSolver:
 
     def __call__(self, residual: np.ndarray) -> np.ndarray:
         if self._lu is None:
-            self._lu = self._problem.factorised(self._problem.full_film_matrix(self._cavitated))
-        cavitated = self._cavitated if residual.ndim == 1 else self._cavitated[:, None]
-        solution = self._lu.solve(np.asfortranarray(np.where(cavitated, 0.0, residual)))
-        return np.where(cavitated, 0.0, solution)
+            self._lu = self._problem.factorised(self._problem.full_film_block(self._cavitated))
+        free = ~self._cavitated
+        solution = np.zeros(residual.shape)
+        solution[free] = self._lu.solve(np.asfortranarray(residual[free]))
+        return solution
 
 
 def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interior: np.ndarray,
@@ -460,16 +519,19 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
                           max_iterations: int = 50, ordered: bool = False,
                           reuse: MassConservingSolution | None = None,
-                          pattern: Pattern | None = None) -> MassConservingSolution:
+                          pattern: Pattern | None = None,
+                          banded: bool = False) -> MassConservingSolution:
     """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (docs/model.md).
 
     conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
     nodes. boundary_pressure: Pa at every node, read on the non-interior ones (θ = 1 there).
     pressure_scale: c, Pa. tolerance: complementarity residual accepted, Pa.
     initial_guess: (p, θ) at the interior nodes, in the order of ``interior`` (e.g. a coarse
-    film interpolated), which sets the first cavitated set; None: start from the full film.
+    film interpolated), which sets the first cavitated set (``_Problem.starting_set``); None:
+    start from the full film, whose merit the next sets need not beat.
     ordered: ``interior`` lists the nodes in a fill-reducing elimination order, which every
-    factorisation keeps (else each is ordered by minimum degree). The interior vectors of the
+    factorisation keeps (else each is ordered by minimum degree); banded: that order is a band
+    order, and every matrix is factorised as a dense band. The interior vectors of the
     solution's ``solve_linearised`` and ``solve_full_film`` are in the order of ``interior``.
     reuse: a solution of a nearby problem on the same nodes in the same order (another gap,
     speed or viscosity): its final factorisation serves this problem's sets while iterative
@@ -481,21 +543,31 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     phase converges within ``max_iterations`` iterations each.
     """
     problem = _Problem(conductance, transport, np.asarray(interior), boundary_pressure,
-                       float(cavitation_pressure), float(pressure_scale), ordered, pattern)
+                       float(cavitation_pressure), float(pressure_scale), ordered, pattern,
+                       banded)
     sets = _SetSolver(problem, None if reuse is None else reuse.reusable.reusable)
     cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
-        cavitated = problem.cavitated_set(*initial_guess)
-    best, best_merit = None, np.inf
+        cavitated = problem.starting_set(*initial_guess)
+    best, best_merit, stalls, visited = None, np.inf, 0, set()
     for iteration in range(1, max_iterations + 1):
+        visited.add(np.packbits(cavitated).tobytes())
         solved = sets.solve_set(cavitated)
         if _solves(problem, solved, tolerance):
             return _solution(problem, solved, iteration, 0, sets.factorisations)
-        merit = problem.merit(solved.pressure, solved.film_fraction)
-        if merit >= best_merit:
-            break
-        best, best_merit = solved, merit
+        # the full film (no guess) is no baseline: its merit is below that of the sets its
+        # negative pressures lead to
+        merit = (problem.merit(solved.pressure, solved.film_fraction)
+                 if initial_guess is not None or iteration > 1 else np.inf)
+        if merit < best_merit or best is None:
+            best, best_merit = solved, merit
+        else:
+            stalls += 1
+            if stalls > MERIT_STALLS:
+                break
         cavitated = problem.cavitated_set(solved.pressure, solved.film_fraction)
+        if np.packbits(cavitated).tobytes() in visited:  # a cycle of sets
+            break
     return _fischer_burmeister_newton(problem, sets, best, iteration, tolerance, max_iterations)
 
 
@@ -612,7 +684,8 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
                           initial_guess: tuple[np.ndarray, np.ndarray] | None = None,
                           max_iterations: int = 50,
                           ordering: np.ndarray | None = None,
-                          reuse: MassConservingSolution | None = None) -> MassConservingSolution:
+                          reuse: MassConservingSolution | None = None,
+                          banded: bool = False) -> MassConservingSolution:
     """The JFO film of an assembled P1 ``system`` (steady: its squeeze term is not used) with the
     upwinded ``transport`` of its film (``fem.transport.film_content_transport``).
 
@@ -620,8 +693,9 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
     (required). The pressure scale c is the largest of |p_i|, |p_o|, |p_cav| and 1 Pa, the
     tolerance ``RELATIVE_TOLERANCE`` times c. ``initial_guess``: (p in Pa, θ) at the interior
     nodes. ``ordering``: a fill-reducing elimination order of the interior nodes (positions in
-    ``system.interior_dofs``; ``fem.mesh.nested_dissection`` on the polar grid), computed once
-    per mesh; None: minimum degree at every factorisation. The interior vectors of the solution's
+    ``system.interior_dofs``; ``fem.mesh.elimination_order`` on the polar grid), computed once
+    per mesh; None: minimum degree at every factorisation. ``banded``: ``ordering`` is a band
+    order, factorised as a dense band (``fem.mesh.folded_band``). The interior vectors of the solution's
     linearisations are in the order of ``system.interior_dofs`` either way. ``reuse``: a solution
     of a nearby film on the same mesh and ``ordering`` (``solve_complementarity``). RuntimeError
     if the solver does not converge (``solve_complementarity``).
@@ -644,7 +718,8 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
     solution = solve_complementarity(system.operator, transport.matrix,
                                      system.interior_dofs[ordering], boundary_pressure, bound,
                                      scale, RELATIVE_TOLERANCE * scale, guess, max_iterations,
-                                     ordered=True, reuse=reuse, pattern=transport.pattern)
+                                     ordered=True, reuse=reuse, pattern=transport.pattern,
+                                     banded=banded)
     return replace(solution,
                    solve_linearised=_Reordered(solution.solve_linearised, ordering),
                    solve_full_film=_Reordered(solution.solve_full_film, ordering))
@@ -676,29 +751,27 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
     polar grid (``fem.mesh.polar_grid``) with the ``viscosity`` field and the ``gap_change`` of
     the fine film, returned as (p in Pa, θ) at its vertices, shape (2, vertices).
 
-    The coarsest level starts from the Reynolds (Swift–Stieber) film of its system, θ = 0 in
-    that film's cavity: from the full film the first semismooth Newton set overshoots and the
-    Fischer–Burmeister phase takes over (11–17 factorisations on the default face), from the
-    Reynolds film the semismooth Newton phase converges in 6–8 sets and 1–6 factorisations.
+    The coarsest level starts from the full film (``solve_complementarity`` without a guess):
+    over the faces and speeds of ``STARTING_PARTIAL_FILM`` one set and one factorisation more
+    (the full film's) than from the Reynolds (Swift–Stieber) film, without that film's own
+    active-set solve, which cost more (measured).
     """
     def solve_level(level, guess):
-        basis, ordering = _polar_level(face.inner_radius, face.outer_radius, level)
+        basis, (ordering, banded) = _polar_level(face.inner_radius, face.outer_radius, level)
         system = assemble_reynolds(face, fluid, float(speed), basis, 0.0, viscosity, gap_change)
         transport = film_content_transport(system)
-        if guess is None:
-            pressure, reynolds = solve_pressure(system, fluid, pressures)
-            start = (pressure[system.interior_dofs], np.where(reynolds.active, 0.0, 1.0))
-        else:
-            start = tuple(guess(*system.basis.doflocs[:, system.interior_dofs]))
+        start = (None if guess is None
+                 else tuple(guess(*system.basis.doflocs[:, system.interior_dofs])))
         solution = solve_mass_conserving(system, transport, fluid, pressures, start,
-                                         ordering=ordering)
+                                         ordering=ordering, banded=banded)
         return np.vstack((solution.pressure, solution.film_fraction))
     return solve_level
 
 
 @lru_cache(maxsize=16)
 def _polar_level(inner_radius: float, outer_radius: float, level: MeshOptions):
-    """The basis and elimination order of a coarse level's polar grid: the same for every solve
+    """The basis and elimination order (``fem.mesh.elimination_order``: the order, and whether
+    it is a band order) of a coarse level's polar grid: the same for every solve
     of a face (a balance, a speed map, a thermal iteration), so built once (with the basis, its
     ``fem.pattern.Pattern`` and the solver's interior block in that order)."""
-    return film_basis(polar_grid(inner_radius, outer_radius, level)), nested_dissection(level)
+    return film_basis(polar_grid(inner_radius, outer_radius, level)), elimination_order(level)

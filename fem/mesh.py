@@ -34,8 +34,8 @@ _DISSECTION_LEAF = 16
 
 def _grid(inner_radius: float, outer_radius: float, options: MeshOptions):
     """Vertices (2, n) on ``radial + 1`` circles of ``circumferential`` angles (radius-major),
-    their radii and angles, and the corners a, b, c, d of every polar cell (j, k): a at (j, k),
-    b one step out, c one step out and on, d one step on (counter-clockwise a, b, c, d)."""
+    their radii and angles, the circle and angle indices (j, k) of every polar cell, and its
+    corners (``_polar_cells``)."""
     inner, outer = check_radii(inner_radius, outer_radius)
     n_r, n_theta = options.radial, options.circumferential
     ring = np.arange(n_theta)
@@ -43,17 +43,41 @@ def _grid(inner_radius: float, outer_radius: float, options: MeshOptions):
     angle = np.tile(2.0 * np.pi * ring / n_theta, n_r + 1)
     vertices = np.vstack((radius * np.cos(angle), radius * np.sin(angle)))
     j, k = np.meshgrid(np.arange(n_r), ring, indexing="ij")
-    a = j * n_theta + k
-    corners = (a, a + n_theta, (j + 1) * n_theta + (k + 1) % n_theta,
-               j * n_theta + (k + 1) % n_theta)
-    return vertices, radius, angle, (j, k), corners
+    return vertices, radius, angle, (j, k), _polar_cells(n_r, n_theta)
 
 
 def polar_grid(inner_radius: float, outer_radius: float, options: MeshOptions) -> MeshQuad1:
     """The structured annulus as ``MeshQuad1`` cells, one radial by one circumferential step
     each, with the vertices of ``annulus_mesh`` (m); corners counter-clockwise a, b, c, d."""
     vertices, _, _, _, corners = _grid(inner_radius, outer_radius, options)
-    return MeshQuad1(vertices, np.vstack([corner.ravel() for corner in corners]))
+    return MeshQuad1(vertices, corners)
+
+
+def _polar_cells(radial: int, circumferential: int) -> np.ndarray:
+    """The corners of every polar cell (j, k), circle-major, (4, cells): a at (j, k), b one
+    step out, c one step out and on, d one step on (counter-clockwise a, b, c, d)."""
+    j, k = np.meshgrid(np.arange(radial), np.arange(circumferential), indexing="ij")
+    a = j * circumferential + k
+    following = j * circumferential + (k + 1) % circumferential
+    return np.vstack([corner.ravel() for corner in (a, a + circumferential,
+                                                    following + circumferential, following)])
+
+
+def polar_shape(mesh: Mesh) -> tuple[int, int] | None:
+    """(radial, circumferential) if the cells of ``mesh`` are those of a polar grid
+    (``polar_grid``: its numbering and corners, whatever the vertices' positions), else None:
+    the node pairs that share a cell then follow from the two counts (``fem.pattern``)."""
+    if not isinstance(mesh, MeshQuad1) or mesh.t.shape[1] == 0:
+        return None
+    circumferential = int(mesh.t[1, 0] - mesh.t[0, 0])
+    if circumferential < 3 or mesh.nvertices % circumferential:
+        return None
+    radial = mesh.nvertices // circumferential - 1
+    if radial < 1 or mesh.t.shape[1] != radial * circumferential:
+        return None
+    if not np.array_equal(mesh.t, _polar_cells(radial, circumferential)):
+        return None
+    return radial, circumferential
 
 
 @lru_cache(maxsize=32)
@@ -74,6 +98,39 @@ def nested_dissection(options: MeshOptions) -> np.ndarray:
     row = np.concatenate((row, np.arange(rows)))
     column = np.concatenate((column + 1, np.zeros(rows, dtype=int)))
     ordering = row * columns + column
+    ordering.flags.writeable = False
+    return ordering
+
+
+#: A polar grid of at most this many radial cells is factorised in its folded band order
+#: (``folded_band``) as a dense band (LAPACK), above in the nested dissection order by SuperLU.
+#: Measured on the default face's final mixed matrices (one BLAS thread): 16 × 192 cells, the
+#: band LU 1.4 ms against 5.6 ms, a solve 0.18 against 0.20 ms; 8 × 96, 0.28 against 1.4 ms;
+#: 24 × 384, 16 against 32 ms with solves 1.3 times slower; 48 × 768, 70 against 137 ms but
+#: solves 2.5–3 times slower (and the band's storage grows as radial² × circumferential).
+BAND_RADIAL = 24
+
+
+def elimination_order(options: MeshOptions) -> tuple[np.ndarray, bool]:
+    """(an elimination order of the interior nodes of the polar grid of ``options``, whether
+    it is a band order to factorise as a dense band): ``folded_band`` up to ``BAND_RADIAL``
+    radial cells, else ``nested_dissection`` (``fem.jfo.solve_mass_conserving``)."""
+    if options.radial <= BAND_RADIAL:
+        return folded_band(options), True
+    return nested_dissection(options), False
+
+
+@lru_cache(maxsize=32)
+def folded_band(options: MeshOptions) -> np.ndarray:
+    """The interior nodes of the polar grid of ``options`` angle by angle, the ring folded
+    (angles 0, C − 1, 1, C − 2, ...) so that neighbouring angles, the last and the first
+    included, are at most two apart: the nine-point matrices have half-bandwidths of at most
+    2 (radial − 1) + 1 in this order. Positions into the interior numbering (as
+    ``nested_dissection``), cached."""
+    rows, columns = options.radial - 1, options.circumferential
+    half = np.arange((columns + 1) // 2)
+    folded = np.column_stack((half, columns - 1 - half)).ravel()[:columns]
+    ordering = (np.arange(rows)[None, :] * columns + folded[:, None]).ravel()
     ordering.flags.writeable = False
     return ordering
 
@@ -104,8 +161,7 @@ def is_polar_grid(mesh: Mesh, inner_radius: float, outer_radius: float,
     1e-9 of the outer radius: its structure (``nested_dissection``) then holds."""
     if not isinstance(mesh, MeshQuad1):
         return False
-    vertices, _, _, _, corners = _grid(inner_radius, outer_radius, options)
-    cells = np.vstack([corner.ravel() for corner in corners])
+    vertices, _, _, _, cells = _grid(inner_radius, outer_radius, options)
     return (mesh.p.shape == vertices.shape and mesh.t.shape == cells.shape
             and np.array_equal(mesh.t, cells)
             and np.allclose(mesh.p, vertices, rtol=0.0, atol=1e-9 * outer_radius))
@@ -125,7 +181,7 @@ def annulus_mesh(inner_radius: float, outer_radius: float,
     curved ``MeshTri2`` for order 2."""
     vertices, radius, angle, (j, k), corners = _grid(inner_radius, outer_radius, options)
     along_ac = ((j + k) % 2 == 0).ravel()
-    a, b, c, d = (corner.ravel() for corner in corners)
+    a, b, c, d = corners
     triangles = np.hstack((
         np.where(along_ac, [a, b, c], [a, b, d]),
         np.where(along_ac, [a, c, d], [b, c, d]),
@@ -177,11 +233,21 @@ def boundary_vertices(mesh: MeshQuad1, inner_radius: float, outer_radius: float
                       ) -> tuple[np.ndarray, np.ndarray]:
     """Vertex indices on the inner and on the outer circle of a quadrilateral mesh, as
     ``boundary_circles`` tells its facets apart, with the same check: from the cell edges that
-    only one cell has, without scikit-fem's facet structures (cheap on a large polar grid)."""
-    corners = mesh.t
-    ends = np.sort(np.stack((corners, np.roll(corners, -1, axis=0))), axis=0).reshape(2, -1)
-    keys, count = distinct(ends[0].astype(np.int64) * mesh.nvertices + ends[1], counts=True)
-    edges = np.vstack(np.divmod(keys[count == 1], mesh.nvertices))
+    only one cell has (on a polar grid, ``polar_shape``, its first and last circle), without
+    scikit-fem's facet structures (cheap on a large polar grid)."""
+    shape = polar_shape(mesh)
+    if shape is not None:  # the first and the last circle of a polar grid, edge by edge
+        radial, circumferential = shape
+        ring = np.arange(circumferential)
+        edges = np.hstack([np.vstack((circle * circumferential + ring,
+                                      circle * circumferential + (ring + 1) % circumferential))
+                           for circle in (0, radial)])
+    else:
+        corners = mesh.t
+        ends = np.sort(np.stack((corners, np.roll(corners, -1, axis=0))), axis=0).reshape(2, -1)
+        keys, count = distinct(ends[0].astype(np.int64) * mesh.nvertices + ends[1],
+                               counts=True)
+        edges = np.vstack(np.divmod(keys[count == 1], mesh.nvertices))
     on_inner = _on_inner_circle(mesh.p, edges, inner_radius, outer_radius)
     return distinct(edges[:, on_inner].ravel()), distinct(edges[:, ~on_inner].ravel())
 

@@ -22,7 +22,7 @@ from . import coefficients
 from .assembly import GapChange, ViscosityField, assemble_reynolds, film_basis
 from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzContact
 from .jfo import level_solver, solve_mass_conserving
-from .mesh import film_mesh, is_polar_grid, nested_dissection
+from .mesh import elimination_order, film_mesh, is_polar_grid
 from .nested import coarse_pressure, nested_fields
 from .operating import SMALLEST_GAP, NoEquilibrium, OperatingPoint, balance_gap, gap_bounds
 from .outputs import Film, SolvedFilm, film_result
@@ -85,9 +85,10 @@ class FilmModel:
         self.asperities = (FaceContact.on_basis(contact, face, self.basis)
                            if isinstance(contact, AsperityContact) else None)
         # the polar grid (built here, or read back from its file) has a fill-reducing order
-        self._ordering = (nested_dissection(self.options) if fluid.mass_conserving and (
-            annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
-                                             self.options)) else None)
+        self._ordering, self._banded = (
+            elimination_order(self.options) if fluid.mass_conserving and (
+                annulus is None or is_polar_grid(mesh, face.inner_radius, face.outer_radius,
+                                                 self.options)) else (None, False))
         self._last_film = None
         self.gap_change: GapChange | None = None
         self.mesh_time = time.perf_counter() - started
@@ -160,11 +161,15 @@ class FilmModel:
                                  "the mass-conserving film is solved steady: squeeze_rate must be "
                                  f"0 (its damping is the linearised response), got {squeeze_rate!r}")
         with one_blas_thread():
-            solved = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity)
+            # the result has the whole stiffness matrix: its columns in one solve
+            solved = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity,
+                                  coefficients.COORDINATES)
             return film_result(Film(solved, self, closing_force))
 
-    def _solved(self, speed, gap, squeeze_rate, warm, viscosity) -> SolvedFilm:
-        """The film solved at one gap, with its stiffness; the other coefficients on demand."""
+    def _solved(self, speed, gap, squeeze_rate, warm, viscosity,
+                stiffness_columns=("z",)) -> SolvedFilm:
+        """The film solved at one gap, with its stiffness (the ``stiffness_columns`` of its
+        matrix at once, ``_stiffness``); the other coefficients on demand."""
         face = self.face if gap is None else replace(self.face, film_thickness=gap)
         timings = {"mesh": self.mesh_time}
         started = time.perf_counter()
@@ -173,11 +178,12 @@ class FilmModel:
         timings["assembly"] = time.perf_counter() - started
         started = time.perf_counter()
         solver = self._mass_conserving if self.fluid.mass_conserving else self._reynolds
-        solved = solver(system, face, speed, squeeze_rate, warm, viscosity)
+        solved = solver(system, face, speed, squeeze_rate, warm, viscosity, stiffness_columns)
         timings["solve"] = time.perf_counter() - started
         return replace(solved, timings=timings)
 
-    def _reynolds(self, system, face, speed, squeeze_rate, warm, viscosity) -> SolvedFilm:
+    def _reynolds(self, system, face, speed, squeeze_rate, warm, viscosity,
+                  stiffness_columns) -> SolvedFilm:
         interior = system.interior_dofs
         if warm is not None:
             guess = warm.pressure[interior]
@@ -193,7 +199,7 @@ class FilmModel:
         cavitated[interior] = solution.active
         stiffness, stiffness_matrix = _stiffness(
             system, pressure, partial(coefficients.couette_sensitivity, system),
-            solution.solve_free)
+            solution.solve_free, stiffness_columns)
         return SolvedFilm(
             system, face, speed, pressure, np.ones(system.basis.N), cavitated,
             stiffness=stiffness, stiffness_matrix=stiffness_matrix,
@@ -202,7 +208,8 @@ class FilmModel:
             leakage=lambda: coefficients.leakage(system, pressure),
             torque=lambda: coefficients.friction_torque(system, speed, pressure))
 
-    def _mass_conserving(self, system, face, speed, squeeze_rate, warm, viscosity) -> SolvedFilm:
+    def _mass_conserving(self, system, face, speed, squeeze_rate, warm, viscosity,
+                         stiffness_columns) -> SolvedFilm:
         interior = system.interior_dofs
         transport = film_content_transport(system)
         if warm is not None:
@@ -217,7 +224,7 @@ class FilmModel:
         # while it refines
         reuse = warm is not None and system.basis.N >= REUSE_NODES
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess,
-                                         ordering=self._ordering,
+                                         ordering=self._ordering, banded=self._banded,
                                          reuse=self._last_film if reuse else None)
         self._last_film = solution
         pressure, fraction = solution.pressure, solution.film_fraction
@@ -226,7 +233,7 @@ class FilmModel:
         stiffness, stiffness_matrix = _stiffness(
             system, pressure,
             partial(coefficients.content_sensitivity, system, transport, fraction),
-            lambda residual: solution.solve_linearised(residual)[0])
+            lambda residual: solution.solve_linearised(residual)[0], stiffness_columns)
         return SolvedFilm(
             system, face, speed, pressure, fraction, solution.cavitated,
             stiffness=stiffness, stiffness_matrix=stiffness_matrix,
@@ -316,17 +323,20 @@ class _BalanceSolves:
         return solved.load, solved.stiffness
 
 
-def _stiffness(system, pressure, transport_sensitivity, solve_pressure_change):
-    """(k_e, the film's stiffness matrix on demand) of a solved film: the z column is taken
-    with k_e (a balance needs only k_e; the matrix is wanted at the final gap), the tilt columns
-    when the matrix is asked for (``fem.coefficients.film_stiffness_matrix``)."""
+def _stiffness(system, pressure, transport_sensitivity, solve_pressure_change, columns):
+    """(k_e, the film's stiffness matrix on demand) of a solved film: the ``columns`` (z first;
+    ``fem.coefficients.COORDINATES``) are taken with k_e, the others when the matrix is asked
+    for (``fem.coefficients.film_stiffness_matrix``): a balance needs only k_e, and the matrix
+    at its final gap; an imposed solve takes them all in one solve."""
     arguments = (system, pressure, transport_sensitivity, solve_pressure_change)
-    axial = coefficients.film_stiffness_matrix(*arguments, columns=("z",))
+    first = coefficients.film_stiffness_matrix(*arguments, columns=columns)
+    rest = coefficients.COORDINATES[len(columns):]
 
     def matrix():
-        return np.hstack((axial, coefficients.film_stiffness_matrix(
-            *arguments, columns=coefficients.COORDINATES[1:])))
-    return float(axial[0, 0]), matrix
+        if not rest:
+            return first
+        return np.hstack((first, coefficients.film_stiffness_matrix(*arguments, columns=rest)))
+    return float(first[0, 0]), matrix
 
 
 def solve_film(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures, speed: float,

@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from scipy.sparse import csc_matrix, csr_matrix
-from skfem import asm
+from skfem import MeshQuad1, asm
 from threadpoolctl import ThreadpoolController
 
 from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, jfo
@@ -17,8 +17,9 @@ from fem import forms
 from fem.assembly import (QuadCells, assemble_reynolds, conductance_action, film_basis,
                           interpolate)
 from fem.jfo import solve_mass_conserving
-from fem.mesh import (annulus_mesh, boundary_circles, boundary_vertices, distinct,
-                      is_polar_grid, nested_dissection, polar_grid, read_mesh)
+from fem.mesh import (BAND_RADIAL, annulus_mesh, boundary_circles, boundary_vertices, distinct,
+                      elimination_order, folded_band, is_polar_grid, nested_dissection,
+                      polar_grid, polar_shape, read_mesh)
 from fem.nested import nested_fields
 from fem.pattern import Pattern
 from fem.serial import one_blas_thread
@@ -92,6 +93,44 @@ def test_pattern_blocks_are_the_sliced_matrices():
         pattern.data(far)
 
 
+@pytest.mark.parametrize("options", [MeshOptions(1, 3), MeshOptions(2, 4), MeshOptions(3, 24),
+                                     MeshOptions(16, 192)])
+def test_polar_pattern_is_the_pattern_of_the_cells_node_pairs(options):
+    """The pattern a polar grid's structure gives (``Pattern.polar``) against the one of the
+    node pairs that share a cell, sorted (the general path), entry for entry, and where the
+    cell matrices land."""
+    mesh = polar_grid(R_I, R_O, options)
+    assert polar_shape(mesh) == (options.radial, options.circumferential)
+    cells = mesh.t
+    pairs = np.hstack([np.sort(cells[[i, j]], axis=0) for i in range(4) for j in range(i + 1, 4)])
+    keys = distinct(pairs[0].astype(np.int64) * mesh.nvertices + pairs[1])
+    general = Pattern(mesh.nvertices, np.vstack(np.divmod(keys, mesh.nvertices)))
+    polar = Pattern.polar(options.radial, options.circumferential)
+    for name in ("indices", "indptr", "rows", "forward", "backward", "diagonal", "edges"):
+        mine, reference = getattr(polar, name), getattr(general, name)
+        assert mine.dtype == reference.dtype
+        np.testing.assert_array_equal(mine, reference)
+    np.testing.assert_array_equal(polar.cell_positions(cells), general.cell_positions(cells))
+    assert Pattern.of(film_basis(mesh)).cell_positions(cells).shape == (16, cells.shape[1])
+    with pytest.raises(ValueError, match="the grid's own"):
+        polar.cell_positions(cells[:, 1:])
+
+
+def test_polar_shape_is_none_for_other_cells():
+    mesh = polar_grid(R_I, R_O, MeshOptions(3, 24))
+    renumbered = MeshQuad1(mesh.p, mesh.t[:, ::-1])
+    assert polar_shape(renumbered) is None and polar_shape(annulus_mesh(R_I, R_O,
+                                                                        MeshOptions(3, 24))) is None
+    # the general path on those cells: the same pattern, boundary and assembly
+    assert Pattern.of(film_basis(renumbered)).nnz == Pattern.of(film_basis(mesh)).nnz
+    for mine, reference in zip(boundary_vertices(renumbered, R_I, R_O),
+                               boundary_vertices(mesh, R_I, R_O)):
+        np.testing.assert_array_equal(mine, reference)
+    operators = [assemble_reynolds(WAVY, FLUID, SPEED, film_basis(grid)).operator
+                 for grid in (renumbered, mesh)]
+    assert abs(operators[0] - operators[1]).max() <= 1e-13 * abs(operators[1]).max()
+
+
 def test_one_blas_thread_holds_the_blas_libraries_to_one_thread_and_restores_them():
     controller = ThreadpoolController()
     before = [pool.num_threads for pool in controller.select(user_api="blas").lib_controllers]
@@ -129,6 +168,44 @@ def test_nested_dissection_orders_every_interior_node_once_with_the_cut_last(opt
     # the radial line that cuts the ring open goes last: every other separator is eliminated
     # before it
     np.testing.assert_array_equal(ordering[-rows:], np.arange(rows) * options.circumferential)
+
+
+@pytest.mark.parametrize("options", [MeshOptions(2, 3), MeshOptions(3, 5), MeshOptions(16, 192)])
+def test_folded_band_orders_every_interior_node_once_within_its_bandwidth(options):
+    ordering = folded_band(options)
+    rows = options.radial - 1
+    np.testing.assert_array_equal(np.sort(ordering), np.arange(rows * options.circumferential))
+    basis = film_basis(polar_grid(R_I, R_O, options))
+    system = assemble_reynolds(WAVY, FLUID, SPEED, basis)
+    interior = system.interior_dofs[ordering]
+    block = system.operator[interior][:, interior].tocoo()
+    assert np.max(np.abs(block.row - block.col)) <= 2 * rows + 1
+    assert elimination_order(options)[1] == (options.radial <= BAND_RADIAL)
+
+
+def test_band_factorisation_solves_as_superlu_does():
+    """The dense band LU (LAPACK) of a mixed matrix in the folded band order against SuperLU's
+    of the same matrix, one right-hand side and a block of them."""
+    options = MeshOptions(8, 96)
+    basis = film_basis(polar_grid(R_I, R_O, options))
+    system = assemble_reynolds(WAVY, FLUID, SPEED, basis)
+    transport = film_content_transport(system)
+    interior = system.interior_dofs[folded_band(options)]
+    banded = jfo._Problem(system.operator, transport.matrix, interior, np.zeros(basis.N), 0.0,
+                          5e5, ordered=True, banded=True)
+    plain = jfo._Problem(system.operator, transport.matrix, interior, np.zeros(basis.N), 0.0,
+                         5e5, ordered=False)
+    cavitated = np.random.default_rng(3).random(interior.size) < 0.4
+    matrix = banded.scaled_mixed_matrix(cavitated)
+    rhs = np.random.default_rng(4).standard_normal((interior.size, 3))
+    for right in (rhs[:, 0], np.asfortranarray(rhs)):
+        expected = plain.factorised(matrix).solve(right)
+        np.testing.assert_allclose(banded.factorised(matrix).solve(right), expected, rtol=0.0,
+                                   atol=1e-10 * np.abs(expected).max())
+    singular = matrix.copy()
+    singular.data[:] = 0.0
+    with pytest.raises(RuntimeError, match="singular"):
+        banded.factorised(singular)
 
 
 def _fine_problem(options=MeshOptions(16, 192, order=1)):
@@ -178,6 +255,9 @@ def test_nested_dissection_gives_the_minimum_degree_solution_with_less_fill():
 
 def test_low_rank_updates_give_the_solution_of_a_factorisation_per_set(monkeypatch):
     system, transport, guess = _fine_problem()
+    # the first set from the guess's cavitated set alone, without its partial film: a long
+    # tail of sets that grow a cavity by a node per wave each
+    monkeypatch.setattr(jfo, "STARTING_PARTIAL_FILM", 1.0)
     updated = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess)
     monkeypatch.setattr(jfo, "UPDATE_LIMIT", -1)
     factorised = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess)
@@ -240,3 +320,39 @@ def test_a_nearby_film_reuses_the_factorisation_and_gives_the_same_solution():
     plain = solve_mass_conserving(far, far_transport, FLUID, PRESSURES, warm, ordering=ordering)
     assert refactorised.factorisations >= 1
     np.testing.assert_allclose(refactorised.pressure, plain.pressure, rtol=0.0, atol=1e-9 * 5e5)
+
+
+def test_content_sensitivity_on_the_polar_grid_is_that_of_the_assembled_transport():
+    """∂(L θ)/∂q of a tilt's gap shape by scaling the film's own T (the vertex rule) against the
+    assembled Galerkin transport of that shape, upwinded the film's way."""
+    from fem.coefficients import content_sensitivity, gap_shape
+
+    basis = film_basis(polar_grid(R_I, R_O, MeshOptions(6, 48)))
+    system = assemble_reynolds(WAVY, FLUID, SPEED, basis)
+    transport = film_content_transport(system)
+    fraction = 0.5 + 0.5 * np.cos(np.arctan2(*basis.doflocs[::-1])) ** 2
+    x, y = np.asarray(basis.global_coordinates())
+    for shape in (None, gap_shape("ay", x, y), gap_shape("az", x, y)):
+        gap = np.ones_like(x) if shape is None else shape
+        assembled = transport.derivative(galerkin_transport(basis, gap, system.sliding_velocity))
+        expected = assembled @ fraction
+        np.testing.assert_allclose(content_sensitivity(system, transport, fraction, shape),
+                                   expected, rtol=0.0, atol=1e-13 * np.abs(expected).max())
+
+
+def test_the_band_order_gives_the_film_of_the_nested_dissection_order():
+    options = MeshOptions(16, 192, order=1)
+    system, transport, guess = _fine_problem(options)
+    banded = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess,
+                                   ordering=folded_band(options), banded=True)
+    dissected = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess,
+                                      ordering=nested_dissection(options))
+    np.testing.assert_array_equal(banded.cavitated, dissected.cavitated)
+    np.testing.assert_allclose(banded.pressure, dissected.pressure, rtol=0.0, atol=1e-9 * 5e5)
+    np.testing.assert_allclose(banded.film_fraction, dissected.film_fraction, rtol=0.0,
+                               atol=1e-9)
+    residual = system.area[system.interior_dofs]
+    for mine, reference in ((banded.solve_linearised(residual)[0],
+                             dissected.solve_linearised(residual)[0]),
+                            (banded.solve_full_film(residual), dissected.solve_full_film(residual))):
+        np.testing.assert_allclose(mine, reference, rtol=1e-9, atol=1e-12 * np.abs(reference).max())
