@@ -12,6 +12,7 @@ loads on the hat functions of the thermal radii.
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass, replace
 from typing import Callable
 
@@ -64,6 +65,22 @@ def hat_loads(radii: np.ndarray, radius: np.ndarray, weights: np.ndarray) -> np.
             + np.bincount(cell + 1, weights * share, len(radii)))
 
 
+_POINT_RADII: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _point_radii(basis) -> tuple[np.ndarray, np.ndarray]:
+    """(the radius of each quadrature point of ``basis``, where its heat is put: ``heat_radius``),
+    m, made once per basis (the thermal iteration makes a film's heat tens of times a speed)."""
+    radii = _POINT_RADII.get(basis)
+    if radii is None:
+        x, y = np.asarray(basis.global_coordinates())
+        radius = np.hypot(x, y)
+        radii = _POINT_RADII[basis] = radius, heat_radius(basis, radius)
+        for values in radii:
+            values.flags.writeable = False
+    return radii
+
+
 def heat_radius(basis, radius: np.ndarray) -> np.ndarray:
     """Where the heat of the quadrature points at ``radius`` (m, (cells, points)) is put, m.
 
@@ -113,7 +130,7 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
     """
     basis = model.basis
     x, y = np.asarray(basis.global_coordinates())
-    radius = np.hypot(x, y)
+    radius, put = _point_radii(basis)
     # a solved film (fem.outputs.SolvedFilm) carries its system: the gap and μ it was solved with
     system = getattr(film, "system", None)
     if system is not None:
@@ -137,7 +154,7 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
                    * asperity.contact_pressure(model.contact, gap) * speed * radius * weights)
     else:
         contact = np.zeros_like(weights)
-    return FilmHeat(radius=heat_radius(basis, radius),
+    return FilmHeat(radius=put,
                     heat=couette + poiseuille + reformation + contact,
                     couette=float(couette.sum()), poiseuille=float(poiseuille.sum()),
                     reformation=float(reformation.sum()), contact=float(contact.sum()))

@@ -306,8 +306,9 @@ class _BalanceSolves:
     balance_gap`` calls it), keeping the last film and the stage timings summed over the solves."""
 
     def __init__(self, model: FilmModel, speed: float, warm: FilmResult | None,
-                 viscosity: ViscosityField | None):
+                 viscosity: ViscosityField | None, stiffness_columns=("z",)):
         self.model, self.speed, self.viscosity = model, speed, viscosity
+        self.stiffness_columns = stiffness_columns  # () : the load alone, k_e NaN
         self.last: FilmResult | SolvedFilm | None = warm
         self.timings = {"mesh": model.mesh_time}
 
@@ -316,7 +317,7 @@ class _BalanceSolves:
         # cavitated set is far off, and the coarse levels get there in fewer solves
         near = self.last is not None and abs(gap - self.last.gap) <= WARM_STEP * gap
         solved = self.model._solved(self.speed, gap, 0.0, self.last if near else None,
-                                    self.viscosity)
+                                    self.viscosity, self.stiffness_columns)
         for stage in ("assembly", "solve"):
             self.timings[stage] = self.timings.get(stage, 0.0) + solved.timings[stage]
         self.last = solved
@@ -329,6 +330,11 @@ def _stiffness(system, pressure, transport_sensitivity, solve_pressure_change, c
     for (``fem.coefficients.film_stiffness_matrix``): a balance needs only k_e, and the matrix
     at its final gap; an imposed solve takes them all in one solve."""
     arguments = (system, pressure, transport_sensitivity, solve_pressure_change)
+    if not columns:  # the load alone is wanted (fem.thermal's quasi-static equilibria): NaN
+
+        def every_column():
+            return coefficients.film_stiffness_matrix(*arguments)
+        return float("nan"), every_column
     first = coefficients.film_stiffness_matrix(*arguments, columns=columns)
     rest = coefficients.COORDINATES[len(columns):]
 

@@ -199,12 +199,14 @@ class _ImposedGap:
     def __init__(self, speed: float, gap: float, exponent: float = 1.0,
                  load_tolerance: float | None = None, slope: float | None = None):
         self.speed, self.gap, self.loads, self.means = speed, gap, [], []
+        # the quasi-static equilibria (a load tolerance) need the films' loads alone, not k_e
+        self._columns = ("z",) if load_tolerance is None else ()
         self.exact, self.exponent = True, exponent
         self.tolerances = (TEMPERATURE_TOLERANCE, GAP_TOLERANCE)
         self.load_tolerance, self.slope = load_tolerance, slope
 
     def film(self, model, viscosity, last):
-        solves = _BalanceSolves(model, self.speed, last, viscosity)
+        solves = _BalanceSolves(model, self.speed, last, viscosity, self._columns)
         solves(self.gap)
         self.loads.append(solves.last.load)
         return replace(solves.last, timings=solves.timings)
