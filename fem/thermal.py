@@ -455,11 +455,12 @@ class ThermalFilm:
         """Where the iteration at ``speed`` (rad/s) starts: None from cold; with ``warm`` the
         last speed's equilibrium, extrapolated linearly in speed through the one before (the
         gap, the temperature and the face separation at ``radii``, the quasi-static
-        equilibria's changes from it) when ``warm`` is the last speed solved and that one's
-        step was no more than twice this one's, the same way; else ``warm``'s own fields.
+        equilibria's changes from it) when ``warm`` is the last speed solved and this speed's
+        step from it goes the same way as the step before and is at most twice as long; else
+        ``warm``'s own fields.
 
         A map steps the speed evenly, and the fields are smooth in it: the extrapolation lands
-        within a few 1e-3 K where the last speed is ~0.4 K away (20 r/min steps on the default
+        within ~1e-2 K where the last speed is ~0.4 K away (20 r/min steps on the default
         seal), which saves the iteration films and the quasi-static equilibria most of theirs
         (measured in docs/performance.md). It only moves the start: the equilibrium is the one
         the iteration's tolerances define either way."""
@@ -520,7 +521,7 @@ class ThermalFilm:
         if it has no temperature (an isothermal film)."""
         sealed = self.options.sealed_temperature
         temperature, separation = np.full(len(self.radii), sealed), np.zeros(len(self.radii))
-        if warm is not None and np.all(np.isfinite(warm.temperature)):
+        if np.all(np.isfinite(warm.temperature)):
             temperature = self._radial(warm, warm.temperature)
             if self.options.deformation:
                 face = replace(self.model.face, film_thickness=warm.gap)
