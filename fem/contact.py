@@ -25,7 +25,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 from scipy.special import pbdv
 from skfem import Basis
 
@@ -137,19 +136,24 @@ def combined_modulus(modulus_1: float, poisson_1: float, modulus_2: float,
 
 
 #: Spacing of the table of ln F_n that the face sums interpolate (pbdv costs about 2 µs a point,
-#: tens of ms a face): a cubic spline of the smooth ln F_n at this step is within 1e-10 of it.
+#: tens of ms a face): the cubic Hermite interpolant of the smooth ln F_n at this step, with its
+#: exact slopes, is within 1e-10 of it.
 TABLE_STEP = 0.01
 
 
 @functools.lru_cache(maxsize=None)
-def _log_table(order: float) -> CubicSpline:
-    t = np.arange(DEEPEST_OVERLAP, UNDERFLOW + TABLE_STEP, TABLE_STEP)
+def _log_table(order: float) -> tuple[np.ndarray, np.ndarray]:
+    """ln F_n and its slope d ln F_n / dt on the table's points from DEEPEST_OVERLAP on."""
+    # each point at DEEPEST_OVERLAP + k TABLE_STEP to the last bit, where the interpolation puts
+    # it (np.arange's points drift from that: 1e-11 at t = 20, a 2e-10 error of ln F_n)
+    t = DEEPEST_OVERLAP + TABLE_STEP * np.arange(round((UNDERFLOW - DEEPEST_OVERLAP)
+                                                       / TABLE_STEP) + 1)
     with np.errstate(under="ignore"):
-        parabolic, _ = pbdv(-order - 1.0, t)
+        parabolic, parabolic_slope = pbdv(-order - 1.0, t)
     # ln F_n = ln Γ(n+1) − t²/4 + ln D_{−n−1}(t) − ln √(2π): D stays well inside double range
     log = (math.lgamma(order + 1.0) - 0.25 * t ** 2 + np.log(parabolic)
            - 0.5 * math.log(2.0 * math.pi))
-    return CubicSpline(t, log)
+    return log, -0.5 * t + parabolic_slope / parabolic
 
 
 def tabulated_integral(order: float, t) -> np.ndarray:
@@ -161,8 +165,18 @@ def tabulated_integral(order: float, t) -> np.ndarray:
         asperity_integral(order, t)  # raises with the offending value
     value = np.zeros_like(t)
     near = t < UNDERFLOW
+    log, slope = _log_table(float(order))
+    # cubic Hermite on the cell [t_k, t_k+1] that holds each point, s in [0, 1] across it (a
+    # spline would need scipy.interpolate, 0.3 s to import in every film job)
+    position = (t[near] - DEEPEST_OVERLAP) / TABLE_STEP
+    cell = np.minimum(position.astype(int), len(log) - 2)
+    s = position - cell
+    interpolated = ((1.0 + 2.0 * s) * (1.0 - s) ** 2 * log[cell]
+                    + s * (1.0 - s) ** 2 * TABLE_STEP * slope[cell]
+                    + s ** 2 * (3.0 - 2.0 * s) * log[cell + 1]
+                    - s ** 2 * (1.0 - s) * TABLE_STEP * slope[cell + 1])
     with np.errstate(under="ignore"):
-        value[near] = np.exp(_log_table(float(order))(t[near]))
+        value[near] = np.exp(interpolated)
     return value
 
 

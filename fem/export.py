@@ -18,6 +18,9 @@ from skfem.mesh import Mesh
 from .result import FilmResult
 
 SUFFIXES = (".vtu", ".xdmf")
+#: meshio's writer options per suffix: the XDMF's HDF5 at gzip level 1 (level 4, meshio's
+#: default, takes twice as long over a film's fields for 2 % less space)
+WRITE_OPTIONS = {".vtu": {}, ".xdmf": {"compression": "gzip", "compression_opts": 1}}
 
 
 def mesh_to_meshio(mesh: Mesh) -> meshio.Mesh:
@@ -73,21 +76,21 @@ def rings_to_meshio(rings) -> meshio.Mesh:
 def write_rings(rings, path) -> Path:
     """Write the ring sections (``rings_to_meshio``) to ``path`` (.vtu or .xdmf)."""
     path = _checked_suffix(path)
-    rings_to_meshio(rings).write(path)
+    meshio.write(path, rings_to_meshio(rings), **WRITE_OPTIONS[path.suffix])
     return path
 
 
 def write_fields(result: FilmResult, path) -> Path:
     """Write the film to ``path`` (``.vtu`` or ``.xdmf``); returns the path."""
     path = _checked_suffix(path)
-    meshio.write(path, _in_space(to_meshio(result)))
+    meshio.write(path, _in_space(to_meshio(result)), **WRITE_OPTIONS[path.suffix])
     return path
 
 
 def write_mesh(mesh: Mesh, path) -> Path:
     """Write the face mesh alone to ``path`` (``.vtu`` or ``.xdmf``); returns the path."""
     path = _checked_suffix(path)
-    meshio.write(path, _in_space(mesh_to_meshio(mesh)))
+    meshio.write(path, _in_space(mesh_to_meshio(mesh)), **WRITE_OPTIONS[path.suffix])
     return path
 
 

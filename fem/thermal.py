@@ -30,7 +30,6 @@ from dataclasses import dataclass, replace
 from typing import Callable, NamedTuple
 
 import numpy as np
-from scipy.optimize import brentq
 
 from .convection import becker_convection
 from .film_heat import FilmHeat, film_heat
@@ -677,6 +676,9 @@ class ThermalFilm:
         if excess(hottest) < 0.0:
             raise self._runaway(following, None, "the heat, extrapolated, outgrows the rings' "
                                 f"removal up to T_s + {LARGEST_RISE:g} K")
+        # scipy.optimize costs 0.2 s to import, in every process that only validates a config
+        from scipy.optimize import brentq
+
         target = brentq(excess, sealed, hottest, xtol=1e-3 * TEMPERATURE_TOLERANCE)
         return sealed + (following - sealed) * (target - sealed) / rise, exponent
 

@@ -37,7 +37,9 @@ def load_schema(schema) -> dict:
     if isinstance(schema, dict):
         return schema
     with open(schema, encoding="utf-8") as stream:
-        return yaml.safe_load(stream)
+        # libyaml's loader where PyYAML has it: the pure-Python one takes 0.35 s over the schema,
+        # at every Snakemake start
+        return yaml.load(stream, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 def coerce_numbers(cfg: dict, schema) -> dict:

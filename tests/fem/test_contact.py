@@ -18,7 +18,7 @@ from fem.assembly import film_basis
 from fem import ParameterError
 from fem.contact import (PAPER_HERTZ_CONTACT, AsperityContact,
                          FaceContact, HertzContact, asperity_integral, combined_modulus,
-                         contact_pressure, contact_pressure_slope)
+                         contact_pressure, contact_pressure_slope, tabulated_integral)
 from fem.mesh import annulus_mesh, polar_grid
 
 AREA = math.pi * (R_O ** 2 - R_I ** 2)
@@ -85,6 +85,22 @@ def test_asperity_integral_keeps_the_shape_and_rejects_nan_and_deep_overlap():
             asperity_integral(1.5, [1.0, bad])
     with pytest.raises(ValueError, match="order"):
         asperity_integral(-1.0, 1.0)
+
+
+@pytest.mark.parametrize("order", [0.5, 1.5])
+def test_table_of_the_face_sums_is_within_1e_10_of_the_integral(order):
+    # off the table's points and on them, over the whole GW range, where F_n is a normal double;
+    # pbdv's own 4e-9 where its series gives way to its asymptotic expansion (5 < |t| < 6.5)
+    t = np.concatenate((np.random.default_rng(7).uniform(-50.0, 40.0, 40_000),
+                        np.linspace(-50.0, 37.0, 8701)))
+    exact = asperity_integral(order, t)
+    tabulated = tabulated_integral(order, t)
+    normal = exact > 1e-290
+    error = np.abs(tabulated[normal] / exact[normal] - 1.0)
+    series_switch = (np.abs(t[normal]) > 5.0) & (np.abs(t[normal]) < 6.5)
+    assert error[~series_switch].max() < 1e-10
+    assert error[series_switch].max() < 4e-9
+    assert np.all(tabulated[t >= 40.0] == 0.0) and tabulated.shape == t.shape
 
 
 def test_slope_of_f_three_halves_is_minus_three_halves_f_half():
