@@ -73,9 +73,9 @@ THERMAL = "fluid: {cavitation_model: jfo, viscosity_law: walther}\noperating: {g
 #: to: "baseline" or another case). The mesh line is added per case (JFO: 2R x 2C).
 CASES = {
     "JFO, imposed gap": ("fluid: {cavitation_model: jfo, viscosity_law: constant}\n"
-                         "operating: {gap: imposed}\n" + ISOTHERMAL, 4.0, "baseline"),
+                         "operating: {gap: imposed}\n" + ISOTHERMAL, 2.0, "baseline"),
     "JFO, balanced gap": ("fluid: {cavitation_model: jfo, viscosity_law: constant}\n"
-                          "operating: {gap: balanced}\n" + ISOTHERMAL, 3.0,
+                          "operating: {gap: balanced}\n" + ISOTHERMAL, 1.3,
                           "JFO, imposed gap"),
     "Reynolds, cavitating": ("fluid: {cavitation_model: reynolds, viscosity_law: constant}\n"
                              "operating: {gap: imposed}\n" + ISOTHERMAL, 8.0, "baseline"),
