@@ -320,7 +320,9 @@ def jfo_solve(radial: int, circumferential: int, repeats: int) -> dict:
         solves.append(_since(start))
     # a small grid's solve takes tens of milliseconds, which the other process on the shared
     # cores can double: more repeats there, up to a second of solves
-    repeats = max(repeats, min(MORE_REPEATS, int(1.0 / max(solves[-1].cpu, 1e-3))))
+    # (by the fastest so far: the first solve also builds the model's pattern and orders)
+    fastest = min(solve.cpu for solve in solves)
+    repeats = max(repeats, min(MORE_REPEATS, int(1.0 / max(fastest, 1e-3))))
     for _ in range(repeats - len(solves)):
         start = _clocks()
         film = model.solve(SPEED)
