@@ -319,8 +319,8 @@ def jfo_solve(radial: int, circumferential: int, repeats: int) -> dict:
         film = model.solve(SPEED)
         solves.append(_since(start))
     # a small grid's solve takes tens of milliseconds, which the other process on the shared
-    # cores can double: more repeats there, up to a second of solves
-    # (by the fastest so far: the first solve also builds the model's pattern and orders)
+    # cores can double: more repeats there, up to a second of solves (counted by the fastest so
+    # far: the first solve also builds the model's pattern and orders)
     fastest = min(solve.cpu for solve in solves)
     repeats = max(repeats, min(MORE_REPEATS, int(1.0 / max(fastest, 1e-3))))
     for _ in range(repeats - len(solves)):
