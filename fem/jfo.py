@@ -69,18 +69,6 @@ STARTING_PARTIAL_FILM = 0.01
 #: Fischer–Burmeister phase, one factorisation per step, taken 0 instead of 8–19 times).
 MERIT_STALLS = 3
 
-#: A guess from a coarser grid (interpolated) has the free boundary within a coarse cell of
-#: the fine one, and the fine sets spend a factorisation each on closing that gap (1.4e3 nodes
-#: switched, then 250 at 1.5e5 nodes; 4.4e3, 1.1e3, 80 at 1e6). So the complementarity problem
-#: is first solved on the nodes within SETTLED_BAND steps of the guess's set boundary, the
-#: rest held at the guess (``_settled_guess``): its sets cost factorisations of the band
-#: alone, and the fine grid then takes one or two (measured on the default face at 800, 1600
-#: and 3000 r/min: the solve at 1.5e5 nodes 20-40 % faster, at 1e6 20-30 %). Only while the
-#: band is at most SETTLED_SHARE of the nodes: at 3.8e4 nodes (45 %) it cost more than the
-#: factorisations it saved.
-SETTLED_BAND = 6
-SETTLED_SHARE = 0.3
-
 #: A solve started from a nearby film reuses that film's final factorisation (of the matrix at
 #: the other gap, speed or viscosity) by iterative refinement on the exact matrix while the
 #: residual falls below REFINED of the right-hand side within REFINEMENT_STEPS steps, each at
@@ -151,25 +139,20 @@ class _Problem:
     fill-reducing one (e.g. ``fem.mesh.nested_dissection``) and every factorisation keeps it,
     else SuperLU orders each matrix by minimum degree; ``banded``: it is a band order
     (``fem.mesh.folded_band``) and every matrix is factorised as a dense band (``_BandLU``).
-    The nodes that are not interior hold ``boundary_pressure`` and ``boundary_fraction`` (θ = 1
-    where None: the circles r_i and r_o).
     """
 
     def __init__(self, conductance, transport, interior, boundary_pressure,
-                 cavitation_pressure, pressure_scale, ordered, pattern=None, banded=False,
-                 boundary_fraction=None):
+                 cavitation_pressure, pressure_scale, ordered, pattern=None, banded=False):
         pattern = Pattern.covering(conductance, transport) if pattern is None else pattern
         values = (pattern.data(conductance), pattern.data(transport))
         block = pattern.block(interior)
         self.nodes = pattern.size
         self.interior = interior
         self.boundary_pressure = boundary_pressure
-        self.boundary_fraction = (np.ones(pattern.size) if boundary_fraction is None
-                                  else boundary_fraction)
-        coupled, held = block.coupling, block.coupling_columns
-        self.source = np.bincount(block.coupling_rows,
-                                  values[1][coupled] * self.boundary_fraction[held]
-                                  - values[0][coupled] * boundary_pressure[held], block.size)
+        coupled = block.coupling
+        # θ = 1 on the boundary
+        self.source = np.bincount(block.coupling_rows, values[1][coupled] - values[0][coupled]
+                                  * boundary_pressure[block.coupling_columns], block.size)
         self._pattern = block
         self._values = tuple(value[block.positions] for value in values)
         self.conductance, self.transport = (
@@ -537,20 +520,15 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           max_iterations: int = 50, ordered: bool = False,
                           reuse: MassConservingSolution | None = None,
                           pattern: Pattern | None = None,
-                          banded: bool = False, coarse_guess: bool = False,
-                          boundary_fraction: np.ndarray | None = None
-                          ) -> MassConservingSolution:
+                          banded: bool = False) -> MassConservingSolution:
     """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (docs/model.md).
 
     conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
-    nodes. boundary_pressure: Pa at every node, read on the non-interior ones (θ = 1 there, or
-    ``boundary_fraction`` at every node, read on the same).
+    nodes. boundary_pressure: Pa at every node, read on the non-interior ones (θ = 1 there).
     pressure_scale: c, Pa. tolerance: complementarity residual accepted, Pa.
     initial_guess: (p, θ) at the interior nodes, in the order of ``interior`` (e.g. a coarse
     film interpolated), which sets the first cavitated set (``_Problem.starting_set``); None:
-    start from the full film, whose merit the next sets need not beat. coarse_guess: the guess
-    is a coarser grid's film, whose free boundary is first settled on a band of nodes about it
-    (``SETTLED_BAND``).
+    start from the full film, whose merit the next sets need not beat.
     ordered: ``interior`` lists the nodes in a fill-reducing elimination order, which every
     factorisation keeps (else each is ordered by minimum degree); banded: that order is a band
     order, and every matrix is factorised as a dense band. The interior vectors of the
@@ -564,16 +542,12 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     Raises RuntimeError with the iteration counts and the complementarity residual if neither
     phase converges within ``max_iterations`` iterations each.
     """
-    pattern = Pattern.covering(conductance, transport) if pattern is None else pattern
     problem = _Problem(conductance, transport, np.asarray(interior), boundary_pressure,
                        float(cavitation_pressure), float(pressure_scale), ordered, pattern,
-                       banded, boundary_fraction)
+                       banded)
     sets = _SetSolver(problem, None if reuse is None else reuse.reusable.reusable)
     cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
-        if coarse_guess:
-            initial_guess = _settled_guess(problem, conductance, transport, pattern,
-                                           initial_guess, tolerance, max_iterations)
         cavitated = problem.starting_set(*initial_guess)
     best, best_merit, stalls, visited = None, np.inf, 0, set()
     for iteration in range(1, max_iterations + 1):
@@ -595,39 +569,6 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
         if np.packbits(cavitated).tobytes() in visited:  # a cycle of sets
             break
     return _fischer_burmeister_newton(problem, sets, best, iteration, tolerance, max_iterations)
-
-
-def _settled_guess(problem, conductance, transport, pattern, guess, tolerance,
-                   max_iterations):
-    """``guess`` (p, θ at the interior nodes) with the complementarity problem solved on the
-    nodes within SETTLED_BAND steps of a node whose neighbours the guess's first set splits,
-    the other nodes held at the guess; the guess itself where that band is more than
-    SETTLED_SHARE of the interior nodes (or empty)."""
-    pressure, fraction = (np.array(field, dtype=float) for field in guess)
-    # the graph of the interior block (a node is its own neighbour)
-    neighbours = problem.conductance.copy()
-    neighbours.data = np.ones_like(neighbours.data)
-    cavitated = problem.starting_set(pressure, fraction).astype(float)
-    touching = neighbours @ cavitated
-    band = (touching > 0.0) & (touching < neighbours @ np.ones(problem.size))
-    for _ in range(SETTLED_BAND):
-        band |= neighbours @ band.astype(float) > 0.0
-    if not band.any() or band.sum() > SETTLED_SHARE * problem.size:
-        return pressure, fraction
-    held_pressure = np.array(problem.boundary_pressure, dtype=float)
-    held_pressure[problem.interior] = pressure
-    held_fraction = np.array(problem.boundary_fraction, dtype=float)
-    held_fraction[problem.interior] = fraction
-    nodes = problem.interior[band]
-    try:
-        settled = solve_complementarity(
-            conductance, transport, nodes, held_pressure, problem.bound, problem.scale,
-            tolerance, (pressure[band], fraction[band]), max_iterations, pattern=pattern,
-            boundary_fraction=held_fraction)
-    except RuntimeError:  # the band only improves the guess: the whole problem decides
-        return pressure, fraction
-    pressure[band], fraction[band] = settled.pressure[nodes], settled.film_fraction[nodes]
-    return pressure, fraction
 
 
 def _fischer_burmeister_newton(problem, sets, start, active_set_iterations, tolerance,
@@ -713,7 +654,7 @@ def _newton_direction(problem, pressure, film_fraction):
 
 def _solution(problem, solved, active_set_iterations, newton_iterations, factorisations):
     pressure = np.array(problem.boundary_pressure, dtype=float)
-    film_fraction = np.array(problem.boundary_fraction, dtype=float)
+    film_fraction = np.ones(problem.nodes)
     cavitated = np.zeros(problem.nodes, dtype=bool)
     pressure[problem.interior] = solved.pressure
     film_fraction[problem.interior] = solved.film_fraction
@@ -744,16 +685,14 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
                           max_iterations: int = 50,
                           ordering: np.ndarray | None = None,
                           reuse: MassConservingSolution | None = None,
-                          banded: bool = False,
-                          coarse_guess: bool = False) -> MassConservingSolution:
+                          banded: bool = False) -> MassConservingSolution:
     """The JFO film of an assembled P1 ``system`` (steady: its squeeze term is not used) with the
     upwinded ``transport`` of its film (``fem.transport.film_content_transport``).
 
     p = pressures.inner / .outer and θ = 1 on the circles; p_cav = fluid.cavitation_pressure
     (required). The pressure scale c is the largest of |p_i|, |p_o|, |p_cav| and 1 Pa, the
     tolerance ``RELATIVE_TOLERANCE`` times c. ``initial_guess``: (p in Pa, θ) at the interior
-    nodes; ``coarse_guess``: it is a coarser grid's film (``solve_complementarity``).
-    ``ordering``: a fill-reducing elimination order of the interior nodes (positions in
+    nodes. ``ordering``: a fill-reducing elimination order of the interior nodes (positions in
     ``system.interior_dofs``; ``fem.mesh.elimination_order`` on the polar grid), computed once
     per mesh; None: minimum degree at every factorisation. ``banded``: ``ordering`` is a band
     order, factorised as a dense band (``fem.mesh.folded_band``). The interior vectors of the solution's
@@ -773,14 +712,14 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
         return solve_complementarity(system.operator, transport.matrix, system.interior_dofs,
                                      boundary_pressure, bound, scale, RELATIVE_TOLERANCE * scale,
                                      initial_guess, max_iterations, reuse=reuse,
-                                     pattern=transport.pattern, coarse_guess=coarse_guess)
+                                     pattern=transport.pattern)
     guess = None if initial_guess is None else tuple(np.asarray(field)[ordering]
                                                      for field in initial_guess)
     solution = solve_complementarity(system.operator, transport.matrix,
                                      system.interior_dofs[ordering], boundary_pressure, bound,
                                      scale, RELATIVE_TOLERANCE * scale, guess, max_iterations,
                                      ordered=True, reuse=reuse, pattern=transport.pattern,
-                                     banded=banded, coarse_guess=coarse_guess)
+                                     banded=banded)
     return replace(solution,
                    solve_linearised=_Reordered(solution.solve_linearised, ordering),
                    solve_full_film=_Reordered(solution.solve_full_film, ordering))
@@ -824,7 +763,7 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
         start = (None if guess is None
                  else tuple(guess(*system.basis.doflocs[:, system.interior_dofs])))
         solution = solve_mass_conserving(system, transport, fluid, pressures, start,
-                                         ordering=ordering, banded=banded, coarse_guess=True)
+                                         ordering=ordering, banded=banded)
         return np.vstack((solution.pressure, solution.film_fraction))
     return solve_level
 

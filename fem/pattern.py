@@ -212,18 +212,15 @@ class Pattern:
         return csr_matrix((data, self.indices, self.indptr), shape=(self.size, self.size))
 
     def block(self, interior: np.ndarray) -> Block:
-        """The ``Block`` of the nodes ``interior``, in that order (the last few orders used are
-        kept)."""
+        """The ``Block`` of the nodes ``interior``, in that order (kept for the last few
+        orders)."""
         interior = np.asarray(interior)
         key = interior.tobytes()
-        block = self._blocks.pop(key, None)
+        block = self._blocks.get(key)
         if block is None:
             if len(self._blocks) >= _BLOCKS_KEPT:
-                # the least recently used: a film's own order outlives the passing ones (the
-                # bands of ``fem.jfo``'s settled guesses)
-                del self._blocks[next(iter(self._blocks))]
-            block = self._block(interior)
-        self._blocks[key] = block
+                self._blocks.clear()
+            block = self._blocks[key] = self._block(interior)
         return block
 
     def _block(self, interior: np.ndarray) -> Block:

@@ -225,8 +225,7 @@ class FilmModel:
         reuse = warm is not None and system.basis.N >= REUSE_NODES
         solution = solve_mass_conserving(system, transport, self.fluid, self.pressures, guess,
                                          ordering=self._ordering, banded=self._banded,
-                                         reuse=self._last_film if reuse else None,
-                                         coarse_guess=warm is None)
+                                         reuse=self._last_film if reuse else None)
         self._last_film = solution
         pressure, fraction = solution.pressure, solution.film_fraction
         # the stiffness linearises at the solved state with the cavitated set held; the

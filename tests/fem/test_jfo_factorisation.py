@@ -91,12 +91,6 @@ def test_pattern_blocks_are_the_sliced_matrices():
     far = csr_matrix(([1.0], ([0], [basis.N // 2])), shape=system.operator.shape)
     with pytest.raises(ValueError, match="outside the pattern"):
         pattern.data(far)
-    # the last few orders are kept, the least recently used given up first: a film's own
-    # order outlives the passing ones
-    for count in range(1, 8):
-        assert pattern.block(interior) is block
-        pattern.block(interior[:-count])
-    assert pattern.block(interior) is block
 
 
 @pytest.mark.parametrize("options", [MeshOptions(1, 3), MeshOptions(2, 4), MeshOptions(3, 24),
@@ -276,63 +270,6 @@ def test_low_rank_updates_give_the_solution_of_a_factorisation_per_set(monkeypat
     np.testing.assert_allclose(updated.film_fraction, factorised.film_fraction, rtol=0.0,
                                atol=1e-9)
     assert updated.mass_residual <= 1e-9 * np.abs(system.rhs).max()
-
-
-def test_nodes_held_at_the_film_give_the_film_on_the_others():
-    # the whole film, then the complementarity problem on the half annulus y > 0 alone with
-    # every other node held at its pressure and film fraction (the cavities of both halves
-    # cross the cut): the held film fraction enters the source as the circles' θ = 1 does
-    options = MeshOptions(16, 192, order=1)
-    system, transport, guess = _fine_problem(options)
-    whole = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess)
-    interior = system.interior_dofs
-    upper = system.basis.doflocs[1, interior] > 0.0
-    held = ~upper & whole.cavitated[interior]
-    assert held.sum() > 50 and (upper & whole.cavitated[interior]).sum() > 50
-    scale = 5e5
-    half = jfo.solve_complementarity(
-        system.operator, transport.matrix, interior[upper], whole.pressure, 0.0, scale,
-        jfo.RELATIVE_TOLERANCE * scale, pattern=transport.pattern,
-        boundary_fraction=whole.film_fraction)
-    np.testing.assert_array_equal(half.cavitated, whole.cavitated & np.isin(
-        np.arange(system.basis.N), interior[upper]))
-    np.testing.assert_allclose(half.pressure, whole.pressure, rtol=0.0, atol=1e-9 * scale)
-    np.testing.assert_allclose(half.film_fraction, whole.film_fraction, rtol=0.0, atol=1e-9)
-
-
-def test_a_settled_coarse_guess_gives_the_same_film_with_fewer_fine_factorisations(
-        monkeypatch):
-    # at 48 x 768 cells the band is 45 % of the nodes, over SETTLED_SHARE: forced here
-    monkeypatch.setattr(jfo, "SETTLED_SHARE", 1.0)
-    options = MeshOptions(48, 768, order=1)
-    ordering = nested_dissection(options)
-    system, transport, guess = _fine_problem(options)
-    plain = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess, ordering=ordering)
-    settled = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess,
-                                    ordering=ordering, coarse_guess=True)
-    # measured: 3 and 1 (the band's own factorisations are of its nodes alone)
-    assert settled.factorisations < plain.factorisations
-    np.testing.assert_array_equal(settled.cavitated, plain.cavitated)
-    np.testing.assert_allclose(settled.pressure, plain.pressure, rtol=0.0, atol=1e-9 * 5e5)
-    np.testing.assert_allclose(settled.film_fraction, plain.film_fraction, rtol=0.0,
-                               atol=1e-9)
-    # within SETTLED_SHARE (the default mesh's band is most of it) the guess is left alone
-    monkeypatch.setattr(jfo, "SETTLED_SHARE", 0.3)
-    small = MeshOptions(16, 192, order=1)
-    system, transport, guess = _fine_problem(small)
-    calls = []
-    monkeypatch.setattr(jfo, "solve_complementarity", _counting(jfo.solve_complementarity,
-                                                                calls))
-    solve_mass_conserving(system, transport, FLUID, PRESSURES, guess,
-                          ordering=nested_dissection(small), coarse_guess=True)
-    assert len(calls) == 1
-
-
-def _counting(function, calls):
-    def counted(*args, **kwargs):
-        calls.append(1)
-        return function(*args, **kwargs)
-    return counted
 
 
 def test_a_polar_grid_read_back_keeps_its_order_and_another_mesh_does_not(tmp_path):
