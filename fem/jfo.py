@@ -12,16 +12,17 @@ M-matrix: the discrete problem has exactly one solution.
 Solver: semismooth Newton on the min function (primal-dual active set), safeguarded by a
 Fischer–Burmeister merit (the phase ends after ``MERIT_STALLS`` sets that do not lower the best
 one, or at a repeated set), with damped Newton on the Fischer–Burmeister equations from the best
-set as the fallback. Consecutive sets differ in a few columns of J_C: one LU serves the
-next sets through low-rank (Sherman–Morrison–Woodbury) corrections while few nodes have switched
-(``_SetSolver``). The discretisation, the uniqueness proof and the convergence argument:
+set as the fallback. On a large grid each next set is first settled on a band about the nodes it
+switches, the rest held (``SETTLED_BAND``). Consecutive sets differ in a few columns of J_C: one
+LU serves the next sets through low-rank (Sherman–Morrison–Woodbury) corrections while few nodes
+have switched (``_SetSolver``). The discretisation, the uniqueness proof and the convergence argument:
 docs/model.md, "The mass-conserving film: discrete problem and solver".
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from typing import Callable
 
 import numpy as np
@@ -68,6 +69,23 @@ STARTING_PARTIAL_FILM = 0.01
 #: it has solved before: a set that overshoots is corrected by the next (the same sweep: the
 #: Fischer–Burmeister phase, one factorisation per step, taken 0 instead of 8–19 times).
 MERIT_STALLS = 3
+
+#: The nodes a semismooth Newton step switches lie along the free boundary, which a coarse
+#: grid's guess puts a cell or two off: each step on the whole fine grid then costs a
+#: factorisation (at 1.5e5 nodes 1 641, then 252 nodes switched; at 1e6 4 386, 1 135, 79),
+#: and a tail of sets grows a cavity's tip by a node per wave each. So on a grid of at least
+#: SETTLED_NODES interior nodes the next set is first decided by the complementarity problem
+#: on the nodes within SETTLED_BAND graph steps of those the step switches, every other node
+#: held at the state just solved (``_settled_set``), while that band is at most SETTLED_SHARE
+#: of the nodes. Its far field is the fine film of the last set, so it is close (a coarse
+#: film interpolated as the held field put the band's boundary hundreds of nodes off on a deep
+#: two-wave face). Measured over 3 faces x 800/1600/3000 r/min at 1.5e5 nodes: 2 fine
+#: factorisations and 3 sets instead of 3–4 and 4–8, the solve 9 % faster in all; at 1e6 nodes
+#: 3 and 5 instead of 4 and 14, 42.5 s instead of 65.2 s; at 3.8e4 nodes no faster (the first
+#: band is over SETTLED_SHARE, and a factorisation of the whole costs little more than a band's).
+SETTLED_BAND = 6
+SETTLED_SHARE = 0.3
+SETTLED_NODES = 100_000
 
 #: A solve started from a nearby film reuses that film's final factorisation (of the matrix at
 #: the other gap, speed or viscosity) by iterative refinement on the exact matrix while the
@@ -139,20 +157,25 @@ class _Problem:
     fill-reducing one (e.g. ``fem.mesh.nested_dissection``) and every factorisation keeps it,
     else SuperLU orders each matrix by minimum degree; ``banded``: it is a band order
     (``fem.mesh.folded_band``) and every matrix is factorised as a dense band (``_BandLU``).
+    The nodes that are not interior hold ``boundary_pressure`` and ``boundary_fraction`` (θ = 1
+    where None: the circles r_i and r_o; a settled set's band holds the rest of the film).
     """
 
     def __init__(self, conductance, transport, interior, boundary_pressure,
-                 cavitation_pressure, pressure_scale, ordered, pattern=None, banded=False):
+                 cavitation_pressure, pressure_scale, ordered, pattern=None, banded=False,
+                 boundary_fraction=None):
         pattern = Pattern.covering(conductance, transport) if pattern is None else pattern
         values = (pattern.data(conductance), pattern.data(transport))
         block = pattern.block(interior)
         self.nodes = pattern.size
         self.interior = interior
         self.boundary_pressure = boundary_pressure
-        coupled = block.coupling
-        # θ = 1 on the boundary
-        self.source = np.bincount(block.coupling_rows, values[1][coupled] - values[0][coupled]
-                                  * boundary_pressure[block.coupling_columns], block.size)
+        self.boundary_fraction = (np.ones(pattern.size) if boundary_fraction is None
+                                  else boundary_fraction)
+        coupled, held = block.coupling, block.coupling_columns
+        self.source = np.bincount(block.coupling_rows,
+                                  values[1][coupled] * self.boundary_fraction[held]
+                                  - values[0][coupled] * boundary_pressure[held], block.size)
         self._pattern = block
         self._values = tuple(value[block.positions] for value in values)
         self.conductance, self.transport = (
@@ -173,6 +196,12 @@ class _Problem:
     @property
     def size(self) -> int:
         return self._pattern.size
+
+    @cached_property
+    def graph(self) -> csc_matrix:
+        """The interior nodes' graph (a node its own neighbour), entries 1."""
+        return csc_matrix((np.ones(self._pattern.indices.size), self._pattern.indices,
+                           self._pattern.indptr), shape=(self.size, self.size))
 
     def residual(self, pressure, film_fraction):
         return self.conductance @ pressure - self.transport @ film_fraction - self.source
@@ -520,11 +549,14 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           max_iterations: int = 50, ordered: bool = False,
                           reuse: MassConservingSolution | None = None,
                           pattern: Pattern | None = None,
-                          banded: bool = False) -> MassConservingSolution:
+                          banded: bool = False,
+                          boundary_fraction: np.ndarray | None = None,
+                          settle: bool = True) -> MassConservingSolution:
     """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (docs/model.md).
 
     conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
-    nodes. boundary_pressure: Pa at every node, read on the non-interior ones (θ = 1 there).
+    nodes. boundary_pressure: Pa at every node, read on the non-interior ones (θ = 1 there, or
+    ``boundary_fraction`` at every node, read on the same).
     pressure_scale: c, Pa. tolerance: complementarity residual accepted, Pa.
     initial_guess: (p, θ) at the interior nodes, in the order of ``interior`` (e.g. a coarse
     film interpolated), which sets the first cavitated set (``_Problem.starting_set``); None:
@@ -538,14 +570,19 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     refinement on the exact matrices converges (``REFINED``), else they are factorised; the
     solution is the same either way. pattern: a ``fem.pattern.Pattern`` that holds the entries
     of both matrices, whose interior block in this order is kept for the next solve (e.g. the
-    basis's); None: one covering the two matrices, for this solve only.
+    basis's); None: one covering the two matrices, for this solve only. settle: on a grid of
+    SETTLED_NODES or more (not banded), each next set is settled on a band first
+    (``_settled_set``); the solution is the same either way. ``factorisations`` counts those of
+    the whole interior (a band's are of its nodes alone).
     Raises RuntimeError with the iteration counts and the complementarity residual if neither
     phase converges within ``max_iterations`` iterations each.
     """
+    pattern = Pattern.covering(conductance, transport) if pattern is None else pattern
     problem = _Problem(conductance, transport, np.asarray(interior), boundary_pressure,
                        float(cavitation_pressure), float(pressure_scale), ordered, pattern,
-                       banded)
+                       banded, boundary_fraction)
     sets = _SetSolver(problem, None if reuse is None else reuse.reusable.reusable)
+    settle = settle and not banded and problem.size >= SETTLED_NODES
     cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
         cavitated = problem.starting_set(*initial_guess)
@@ -566,9 +603,44 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
             if stalls > MERIT_STALLS:
                 break
         cavitated = problem.cavitated_set(solved.pressure, solved.film_fraction)
+        if settle:
+            cavitated = _settled_set(problem, solved, cavitated, conductance, transport, pattern,
+                                     tolerance, max_iterations)
         if np.packbits(cavitated).tobytes() in visited:  # a cycle of sets
             break
     return _fischer_burmeister_newton(problem, sets, best, iteration, tolerance, max_iterations)
+
+
+def _settled_set(problem, solved, proposed, conductance, transport, pattern, tolerance,
+                 max_iterations):
+    """The next set after the state of the set ``solved``: ``proposed`` (the semismooth Newton
+    choice), re-decided on the nodes within SETTLED_BAND steps of those it switches by the
+    complementarity problem on them alone, every other node held at the state; ``proposed``
+    itself where that band is more than SETTLED_SHARE of the nodes or its problem does not
+    converge (it only proposes: the whole problem decides)."""
+    band = proposed != solved.cavitated
+    if not band.any():
+        return proposed
+    for _ in range(SETTLED_BAND):
+        band = problem.graph @ band.astype(float) > 0.0
+    if band.sum() > SETTLED_SHARE * problem.size:
+        return proposed
+    held_pressure = np.array(problem.boundary_pressure, dtype=float)
+    held_pressure[problem.interior] = solved.pressure
+    held_fraction = np.array(problem.boundary_fraction, dtype=float)
+    held_fraction[problem.interior] = solved.film_fraction
+    nodes = problem.interior[band]
+    try:
+        settled = solve_complementarity(
+            conductance, transport, nodes, held_pressure, problem.bound, problem.scale,
+            tolerance, (solved.pressure[band], solved.film_fraction[band]), max_iterations,
+            ordered=problem.ordered, pattern=pattern, boundary_fraction=held_fraction,
+            settle=False)
+    except RuntimeError:
+        return proposed
+    result = proposed.copy()
+    result[band] = settled.cavitated[nodes]
+    return result
 
 
 def _fischer_burmeister_newton(problem, sets, start, active_set_iterations, tolerance,
@@ -654,7 +726,7 @@ def _newton_direction(problem, pressure, film_fraction):
 
 def _solution(problem, solved, active_set_iterations, newton_iterations, factorisations):
     pressure = np.array(problem.boundary_pressure, dtype=float)
-    film_fraction = np.ones(problem.nodes)
+    film_fraction = np.array(problem.boundary_fraction, dtype=float)
     cavitated = np.zeros(problem.nodes, dtype=bool)
     pressure[problem.interior] = solved.pressure
     film_fraction[problem.interior] = solved.film_fraction

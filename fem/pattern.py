@@ -21,8 +21,9 @@ from skfem import Basis
 
 from .mesh import distinct, polar_shape
 
-#: Interior orders whose blocks a pattern keeps (a film's fine grid is solved in one order; the
-#: coarse levels have patterns of their own).
+#: Interior orders whose blocks a pattern keeps (a film's fine grid is solved in one order, the
+#: bands of its settled sets (``fem.jfo.SETTLED_BAND``) in passing ones; the coarse levels have
+#: patterns of their own).
 _BLOCKS_KEPT = 4
 
 
@@ -212,15 +213,18 @@ class Pattern:
         return csr_matrix((data, self.indices, self.indptr), shape=(self.size, self.size))
 
     def block(self, interior: np.ndarray) -> Block:
-        """The ``Block`` of the nodes ``interior``, in that order (kept for the last few
-        orders)."""
+        """The ``Block`` of the nodes ``interior``, in that order (the last few orders used are
+        kept)."""
         interior = np.asarray(interior)
         key = interior.tobytes()
-        block = self._blocks.get(key)
+        block = self._blocks.pop(key, None)
         if block is None:
             if len(self._blocks) >= _BLOCKS_KEPT:
-                self._blocks.clear()
-            block = self._blocks[key] = self._block(interior)
+                # the least recently used: a film's own order outlives the passing ones (the
+                # bands of ``fem.jfo``'s settled sets)
+                del self._blocks[next(iter(self._blocks))]
+            block = self._block(interior)
+        self._blocks[key] = block
         return block
 
     def _block(self, interior: np.ndarray) -> Block:

@@ -91,6 +91,12 @@ def test_pattern_blocks_are_the_sliced_matrices():
     far = csr_matrix(([1.0], ([0], [basis.N // 2])), shape=system.operator.shape)
     with pytest.raises(ValueError, match="outside the pattern"):
         pattern.data(far)
+    # the last few orders are kept, the least recently used given up first: a film's own
+    # order outlives the passing ones (the bands of settled sets)
+    for count in range(1, 8):
+        assert pattern.block(interior) is block
+        pattern.block(interior[:-count])
+    assert pattern.block(interior) is block
 
 
 @pytest.mark.parametrize("options", [MeshOptions(1, 3), MeshOptions(2, 4), MeshOptions(3, 24),
@@ -270,6 +276,63 @@ def test_low_rank_updates_give_the_solution_of_a_factorisation_per_set(monkeypat
     np.testing.assert_allclose(updated.film_fraction, factorised.film_fraction, rtol=0.0,
                                atol=1e-9)
     assert updated.mass_residual <= 1e-9 * np.abs(system.rhs).max()
+
+
+def test_nodes_held_at_the_film_give_the_film_on_the_others():
+    # the whole film, then the complementarity problem on the half annulus y > 0 alone with
+    # every other node held at its pressure and film fraction (the cavities of both halves
+    # cross the cut): the held film fraction enters the source as the circles' θ = 1 does
+    options = MeshOptions(16, 192, order=1)
+    system, transport, guess = _fine_problem(options)
+    whole = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess)
+    interior = system.interior_dofs
+    upper = system.basis.doflocs[1, interior] > 0.0
+    assert (~upper & whole.cavitated[interior]).sum() > 50
+    assert (upper & whole.cavitated[interior]).sum() > 50
+    scale = 5e5
+    half = jfo.solve_complementarity(
+        system.operator, transport.matrix, interior[upper], whole.pressure, 0.0, scale,
+        jfo.RELATIVE_TOLERANCE * scale, pattern=transport.pattern,
+        boundary_fraction=whole.film_fraction)
+    np.testing.assert_array_equal(half.cavitated, whole.cavitated & np.isin(
+        np.arange(system.basis.N), interior[upper]))
+    np.testing.assert_allclose(half.pressure, whole.pressure, rtol=0.0, atol=1e-9 * scale)
+    np.testing.assert_allclose(half.film_fraction, whole.film_fraction, rtol=0.0, atol=1e-9)
+    # held at θ = 1 instead (the circles' value), the upper half is another film
+    full = jfo.solve_complementarity(
+        system.operator, transport.matrix, interior[upper], whole.pressure, 0.0, scale,
+        jfo.RELATIVE_TOLERANCE * scale, pattern=transport.pattern)
+    assert np.abs(full.pressure - whole.pressure).max() > 1e-3 * scale
+
+
+@pytest.mark.parametrize("face", [WAVY, FaceGeometry(R_I, R_O, 2e-6, coning=5e-5,
+                                                     waviness_amplitude=1.2e-6,
+                                                     waviness_count=2)],
+                         ids=["default face", "deep two-wave face"])
+def test_settled_sets_give_the_same_film_with_fewer_factorisations(monkeypatch, face):
+    # 31 x 384 interior nodes in the nested dissection order (not banded), below
+    # SETTLED_NODES, and bands over SETTLED_SHARE of them: both lifted here to settle them
+    # (measured: 3 sets and 2 factorisations against 4 and 3 on both faces)
+    monkeypatch.setattr(jfo, "SETTLED_SHARE", 1.0)
+    options = MeshOptions(32, 384, order=1)
+    basis = film_basis(polar_grid(R_I, R_O, options))
+    system = assemble_reynolds(face, FLUID, SPEED, basis)
+    transport = film_content_transport(system)
+    guess = tuple(nested_fields(face, options, jfo.level_solver(face, FLUID, PRESSURES, SPEED),
+                                *basis.doflocs[:, system.interior_dofs]))
+    ordering = nested_dissection(options)
+    monkeypatch.setattr(jfo, "SETTLED_NODES", np.inf)
+    plain = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess, ordering=ordering)
+    monkeypatch.setattr(jfo, "SETTLED_NODES", 0)
+    settled = solve_mass_conserving(system, transport, FLUID, PRESSURES, guess,
+                                    ordering=ordering)
+    assert settled.factorisations < plain.factorisations
+    assert settled.active_set_iterations < plain.active_set_iterations
+    np.testing.assert_array_equal(settled.cavitated, plain.cavitated)
+    np.testing.assert_allclose(settled.pressure, plain.pressure, rtol=0.0, atol=1e-9 * 5e5)
+    np.testing.assert_allclose(settled.film_fraction, plain.film_fraction, rtol=0.0,
+                               atol=1e-9)
+    assert settled.mass_residual <= 1e-9 * np.abs(system.rhs).max()
 
 
 def test_a_polar_grid_read_back_keeps_its_order_and_another_mesh_does_not(tmp_path):
