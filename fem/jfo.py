@@ -15,8 +15,8 @@ one, or at a repeated set), with damped Newton on the Fischer–Burmeister equat
 set as the fallback. On a large grid each next set is first settled on a band about the nodes it
 switches, the rest held (``SETTLED_BAND``). Consecutive sets differ in a few columns of J_C: one
 LU serves the next sets through low-rank (Sherman–Morrison–Woodbury) corrections while few nodes
-have switched (``_SetSolver``). The discretisation, the uniqueness proof and the convergence argument:
-docs/model.md, "The mass-conserving film: discrete problem and solver".
+have switched (``_SetSolver``). The discretisation, the uniqueness proof and the convergence
+argument: docs/model.md, "The mass-conserving film: discrete problem and solver".
 """
 
 from __future__ import annotations
