@@ -49,7 +49,7 @@ REUSE_NODES = 60_000
 #: cavitated area by tens of percents (60 waves: 192 cells give 3 % less load than 768).
 CELLS_PER_WAVE = 8
 
-#: The coarse model of `FilmModel.start_gap`: this many times coarser, if it keeps at least
+#: The coarse model of `FilmModel.coarser`: this many times coarser, if it keeps at least
 #: COARSE_RADIAL x COARSE_CIRCUMFERENTIAL cells (the default face's gap is within 0.3 % there).
 COARSENING = 4
 COARSE_RADIAL = 8
@@ -281,19 +281,27 @@ class FilmModel:
                                 upper, self.asperities)
         return replace(solves.last, timings=solves.timings), point
 
-    def start_gap(self, speed: float, closing_force: float,
-                  viscosity: ViscosityField | None = None) -> float:
-        """A start for the balance of a fine model: the balanced gap of the same film on the
-        structured mesh COARSENING times coarser both ways (within a fraction of a per cent of
-        the fine one: the fine balance then takes small, warm-started steps), when that mesh
-        still resolves the film; else face.film_thickness."""
+    def coarser(self) -> FilmModel | None:
+        """The same film (face, fluid, contact, gap change) on the structured mesh COARSENING
+        times coarser both ways, or None where that mesh would no longer resolve the film
+        (fewer than COARSE_RADIAL x COARSE_CIRCUMFERENTIAL cells): a start for a fine model's
+        iterations (``start_gap``, the thermal film's cold start)."""
         radial, circumferential = (self.options.radial // COARSENING,
                                    self.options.circumferential // COARSENING)
         if radial < COARSE_RADIAL or circumferential < COARSE_CIRCUMFERENTIAL:
+            return None
+        return FilmModel(self.face, self.fluid, self.pressures,
+                         replace(self.options, radial=radial, circumferential=circumferential),
+                         self.contact).with_gap_change(self.gap_change)
+
+    def start_gap(self, speed: float, closing_force: float,
+                  viscosity: ViscosityField | None = None) -> float:
+        """A start for the balance of a fine model: the balanced gap of the same film on the
+        ``coarser`` mesh (within a fraction of a per cent of the fine one: the fine balance
+        then takes small, warm-started steps), when there is one; else face.film_thickness."""
+        coarse = self.coarser()
+        if coarse is None:
             return self.face.film_thickness
-        coarse = FilmModel(self.face, self.fluid, self.pressures,
-                           replace(self.options, radial=radial, circumferential=circumferential),
-                           self.contact).with_gap_change(self.gap_change)
         try:
             return coarse.balance(speed, closing_force, start=self.face.film_thickness,
                                   viscosity=viscosity).gap

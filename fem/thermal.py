@@ -424,6 +424,8 @@ class ThermalFilm:
         the temperature (and the thermal coning) following the gap (``_quasi_static``)."""
         start = self._predicted(speed, warm)
         if start is None:
+            start = self._coarse_start(lambda coarse: coarse.balance(speed, closing_force))
+        if start is None:
             gap = _BalancedGap(speed, closing_force, self.model.start_gap(
                 speed, closing_force, self.viscosity_field(
                     np.full(len(self.radii), self.options.sealed_temperature))))
@@ -444,6 +446,8 @@ class ThermalFilm:
         equilibrium; ``warm`` as in ``balance``."""
         imposed = _ImposedGap(speed, self.model.face.film_thickness if gap is None else gap)
         start = self._predicted(speed, warm)
+        if start is None:
+            start = self._coarse_start(lambda coarse: coarse.solve(speed, imposed.gap))
         with one_blas_thread():
             film, rings, state = self._equilibrium(speed, imposed, start, warm)
         if state is not None:
@@ -490,6 +494,40 @@ class ThermalFilm:
                           np.maximum(ahead(last.temperature, before.temperature),
                                      self.options.sealed_temperature),
                           ahead(last.separation, before.separation), sides)
+
+    def _coarse_start(self, equilibrium) -> _Converged | None:
+        """A cold iteration's start: the equilibrium ``equilibrium(coarse)`` finds for this
+        thermal film on the ``fem.FilmModel.coarser`` model (its gap, its temperature, face
+        separation and quasi-static equilibria at ``radii``, its sensitivities), or None where
+        there is no coarser model or it finds no equilibrium (the fine film gives the verdict).
+
+        The coarse film's fixed point lands within a fraction of a per cent of the fine one's
+        (the gap within 0.2 %, T_max within 0.03 K on the default seal at 1.5e5 nodes, 1600
+        r/min, `global`), so the fine iterations start converged but for the mesh: there 9 fine
+        films instead of 10 plus 7 of the start's balance, 18.9 s instead of 31.2 s with the
+        coarse run's 1.4 s (measured). It only moves the start, as ``_predicted`` does."""
+        model = self.model.coarser()
+        if model is None:
+            return None
+        coarse = ThermalFilm(model, self.law, self.liquid, self.options, self.rings)
+        coarse._conduction = self._conduction  # the rings' factorisation, kept both ways
+        try:
+            equilibrium(coarse)
+        except NoEquilibrium:
+            return None
+        self._conduction = coarse._conduction
+        if not coarse._history:  # at rest: no iteration to start
+            return None
+        self._sensitivities = coarse._sensitivities
+        self._imposed_exponent, self._load_slope = coarse._imposed_exponent, coarse._load_slope
+        last = coarse._history[-1]
+
+        def here(values):
+            return np.interp(self.radii, coarse.radii, values)
+        sides = (None if last.sides is None
+                 else tuple(tuple(here(change) for change in side) for side in last.sides))
+        return _Converged(last.speed, last.gap, here(last.temperature),
+                          here(last.separation), sides)
 
     def _remember(self, speed: float, state: _Equilibrium, sides) -> None:
         self._history = [*self._history[-1:], _Converged(
