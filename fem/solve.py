@@ -272,7 +272,7 @@ class FilmModel:
         outputs (for an iteration that needs only the load and the state; ``warm`` may be a
         ``SolvedFilm``); the film's timings are summed over the balance's solves."""
         lower, upper = self.gap_bounds()
-        solves = _BalanceSolves(self, speed, warm, viscosity)
+        solves = BalanceSolves(self, speed, warm, viscosity)
         if start is None:
             start = (warm.gap if warm is not None
                      else self.start_gap(speed, closing_force, viscosity))
@@ -309,7 +309,7 @@ class FilmModel:
             return self.face.film_thickness
 
 
-class _BalanceSolves:
+class BalanceSolves:
     """The film load (N) and stiffness (N/m) at each gap a balance tries (``fem.operating.
     balance_gap`` calls it), keeping the last film and the stage timings summed over the solves."""
 

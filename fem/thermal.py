@@ -40,7 +40,7 @@ from .outputs import Film, film_result
 from .parameters import ParameterError, finite_number, positive_number
 from .result import FilmResult
 from .serial import one_blas_thread
-from .solve import _BalanceSolves
+from .solve import BalanceSolves
 from .thickness import film_thickness
 from .viscosity import ViscosityLaw
 
@@ -205,7 +205,7 @@ class _ImposedGap:
         self.load_tolerance, self.slope = load_tolerance, slope
 
     def film(self, model, viscosity, last):
-        solves = _BalanceSolves(model, self.speed, last, viscosity, self._columns)
+        solves = BalanceSolves(model, self.speed, last, viscosity, self._columns)
         solves(self.gap)
         self.loads.append(solves.last.load)
         return replace(solves.last, timings=solves.timings)
@@ -277,7 +277,7 @@ class _BalancedGap:
                                          model.asperities, self.closing_force, solved.gap)
             return solved
         # a film that fails is a NoEquilibrium naming the gap, as in the balance
-        solves = _BalanceSolves(model, self.speed, last, viscosity)
+        solves = BalanceSolves(model, self.speed, last, viscosity)
         self.state = balance_state(solves, model.asperities, self.closing_force, self.gap)
         self.steps += 1
         return replace(solves.last, timings=solves.timings)
