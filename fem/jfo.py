@@ -81,11 +81,14 @@ MERIT_STALLS = 3
 #: film interpolated as the held field put the band's boundary hundreds of nodes off on a deep
 #: two-wave face). Measured over 3 faces x 800/1600/3000 r/min at 1.5e5 nodes: 2 fine
 #: factorisations and 3 sets instead of 3–4 and 4–8, the solve 9 % faster in all; at 1e6 nodes
-#: 3 and 5 instead of 4 and 14, 42.5 s instead of 65.2 s; at 3.8e4 nodes no faster (the first
-#: band is over SETTLED_SHARE, and a factorisation of the whole costs little more than a band's).
+#: 3 and 5 instead of 4 and 14, 42.5 s instead of 65.2 s; at 3.8e4 nodes slower (0.84–0.92
+#: against 0.70–0.86 s: the first band is over SETTLED_SHARE, and a factorisation of the whole
+#: costs little more than a band's). A band's problem that takes more than SETTLED_ITERATIONS
+#: iterations proposes nothing (measured: 1–7 at 1.5e5 and 1e6 nodes).
 SETTLED_BAND = 6
 SETTLED_SHARE = 0.3
 SETTLED_NODES = 100_000
+SETTLED_ITERATIONS = 20
 
 #: A solve started from a nearby film reuses that film's final factorisation (of the matrix at
 #: the other gap, speed or viscosity) by iterative refinement on the exact matrix while the
@@ -604,20 +607,23 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                 break
         cavitated = problem.cavitated_set(solved.pressure, solved.film_fraction)
         if settle:
-            cavitated = _settled_set(problem, solved, cavitated, conductance, transport, pattern,
-                                     tolerance, max_iterations)
+            settled = _settled_set(problem, solved, cavitated, conductance, transport, pattern,
+                                   tolerance)
+            # a settled set seen before is no cycle of the semismooth Newton step's own
+            if np.packbits(settled).tobytes() not in visited:
+                cavitated = settled
         if np.packbits(cavitated).tobytes() in visited:  # a cycle of sets
             break
     return _fischer_burmeister_newton(problem, sets, best, iteration, tolerance, max_iterations)
 
 
-def _settled_set(problem, solved, proposed, conductance, transport, pattern, tolerance,
-                 max_iterations):
+def _settled_set(problem, solved, proposed, conductance, transport, pattern, tolerance):
     """The next set after the state of the set ``solved``: ``proposed`` (the semismooth Newton
     choice), re-decided on the nodes within SETTLED_BAND steps of those it switches by the
     complementarity problem on them alone, every other node held at the state; ``proposed``
     itself where that band is more than SETTLED_SHARE of the nodes or its problem does not
-    converge (it only proposes: the whole problem decides)."""
+    converge within SETTLED_ITERATIONS iterations (it only proposes: the whole problem
+    decides)."""
     band = proposed != solved.cavitated
     if not band.any():
         return proposed
@@ -633,11 +639,14 @@ def _settled_set(problem, solved, proposed, conductance, transport, pattern, tol
     try:
         settled = solve_complementarity(
             conductance, transport, nodes, held_pressure, problem.bound, problem.scale,
-            tolerance, (solved.pressure[band], solved.film_fraction[band]), max_iterations,
+            tolerance, (solved.pressure[band], solved.film_fraction[band]), SETTLED_ITERATIONS,
             ordered=problem.ordered, pattern=pattern, boundary_fraction=held_fraction,
             settle=False)
     except RuntimeError:
         return proposed
+    finally:
+        # the film's own order stays the most recent block of the pattern: the bands' pass
+        pattern.block(problem.interior)
     result = proposed.copy()
     result[band] = settled.cavitated[nodes]
     return result

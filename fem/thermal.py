@@ -402,8 +402,10 @@ class ThermalFilm:
             return GlobalConductance(self.options.conductance, sealed)
         # a map's next speed (Becker's coefficients change with it) through the first
         # speed's factorisation (``fem.rings.RingConduction.at``)
-        self._conduction = (self.rings.conduction(*convection) if self._conduction is None
-                            else self._conduction.at(*convection))
+        if self._conduction is None:
+            self._conduction = self.rings.conduction(*convection)
+        elif tuple(self._conduction.convection.values()) != convection:
+            self._conduction = self._conduction.at(*convection)
         if self.options.model == "rings":
             return RingsPath(self._conduction, self.radii, sealed)
         uniform = self._conduction.solve(self.radii[[0, -1]], [1.0, 1.0], sealed)
@@ -424,7 +426,13 @@ class ThermalFilm:
         the temperature (and the thermal coning) following the gap (``_quasi_static``)."""
         start = self._predicted(speed, warm)
         if start is None:
-            start = self._coarse_start(lambda coarse: coarse.balance(speed, closing_force))
+            coarse = self._coarse_start(speed, lambda coarse: coarse.balance(speed,
+                                                                          closing_force))
+            if coarse is not None:  # and the coarse balance's sensitivities
+                start, coarse = coarse
+                self._sensitivities = coarse._sensitivities
+                self._imposed_exponent = coarse._imposed_exponent
+                self._load_slope = coarse._load_slope
         if start is None:
             gap = _BalancedGap(speed, closing_force, self.model.start_gap(
                 speed, closing_force, self.viscosity_field(
@@ -447,7 +455,8 @@ class ThermalFilm:
         imposed = _ImposedGap(speed, self.model.face.film_thickness if gap is None else gap)
         start = self._predicted(speed, warm)
         if start is None:
-            start = self._coarse_start(lambda coarse: coarse.solve(speed, imposed.gap))
+            coarse = self._coarse_start(speed, lambda coarse: coarse.solve(speed, imposed.gap))
+            start = None if coarse is None else coarse[0]
         with one_blas_thread():
             film, rings, state = self._equilibrium(speed, imposed, start, warm)
         if state is not None:
@@ -495,39 +504,41 @@ class ThermalFilm:
                                      self.options.sealed_temperature),
                           ahead(last.separation, before.separation), sides)
 
-    def _coarse_start(self, equilibrium) -> _Converged | None:
-        """A cold iteration's start: the equilibrium ``equilibrium(coarse)`` finds for this
-        thermal film on the ``fem.FilmModel.coarser`` model (its gap, its temperature, face
-        separation and quasi-static equilibria at ``radii``, its sensitivities), or None where
-        there is no coarser model or it finds no equilibrium (the fine film gives the verdict).
+    def _coarse_start(self, speed: float, equilibrium):
+        """A cold iteration's start at ``speed`` (rad/s): (the ``_Converged`` state, the coarse
+        ``ThermalFilm`` with its sensitivities) of the equilibrium ``equilibrium(coarse)`` finds
+        for this thermal film on the ``fem.FilmModel.coarser`` model (its gap; its temperature,
+        face separation and quasi-static equilibria at ``radii``), or None at rest, where there
+        is no coarser model, or where the coarse film fails (the fine film gives the verdict).
+        The coarse film starts the same way from its own coarser model, down to the least mesh
+        ``coarser`` keeps.
 
-        The coarse film's fixed point lands within a fraction of a per cent of the fine one's
-        (the gap within 0.2 %, T_max within 0.03 K on the default seal at 1.5e5 nodes, 1600
-        r/min, `global`), so the fine iterations start converged but for the mesh: there 9 fine
-        films instead of 10 plus 7 of the start's balance, 18.9 s instead of 31.2 s with the
-        coarse run's 1.4 s (measured). It only moves the start, as ``_predicted`` does."""
-        model = self.model.coarser()
+        The coarse fixed point lands within a fraction of a per cent of the fine one (the gap
+        within 0.2 %, T_max within 0.03 K on the default seal at 1.5e5 nodes, 1600 r/min), so
+        the fine films only correct the mesh: there 6–9 fine films instead of 10–16, about half
+        the time (docs/performance.md). It only moves the start, as ``_predicted`` does."""
+        model = None if speed == 0.0 else self.model.coarser()
         if model is None:
             return None
         coarse = ThermalFilm(model, self.law, self.liquid, self.options, self.rings)
-        coarse._conduction = self._conduction  # the rings' factorisation, kept both ways
+        coarse._conduction = self._conduction  # the rings' factorisation, shared both ways
         try:
-            equilibrium(coarse)
-        except NoEquilibrium:
+            # the fine film warns of its own temperatures, not of the coarse film's
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                equilibrium(coarse)
+        except (NoEquilibrium, RuntimeError, ValueError, ArithmeticError):
             return None
-        self._conduction = coarse._conduction
-        if not coarse._history:  # at rest: no iteration to start
-            return None
-        self._sensitivities = coarse._sensitivities
-        self._imposed_exponent, self._load_slope = coarse._imposed_exponent, coarse._load_slope
+        finally:
+            self._conduction = coarse._conduction
         last = coarse._history[-1]
 
         def here(values):
             return np.interp(self.radii, coarse.radii, values)
         sides = (None if last.sides is None
                  else tuple(tuple(here(change) for change in side) for side in last.sides))
-        return _Converged(last.speed, last.gap, here(last.temperature),
-                          here(last.separation), sides)
+        return (_Converged(last.speed, last.gap, here(last.temperature), here(last.separation),
+                           sides), coarse)
 
     def _remember(self, speed: float, state: _Equilibrium, sides) -> None:
         self._history = [*self._history[-1:], _Converged(

@@ -312,7 +312,9 @@ def test_nodes_held_at_the_film_give_the_film_on_the_others():
 def test_settled_sets_give_the_same_film_with_fewer_factorisations(monkeypatch, face):
     # 31 x 384 interior nodes in the nested dissection order (not banded), below
     # SETTLED_NODES, and bands over SETTLED_SHARE of them: both lifted here to settle them
-    # (measured: 3 sets and 2 factorisations against 4 and 3 on both faces)
+    # (measured: 3 sets and 2 factorisations of the whole grid against 4 and 3 on both faces;
+    # the bands' own, of 7 521 and 858 nodes on the default face, are not counted: what that
+    # saves is the benchmark's question, docs/performance.md)
     monkeypatch.setattr(jfo, "SETTLED_SHARE", 1.0)
     options = MeshOptions(32, 384, order=1)
     basis = film_basis(polar_grid(R_I, R_O, options))

@@ -298,24 +298,39 @@ def test_a_warm_start_from_the_next_speed_converges_to_the_cold_equilibrium(
 def test_a_cold_start_from_the_coarser_model_converges_to_the_fine_equilibrium(monkeypatch):
     """A fine model starts cold from its thermal film's equilibrium on the model 4 times
     coarser (its gap, temperature, face separation and quasi-static equilibria): the same
-    equilibrium as from the fine model's own cold start, in fewer fine iterations."""
+    equilibrium as from the fine model's own cold start, in fewer fine iterations; at an
+    imposed gap too; and where the coarse film fails, the fine one still finds its own."""
     model = FilmModel(DEFAULT_FACE, Fluid(0.03), PRESSURES, MeshOptions(32, 384, order=1), GW)
     assert model.coarser().options == MeshOptions(8, 96, order=1)
     options = replace(FIXED_CONVECTION, deformation=True)
     speed, closing = speed_rad_s(3000), 715.3
 
-    def balanced():
-        solver = ThermalFilm(model, VG32, Liquid(), options, RingsModel(0.0315, 0.0375))
-        return solver.balance(speed, closing)[0]
-    started = balanced()
-    monkeypatch.setattr(ThermalFilm, "_coarse_start", lambda self, equilibrium: None)
-    own = balanced()
+    def solver():
+        return ThermalFilm(model, VG32, Liquid(), options, RingsModel(0.0315, 0.0375))
+    started, imposed = solver().balance(speed, closing)[0], solver().solve(speed)[0]
+    with monkeypatch.context() as patch:
+        patch.setattr(ThermalFilm, "_coarse_start", lambda self, speed, equilibrium: None)
+        own, own_imposed = solver().balance(speed, closing)[0], solver().solve(speed)[0]
     # measured: 10 and 15 (the equilibria within 1e-7 in gap, 1e-5 K)
     assert started.thermal_iterations < own.thermal_iterations
     assert started.gap == pytest.approx(own.gap, rel=1e-5)
     np.testing.assert_allclose(started.temperature, own.temperature, atol=1e-3)
     assert started.coning_change == pytest.approx(own.coning_change, rel=1e-4)
     assert started.quasi_static_stiffness == pytest.approx(own.quasi_static_stiffness, rel=1e-3)
+    assert imposed.thermal_iterations < own_imposed.thermal_iterations
+    np.testing.assert_allclose(imposed.temperature, own_imposed.temperature, atol=1e-3)
+    assert imposed.load == pytest.approx(own_imposed.load, rel=1e-5)
+    # the coarse films fail: the fine film starts as it would without them
+    solved = FilmModel._solved
+
+    def failing(self, *arguments, **keywords):
+        if self.options.radial == 8:
+            raise RuntimeError("mass-conserving cavitation: no convergence (forced)")
+        return solved(self, *arguments, **keywords)
+    monkeypatch.setattr(FilmModel, "_solved", failing)
+    fallen_back = solver().balance(speed, closing)[0]
+    assert fallen_back.thermal_iterations == own.thermal_iterations
+    assert fallen_back.gap == pytest.approx(own.gap, rel=1e-9)
 
 
 def test_quasi_static_stiffness_from_an_extrapolated_start(coned_balance_at_3000):
