@@ -159,17 +159,18 @@ class _Problem:
     The interior nodes are numbered in the order of ``interior``; ``ordered``: that order is a
     fill-reducing one (e.g. ``fem.mesh.nested_dissection``) and every factorisation keeps it,
     else SuperLU orders each matrix by minimum degree; ``banded``: it is a band order
-    (``fem.mesh.folded_band``) and every matrix is factorised as a dense band (``_BandLU``).
+    (``fem.mesh.folded_band``) and every matrix is factorised as a dense band (``_BandLU``);
+    keep_block: the pattern keeps this order's block (``fem.pattern.Pattern.block``).
     The nodes that are not interior hold ``boundary_pressure`` and ``boundary_fraction`` (θ = 1
     where None: the circles r_i and r_o; a settled set's band holds the rest of the film).
     """
 
     def __init__(self, conductance, transport, interior, boundary_pressure,
                  cavitation_pressure, pressure_scale, ordered, pattern=None, banded=False,
-                 boundary_fraction=None):
+                 boundary_fraction=None, keep_block=True):
         pattern = Pattern.covering(conductance, transport) if pattern is None else pattern
         values = (pattern.data(conductance), pattern.data(transport))
-        block = pattern.block(interior)
+        block = pattern.block(interior, keep_block)
         self.nodes = pattern.size
         self.interior = interior
         self.boundary_pressure = boundary_pressure
@@ -554,7 +555,7 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           pattern: Pattern | None = None,
                           banded: bool = False,
                           boundary_fraction: np.ndarray | None = None,
-                          settle: bool = True) -> MassConservingSolution:
+                          band: bool = False) -> MassConservingSolution:
     """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (docs/model.md).
 
     conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
@@ -573,19 +574,20 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     refinement on the exact matrices converges (``REFINED``), else they are factorised; the
     solution is the same either way. pattern: a ``fem.pattern.Pattern`` that holds the entries
     of both matrices, whose interior block in this order is kept for the next solve (e.g. the
-    basis's); None: one covering the two matrices, for this solve only. settle: on a grid of
+    basis's); None: one covering the two matrices, for this solve only. On a grid of
     SETTLED_NODES or more (not banded), each next set is settled on a band first
     (``_settled_set``); the solution is the same either way. ``factorisations`` counts those of
-    the whole interior (a band's are of its nodes alone).
+    the whole interior (a band's are of its nodes alone). band: this problem is such a band:
+    no bands of its own, and its order is not kept in ``pattern``.
     Raises RuntimeError with the iteration counts and the complementarity residual if neither
     phase converges within ``max_iterations`` iterations each.
     """
     pattern = Pattern.covering(conductance, transport) if pattern is None else pattern
     problem = _Problem(conductance, transport, np.asarray(interior), boundary_pressure,
                        float(cavitation_pressure), float(pressure_scale), ordered, pattern,
-                       banded, boundary_fraction)
+                       banded, boundary_fraction, keep_block=not band)
     sets = _SetSolver(problem, None if reuse is None else reuse.reusable.reusable)
-    settle = settle and not banded and problem.size >= SETTLED_NODES
+    settle = not (band or banded) and problem.size >= SETTLED_NODES
     cavitated = np.zeros(problem.size, dtype=bool)
     if initial_guess is not None:
         cavitated = problem.starting_set(*initial_guess)
@@ -641,12 +643,9 @@ def _settled_set(problem, solved, proposed, conductance, transport, pattern, tol
             conductance, transport, nodes, held_pressure, problem.bound, problem.scale,
             tolerance, (solved.pressure[band], solved.film_fraction[band]), SETTLED_ITERATIONS,
             ordered=problem.ordered, pattern=pattern, boundary_fraction=held_fraction,
-            settle=False)
+            band=True)
     except RuntimeError:
         return proposed
-    finally:
-        # the film's own order stays the most recent block of the pattern: the bands' pass
-        pattern.block(problem.interior)
     result = proposed.copy()
     result[band] = settled.cavitated[nodes]
     return result

@@ -21,9 +21,8 @@ from skfem import Basis
 
 from .mesh import distinct, polar_shape
 
-#: Interior orders whose blocks a pattern keeps (a film's fine grid is solved in one order, the
-#: bands of its settled sets (``fem.jfo.SETTLED_BAND``) in passing ones; the coarse levels have
-#: patterns of their own).
+#: Interior orders whose blocks a pattern keeps (a film's fine grid is solved in one order; the
+#: coarse levels have patterns of their own).
 _BLOCKS_KEPT = 4
 
 
@@ -212,19 +211,19 @@ class Pattern:
         """The CSR matrix of ``data`` on the pattern."""
         return csr_matrix((data, self.indices, self.indptr), shape=(self.size, self.size))
 
-    def block(self, interior: np.ndarray) -> Block:
-        """The ``Block`` of the nodes ``interior``, in that order (the last few orders used are
-        kept)."""
+    def block(self, interior: np.ndarray, keep: bool = True) -> Block:
+        """The ``Block`` of the nodes ``interior``, in that order, kept for the last few orders
+        (``keep``: False for an order that passes, e.g. the band of one of ``fem.jfo``'s
+        settled sets, which would push the film's own order out)."""
         interior = np.asarray(interior)
         key = interior.tobytes()
-        block = self._blocks.pop(key, None)
+        block = self._blocks.get(key)
         if block is None:
-            if len(self._blocks) >= _BLOCKS_KEPT:
-                # the least recently used: a film's own order outlives the passing ones (the
-                # bands of ``fem.jfo``'s settled sets)
-                del self._blocks[next(iter(self._blocks))]
             block = self._block(interior)
-        self._blocks[key] = block
+            if keep:
+                if len(self._blocks) >= _BLOCKS_KEPT:
+                    self._blocks.clear()
+                self._blocks[key] = block
         return block
 
     def _block(self, interior: np.ndarray) -> Block:

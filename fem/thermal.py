@@ -426,10 +426,9 @@ class ThermalFilm:
         the temperature (and the thermal coning) following the gap (``_quasi_static``)."""
         start = self._predicted(speed, warm)
         if start is None:
-            coarse = self._coarse_start(speed, lambda coarse: coarse.balance(speed,
-                                                                          closing_force))
-            if coarse is not None:  # and the coarse balance's sensitivities
-                start, coarse = coarse
+            coarse = self._coarse(speed, lambda coarse: coarse.balance(speed, closing_force))
+            if coarse is not None:  # its state and its balance's sensitivities start this one
+                start = self._start_from(coarse)
                 self._sensitivities = coarse._sensitivities
                 self._imposed_exponent = coarse._imposed_exponent
                 self._load_slope = coarse._load_slope
@@ -455,8 +454,8 @@ class ThermalFilm:
         imposed = _ImposedGap(speed, self.model.face.film_thickness if gap is None else gap)
         start = self._predicted(speed, warm)
         if start is None:
-            coarse = self._coarse_start(speed, lambda coarse: coarse.solve(speed, imposed.gap))
-            start = None if coarse is None else coarse[0]
+            coarse = self._coarse(speed, lambda coarse: coarse.solve(speed, imposed.gap))
+            start = None if coarse is None else self._start_from(coarse)
         with one_blas_thread():
             film, rings, state = self._equilibrium(speed, imposed, start, warm)
         if state is not None:
@@ -504,14 +503,12 @@ class ThermalFilm:
                                      self.options.sealed_temperature),
                           ahead(last.separation, before.separation), sides)
 
-    def _coarse_start(self, speed: float, equilibrium):
-        """A cold iteration's start at ``speed`` (rad/s): (the ``_Converged`` state, the coarse
-        ``ThermalFilm`` with its sensitivities) of the equilibrium ``equilibrium(coarse)`` finds
-        for this thermal film on the ``fem.FilmModel.coarser`` model (its gap; its temperature,
-        face separation and quasi-static equilibria at ``radii``), or None at rest, where there
-        is no coarser model, or where the coarse film fails (the fine film gives the verdict).
-        The coarse film starts the same way from its own coarser model, down to the least mesh
-        ``coarser`` keeps.
+    def _coarse(self, speed: float, equilibrium) -> ThermalFilm | None:
+        """This thermal film on the ``fem.FilmModel.coarser`` model, solved at ``speed``
+        (rad/s) by ``equilibrium(coarse)``, to start a cold iteration from (``_start_from``);
+        None at rest, where there is no coarser model, or where the coarse film fails (the fine
+        film gives the verdict). The coarse film starts the same way from its own coarser
+        model, down to the least mesh ``coarser`` keeps.
 
         The coarse fixed point lands within a fraction of a per cent of the fine one (the gap
         within 0.2 %, T_max within 0.03 K on the default seal at 1.5e5 nodes, 1600 r/min), so
@@ -531,14 +528,19 @@ class ThermalFilm:
             return None
         finally:
             self._conduction = coarse._conduction
+        return coarse
+
+    def _start_from(self, coarse: ThermalFilm) -> _Converged:
+        """The last equilibrium of the thermal film ``coarse`` (``_coarse``) at ``radii``: its
+        gap, temperature, face separation and quasi-static equilibria."""
         last = coarse._history[-1]
 
         def here(values):
             return np.interp(self.radii, coarse.radii, values)
         sides = (None if last.sides is None
                  else tuple(tuple(here(change) for change in side) for side in last.sides))
-        return (_Converged(last.speed, last.gap, here(last.temperature), here(last.separation),
-                           sides), coarse)
+        return _Converged(last.speed, last.gap, here(last.temperature), here(last.separation),
+                          sides)
 
     def _remember(self, speed: float, state: _Equilibrium, sides) -> None:
         self._history = [*self._history[-1:], _Converged(

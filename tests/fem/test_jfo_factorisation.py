@@ -91,11 +91,14 @@ def test_pattern_blocks_are_the_sliced_matrices():
     far = csr_matrix(([1.0], ([0], [basis.N // 2])), shape=system.operator.shape)
     with pytest.raises(ValueError, match="outside the pattern"):
         pattern.data(far)
-    # the last few orders are kept, the least recently used given up first: a film's own
-    # order outlives the passing ones (the bands of settled sets)
+    # a passing order (the band of a settled set) is gathered the same way but not kept: a
+    # film's own order outlives any number of them
     for count in range(1, 8):
         assert pattern.block(interior) is block
-        pattern.block(interior[:-count])
+        passing = interior[:-count]
+        band = pattern.block(passing, keep=False)
+        assert abs(csc_matrix((data[band.positions], band.indices, band.indptr))
+                   - system.operator[passing][:, passing]).max() == 0.0
     assert pattern.block(interior) is block
 
 

@@ -309,7 +309,7 @@ def test_a_cold_start_from_the_coarser_model_converges_to_the_fine_equilibrium(m
         return ThermalFilm(model, VG32, Liquid(), options, RingsModel(0.0315, 0.0375))
     started, imposed = solver().balance(speed, closing)[0], solver().solve(speed)[0]
     with monkeypatch.context() as patch:
-        patch.setattr(ThermalFilm, "_coarse_start", lambda self, speed, equilibrium: None)
+        patch.setattr(ThermalFilm, "_coarse", lambda self, speed, equilibrium: None)
         own, own_imposed = solver().balance(speed, closing)[0], solver().solve(speed)[0]
     # measured: 10 and 15 (the equilibria within 1e-7 in gap, 1e-5 K)
     assert started.thermal_iterations < own.thermal_iterations
