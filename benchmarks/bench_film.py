@@ -105,7 +105,7 @@ def baseline(radial: int, circumferential: int) -> dict:
     from skfem import Basis, BilinearForm, ElementTriP2, condense
     from skfem.helpers import dot, grad
 
-    from fem.mesh import annulus_mesh, boundary_circles
+    from fem.film.mesh import annulus_mesh, boundary_circles
     from fem.parameters import MeshOptions
 
     started = time.perf_counter()
@@ -303,7 +303,7 @@ def jfo_solve(radial: int, circumferential: int, repeats: int) -> dict:
     from scipy.sparse.linalg import spsolve
 
     from fem import BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions
-    from fem.assembly import assemble_reynolds
+    from fem.film.assembly import assemble_reynolds
 
     face = FaceGeometry(FACE["inner_radius"], FACE["outer_radius"], FACE["film_thickness"],
                         coning=FACE["coning"], waviness_amplitude=FACE["waviness_amplitude"],

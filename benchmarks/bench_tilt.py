@@ -41,7 +41,8 @@ def _switch_off_tilt() -> None:
     entries NaN."""
     import numpy as np
 
-    from fem import coefficients, solve
+    from fem import solve
+    from fem.film import coefficients
 
     damping_matrix = coefficients.film_damping_matrix
 

@@ -1,43 +1,46 @@
 """The oil film of the mechanical seal face (scikit-fem): mass-conserving (JFO, the default) or
-Reynolds (Swift–Stieber) cavitation, asperity contact, and the gap the faces balance at.
+Reynolds (Swift–Stieber) cavitation, asperity contact, the gap the faces balance at, and the film
+at its own temperature with the rings that conduct its heat.
 
-Modules, in the order a solve uses them:
+The rooms, from the ground up (each imports only the rooms above it in this list):
 
 - ``parameters``   frozen, validated inputs: FaceGeometry, Fluid, BoundaryPressures, MeshOptions
+- ``quantities``   the declaration of a result field (units, description, dimensions)
+- ``serial``       BLAS on one thread while a film is solved
+- ``liquid``       the sealed liquid: μ(T) laws (constant, Walther, Vogel), heat properties
+- ``film/``        the film's numerics: mesh, thickness, Reynolds forms, assembly, the two
+                   cavitation models, transport, coefficients (``fem.film``'s docstring)
+- ``rings/``       the rings as solids: sections, conduction, elasticity, convection
 - ``contact``      the faces' contact: HertzContact (in series), AsperityContact (GW, in parallel)
 - ``operating``    the closing force and the force balance that finds the gap (ClosingForce)
-- ``mesh``         structured periodic annulus (P1, curved P2), polar grid, external meshes
-- ``thickness``    film thickness h(r, θ) = h0 + β (r − r_i) + a cos(N θ)
-- ``forms``        the Reynolds terms as scikit-fem forms
-- ``pattern``      the sparsity pattern of a mesh's matrices, its solver blocks (once per mesh)
-- ``assembly``     the Reynolds system assembled on one basis
-- ``cavitation``   the Reynolds condition p >= p_cav as a bound-constrained QP (safeguarded PDAS)
-- ``pressure``     the Reynolds pressure on one system: linear or cavitating interior
-- ``transport``    the upwinded Couette transport of the film content (mass-conserving film)
-- ``jfo``          mass-conserving cavitation (JFO / Elrod–Adams) as a complementarity problem
-- ``nested``       first guess of the cavitated zone from coarser structured films
-- ``coefficients`` load, centre of pressure, stiffness, damping, leakage, friction, k_nx3
-- ``serial``       BLAS on one thread while a film is solved
-- ``solve``        FilmModel, solve_film, solve_operating_point: inputs in, a SolvedFilm
-- ``outputs``      the output families that make a FilmResult of a SolvedFilm
-- ``result``       FilmResult, each field declared with its units (``quantities``)
+- ``result``       FilmResult, each field declared with its units
+- ``outputs``      the output families that make a FilmResult of a solved film
+- ``solve``        FilmModel, solve_film, solve_operating_point: inputs in, a FilmResult out
+- ``thermal/``     the film at its temperature: the heat it makes, its path, the coupled iteration
 - ``figures``      the pressure and film-fraction maps of a FilmResult (matplotlib, lazily)
 - ``export``       the only file I/O: meshio conversion, XDMF/VTU fields, reading a mesh file
-- ``rings``        heat conduction in the two seal rings fed by the face flux (RingsModel)
-- ``rings_mesh``   the rings' meridian sections as one Q2 mesh, the contact strip's trace
-- ``rings_elasticity`` the rings' axisymmetric thermoelasticity (thermal coning)
-- ``viscosity``    the liquid's μ(T): constant, Walther (ASTM D341), Vogel
-- ``thermal``      the film at its temperature: heat, heat paths, the coupled fixed point
-- ``convection``   Becker's correlation for the ring → sealed liquid convection
 """
 
 from .contact import AsperityContact, HertzContact
-from .convection import becker_convection
 from .operating import ClosingForce, NoEquilibrium, closing_force
-from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
+from .parameters import (
+                    BoundaryPressures,
+                    FaceGeometry,
+                    Fluid,
+                    MeshOptions,
+                    ParameterError,
+)
 from .result import FilmResult
-from .rings import (ROTATING_RING, STATIONARY_RING, RingConduction, RingDeformation, RingSection,
-                    RingsModel, RingTemperature)
+from .rings import (
+                    ROTATING_RING,
+                    STATIONARY_RING,
+                    RingConduction,
+                    RingDeformation,
+                    RingSection,
+                    RingsModel,
+                    RingTemperature,
+)
+from .rings.convection import becker_convection
 from .solve import FilmModel, solve_film, solve_operating_point
 
 __all__ = ["FaceGeometry", "Fluid", "BoundaryPressures", "MeshOptions", "HertzContact",

@@ -28,8 +28,8 @@ import numpy as np
 from scipy.special import pbdv
 from skfem import Basis
 
+from .film.thickness import film_thickness
 from .parameters import FaceGeometry, ParameterError, finite_number, positive_number
-from .thickness import film_thickness
 
 #: Below this h_min / σ_s the smooth-film Reynolds equation loses validity: the asperities shape
 #: the flow (flow factors, Patir & Cheng 1978, are not modelled).
@@ -209,8 +209,9 @@ class FaceContact:
 
     @classmethod
     def on_basis(cls, contact: AsperityContact, face: FaceGeometry, basis: Basis) -> FaceContact:
-        """The contact of ``face`` on ``basis`` (that of the film, ``fem.assembly.film_basis``);
-        only the shape of the gap is kept, h0 = face.film_thickness is replaced at each call."""
+        """The contact of ``face`` on ``basis`` (that of the film,
+        ``fem.film.assembly.film_basis``); only the shape of the gap is kept, h0 =
+        face.film_thickness is replaced at each call."""
         if not isinstance(contact, AsperityContact):
             raise ValueError(f"contact must be an AsperityContact, got {contact!r}")
         x, y = np.asarray(basis.global_coordinates())

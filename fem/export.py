@@ -15,8 +15,6 @@ import numpy as np
 from skfem.io.meshio import from_meshio, to_meshio as skfem_to_meshio
 from skfem.mesh import Mesh
 
-from .result import FilmResult
-
 SUFFIXES = (".vtu", ".xdmf")
 #: meshio's writer options per suffix: the XDMF's HDF5 at gzip level 1 (level 4, meshio's
 #: default, takes twice as long over a film's fields for 2 % less space)
@@ -28,8 +26,9 @@ def mesh_to_meshio(mesh: Mesh) -> meshio.Mesh:
     return skfem_to_meshio(mesh, encode_cell_data=False)
 
 
-def to_meshio(result: FilmResult) -> meshio.Mesh:
-    """The solved film as a meshio mesh with point data ``pressure`` (Pa), ``film_thickness`` (m),
+def to_meshio(result) -> meshio.Mesh:
+    """The solved film (a `fem.FilmResult`) as a meshio mesh with point data ``pressure`` (Pa),
+    ``film_thickness`` (m),
     ``film_fraction`` (1), ``contact_pressure`` (Pa), ``cavitated`` (0/1), ``temperature`` (K)
     and ``viscosity`` (Pa s)."""
     return meshio.Mesh(
@@ -80,7 +79,7 @@ def write_rings(rings, path) -> Path:
     return path
 
 
-def write_fields(result: FilmResult, path) -> Path:
+def write_fields(result, path) -> Path:
     """Write the film to ``path`` (``.vtu`` or ``.xdmf``); returns the path."""
     path = _checked_suffix(path)
     meshio.write(path, _in_space(to_meshio(result)), **WRITE_OPTIONS[path.suffix])
@@ -98,12 +97,13 @@ def write_mesh(mesh: Mesh, path) -> Path:
 CELL_TYPES = ("triangle", "triangle6", "quad")
 
 
-def mesh_from_file(path) -> Mesh:
-    """A MeshTri1 ("triangle" cells), MeshTri2 ("triangle6") or MeshQuad1 ("quad") from any
-    file meshio reads.
+def read_mesh(path) -> Mesh:
+    """A mesh of the annulus from any file meshio reads: a MeshTri1 ("triangle" cells), MeshTri2
+    ("triangle6") or MeshQuad1 ("quad").
 
-    The node order is kept, so a mesh written by ``write_mesh`` comes back node for node;
-    line and vertex cells (boundary tags of mesh generators) are ignored.
+    The node order is kept, so a mesh written by ``write_mesh`` (of ``annulus_mesh`` or
+    ``polar_grid``) comes back node for node; line and vertex cells (boundary tags of mesh
+    generators) are ignored.
     """
     try:
         data = meshio.read(path)
@@ -123,7 +123,7 @@ def mesh_from_file(path) -> Mesh:
 
 def _in_space(mesh: meshio.Mesh) -> meshio.Mesh:
     """The planar mesh with z = 0 added: VTU stores 3-D points (and meshio warns about 2-D ones);
-    `mesh_from_file` drops the z again."""
+    `read_mesh` drops the z again."""
     mesh.points = np.column_stack([mesh.points, np.zeros(len(mesh.points))])
     return mesh
 

@@ -8,8 +8,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from .result import FilmResult
-
 #: The four corner-and-midpoint triangles of a six-node triangle in meshio's node order
 #: (corners 0, 1, 2, then the midpoints of edges 01, 12, 20): P2 nodal values drawn on them.
 P2_SUBTRIANGLES = np.array([[0, 3, 5], [3, 1, 4], [5, 4, 2], [3, 4, 5]])
@@ -31,9 +29,10 @@ def linear_triangles(cells: np.ndarray) -> np.ndarray:
     return cells[:, split].reshape(-1, 3)
 
 
-def pressure_map(result: FilmResult):
+def pressure_map(result):
     """Film pressure (MPa) on the face, cavitated zone hatched (cf. the paper's Fig. 5), and
-    beside it the film fraction θ of a mass-conserving film; returns a matplotlib Figure."""
+    beside it the film fraction θ of a mass-conserving film, of a `fem.FilmResult`; returns a
+    matplotlib Figure."""
     from matplotlib.figure import Figure
     from matplotlib.patches import Patch
     from matplotlib.tri import Triangulation

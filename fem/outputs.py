@@ -24,19 +24,16 @@ import math
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, fields
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 
-from . import coefficients
-from .assembly import ReynoldsSystem
+from .film import coefficients
+from .film.assembly import ReynoldsSystem
+from .film.thickness import film_thickness
 from .operating import duty_parameter, face_friction_coefficient, mean_radius
 from .parameters import FaceGeometry
 from .result import FilmResult
-from .thickness import film_thickness
-
-if TYPE_CHECKING:
-    from .solve import FilmModel
 
 #: meshio cell type by nodes per cell: P1, P2 triangles, the polar grid's quadrilaterals
 _CELL_TYPES = {3: "triangle", 6: "triangle6", 4: "quad"}
@@ -47,11 +44,11 @@ class SolvedFilm:
     """A film solved at one gap: its state, its stiffness (N/m), the solver's iterations and
     residual, and the coefficients that cost a solve or an assembly, evaluated on demand:
     ``stiffness_matrix()`` and ``damping_matrix()`` the film's 3×3 K and C over the generalised
-    coordinates (z, ay, az) (``fem.coefficients.film_stiffness_matrix``, ``film_damping_matrix``;
-    K[0, 0] is ``stiffness``, C[0, 0] c_e), ``leakage()`` (inner, outer) (m³/s), ``torque()``
-    (Couette, pressure) parts of the viscous friction torque (N m). ``transport``: the
-    mass-conserving film's upwinded transport L (``fem.transport``; None for the Reynolds film).
-    ``timings``: seconds by solver stage."""
+    coordinates (z, ay, az) (``fem.film.coefficients.film_stiffness_matrix``,
+    ``film_damping_matrix``; K[0, 0] is ``stiffness``, C[0, 0] c_e), ``leakage()`` (inner, outer)
+    (m³/s), ``torque()`` (Couette, pressure) parts of the viscous friction torque (N m).
+    ``transport``: the mass-conserving film's upwinded transport L (``fem.film.transport``; None for
+    the Reynolds film). ``timings``: seconds by solver stage."""
 
     system: ReynoldsSystem
     face: FaceGeometry
@@ -80,13 +77,25 @@ class SolvedFilm:
         return self.face.film_thickness
 
 
+class SolvedOn(Protocol):
+    """What the families read of the model a film was solved on (``fem.solve.FilmModel``, which
+    calls them: a protocol here, so that the outputs need not import their caller)."""
+
+    face: FaceGeometry
+    cavitation_model: str
+    contact: object         # fem.contact.HertzContact or AsperityContact
+    asperities: object      # fem.contact.FaceContact, None for a Hertz contact
+    basis: object           # the skfem basis of the film
+    gap_change: Callable | None
+
+
 @dataclass(frozen=True, eq=False)
 class Film:
     """What the families read: the solved film, the model it was solved on, the closing force
     (N; None: not given) and the gap steps of the balance (None: the gap was imposed)."""
 
     solved: SolvedFilm
-    model: FilmModel
+    model: SolvedOn
     closing_force: float | None = None
     balance_iterations: int | None = None
 
@@ -198,7 +207,7 @@ def solver_report(film: Film, found: Mapping[str, object]) -> dict:
 
 def temperature(film: Film, found: Mapping[str, object]) -> dict:
     """The film's temperature and heat balance: not known to a film solved on its own (nan;
-    ``fem.thermal`` fills them at the thermal equilibrium), but the heat it makes."""
+    ``fem.thermal.iteration`` fills them at the thermal equilibrium), but the heat it makes."""
     nodes = film.model.basis.N
     return {
         "temperature": np.full(nodes, math.nan), "viscosity": np.full(nodes, math.nan),

@@ -110,8 +110,8 @@ class FaceGeometry:
 
 
 #: Cavitation models: "jfo", mass-conserving (Jakobsson–Floberg–Olsson / Elrod–Adams: pressure
-#: and film fraction, fem.jfo); "reynolds", the Swift–Stieber condition p >= p_cav alone
-#: (fem.cavitation), which does not conserve mass in the cavitated zone.
+#: and film fraction, fem.film.jfo); "reynolds", the Swift–Stieber condition p >= p_cav alone
+#: (fem.film.cavitation), which does not conserve mass in the cavitated zone.
 CAVITATION_MODELS = ("jfo", "reynolds")
 
 

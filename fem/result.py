@@ -11,13 +11,13 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from .coefficients import COORDINATE_UNITS, COORDINATES, FORCE_UNITS
 from .contact import SMOOTH_FILM_LIMIT
+from .film.coefficients import COORDINATE_UNITS, COORDINATES, FORCE_UNITS
 from .quantities import quantity
 
 NODE = ("node",)
 #: Rows (generalised forces F, M_y, M_z) and columns (coordinates z, ay, az) of the film's
-#: stiffness and damping matrices, labelled by ``fem.coefficients.COORDINATES``.
+#: stiffness and damping matrices, labelled by ``fem.film.coefficients.COORDINATES``.
 MATRIX = ("generalized_force", "generalized_coordinate")
 #: The units the per-entry tables of a mixed-unit array point to.
 PER_ENTRY = "SI per entry (attribute entry_units)"

@@ -18,21 +18,21 @@ import numpy as np
 from skfem import MeshQuad1, MeshTri1, MeshTri2
 from skfem.mesh import Mesh
 
-from . import coefficients
-from .assembly import GapChange, ViscosityField, assemble_reynolds, film_basis
 from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzContact
-from .jfo import level_solver, solve_mass_conserving
-from .mesh import elimination_order, film_mesh, is_polar_grid
-from .nested import coarse_pressure, nested_fields
+from .film import coefficients
+from .film.assembly import GapChange, ViscosityField, assemble_reynolds, film_basis
+from .film.jfo import level_solver, solve_mass_conserving
+from .film.mesh import elimination_order, film_mesh, is_polar_grid
+from .film.nested import coarse_pressure, nested_fields
+from .film.pressure import solve_pressure
+from .film.thickness import film_thickness
+from .film.transport import film_content_transport
 from .operating import SMALLEST_GAP, NoEquilibrium, OperatingPoint, balance_gap, gap_bounds
 from .outputs import Film, SolvedFilm, film_result
 from .parameters import (BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError,
                          check_cavitation_bound, finite_number, positive_number)
-from .pressure import solve_pressure
 from .result import FilmResult
 from .serial import one_blas_thread
-from .thickness import film_thickness
-from .transport import film_content_transport
 
 #: A film starts the next solve of a balance (instead of the coarse levels) when the gap moves by
 #: at most this fraction (measured: a 30 % first step costs 30 active-set iterations warm at
@@ -40,8 +40,8 @@ from .transport import film_content_transport
 WARM_STEP = 0.05
 
 #: A warm solve reuses the model's last factorisation (iterative refinement on it instead of a
-#: new LU, ``fem.jfo``) on meshes of at least this many nodes only: below, a fresh LU costs less.
-#: Measured per speed of an isothermal speed map, the film warm from the last speed: 2.5e3 and
+#: new LU, ``fem.film.jfo``) on meshes of at least this many nodes only: below, a fresh LU costs
+#: less. Measured per speed of an isothermal speed map, the film warm from the last speed: 2.5e3 and
 #: 9.6e3 nodes 10–15 % slower with the reuse, 3.8e4 4–8 % slower, 8.4e4 5 % and 1.5e5 20 % faster.
 REUSE_NODES = 60_000
 
@@ -60,12 +60,12 @@ class FilmModel:
     """The film of ``face`` between the ``pressures`` (Pa) with ``fluid``, on one mesh, ready to be
     solved at any speed (rad/s) and nominal gap h0 (m; default ``face.film_thickness``).
 
-    The mesh: ``annulus`` (a scikit-fem mesh of this face, e.g. from ``fem.mesh.read_mesh``) if
+    The mesh: ``annulus`` (a scikit-fem mesh of this face, e.g. from ``fem.export.read_mesh``) if
     given, else built from ``mesh_options`` (default ``MeshOptions()``): with mass-conserving
-    cavitation the polar grid (``fem.mesh.polar_grid``, finite volumes), else the curved P2 (or P1)
-    triangles of ``fem.mesh.annulus_mesh``. The mass-conserving film keeps nodal values at the
-    vertices only: on a P2 ``annulus`` it is solved on the corner nodes (P1). The Reynolds film on
-    an ``annulus`` takes ``mesh_options.order`` when given, else the order of the mesh.
+    cavitation the polar grid (``fem.film.mesh.polar_grid``, finite volumes), else the curved P2 (or
+    P1) triangles of ``fem.film.mesh.annulus_mesh``. The mass-conserving film keeps nodal values at
+    the vertices only: on a P2 ``annulus`` it is solved on the corner nodes (P1). The Reynolds film
+    on an ``annulus`` takes ``mesh_options.order`` when given, else the order of the mesh.
     ``contact``: ``HertzContact`` (k_c in series with the film, the paper's eq. 12) or
     ``AsperityContact`` (Greenwood–Williamson, in parallel, on this mesh).
     Raises ParameterError for bad input before any work.
@@ -97,7 +97,7 @@ class FilmModel:
         """This film (the same mesh and basis) with ``gap_change`` δh(x, y) (m, e.g. the rings'
         thermal deformation) added to the face's gap everywhere: in the Reynolds system, the
         asperity contact's local gap, the nodal film thickness, the minimum gap and the lower
-        bound of the force balance's h0 (``fem.assembly.GapChange``; None: the face's own)."""
+        bound of the force balance's h0 (``fem.film.assembly.GapChange``; None: the face's own)."""
         changed = copy.copy(self)
         changed.gap_change = gap_change
         if self.asperities is not None:
@@ -150,7 +150,7 @@ class FilmModel:
         is the steady film about which stiffness and damping linearise). ``warm``: a film solved
         on this model, whose pressure (and film fraction) start the cavitation solver instead of
         the coarse levels. ``closing_force``: F_close (N), reported with the imbalance.
-        ``viscosity``: μ(x, y) (Pa s) of the film (``fem.assembly.ViscosityField``; None:
+        ``viscosity``: μ(x, y) (Pa s) of the film (``fem.film.assembly.ViscosityField``; None:
         ``fluid.viscosity`` everywhere). Raises RuntimeError if the cavitation solver does not
         converge.
         """
@@ -334,8 +334,8 @@ class BalanceSolves:
 
 def _stiffness(system, pressure, transport_sensitivity, solve_pressure_change, columns):
     """(k_e, the film's stiffness matrix on demand) of a solved film: the ``columns`` (z first;
-    ``fem.coefficients.COORDINATES``) are taken with k_e, the others when the matrix is asked
-    for (``fem.coefficients.film_stiffness_matrix``): a balance needs only k_e, and the matrix
+    ``fem.film.coefficients.COORDINATES``) are taken with k_e, the others when the matrix is asked
+    for (``fem.film.coefficients.film_stiffness_matrix``): a balance needs only k_e, and the matrix
     at its final gap; an imposed solve takes them all in one solve."""
     arguments = (system, pressure, transport_sensitivity, solve_pressure_change)
     if not columns:  # the load alone is wanted (fem.thermal's quasi-static equilibria): NaN

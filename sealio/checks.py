@@ -108,7 +108,8 @@ def check_mesh_file(cfg: dict) -> None:
         return
     if not Path(path).is_file():
         raise ConfigError("mesh.file", path, f"no such file (looked in {Path.cwd()})")
-    from fem.mesh import boundary_circles, read_mesh  # meshio: only when a mesh file is named
+    from fem.export import read_mesh  # meshio: only when a mesh file is named
+    from fem.film.mesh import boundary_circles
 
     try:
         boundary_circles(read_mesh(path), cfg["face"]["inner_radius"], cfg["face"]["outer_radius"])

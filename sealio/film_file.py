@@ -24,7 +24,7 @@ from __future__ import annotations
 import h5py
 
 from fem import FilmResult
-from fem.coefficients import COORDINATES
+from fem.film.coefficients import COORDINATES
 
 from sealio.speeds import to_rpm
 from sealio.hdf5 import (atomic_h5, declarations, provenance, read_group, read_provenance,

@@ -20,8 +20,9 @@ from fem import (AsperityContact, BoundaryPressures, ClosingForce, FaceGeometry,
                  HertzContact, MeshOptions, closing_force)
 from fem.parameters import check_cavitation_bound
 from fem.rings import RingSection, RingsModel
-from fem.thermal import Liquid, ThermalOptions
-from fem.viscosity import ConstantViscosity, ViscosityLaw, VogelViscosity, WaltherViscosity
+from fem.liquid import Liquid
+from fem.thermal import ThermalOptions
+from fem.liquid import ConstantViscosity, ViscosityLaw, VogelViscosity, WaltherViscosity
 from sealio.errors import ConfigError, key_path
 from sealio.film_element import FilmOverrides
 from sealio.speeds import speed_rad_s

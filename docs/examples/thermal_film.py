@@ -12,8 +12,9 @@ import math
 from fem import (AsperityContact, BoundaryPressures, ClosingForce, FaceGeometry, FilmModel,
                  Fluid, MeshOptions, closing_force)
 from fem.rings import RingsModel
-from fem.thermal import Liquid, ThermalFilm, ThermalOptions
-from fem.viscosity import WaltherViscosity
+from fem.liquid import Liquid
+from fem.thermal import ThermalFilm, ThermalOptions
+from fem.liquid import WaltherViscosity
 
 face = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=3.43e-6,
                     coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)

@@ -13,10 +13,10 @@ from skfem.helpers import dot, grad
 from samples import PRESSURES, WAVY, mirror_permutation
 
 from fem import Fluid, MeshOptions, solve_film
-from fem.assembly import assemble_reynolds, film_basis
-from fem.cavitation import solve_bounded
-from fem.mesh import annulus_mesh
-from fem.pressure import solve_pressure
+from fem.film.assembly import assemble_reynolds, film_basis
+from fem.film.cavitation import solve_bounded
+from fem.film.mesh import annulus_mesh
+from fem.film.pressure import solve_pressure
 from sealio.speeds import speed_rad_s
 
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0, cavitation_model="reynolds")

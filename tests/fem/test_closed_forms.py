@@ -14,7 +14,7 @@ from samples import (CONED, CONING, H0, MU, P_I, P_O, PARALLEL, PRESSURES, R_I, 
                      coned_integral, coned_load, coned_pressure, relative_l2_error)
 
 from fem import BoundaryPressures, Fluid, MeshOptions, solve_film
-from fem.mesh import annulus_mesh
+from fem.film.mesh import annulus_mesh
 
 NO_CAVITATION = Fluid(viscosity=MU, cavitation_pressure=None)
 

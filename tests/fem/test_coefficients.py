@@ -10,8 +10,8 @@ from skfem import Basis, ElementTriP2, Functional
 from samples import PRESSURES, WAVY
 
 from fem import Fluid, MeshOptions, solve_film
-from fem.coefficients import combined_stiffness
-from fem.mesh import annulus_mesh
+from fem.film.coefficients import combined_stiffness
+from fem.film.mesh import annulus_mesh
 from sealio.speeds import speed_rad_s
 
 # one wave: the pressure field has no rotational symmetry, so its centre is off the axis

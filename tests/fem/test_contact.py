@@ -14,12 +14,12 @@ from scipy.integrate import dblquad, quad
 from samples import CONED, CONING, R_I, R_O, WAVY
 
 from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, solve_film
-from fem.assembly import film_basis
+from fem.film.assembly import film_basis
 from fem import ParameterError
 from fem.contact import (PAPER_HERTZ_CONTACT, AsperityContact,
                          FaceContact, HertzContact, asperity_integral, combined_modulus,
                          contact_pressure, contact_pressure_slope, tabulated_integral)
-from fem.mesh import annulus_mesh, polar_grid
+from fem.film.mesh import annulus_mesh, polar_grid
 
 AREA = math.pi * (R_O ** 2 - R_I ** 2)
 # the values interface.md gives for the project's checks

@@ -13,7 +13,8 @@ from samples import PRESSURES, WAVY as FACE
 
 from fem import AsperityContact, Fluid, MeshOptions, solve_film
 from fem.export import mesh_to_meshio, to_meshio, write_fields, write_mesh
-from fem.mesh import annulus_mesh, polar_grid, read_mesh
+from fem.export import read_mesh
+from fem.film.mesh import annulus_mesh, polar_grid
 from sealio.speeds import speed_rad_s
 
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0, cavitation_model="reynolds")

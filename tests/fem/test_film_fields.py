@@ -72,8 +72,8 @@ def test_a_non_positive_viscosity_field_is_refused_naming_it():
 
 
 def test_a_gap_change_is_the_gap_of_the_changed_face():
-    from fem.assembly import assemble_reynolds, film_basis
-    from fem.mesh import polar_grid
+    from fem.film.assembly import assemble_reynolds, film_basis
+    from fem.film.mesh import polar_grid
 
     basis = film_basis(polar_grid(R_I, R_O, MeshOptions(4, 48)))
     coned = FaceGeometry(R_I, R_O, H0, coning=1.5e-4)

@@ -2,11 +2,11 @@
 coned closed form and its order, mirror symmetry, stiffness and damping against central
 differences of nonlinear solves, the warm start and the friction of a partial film.
 
-The film is solved on the polar grid (``fem.mesh.polar_grid``, Q1 with the vertex rule: finite
+The film is solved on the polar grid (``fem.film.mesh.polar_grid``, Q1 with the vertex rule: finite
 volumes), as ``solve_film`` does by default under JFO; what is specific to P1 triangles on a
 triangle annulus is checked there too. The independent pieces (the Reynolds film on the same
-grid, the operators behind the residuals) are assembled here from ``fem.assembly``,
-``fem.transport`` and ``fem.pressure``, not taken from the result under test.
+grid, the operators behind the residuals) are assembled here from ``fem.film.assembly``,
+``fem.film.transport`` and ``fem.film.pressure``, not taken from the result under test.
 """
 
 import math
@@ -20,14 +20,14 @@ from samples import (CONED, H0, MU, P_I, P_O, PRESSURES, R_I, R_O, WAVY, coned_i
                      coned_load, coned_pressure, mirror_permutation, relative_l2_error)
 
 from fem import FilmModel, Fluid, MeshOptions, solve_film
-from fem import coefficients
-from fem.assembly import assemble_reynolds, film_basis
-from fem.cavitation import solve_bounded
-from fem.jfo import solve_mass_conserving
-from fem.mesh import annulus_mesh, polar_grid
-from fem.nested import coarse_levels
-from fem.pressure import solve_pressure
-from fem.transport import film_content_transport
+from fem.film import coefficients
+from fem.film.assembly import assemble_reynolds, film_basis
+from fem.film.cavitation import solve_bounded
+from fem.film.jfo import solve_mass_conserving
+from fem.film.mesh import annulus_mesh, polar_grid
+from fem.film.nested import coarse_levels
+from fem.film.pressure import solve_pressure
+from fem.film.transport import film_content_transport
 from sealio.speeds import speed_rad_s
 
 FLUID = Fluid(viscosity=MU, cavitation_pressure=0.0, cavitation_model="jfo")
@@ -52,7 +52,8 @@ def _system(face, options, speed=SPEED, fluid=FLUID, kind="polar"):
 
 def _reynolds_on(system, speed=SPEED):
     """The cavitation-free Reynolds film of an assembled ``system`` and its coefficients, by
-    fem.pressure and fem.coefficients (the Reynolds path, no transport, no film fraction)."""
+    fem.film.pressure and fem.film.coefficients (the Reynolds path, no transport, no film
+    fraction)."""
     pressure, solution = solve_pressure(system, NO_CAVITATION, PRESSURES)
     inner, outer = coefficients.leakage(system, pressure)
     couette, poiseuille = coefficients.friction_torque(system, speed, pressure)
@@ -224,7 +225,7 @@ def test_stiffness_matches_central_differences_of_nonlinear_solves(wavy, kind):
 def test_damping_matches_central_differences_of_the_frozen_cavity_squeeze(wavy, kind):
     """The instantaneous film at a uniform ḣ with θ frozen: p = p_cav where θ < 1, and on the
     full film the Reynolds condition (it may rupture at once, never refill at once), solved here
-    by the bound-constrained Reynolds solver of fem.cavitation. (A steady JFO solve at ḣ ≠ 0 is
+    by the bound-constrained Reynolds solver of fem.film.cavitation. (A steady JFO solve at ḣ ≠ 0 is
     refused, see tests/fem/test_parameters.py: the damping is this linearised response.)"""
     system, transport = _system(WAVY, SMALL, kind=kind)
     cavitated = wavy.cavitated
@@ -252,8 +253,8 @@ def test_damping_matches_central_differences_of_the_frozen_cavity_squeeze(wavy, 
 def test_warm_start_gives_the_cold_start_solution_in_fewer_iterations():
     """The nested start (two coarser polar grids) and a warm start from a neighbouring speed
     each give the cold-start solution, in fewer iterations than from the full film; measured
-    on 16×192: cold 10 sets and 8 factorisations (24 before ``fem.jfo.MERIT_STALLS``: 2 sets,
-    22 Fischer–Burmeister steps), nested 3 sets (8 before ``fem.jfo.STARTING_PARTIAL_FILM``),
+    on 16×192: cold 10 sets and 8 factorisations (24 before ``fem.film.jfo.MERIT_STALLS``: 2 sets,
+    22 Fischer–Burmeister steps), nested 3 sets (8 before ``fem.film.jfo.STARTING_PARTIAL_FILM``),
     warm from 1150 r/min 3."""
     options = MeshOptions(16, 192)
     assert [(level.radial, level.circumferential)

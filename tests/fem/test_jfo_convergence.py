@@ -27,7 +27,7 @@ import pytest
 from samples import PRESSURES, R_I, R_O, WAVY as FACE
 
 from fem import FilmModel, Fluid, MeshOptions
-from fem.mesh import annulus_mesh
+from fem.film.mesh import annulus_mesh
 from sealio.speeds import speed_rad_s
 
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0, cavitation_model="jfo")

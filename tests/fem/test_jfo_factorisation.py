@@ -1,6 +1,6 @@
 """What makes the mass-conserving film cheap, checked against the plain computation it replaces:
 the polar grid assembled cell by cell against scikit-fem's assembly of the same forms, its
-boundary nodes against the facets' (`fem.mesh.boundary_circles`), the nested dissection order
+boundary nodes against the facets' (`fem.film.mesh.boundary_circles`), the nested dissection order
 against SuperLU's own ordering, the low-rank updates of the cavitated sets against a
 factorisation per set (the algebraic checks of both: tests/fem/test_jfo_solver.py)."""
 
@@ -12,18 +12,20 @@ from scipy.sparse import csc_matrix, csr_matrix
 from skfem import MeshQuad1, asm
 from threadpoolctl import ThreadpoolController
 
-from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, jfo
-from fem import forms
-from fem.assembly import (QuadCells, assemble_reynolds, conductance_action, film_basis,
+from fem import BoundaryPressures, FaceGeometry, Fluid, MeshOptions
+from fem.film import jfo
+from fem.film import forms
+from fem.film.assembly import (QuadCells, assemble_reynolds, conductance_action, film_basis,
                           interpolate)
-from fem.jfo import solve_mass_conserving
-from fem.mesh import (BAND_RADIAL, annulus_mesh, boundary_circles, boundary_vertices, distinct,
+from fem.film.jfo import solve_mass_conserving
+from fem.film.mesh import (BAND_RADIAL, annulus_mesh, boundary_circles, boundary_vertices, distinct,
                       elimination_order, folded_band, is_polar_grid, nested_dissection,
-                      polar_grid, polar_shape, read_mesh)
-from fem.nested import nested_fields
-from fem.pattern import Pattern
+                      polar_grid, polar_shape)
+from fem.export import read_mesh
+from fem.film.nested import nested_fields
+from fem.film.pattern import Pattern
 from fem.serial import one_blas_thread
-from fem.transport import film_content_transport, galerkin_transport
+from fem.film.transport import film_content_transport, galerkin_transport
 from sealio.speeds import speed_rad_s
 
 R_I, R_O = 0.0315, 0.0375
@@ -393,7 +395,7 @@ def test_a_nearby_film_reuses_the_factorisation_and_gives_the_same_solution():
 def test_content_sensitivity_on_the_polar_grid_is_that_of_the_assembled_transport():
     """∂(L θ)/∂q of a tilt's gap shape by scaling the film's own T (the vertex rule) against the
     assembled Galerkin transport of that shape, upwinded the film's way."""
-    from fem.coefficients import content_sensitivity, gap_shape
+    from fem.film.coefficients import content_sensitivity, gap_shape
 
     basis = film_basis(polar_grid(R_I, R_O, MeshOptions(6, 48)))
     system = assemble_reynolds(WAVY, FLUID, SPEED, basis)

@@ -11,7 +11,7 @@ import pytest
 from samples import H0, MU, PRESSURES, R_I, R_O, WAVY
 
 from fem import FaceGeometry, Fluid, MeshOptions, solve_film
-from fem.mesh import annulus_mesh
+from fem.film.mesh import annulus_mesh
 from sealio.speeds import speed_rad_s
 
 FLUID = Fluid(viscosity=MU, cavitation_pressure=0.0, cavitation_model="jfo")

@@ -12,12 +12,12 @@ from scipy.sparse import csr_matrix
 from samples import PARALLEL, R_I, R_O, WAVY
 
 from fem import BoundaryPressures, Fluid, MeshOptions
-from fem.assembly import assemble_reynolds, film_basis
-from fem import jfo
-from fem.jfo import solve_complementarity, solve_mass_conserving
-from fem.mesh import annulus_mesh, polar_grid
-from fem.pattern import Pattern
-from fem.transport import cell_pattern, film_content_transport, upwind
+from fem.film.assembly import assemble_reynolds, film_basis
+from fem.film import jfo
+from fem.film.jfo import solve_complementarity, solve_mass_conserving
+from fem.film.mesh import annulus_mesh, polar_grid
+from fem.film.pattern import Pattern
+from fem.film.transport import cell_pattern, film_content_transport, upwind
 
 NODES = 10  # the first and the last are boundary nodes
 

@@ -6,14 +6,14 @@ q = U h(x_c)/2), the cavity x_c..x_f carries θh = h(x_c), and the film reforms 
 flux and p(x_f) = p_cav, p(L) = p_a; in the full film p' = 12μ (Uh/2 − q)/h³. x_c and x_f come from
 root finding on those integrals (scipy), not from the solver.
 
-Two discretisations of the strip, both assembled with ``fem.forms`` and solved by
-``fem.jfo.solve_mass_conserving``:
+Two discretisations of the strip, both assembled with ``fem.film.forms`` and solved by
+``fem.film.jfo.solve_mass_conserving``:
 
 - P1 triangles (``MeshTri.init_tensor``, one cell across). Upwinding makes the scheme first order
   where θ varies: measured slopes 0.96 (max pressure error), 1.00 (L1 error of θ), 1.02 (rupture)
   and 1.01 (reformation); the flux converges faster (about 1.9).
 - Quadrilaterals aligned with the sliding direction (``MeshQuad1.init_tensor``) with
-  ``fem.assembly.film_basis`` (Q1, vertex rule): the finite-volume scheme of the polar grid. θ
+  ``fem.film.assembly.film_basis`` (Q1, vertex rule): the finite-volume scheme of the polar grid. θ
   and the rupture front stay first order (slopes 1.00 and 0.98: the upwind flux), but the
   pressure converges at second order (1.97) and so does the reformation front (2.11), which is
   found from the pressure rise beyond it; the diagonals of the triangles, which the triangle
@@ -33,11 +33,12 @@ from scipy.integrate import quad
 from scipy.optimize import brentq
 from skfem import Basis, ElementTriP1, MeshQuad1, MeshTri, asm
 
-from fem import BoundaryPressures, Fluid, forms
-from fem.assembly import ReynoldsSystem, film_basis
-from fem.coefficients import mass_conserving_leakage
-from fem.jfo import solve_mass_conserving
-from fem.transport import film_content_transport
+from fem import BoundaryPressures, Fluid
+from fem.film import forms
+from fem.film.assembly import ReynoldsSystem, film_basis
+from fem.film.coefficients import mass_conserving_leakage
+from fem.film.jfo import solve_mass_conserving
+from fem.film.transport import film_content_transport
 
 LENGTH, WIDTH = 0.02, 0.0025  # m
 H0, AMPLITUDE = 3.43e-6, 1.0e-6  # m
@@ -89,7 +90,7 @@ def reference_film_fraction(x):
 
 
 def strip_system(cells, kind="triangle"):
-    """The strip assembled with fem.forms on a structured mesh, ``cells`` along x, one across:
+    """The strip assembled with fem.film.forms on a structured mesh, ``cells`` along x, one across:
     P1 triangles (``kind`` "triangle") or Q1 quadrilaterals with the vertex rule ("quad")."""
     x_nodes, y_nodes = np.linspace(0.0, LENGTH, cells + 1), np.array([0.0, WIDTH])
     if kind == "quad":

@@ -10,8 +10,8 @@ from skfem import Basis, ElementQuad1, ElementTriP1, ElementTriP2, Functional, M
 from samples import CONED as FACE, PRESSURES, R_I, R_O, WAVY
 
 from fem import Fluid, MeshOptions, ParameterError, solve_film
-from fem.assembly import film_basis
-from fem.mesh import annulus_mesh, boundary_circles, interpolate_on_grid, polar_grid
+from fem.film.assembly import film_basis
+from fem.film.mesh import annulus_mesh, boundary_circles, interpolate_on_grid, polar_grid
 
 
 

@@ -12,7 +12,7 @@ from samples import PARALLEL, PRESSURES, WAVY as FACE
 from fem import (AsperityContact, BoundaryPressures, ClosingForce, FaceGeometry, FilmModel,
                  Fluid, HertzContact, MeshOptions, ParameterError, solve_film,
                  solve_operating_point)
-from fem.mesh import annulus_mesh
+from fem.film.mesh import annulus_mesh
 
 FLUID = Fluid(viscosity=0.03, cavitation_pressure=0.0)
 SMALL = MeshOptions(radial=2, circumferential=24, order=1)

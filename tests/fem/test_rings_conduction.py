@@ -12,8 +12,9 @@ from skfem import (Basis, BilinearForm, ElementQuad2, FacetBasis, Functional, Li
                    MeshQuad, asm)
 
 from fem import ParameterError
-from fem.rings import ROTATING_RING, STATIONARY_RING, RingSection, RingsModel, ring_conduction
-from fem.rings_mesh import edge_integrals
+from fem.rings.conduction import (ROTATING_RING, STATIONARY_RING, RingSection, RingsModel,
+                                  ring_conduction)
+from fem.rings.mesh import edge_integrals
 
 R_I, R_O, T_S = 0.0315, 0.0375, 313.15
 

@@ -11,7 +11,7 @@ from skfem import (Basis, ElementQuad2, ElementVector, Functional, LinearForm, M
                    condense, solve)
 
 from fem import ParameterError, ROTATING_RING, STATIONARY_RING, RingSection, RingsModel
-from fem.rings_elasticity import axisymmetric_elasticity, lame_constants, thermal_expansion
+from fem.rings.elasticity import axisymmetric_elasticity, lame_constants, thermal_expansion
 
 R_I, R_O, T_S = 0.0315, 0.0375, 313.15
 R_MID = 0.5 * (R_I + R_O)

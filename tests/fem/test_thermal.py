@@ -11,11 +11,12 @@ from scipy.optimize import brentq
 from fem import (AsperityContact, BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions,
                  NoEquilibrium, ParameterError)
 from fem.contact import contact_pressure
-from fem.film_heat import film_heat, hat_loads
-from fem.heat_path import leakage_sink, strip_mean
-from fem.thermal import Liquid, ThermalFilm, ThermalOptions
+from fem.thermal.film_heat import film_heat, hat_loads
+from fem.thermal.heat_path import leakage_sink, strip_mean
+from fem.liquid import Liquid
+from fem.thermal import ThermalFilm, ThermalOptions
 from fem.rings import RingsModel
-from fem.viscosity import WaltherViscosity
+from fem.liquid import WaltherViscosity
 from sealio.speeds import speed_rad_s
 
 VG32 = WaltherViscosity(3.2e-5, 5.4e-6, 870.0)
@@ -393,7 +394,7 @@ def test_the_full_balance_takes_over_an_iteration_that_does_not_balance(monkeypa
     """The safeguard of the coupled iteration (``COUPLED_STEPS`` films without a balanced one,
     then the bracketed balance): forced after every unbalanced film, the same equilibrium."""
     solver, speed, closing, film, _ = coned_balance_at_3000
-    monkeypatch.setattr("fem.thermal.COUPLED_STEPS", 0)
+    monkeypatch.setattr("fem.thermal.iteration.COUPLED_STEPS", 0)
     guarded, _ = ThermalFilm(solver.model, VG32, Liquid(), solver.options,
                              solver.rings).balance(speed, closing)
     assert guarded.gap == pytest.approx(film.gap, rel=1e-5)
@@ -405,7 +406,7 @@ def test_an_imposed_gap_iteration_ends_on_its_loads_remaining_change():
     """``_ImposedGap.load_settled`` on a load linear in the mean temperature, W = a + b T̄: the
     secant of two films is b, and an iteration accepted at a step's mean temperature change
     small enough takes the load of where that step goes, a + b T̄_next, exactly."""
-    from fem.thermal import _ImposedGap
+    from fem.thermal.iteration import _ImposedGap
 
     a, b = 700.0, -3.0
     imposed = _ImposedGap(100.0, 2e-6, load_tolerance=0.05)

@@ -1,4 +1,4 @@
-"""The film's energy identity, discrete (fem.film_heat): the heat the film makes is the
+"""The film's energy identity, discrete (fem.thermal.film_heat): the heat the film makes is the
 rotating face's friction power plus the leakage's pressure work,
 
     ∫ Φ_viscous dA = |ω| T_viscous + (p_o − p_cav) Q_o − (p_i − p_cav) Q_i,
@@ -11,11 +11,12 @@ import numpy as np
 import pytest
 
 from fem import (AsperityContact, BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions)
-from fem.mesh import annulus_mesh
-from fem.film_heat import film_heat
-from fem.heat_path import radial_mass
-from fem.thermal import Liquid, ThermalFilm, ThermalOptions
-from fem.viscosity import WaltherViscosity
+from fem.film.mesh import annulus_mesh
+from fem.thermal.film_heat import film_heat
+from fem.thermal.heat_path import radial_mass
+from fem.liquid import Liquid
+from fem.thermal import ThermalFilm, ThermalOptions
+from fem.liquid import WaltherViscosity
 from sealio.speeds import speed_rad_s
 
 PRESSURES = BoundaryPressures(1.0e5, 5.0e5)

@@ -10,11 +10,11 @@ from scipy.sparse.linalg import spsolve
 from skfem import LinearForm
 
 from fem import BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions
-from fem.assembly import assemble_reynolds
-from fem.coefficients import COORDINATES, generalized_forces, tilt_gap_change
-from fem.jfo import solve_mass_conserving
-from fem.pressure import solve_pressure
-from fem.transport import film_content_transport
+from fem.film.assembly import assemble_reynolds
+from fem.film.coefficients import COORDINATES, generalized_forces, tilt_gap_change
+from fem.film.jfo import solve_mass_conserving
+from fem.film.pressure import solve_pressure
+from fem.film.transport import film_content_transport
 from sealio.speeds import speed_rad_s
 
 R_I, R_O = 0.0315, 0.0375

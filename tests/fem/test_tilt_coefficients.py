@@ -9,9 +9,9 @@ import pytest
 from skfem import Basis, ElementTriP2, Functional
 
 from fem import BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions, ParameterError
-from fem.assembly import assemble_reynolds
-from fem.coefficients import COORDINATES, gap_shape, tilt_gap_change
-from fem.mesh import annulus_mesh
+from fem.film.assembly import assemble_reynolds
+from fem.film.coefficients import COORDINATES, gap_shape, tilt_gap_change
+from fem.film.mesh import annulus_mesh
 from radial_film import RadialFilm
 from sealio.speeds import speed_rad_s
 
@@ -236,7 +236,7 @@ def test_an_unknown_coordinate_and_a_tilt_that_closes_the_gap_are_refused():
 def _couette_defect(model, radial):
     """max over the interior nodes and both tilts of |Couette flow of the tilt − the other tilt's
     squeeze source turned|, relative to the largest such source."""
-    from fem.coefficients import couette_sensitivity, generalized_weights
+    from fem.film.coefficients import couette_sensitivity, generalized_weights
 
     fluid, options, _, _ = MODELS[model]
     face = FaceGeometry(R_I, R_O, 3.43e-6, coning=1.5e-4, waviness_amplitude=0.5e-6,

@@ -1,4 +1,4 @@
-"""The viscosity-temperature laws (fem.viscosity): Walther / ASTM D341 through an oil datasheet,
+"""The viscosity-temperature laws (fem.liquid): Walther / ASTM D341 through an oil datasheet,
 Vogel, constant; their ranges and their bad input."""
 
 import math
@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from fem import ParameterError
-from fem.viscosity import ConstantViscosity, VogelViscosity, WaltherViscosity
+from fem.liquid import ConstantViscosity, VogelViscosity, WaltherViscosity
 
 VG32 = WaltherViscosity(kinematic_viscosity_40C=3.2e-5, kinematic_viscosity_100C=5.4e-6,
                         density=870.0)

@@ -291,7 +291,7 @@ def test_the_sample_rate_must_resolve_the_fastest_load_at_the_highest_speed():
 def test_an_existing_mesh_file_of_the_face_is_accepted(tmp_path):
     from fem import MeshOptions
     from fem.export import write_mesh
-    from fem.mesh import annulus_mesh
+    from fem.film.mesh import annulus_mesh
 
     path = tmp_path / "face.vtu"
     write_mesh(annulus_mesh(0.0315, 0.0375, MeshOptions(2, 24, 2)), path)
@@ -307,7 +307,7 @@ def test_a_mesh_file_that_is_not_the_face_is_rejected(tmp_path, content, words):
     if content is None:  # a real mesh, of another annulus
         from fem import MeshOptions
         from fem.export import write_mesh
-        from fem.mesh import annulus_mesh
+        from fem.film.mesh import annulus_mesh
 
         write_mesh(annulus_mesh(0.02, 0.0375, MeshOptions(2, 24, 1)), path)
     else:

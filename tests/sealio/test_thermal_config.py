@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from fem import FilmResult
-from fem.viscosity import VogelViscosity, WaltherViscosity
+from fem.liquid import VogelViscosity, WaltherViscosity
 from sealio import stages
 from sealio.config import validate_config
 from sealio.errors import ConfigError

@@ -38,7 +38,7 @@ def test_p2_cells_split_into_four_congruent_quarters_covering_the_cell():
 def test_p2_split_of_the_curved_annulus_mesh_covers_the_inscribed_polygons():
     from fem import MeshOptions
     from fem.export import mesh_to_meshio
-    from fem.mesh import annulus_mesh
+    from fem.film.mesh import annulus_mesh
 
     inner, outer = 0.0315, 0.0375
     for n in (24, 96):

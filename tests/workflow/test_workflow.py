@@ -218,7 +218,7 @@ def test_a_swept_study_tabulates_the_swept_keys_and_draws_the_envelope(plain_ins
 def test_new_content_in_the_same_mesh_file_reruns_the_films_and_the_map(plain_install, tmp_path):
     from fem import MeshOptions
     from fem.export import write_mesh
-    from fem.mesh import annulus_mesh
+    from fem.film.mesh import annulus_mesh
 
     path = tmp_path / "face.vtu"
     write_mesh(annulus_mesh(0.0315, 0.0375, MeshOptions(4, 48, order=1)), path)

@@ -1,13 +1,14 @@
 """Snakemake job `mesh`: the face mesh of the study -> results/<study>/mesh/face.vtu.
 
-The structured mesh of the film (`fem.mesh.film_mesh`: the polar grid of the mass-conserving film,
-else the P1/P2 annulus) from mesh.radial/circumferential/order, or the external mesh named by
-`mesh.file`, read by `fem.mesh.read_mesh` and written in the same format.
+The structured mesh of the film (`fem.film.mesh.film_mesh`: the polar grid of the mass-conserving
+film, else the P1/P2 annulus) from mesh.radial/circumferential/order, or the external mesh named by
+`mesh.file`, read by `fem.export.read_mesh` and written in the same format.
 """
 
 from fem import MeshOptions
 from fem.export import write_mesh
-from fem.mesh import film_mesh, read_mesh
+from fem.export import read_mesh
+from fem.film.mesh import film_mesh
 
 from job_log import job_logger, stage
 from sealio.atomic import staged_outputs

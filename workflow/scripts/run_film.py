@@ -1,6 +1,6 @@
 """Snakemake job `film`: the film at one speed -> film/<n>rpm.h5 and its ParaView fields.
 
-Reads the study's face mesh back (`fem.mesh.read_mesh`) so that every speed solves on the same
+Reads the study's face mesh back (`fem.export.read_mesh`) so that every speed solves on the same
 nodes, finds the gap from the force balance or takes the imposed one (`fem.FilmModel`), and
 writes the result (`sealio.film_file.write`, atomic) and the fields (`fem.export.write_fields`,
 .vtu and .xdmf with its .h5; with thermal.model rings the ring sections, `fem.export.write_rings`).
@@ -8,8 +8,7 @@ A seal without an equilibrium stops the job with one line naming the closing key
 keys for a thermal runaway).
 """
 
-from fem.export import write_fields, write_rings
-from fem.mesh import read_mesh
+from fem.export import read_mesh, write_fields, write_rings
 from sealio import film_file
 from sealio.inputs import film_inputs
 from sealio.stages import film_model, thermal_film_at

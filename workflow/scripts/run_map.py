@@ -6,7 +6,7 @@ stores the film scalars over speed. A seal without an equilibrium stops the job 
 naming the closing keys.
 """
 
-from fem.mesh import read_mesh
+from fem.export import read_mesh
 from sealio import map_file
 from sealio.inputs import mesh_file
 from sealio.stages import map_films

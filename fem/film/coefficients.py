@@ -14,9 +14,9 @@ from typing import Callable
 import numpy as np
 from skfem import ElementQuad1, asm
 
+from ..parameters import ParameterError
 from . import forms
 from .assembly import QuadCells, ReynoldsSystem, conductance_action, interpolate
-from .parameters import ParameterError
 from .transport import UpwindedTransport, galerkin_transport
 
 
@@ -57,7 +57,7 @@ def _index(coordinate: str) -> int:
 
 def tilt_gap_change(z: float = 0.0, ay: float = 0.0, az: float = 0.0):
     """The gap change δh(x, y) = z + γ_y y − γ_z x (m) of a relative axial displacement ``z``
-    (m) and tilts ``ay``, ``az`` (rad), for ``fem.assembly.assemble_reynolds(gap_change=)``."""
+    (m) and tilts ``ay``, ``az`` (rad), for ``fem.film.assembly.assemble_reynolds(gap_change=)``."""
     amounts = {"z": z, "ay": ay, "az": az}
     return lambda x, y: sum(amount * gap_shape(name, x, y)
                             for name, amount in amounts.items() if amount != 0.0)
@@ -176,7 +176,7 @@ def couette_sensitivity(system: ReynoldsSystem, shape: np.ndarray | None = None)
 def content_sensitivity(system: ReynoldsSystem, transport: UpwindedTransport,
                         film_fraction: np.ndarray, shape: np.ndarray | None = None
                         ) -> np.ndarray:
-    """∂(L θ)/∂q, m²/s per unit q, of the upwinded transport L = T + D (``fem.transport``) for
+    """∂(L θ)/∂q, m²/s per unit q, of the upwinded transport L = T + D (``fem.film.transport``) for
     a gap change of shape s = ∂h/∂q at the quadrature points (None: 1, a uniform change of h0):
     T of the gap s, and D following the upwinding pattern of T. On the polar grid's vertex rule
     the entry T_ij of a gap is read at node j alone, so T(s) = T(h) diag(s/h) with s and h at
@@ -198,7 +198,7 @@ def film_damping_matrix(system: ReynoldsSystem,
     """C_ij = −∂Q_i/∂q̇_j over ``coordinates`` (SI: N s/m, N s/rad, N m s/m, N m s/rad): a rate
     q̇_j is the squeeze source q̇_j g_j (``generalized_weights``), so C_ij = g_iᵀ A_FF⁻¹ g_j,
     ``solve_free`` the solve on the nodes whose pressure is free (the cavitated set held; JFO:
-    with its content frozen, ``fem.jfo.MassConservingSolution.solve_full_film``). Symmetric.
+    with its content frozen, ``fem.film.jfo.MassConservingSolution.solve_full_film``). Symmetric.
     c_e (``squeeze_damping``) is the (z, z) entry."""
     weights = _interior_weights(system, coordinates)
     return weights @ solve_free(np.ascontiguousarray(weights.T))

@@ -1,5 +1,5 @@
 """Steady heat conduction in the two seal rings, fed by the film's dissipation on the contact
-strip, and their thermoelastic deformation (``fem.rings_elasticity``).
+strip, and their thermoelastic deformation (``fem.rings.elasticity``).
 
 The meridian sections (r, z) of both rings, axisymmetric (the rotating ring is rotor-averaged: it
 turns far faster than heat diffuses), each ring of its own conductivity k_s:
@@ -7,7 +7,7 @@ turns far faster than heat diffuses), each ring of its own conductivity k_s:
     (1/r) ∂r(r k_s ∂r T) + ∂z(k_s ∂z T) = 0,     weak form  ∫ k_s ∇T·∇v r dr dz (r-weighted).
 
 The rotating ring lies below the contact plane (z ≤ 0), the stationary ring above (z ≥ 0); they
-touch on the contact strip r_i ≤ r ≤ r_o, z = 0 (``fem.rings_mesh``). One temperature field over
+touch on the contact strip r_i ≤ r ≤ r_o, z = 0 (``fem.rings.mesh``). One temperature field over
 both sections, continuous across the strip, so that both faces are at the film temperature T_f(r);
 the circumferentially averaged film dissipation Φ̄(r) (W/m²) enters as a line source on the strip,
 so the heat into the rotating and the stationary face adds up to Φ̄ at every radius. Boundaries:
@@ -32,7 +32,7 @@ Use::
     state = rings.solve(radii, flux, sealed_temperature)   # RingTemperature
     H = rings.uniform_flux_conductance()               # W/K, face → sealed liquid
     S, c = rings.deformation_response(radii)           # m and rad per W/m²: δ = S @ flux
-    shape = model.deformation(state)                   # RingDeformation (fem.rings_elasticity)
+    shape = model.deformation(state)                   # RingDeformation (fem.rings.elasticity)
 
 Heat into each ring is the reaction of that ring alone on the strip nodes (the residual of its own
 rows), so heat into rotating + stationary = ∫ Φ̄ 2πr dr to round-off.
@@ -55,10 +55,10 @@ from scipy.sparse.linalg import splu
 from skfem import BilinearForm, asm
 from skfem.helpers import dot, grad
 
-from .parameters import ParameterError, check_radii, finite_number, positive_number, whole_number
-from .quantities import quantity
-from .rings_elasticity import RingElasticity
-from .rings_mesh import RINGS, StripTrace, back_substitution, edge_integrals, rings_mesh
+from ..parameters import ParameterError, check_radii, finite_number, positive_number, whole_number
+from ..quantities import quantity
+from .elasticity import RingElasticity
+from .mesh import RINGS, StripTrace, back_substitution, edge_integrals, rings_mesh
 
 
 @dataclass(frozen=True)
@@ -161,7 +161,7 @@ class RingDeformation:
 class RingsModel:
     """The two rings meshed once around the contact strip ``inner_radius`` … ``outer_radius``
     (m, the face annulus): ``cells`` equal Q2 cells across the strip, no larger elsewhere, halved
-    ``corner_levels`` times towards the strip's ends (``fem.rings_mesh``).
+    ``corner_levels`` times towards the strip's ends (``fem.rings.mesh``).
 
     ``rotating``, ``stationary``: RingSection; each must cover the strip (inner radius ≤ r_i,
     outer radius ≥ r_o), else a ParameterError naming e.g. ``rotating.inner_radius``."""

@@ -4,9 +4,10 @@ Every matrix of the film on one basis (the Reynolds operator, the Galerkin trans
 upwinding, their derivatives) has its entries on the node pairs that share a cell and on the
 diagonal. ``Pattern`` holds that CSR pattern with the positions of its entries, so that these
 matrices are data arrays on one pattern: the upwinding picks an edge's two entries by position
-(``fem.transport``), an assembly sums cell entries into positions (``fem.assembly.QuadCells``),
-and the solver's interior block in its elimination order is a gather of positions computed once
-(``Pattern.block``) instead of a sparse slicing per solve (``fem.jfo``).
+(``fem.film.transport``), an assembly sums cell entries into positions
+(``fem.film.assembly.QuadCells``), and the solver's interior block in its elimination order is a
+gather of positions computed once (``Pattern.block``) instead of a sparse slicing per solve
+(``fem.film.jfo``).
 """
 
 from __future__ import annotations
@@ -88,7 +89,7 @@ class Pattern:
     @classmethod
     def polar(cls, radial: int, circumferential: int) -> Pattern:
         """The pattern of the polar grid of ``radial`` × ``circumferential`` cells
-        (``fem.mesh.polar_grid``: node j·circumferential + k on circle j at angle k), built
+        (``fem.film.mesh.polar_grid``: node j·circumferential + k on circle j at angle k), built
         from the grid's structure rather than from its cells: every node couples with the
         nodes one circle and one angle step away (nine, six on r_i and r_o). The same pattern
         as ``Pattern.of`` its basis, entry for entry."""
@@ -182,7 +183,7 @@ class Pattern:
         """The entry positions of every (test, trial) pair of corners of every cell, shape
         (corners², cells) in the order (test, trial): where the cell matrices of ``cells``
         (corners, cells) land. On a polar grid's pattern (``polar``; ``cells`` its cells, as
-        ``fem.mesh.polar_grid`` numbers them) from the steps between the corners, else by
+        ``fem.film.mesh.polar_grid`` numbers them) from the steps between the corners, else by
         ``position``."""
         corners = cells.shape[0]
         if self._slots is None:
@@ -213,7 +214,7 @@ class Pattern:
 
     def block(self, interior: np.ndarray, keep: bool = True) -> Block:
         """The ``Block`` of the nodes ``interior``, in that order, kept for the last few orders
-        (``keep``: False for an order that passes, e.g. the band of one of ``fem.jfo``'s
+        (``keep``: False for an order that passes, e.g. the band of one of ``fem.film.jfo``'s
         settled sets, which would push the film's own order out)."""
         interior = np.asarray(interior)
         key = interior.tobytes()

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..parameters import BoundaryPressures, Fluid
 from .assembly import ReynoldsSystem
 from .cavitation import BoundedSolution, solve_bounded, solve_unbounded
-from .parameters import BoundaryPressures, Fluid
 
 # NCP residual accepted from the cavitation solver, relative to the pressure scale of the problem
 RELATIVE_TOLERANCE = 1e-9

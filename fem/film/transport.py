@@ -25,8 +25,8 @@ The price is first-order accuracy of θ where θ varies (the cavity and its edge
 measured in ``tests/fem/test_jfo_strip.py``.
 
 Only nodal values at the vertices (P1 triangles, or Q1 with the vertex rule on the polar grid:
-``fem.assembly.film_basis``) keep this structure: the upwinding acts on pairs of nodes that share
-a cell, and a P2 transport cannot be made monotone this way. On the polar grid the transport
+``fem.film.assembly.film_basis``) keep this structure: the upwinding acts on pairs of nodes that
+share a cell, and a P2 transport cannot be made monotone this way. On the polar grid the transport
 couples only the neighbours on one circle, and the upwinding is the first-order upwind flux of
 finite volumes; on P1 triangles it also diffuses across the sliding direction.
 """
@@ -52,7 +52,7 @@ class UpwindedTransport:
     """L = T + D on one P1 basis, and the pattern of D needed to differentiate it.
 
     galerkin: T, m³/s. matrix: L = T + D, m³/s, both on ``pattern`` (the node pairs i < j that
-    share a cell, ``fem.pattern.Pattern``). branch: per edge of the pattern, which of 0, −t_ij,
+    share a cell, ``fem.film.pattern.Pattern``). branch: per edge of the pattern, which of 0, −t_ij,
     −t_ji is the largest and so equals d_ij.
     """
 

@@ -1,8 +1,8 @@
 """Where the film's heat goes: the heat paths from the face to the sealed liquid at the thermal
 radii (``GlobalConductance``, one conductance H in W/K; ``RingsPath``, the meridian sections of
-both rings of ``fem.rings``), and the leakage, which enters at the sealed liquid's temperature T_s
-and leaves at the film's, ρ c_p Q (T_exit − T_s) (``leakage_sink``). A path maps the heat loads
-(W) on the hat functions of the radii to the face temperature there, T_f = T_s + A loads.
+both rings of ``fem.rings.conduction``), and the leakage, which enters at the sealed liquid's
+temperature T_s and leaves at the film's, ρ c_p Q (T_exit − T_s) (``leakage_sink``). A path maps the
+heat loads (W) on the hat functions of the radii to the face temperature there, T_f = T_s + A loads.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from .parameters import positive_number
+from ..parameters import positive_number
 
 
 def leakage_sink(radii: np.ndarray, temperature: np.ndarray, sealed_temperature: float,

@@ -6,8 +6,8 @@ the shear of the liquid share θ of the gap, the pressure flow's dissipation, th
 Its viscous part integrates to the rotating face's friction power plus the leakage's pressure
 work, ∫ Φ dA = ω T + (p_o − p_i) Q; ``film_heat`` makes that identity discrete on every film
 (the mass-conserving one with the reformation work of its discrete transport, a first-order
-term), to round-off. ``FilmHeat.radial_loads`` hands it to a heat path (``fem.heat_path``) as
-loads on the hat functions of the thermal radii.
+term), to round-off. ``FilmHeat.radial_loads`` hands it to a heat path (``fem.thermal.heat_path``)
+as loads on the hat functions of the thermal radii.
 """
 
 from __future__ import annotations
@@ -19,11 +19,11 @@ from typing import Callable
 import numpy as np
 from skfem import ElementQuad1
 
-from . import contact as asperity
-from .assembly import interpolate, nodal_area
-from .result import FilmResult
-from .thickness import film_thickness
-from .transport import content_transport
+from .. import contact as asperity
+from ..film.assembly import interpolate, nodal_area
+from ..film.thickness import film_thickness
+from ..film.transport import content_transport
+from ..result import FilmResult
 
 
 @dataclass(frozen=True)
@@ -85,8 +85,8 @@ def heat_radius(basis, radius: np.ndarray) -> np.ndarray:
     """Where the heat of the quadrature points at ``radius`` (m, (cells, points)) is put, m.
 
     Gauss points (triangles) are inside their cells: their own radius. The polar grid's vertex
-    rule (``fem.assembly.film_basis``) has its points on the grid's circles only, and its weight
-    at a corner stands for the quarter of the cell at that corner: put at the radius of that
+    rule (``fem.film.assembly.film_basis``) has its points on the grid's circles only, and its
+    weight at a corner stands for the quarter of the cell at that corner: put at the radius of that
     quarter's middle, r + (r' − r)/4 with r' the cell's other circle. On hats at the circles and
     half-way between them (the thermal radii, 2R + 1) this is the heat spread evenly over the
     quarter, exactly (the hats are linear over it); at the corners themselves it loaded every
@@ -110,7 +110,7 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
 
     T_viscous the torque the film reports (Couette + pressure part) and Q its leakages (the
     mass-conserving film's Q_o = Q_i = Q: (p_o − p_i) Q; no cavitation pressure: p_cav = 0).
-    With A the conductance operator, L θ the Couette flow (``fem.transport``; Reynolds: the
+    With A the conductance operator, L θ the Couette flow (``fem.film.transport``; Reynolds: the
     right-hand side b = T 1) and the residual R = A p − L θ zero on every node whose pressure is
     free, pᵀR = pᵀA p − pᵀL θ is the pressure work of what the held nodes exchange: p_o Q_o −
     p_i Q_i on the circles, and p_cav (Q_i − Q_o) on the Reynolds film's cavitated nodes, the
@@ -165,7 +165,7 @@ def reformation_heat(model, film: FilmResult, gap: np.ndarray) -> np.ndarray:
     ``gap`` (m) there: the pressure work of the void the film's transport carries into its full
     film, pᵀL (1 − θ) in all (zero on a film without a cavity, and on the Reynolds film).
 
-    L (``fem.transport``, the film's own: the gap and sliding velocity at the same points) has
+    L (``fem.film.transport``, the film's own: the gap and sliding velocity at the same points) has
     zero column sums, so pᵀL (1 − θ) = Σ_i (p_i − p_cav) [L (1 − θ)]_i, and only full nodes i
     (p_i > p_cav, θ_i = 1) contribute: Σ_j L_ij (1 − θ_j) is the gas (void) volume flow that
     the upwinded transport brings into i from the cavitated nodes j (L_ij >= 0 for j ≠ i), and

@@ -2,8 +2,8 @@
 at the vertices (the polar grid's finite volumes, or P1 triangles).
 
 Unknowns per node: the pressure p (Pa) and the film fraction θ (1 in a full film). With the
-Reynolds operator A (``fem.assembly``) and the upwinded transport L of the content θh
-(``fem.transport``), the interior nodes satisfy R(p, θ) = A p − L θ = 0 (m³/s per node) and
+Reynolds operator A (``fem.film.assembly``) and the upwinded transport L of the content θh
+(``fem.film.transport``), the interior nodes satisfy R(p, θ) = A p − L θ = 0 (m³/s per node) and
 min(p − p_cav, c (1 − θ)) = 0, c a pressure scale (Pa); the nodes on r_i and r_o hold their
 pressure and θ = 1. On a cavitated set C (p = p_cav) and its complement F (θ = 1) the equations
 are linear in (p_F, θ_C), with the mixed matrix J_C = [A_{I,F} | −L_{I,C}], a non-singular
@@ -31,13 +31,13 @@ from scipy.linalg.lapack import dgbtrf, dgbtrs
 from scipy.sparse import csc_matrix, csr_matrix
 from scipy.sparse.linalg import splu
 
+from ..parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
 from .assembly import GapChange, ReynoldsSystem, ViscosityField, assemble_reynolds, film_basis
 from .mesh import elimination_order, polar_grid
 from .pattern import Pattern
-from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
 from .transport import UpwindedTransport, film_content_transport
 
-# complementarity residual accepted, relative to the pressure scale c (as fem.pressure)
+# complementarity residual accepted, relative to the pressure scale c (as fem.film.pressure)
 RELATIVE_TOLERANCE = 1e-9
 
 # Armijo parameters of the Fischer–Burmeister phase
@@ -128,7 +128,7 @@ class MassConservingSolution:
     C. It is the instantaneous response of the film to a uniform squeeze ḣ with the content θh
     of the cavity frozen (the liquid is incompressible, so an opening gap fills the cavity with
     gas rather than changing θh there at once): A_FF δp_F = −ḣ a_F, c_e = a_Fᵀ A_FF⁻¹ a_F
-    (``fem.coefficients.squeeze_damping``). Factorised on first call.
+    (``fem.film.coefficients.squeeze_damping``). Factorised on first call.
     reusable: the final set's solution operator (its ``reusable`` the factorisation it ends on,
     its own once a linearisation has factorised it), in the solver's order of the interior nodes,
     for a later solve of the same mesh to start from (``solve_complementarity``'s ``reuse``).
@@ -157,10 +157,10 @@ class _Problem:
     solution over all nodes is made of: the context every phase of the solver shares.
 
     The interior nodes are numbered in the order of ``interior``; ``ordered``: that order is a
-    fill-reducing one (e.g. ``fem.mesh.nested_dissection``) and every factorisation keeps it,
+    fill-reducing one (e.g. ``fem.film.mesh.nested_dissection``) and every factorisation keeps it,
     else SuperLU orders each matrix by minimum degree; ``banded``: it is a band order
-    (``fem.mesh.folded_band``) and every matrix is factorised as a dense band (``_BandLU``);
-    keep_block: the pattern keeps this order's block (``fem.pattern.Pattern.block``).
+    (``fem.film.mesh.folded_band``) and every matrix is factorised as a dense band (``_BandLU``);
+    keep_block: the pattern keeps this order's block (``fem.film.pattern.Pattern.block``).
     The nodes that are not interior hold ``boundary_pressure`` and ``boundary_fraction`` (θ = 1
     where None: the circles r_i and r_o; a settled set's band holds the rest of the film).
     """
@@ -315,7 +315,7 @@ class _Problem:
 class _BandLU:
     """The LU of a sparse matrix in a band order, as a dense band (LAPACK's dgbtrf, partial
     pivoting), with SuperLU's ``solve``: on a thin polar grid in its folded band order
-    (``fem.mesh.elimination_order``) it factorises several times faster than SuperLU in the
+    (``fem.film.mesh.elimination_order``) it factorises several times faster than SuperLU in the
     nested dissection order, for back-substitutions as fast."""
 
     def __init__(self, matrix: csc_matrix):
@@ -558,7 +558,7 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
                           band: bool = False) -> MassConservingSolution:
     """The discrete JFO film A p − L θ = 0 on ``interior`` with complementarity (docs/model.md).
 
-    conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.transport``), m³/s; both over all
+    conductance: A, m³/(Pa s); transport: L (upwinded, ``fem.film.transport``), m³/s; both over all
     nodes. boundary_pressure: Pa at every node, read on the non-interior ones (θ = 1 there, or
     ``boundary_fraction`` at every node, read on the same).
     pressure_scale: c, Pa. tolerance: complementarity residual accepted, Pa.
@@ -572,7 +572,7 @@ def solve_complementarity(conductance: csr_matrix, transport: csr_matrix, interi
     reuse: a solution of a nearby problem on the same nodes in the same order (another gap,
     speed or viscosity): its final factorisation serves this problem's sets while iterative
     refinement on the exact matrices converges (``REFINED``), else they are factorised; the
-    solution is the same either way. pattern: a ``fem.pattern.Pattern`` that holds the entries
+    solution is the same either way. pattern: a ``fem.film.pattern.Pattern`` that holds the entries
     of both matrices, whose interior block in this order is kept for the next solve (e.g. the
     basis's); None: one covering the two matrices, for this solve only. On a grid of
     SETTLED_NODES or more (not banded), each next set is settled on a band first
@@ -767,18 +767,18 @@ def solve_mass_conserving(system: ReynoldsSystem, transport: UpwindedTransport, 
                           reuse: MassConservingSolution | None = None,
                           banded: bool = False) -> MassConservingSolution:
     """The JFO film of an assembled P1 ``system`` (steady: its squeeze term is not used) with the
-    upwinded ``transport`` of its film (``fem.transport.film_content_transport``).
+    upwinded ``transport`` of its film (``fem.film.transport.film_content_transport``).
 
     p = pressures.inner / .outer and θ = 1 on the circles; p_cav = fluid.cavitation_pressure
     (required). The pressure scale c is the largest of |p_i|, |p_o|, |p_cav| and 1 Pa, the
     tolerance ``RELATIVE_TOLERANCE`` times c. ``initial_guess``: (p in Pa, θ) at the interior
     nodes. ``ordering``: a fill-reducing elimination order of the interior nodes (positions in
-    ``system.interior_dofs``; ``fem.mesh.elimination_order`` on the polar grid), computed once
+    ``system.interior_dofs``; ``fem.film.mesh.elimination_order`` on the polar grid), computed once
     per mesh; None: minimum degree at every factorisation. ``banded``: ``ordering`` is a band
-    order, factorised as a dense band (``fem.mesh.folded_band``). The interior vectors of the solution's
-    linearisations are in the order of ``system.interior_dofs`` either way. ``reuse``: a solution
-    of a nearby film on the same mesh and ``ordering`` (``solve_complementarity``). RuntimeError
-    if the solver does not converge (``solve_complementarity``).
+    order, factorised as a dense band (``fem.film.mesh.folded_band``). The interior vectors of the
+    solution's linearisations are in the order of ``system.interior_dofs`` either way. ``reuse``: a
+    solution of a nearby film on the same mesh and ``ordering`` (``solve_complementarity``).
+    RuntimeError if the solver does not converge (``solve_complementarity``).
     """
     if fluid.cavitation_pressure is None:
         raise ParameterError("cavitation_pressure", None,
@@ -827,8 +827,8 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
                  speed: float, viscosity: ViscosityField | None = None,
                  gap_change: GapChange | None = None
                  ) -> Callable[[MeshOptions, Callable | None], np.ndarray]:
-    """``solve_level`` for ``fem.nested.nested_fields``: the JFO film of one coarse level's
-    polar grid (``fem.mesh.polar_grid``) with the ``viscosity`` field and the ``gap_change`` of
+    """``solve_level`` for ``fem.film.nested.nested_fields``: the JFO film of one coarse level's
+    polar grid (``fem.film.mesh.polar_grid``) with the ``viscosity`` field and the ``gap_change`` of
     the fine film, returned as (p in Pa, θ) at its vertices, shape (2, vertices).
 
     The coarsest level starts from the full film (``solve_complementarity`` without a guess):
@@ -850,8 +850,8 @@ def level_solver(face: FaceGeometry, fluid: Fluid, pressures: BoundaryPressures,
 
 @lru_cache(maxsize=16)
 def _polar_level(inner_radius: float, outer_radius: float, level: MeshOptions):
-    """The basis and elimination order (``fem.mesh.elimination_order``: the order, and whether
+    """The basis and elimination order (``fem.film.mesh.elimination_order``: the order, and whether
     it is a band order) of a coarse level's polar grid: the same for every solve
     of a face (a balance, a speed map, a thermal iteration), so built once (with the basis, its
-    ``fem.pattern.Pattern`` and the solver's interior block in that order)."""
+    ``fem.film.pattern.Pattern`` and the solver's interior block in that order)."""
     return film_basis(polar_grid(inner_radius, outer_radius, level)), elimination_order(level)

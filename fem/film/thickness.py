@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .parameters import FaceGeometry
+from ..parameters import FaceGeometry
 
 
 def film_thickness(face: FaceGeometry, x: np.ndarray, y: np.ndarray) -> np.ndarray:

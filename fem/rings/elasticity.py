@@ -9,7 +9,7 @@ liquid (the rings are stress-free at T_s) and C isotropic (Lamé λ, μ). Weak f
 
 traction-free everywhere. The only axisymmetric rigid motion is an axial translation; it is
 removed at the ring's back: the r-weighted mean of u_z over the back is 0. Q2 on the same mesh as
-the temperature (``fem.rings_mesh``), the vector dofs interleaved (2i: u_r, 2i + 1: u_z of scalar
+the temperature (``fem.rings.mesh``), the vector dofs interleaved (2i: u_r, 2i + 1: u_z of scalar
 dof i). The stiffness does not depend on the temperature: factorised once per ring.
 """
 
@@ -20,7 +20,7 @@ from scipy.sparse.linalg import splu
 from skfem import BilinearForm, ElementQuad2, ElementVector, asm
 from skfem.helpers import grad
 
-from .rings_mesh import back_substitution, edge_integrals
+from .mesh import back_substitution, edge_integrals
 
 
 def strains(u, radius):

@@ -1,4 +1,5 @@
-"""The liquid's viscosity as a function of temperature, μ(T), and the range each law is trusted in.
+"""The sealed liquid: its viscosity as a function of temperature, μ(T), the range each law is
+trusted in, and its heat properties (``Liquid``).
 
 Three frozen laws, each called as ``law(T)`` with T in K (scalar or array), returning μ in Pa s:
 
@@ -183,3 +184,22 @@ class VogelViscosity(ViscosityLaw):
     @property
     def name(self) -> str:
         return "vogel"
+
+
+@dataclass(frozen=True)
+class Liquid:
+    """Heat properties of the sealed liquid: density (kg/m³), specific_heat (J/(kg K)),
+    thermal_conductivity (W/(m K)); ISO VG 32 by default."""
+
+    density: float = 870.0
+    specific_heat: float = 1950.0
+    thermal_conductivity: float = 0.13
+
+    def __post_init__(self):
+        for name in ("density", "specific_heat", "thermal_conductivity"):
+            positive_number(name, getattr(self, name))
+
+    @property
+    def heat_capacity(self) -> float:
+        """ρ c_p, J/(m³ K)."""
+        return self.density * self.specific_heat

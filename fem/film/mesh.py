@@ -12,8 +12,8 @@ midpoints, so boundary edges are arcs of the true circles (isoparametric geometr
 straight-edged P2 annulus would cap the L2 error at second order.
 
 ``polar_grid`` keeps the same vertices as quadrilateral cells (``MeshQuad1``), each spanning one
-radial and one circumferential step: with the vertex quadrature of ``fem.assembly.film_basis`` it
-is the finite-volume scheme of the mass-conserving film (no cell diagonal crosses the sliding
+radial and one circumferential step: with the vertex quadrature of ``fem.film.assembly.film_basis``
+it is the finite-volume scheme of the mass-conserving film (no cell diagonal crosses the sliding
 direction).
 """
 
@@ -25,7 +25,7 @@ import numpy as np
 from skfem import MeshQuad1, MeshTri1, MeshTri2
 from skfem.mesh import Mesh
 
-from .parameters import MeshOptions, check_radii
+from ..parameters import MeshOptions, check_radii
 
 #: Blocks of at most this many nodes are not split further (measured at 1.5e5 nodes: 16 fills
 #: 10 % less than 64 and factorises 1.5 times faster).
@@ -66,7 +66,7 @@ def _polar_cells(radial: int, circumferential: int) -> np.ndarray:
 def polar_shape(mesh: Mesh) -> tuple[int, int] | None:
     """(radial, circumferential) if the cells of ``mesh`` are those of a polar grid
     (``polar_grid``: its numbering and corners, whatever the vertices' positions), else None:
-    the node pairs that share a cell then follow from the two counts (``fem.pattern``)."""
+    the node pairs that share a cell then follow from the two counts (``fem.film.pattern``)."""
     if not isinstance(mesh, MeshQuad1) or mesh.t.shape[1] == 0:
         return None
     circumferential = int(mesh.t[1, 0] - mesh.t[0, 0])
@@ -83,8 +83,8 @@ def polar_shape(mesh: Mesh) -> tuple[int, int] | None:
 @lru_cache(maxsize=32)
 def nested_dissection(options: MeshOptions) -> np.ndarray:
     """A fill-reducing elimination order of the interior nodes of the polar grid of ``options``
-    (circles 1 … radial − 1, numbered circle by circle as in ``fem.assembly`` interior_dofs):
-    positions into that numbering, for ``fem.jfo.solve_mass_conserving``.
+    (circles 1 … radial − 1, numbered circle by circle as in ``fem.film.assembly`` interior_dofs):
+    positions into that numbering, for ``fem.film.jfo.solve_mass_conserving``.
 
     Geometric nested dissection (George 1973): a radial line of nodes cuts the ring open, then
     every block of the grid is split by the line of nodes across its longer side, both halves
@@ -114,7 +114,7 @@ BAND_RADIAL = 24
 def elimination_order(options: MeshOptions) -> tuple[np.ndarray, bool]:
     """(an elimination order of the interior nodes of the polar grid of ``options``, whether
     it is a band order to factorise as a dense band): ``folded_band`` up to ``BAND_RADIAL``
-    radial cells, else ``nested_dissection`` (``fem.jfo.solve_mass_conserving``)."""
+    radial cells, else ``nested_dissection`` (``fem.film.jfo.solve_mass_conserving``)."""
     if options.radial <= BAND_RADIAL:
         return folded_band(options), True
     return nested_dissection(options), False
@@ -170,7 +170,7 @@ def is_polar_grid(mesh: Mesh, inner_radius: float, outer_radius: float,
 def film_mesh(inner_radius: float, outer_radius: float, options: MeshOptions,
               mass_conserving: bool) -> Mesh:
     """The structured mesh a film is solved on: the polar grid for the mass-conserving film,
-    the P1/P2 triangles of ``annulus_mesh`` otherwise (see ``fem.assembly.film_basis``)."""
+    the P1/P2 triangles of ``annulus_mesh`` otherwise (see ``fem.film.assembly.film_basis``)."""
     grid = polar_grid if mass_conserving else annulus_mesh
     return grid(inner_radius, outer_radius, options)
 
@@ -205,15 +205,6 @@ def _curved(linear: MeshTri1, radius: np.ndarray, angle: np.ndarray) -> MeshTri2
     doflocs[:, :linear.nvertices] = linear.p
     doflocs[:, linear.nvertices:] = mid_radius * np.vstack((np.cos(mid_angle), np.sin(mid_angle)))
     return MeshTri2(doflocs, quadratic.t)
-
-
-def read_mesh(path) -> Mesh:
-    """Read a mesh of the annulus from any file meshio reads ("triangle" cells give a
-    ``MeshTri1``, "triangle6" a ``MeshTri2``, "quad" a ``MeshQuad1``); the meshes written by
-    ``fem.export`` from ``annulus_mesh`` and ``polar_grid`` come back node for node."""
-    # file I/O is confined to fem.export, imported only when a file is read
-    from .export import mesh_from_file
-    return mesh_from_file(path)
 
 
 def boundary_circles(mesh: Mesh, inner_radius: float, outer_radius: float

@@ -6,7 +6,7 @@ structured P1 meshes that halve the resolution level by level, each started from
 the level below, leaves every level — the fine one included — an edge to correct by a cell or
 two. The guess only changes the iteration count: the bound-constrained problem has one solution.
 ``nested_fields`` runs the same levels for any level solver, e.g. the mass-conserving film with
-its pressure and film fraction (``fem.jfo``), which also has exactly one discrete solution.
+its pressure and film fraction (``fem.film.jfo``), which also has exactly one discrete solution.
 """
 
 from __future__ import annotations
@@ -15,9 +15,9 @@ from typing import Callable
 
 import numpy as np
 
+from ..parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions
 from .assembly import GapChange, ViscosityField, assemble_reynolds, film_basis
 from .mesh import annulus_mesh, interpolate_on_grid
-from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions
 from .pressure import solve_pressure
 
 # the coarsest level still resolving a few waves and the face width
@@ -65,7 +65,7 @@ def nested_fields(face: FaceGeometry, options: MeshOptions,
     (fields, points), or None if ``options`` is too coarse to have a level below it.
 
     ``solve_level(level, guess)`` solves the structured mesh of ``level`` (``MeshOptions``; P1
-    triangles of ``annulus_mesh`` or the polar grid ``fem.mesh.polar_grid``, on the same
+    triangles of ``annulus_mesh`` or the polar grid ``fem.film.mesh.polar_grid``, on the same
     vertices) and returns its fields at the vertices, shape (fields, vertices); ``guess`` is None
     on the coarsest level, else the fields of the level below as a function of the points (x, y).
     """

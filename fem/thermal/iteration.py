@@ -1,9 +1,9 @@
 """The film at its own temperature: the film, the heat balance and the force balance converged
 together.
 
-The film makes its heat (``fem.film_heat``); it leaves through the rings or one conductance and
-with the leakage (``fem.heat_path``). With thermal coning the rings' face separation joins the gap
-(``fem.FilmModel.with_gap_change``) inside the same iteration.
+The film makes its heat (``fem.thermal.film_heat``); it leaves through the rings or one conductance
+and with the leakage (``fem.thermal.heat_path``). With thermal coning the rings' face separation
+joins the gap (``fem.FilmModel.with_gap_change``) inside the same iteration.
 
 The face temperature T_f(r) (radial only: the rotating ring turns far faster than heat diffuses)
 sets μ(T_f(r)), which sets the film, its gap and its heat: a fixed point on the temperatures at
@@ -31,18 +31,18 @@ from typing import Callable, NamedTuple
 
 import numpy as np
 
-from .convection import becker_convection
+from ..film.thickness import film_thickness
+from ..liquid import Liquid, ViscosityLaw
+from ..operating import RELATIVE_TOLERANCE, NoEquilibrium
+from ..operating import balance_state
+from ..outputs import Film, film_result
+from ..parameters import ParameterError, finite_number, positive_number
+from ..result import FilmResult
+from ..rings.convection import becker_convection
+from ..serial import one_blas_thread
+from ..solve import BalanceSolves
 from .film_heat import FilmHeat, film_heat
 from .heat_path import GlobalConductance, RingsPath, leakage_sink, strip_mean
-from .operating import RELATIVE_TOLERANCE, NoEquilibrium
-from .operating import balance_state
-from .outputs import Film, film_result
-from .parameters import ParameterError, finite_number, positive_number
-from .result import FilmResult
-from .serial import one_blas_thread
-from .solve import BalanceSolves
-from .thickness import film_thickness
-from .viscosity import ViscosityLaw
 
 #: K: the thermal iteration ends when no face temperature changes by more than this.
 TEMPERATURE_TOLERANCE = 1e-4
@@ -79,25 +79,6 @@ QUASI_STATIC_LOAD = 1e-3
 RESOLVED_MEAN = 1e-3
 
 THERMAL_MODELS = ("isothermal", "global", "rings")
-
-
-@dataclass(frozen=True)
-class Liquid:
-    """Heat properties of the sealed liquid: density (kg/m³), specific_heat (J/(kg K)),
-    thermal_conductivity (W/(m K)); ISO VG 32 by default."""
-
-    density: float = 870.0
-    specific_heat: float = 1950.0
-    thermal_conductivity: float = 0.13
-
-    def __post_init__(self):
-        for name in ("density", "specific_heat", "thermal_conductivity"):
-            positive_number(name, getattr(self, name))
-
-    @property
-    def heat_capacity(self) -> float:
-        """ρ c_p, J/(m³ K)."""
-        return self.density * self.specific_heat
 
 
 def _convection(name, value):
@@ -346,7 +327,7 @@ def isothermal(model, film: FilmResult, sealed_temperature: float) -> FilmResult
 class ThermalFilm:
     """The film of a ``fem.FilmModel`` at its thermal equilibrium.
 
-    model: the film; law: μ(T) (``fem.viscosity``; the fluid's own viscosity is not read);
+    model: the film; law: μ(T) (``fem.liquid``; the fluid's own viscosity is not read);
     liquid: ρ, c_p, k_f; options: ``ThermalOptions`` (model "global" or "rings"); rings: the
     ``fem.rings.RingsModel`` of the two rings (needed by "rings" and by conductance "auto").
     ``balance`` and ``solve`` return (FilmResult with its thermal fields, the rings'

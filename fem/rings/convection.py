@@ -7,7 +7,7 @@ D the cylinder's outer diameter. SI inputs throughout.
 
 from __future__ import annotations
 
-from .parameters import finite_number, positive_number
+from ..parameters import finite_number, positive_number
 
 
 def becker_convection(speed: float, diameter: float, kinematic_viscosity: float, density: float,

@@ -15,9 +15,9 @@ from skfem.element import DiscreteField
 from skfem.mapping import MappingIsoparametric
 from skfem.mesh import Mesh
 
+from ..parameters import FaceGeometry, Fluid, ParameterError
 from . import forms
 from .mesh import boundary_circles, boundary_vertices
-from .parameters import FaceGeometry, Fluid, ParameterError
 from .pattern import Pattern
 from .thickness import film_thickness
 
@@ -72,7 +72,7 @@ def film_basis(mesh: Mesh, order: int = 1) -> Basis:
     quadrature of degree 2·order, which keeps the optimal convergence order with the smooth
     coefficient h³.
 
-    The quadrilaterals of the polar grid (``fem.mesh.polar_grid``): Q1 with the vertex rule,
+    The quadrilaterals of the polar grid (``fem.film.mesh.polar_grid``): Q1 with the vertex rule,
     which turns every form into the conservative finite-volume scheme of the grid: the Reynolds
     operator has the five-point stencil for any cell aspect ratio (up to diagonal couplings of
     order Δθ of the largest entry, from the cells' trapezoid shape where h varies across them:
@@ -161,7 +161,7 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
 
 class QuadCells:
     """The forms of the film on the polar grid's Q1 basis (``film_basis``: vertex rule) summed
-    cell by cell with numpy, the same sums as scikit-fem's ``asm`` of ``fem.forms``: what that
+    cell by cell with numpy, the same sums as scikit-fem's ``asm`` of ``fem.film.forms``: what that
     needs beyond the quadrature data (where each cell's 4 × 4 entries land in the CSR pattern of
     the node pairs that share a cell, the nodes on the circles) is built once per basis
     (``QuadCells.of``), so an assembly costs a few array operations (the thermal film assembles
@@ -187,7 +187,7 @@ class QuadCells:
         return cells
 
     def boundary(self, inner_radius: float, outer_radius: float):
-        """The nodes on the inner and on the outer circle (``fem.mesh.boundary_vertices``)."""
+        """The nodes on the inner and on the outer circle (``fem.film.mesh.boundary_vertices``)."""
         key = (inner_radius, outer_radius)
         if key not in self._boundary:
             vertices = boundary_vertices(self.basis.mesh, inner_radius, outer_radius)
