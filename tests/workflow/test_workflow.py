@@ -24,8 +24,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from samples import (SNAKEMAKE_ENVIRONMENT, SPEEDS, STUDY, planned_jobs, result_files,
-                     run_snakemake, snakemake_command)
+from samples import (REPOSITORY, SNAKEMAKE_ENVIRONMENT, SPEEDS, STUDY, planned_jobs,
+                     result_files, run_snakemake, snakemake_command)
 
 pytestmark = pytest.mark.usefixtures("plain_install")
 
@@ -35,12 +35,22 @@ def h5_files(workdir: Path) -> list[Path]:
 
 
 def test_the_runs_import_the_plain_install_not_the_source_tree(plain_install, tmp_path):
-    done = subprocess.run([sys.executable, "-c", "import fem, dynamics, sealio; "
-                           "print(fem.__file__, dynamics.__file__, sealio.__file__)"],
-                          capture_output=True, text=True, cwd=tmp_path, env=SNAKEMAKE_ENVIRONMENT,
-                          check=True)
-    for path in done.stdout.split():
-        assert Path(path).is_relative_to(plain_install), path
+    # every module, subpackages' too: a subpackage missing from the install would be found by the
+    # editable install's finder in the source tree
+    probe = ("import importlib, pkgutil, fem, dynamics, sealio\n"
+             "for package in (fem, dynamics, sealio):\n"
+             "    for found in pkgutil.walk_packages(package.__path__, package.__name__ + '.'):\n"
+             "        print(found.name, importlib.import_module(found.name).__file__)\n")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                          cwd=tmp_path, env=SNAKEMAKE_ENVIRONMENT, check=True)
+    modules = dict(line.split() for line in done.stdout.splitlines())
+    assert {"fem.film.jfo", "fem.rings.conduction", "fem.thermal.iteration"} <= set(modules)
+    source = {path.relative_to(REPOSITORY).with_suffix("").as_posix().replace("/", ".")
+              for package in ("fem", "dynamics", "sealio")
+              for path in (REPOSITORY / package).rglob("*.py") if path.name != "__init__.py"}
+    assert source <= set(modules)
+    for name, path in modules.items():
+        assert Path(path).is_relative_to(plain_install), (name, path)
 
 
 def test_run_writes_every_result_file(finished):
