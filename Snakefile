@@ -33,5 +33,5 @@ rule all:
         study_file=STUDY_FILE,
         summary=SUMMARY_TABLE,
         figures=ALL_FIGURES,
-        paraview=expand(PARAVIEW_VTU, rpm=SPEEDS),
+        paraview=expand(list(PARAVIEW.values()), rpm=SPEEDS),
     default_target: True

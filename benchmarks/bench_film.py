@@ -1,7 +1,8 @@
 """Film benchmark: the film jobs of one speed against a bare scikit-fem solve of the same size, and
 the mass-conserving film's solve over the polar grid sizes against one spsolve of each size.
 
-    python benchmarks/bench_film.py                                      # small, seconds (CI)
+    python benchmarks/bench_film.py                                      # small, a minute
+    python benchmarks/bench_film.py --cases "JFO, balanced gap"          # its jobs only (CI)
     python benchmarks/bench_film.py --radial 48 --circumferential 768 --repeats 3  # 1.5e5 unknowns
     python benchmarks/bench_film.py sizes --repeats 3     # polar grids 16 x 192 ... 192 x 3072
     python benchmarks/bench_film.py sizes --grids 250x4000 --repeats 1   # 1e6 nodes, by hand
@@ -174,21 +175,33 @@ def _best(timings: list[Timing]) -> Timing:
     return Timing(min(t.wall for t in timings), min(t.cpu for t in timings))
 
 
-def compare(radial: int, circumferential: int, repeats: int) -> None:
-    """Time the baseline, the bare solves and the workflow's film jobs; print the table."""
+def with_references(cases) -> list[str]:
+    """`cases` and every case a ratio of theirs is taken against, in CASES' order."""
+    wanted = set(cases)
+    for case in cases:
+        while CASES[case][2] != "baseline":
+            case = CASES[case][2]
+            wanted.add(case)
+    return [case for case in CASES if case in wanted]
+
+
+def compare(radial: int, circumferential: int, repeats: int, cases=tuple(CASES)) -> None:
+    """Time the baseline, the bare solves and the workflow's film jobs of `cases` (with the
+    cases they are compared with); print the table."""
     size = ["--radial", str(radial), "--circumferential", str(circumferential)]
+    cases = with_references(cases)
     measured = {}
     timing, output = measure_command([sys.executable, __file__, "baseline", *size])
     measured["baseline"] = {"timing": timing, **json.loads(output)}
-    for case in CASES:
+    for case in cases:
         timing, output = measure_command([sys.executable, __file__, "film", "--case", case,
                                           *size])
         measured[case] = {"timing": timing, **json.loads(output)}
     # the baseline again beside the jobs, in turn, so that the load of the machine is shared
-    baselines, jobs = [measured["baseline"]["timing"]], {case: [] for case in CASES}
+    baselines, jobs = [measured["baseline"]["timing"]], {case: [] for case in cases}
     for _ in range(repeats):
         baselines.append(measure_command([sys.executable, __file__, "baseline", *size])[0])
-        for case in CASES:
+        for case in cases:
             jobs[case] += film_job(case, radial, circumferential, 1)
     reference = _best(baselines)
     jobs = {case: _best(timings) for case, timings in jobs.items()}
@@ -209,7 +222,7 @@ def compare(radial: int, circumferential: int, repeats: int) -> None:
         print(f"{'film job, ' + case:>36}: {timing.wall:7.2f} s wall, {timing.cpu:7.2f} s CPU; "
               f"{timing.wall / base.wall:.2f}x {against} wall, {timing.cpu / base.cpu:.2f}x CPU "
               f"(limit {limit:g}x)")
-    for case in CASES:
+    for case in cases:
         figures = measured[case]
         print(f"{case}: h0 = {figures['gap']:.6g} m, W = {figures['load']:.6g} N, k_e = "
               f"{figures['stiffness']:.6g} N/m, c_e = {figures['damping']:.6g} N s/m, leakage "
@@ -384,12 +397,14 @@ def main(argv=None) -> None:
     parser.add_argument("--radial", type=int, default=8)
     parser.add_argument("--circumferential", type=int, default=96)
     parser.add_argument("--case", choices=sorted(CASES), default="JFO, imposed gap")
+    parser.add_argument("--cases", nargs="+", choices=list(CASES), default=list(CASES),
+                        help="the cases compared (with the cases their ratios are taken to)")
     parser.add_argument("--repeats", type=int, default=1)
     parser.add_argument("--grids", nargs="+", default=[f"{r}x{c}" for r, c in GRIDS],
                         help="polar grids of sizes, RADIALxCIRCUMFERENTIAL")
     arguments = parser.parse_args(argv)
     if arguments.mode == "compare":
-        compare(arguments.radial, arguments.circumferential, arguments.repeats)
+        compare(arguments.radial, arguments.circumferential, arguments.repeats, arguments.cases)
     elif arguments.mode == "baseline":
         print(json.dumps(baseline(arguments.radial, arguments.circumferential)))
     elif arguments.mode == "film":

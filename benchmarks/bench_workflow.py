@@ -1,7 +1,7 @@
 """Wall time of whole Snakemake runs of the pipeline, each a separate process in a fresh folder.
 
     python benchmarks/bench_workflow.py           # default study; a 200-speed map with -j1, -j2
-    python benchmarks/bench_workflow.py --small   # the test study; a 20-speed map, once (CI)
+    python benchmarks/bench_workflow.py --small   # the test study; an 8-speed map, once (CI)
     python benchmarks/bench_workflow.py --thermal # the 200-speed map, -j2: isothermal / rings
 
 Measures (1) a cold `snakemake -j2` of the study (everything, figures included), (2) a no-op
@@ -35,7 +35,7 @@ from timing import REPOSITORY, run_snakemake
 
 DEFAULT_CONFIG = REPOSITORY / "config" / "config.yaml"
 SMALL_CONFIG = REPOSITORY / "config" / "test.yaml"
-#: The dense map: speeds (start, step) in rpm; 200 speeds, or 20 for --small.
+#: The dense map: speeds (start, step) in rpm; 200 speeds, or 8 for --small.
 MAP_START, MAP_STEP = 0, 20
 
 
@@ -89,7 +89,7 @@ def dense_map(config, jobs: int, speeds: int) -> dict:
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--small", action="store_true",
-                        help="config/test.yaml and a 20-speed map instead of the default study")
+                        help="config/test.yaml and an 8-speed map instead of the default study")
     parser.add_argument("--repeat", type=int, default=None,
                         help="runs of the map with each -j (default 3, or 1 with --small)")
     parser.add_argument("--thermal", action="store_true",
@@ -97,7 +97,7 @@ def main(argv=None) -> None:
                              "studies instead")
     args = parser.parse_args(argv)
     config = SMALL_CONFIG if args.small else DEFAULT_CONFIG
-    speeds = 20 if args.small else 200
+    speeds = 8 if args.small else 200
     repeat = args.repeat or (1 if args.small else 3)
     if args.thermal:
         thermal_maps(config, speeds, repeat)

@@ -7,6 +7,8 @@ speeds_rpm: [800, 1600]
 map:
   speeds_rpm: {start: 0, stop: 1600, step: 400}
   batch: 3
+paraview:
+  formats: [vtu, xdmf]         # both writers run in the tests (the default writes the .vtu alone)
 mesh:
   radial: 4
   circumferential: 48

@@ -179,6 +179,8 @@ def test_yaml_nan_is_rejected():
         ("mesh.radial", 0, "mesh.radial", "less than the minimum of 1"),
         ("mesh.radial", "16.5", "mesh.radial", "not of type 'integer'"),
         ("mesh.order", 3, "mesh.order", "is not one of [1, 2]"),
+        ("paraview.formats", ["vtk"], "paraview.formats.0", "is not one of ['vtu', 'xdmf']"),
+        ("paraview.formats", ["vtu", "vtu"], "paraview.formats", "non-unique"),
         ("mesh.file", "no/such/mesh.msh", "mesh.file", "no such file"),
         ("study", "../elsewhere", "study", "does not match"),
         ("study", "a b", "study", "does not match"),

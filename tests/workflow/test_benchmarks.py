@@ -15,7 +15,7 @@ BENCHMARKS = Path(__file__).resolve().parents[2] / "benchmarks"
 
 @pytest.mark.parametrize("script, arguments, expected", [
     ("bench_dynamics.py", ["--small"], "DOP853"),
-    ("bench_film.py", [], "film job, JFO, balanced gap"),
+    ("bench_film.py", ["--cases", "JFO, balanced gap"], "film job, JFO, balanced gap"),
     ("bench_film.py", ["sizes", "--grids", "8x96"], "warm"),
     ("bench_workflow.py", ["--small"], "ratio -j1 / -j2"),
 ])

@@ -69,6 +69,14 @@ def test_run_writes_every_result_file(finished):
     assert sorted(p.name for p in (finished / "results").iterdir()) == ["test"]
 
 
+def test_one_paraview_format_unless_both_are_asked_for(tmp_path):
+    # the test study asks for both (its runs exercise both writers); the default writes the .vtu
+    target = f"{STUDY}/film/{SPEEDS[0]}rpm.h5"
+    run_snakemake(tmp_path, "-j1", target, "--config", "paraview={formats: [vtu]}")
+    assert sorted(path.name for path in (tmp_path / STUDY / "paraview").iterdir()) == [
+        f"{SPEEDS[0]}rpm.vtu", f"rings_{SPEEDS[0]}rpm.vtu"]
+
+
 def test_logs_report_stages_with_timings(finished):
     log = (finished / STUDY / "logs" / "film" / "800rpm.log").read_text()
     assert re.search(r"solve the film at 800 rpm done in \d+\.\d\d s", log)

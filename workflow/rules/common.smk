@@ -90,9 +90,12 @@ BENCHMARKS = f"{STUDY}/benchmarks"
 
 MESH_FILE = f"{STUDY}/mesh/face.vtu"
 FILM_FILE = f"{STUDY}/film/{{rpm}}rpm.h5"
-PARAVIEW_VTU = f"{STUDY}/paraview/{{rpm}}rpm.vtu"
-PARAVIEW_XDMF = f"{STUDY}/paraview/{{rpm}}rpm.xdmf"
-PARAVIEW_XDMF_DATA = f"{STUDY}/paraview/{{rpm}}rpm.h5"
+# the film's ParaView files by format (paraview.formats): the XDMF keeps its heavy data in the .h5
+PARAVIEW_FILES = {"vtu": {"vtu": f"{STUDY}/paraview/{{rpm}}rpm.vtu"},
+                  "xdmf": {"xdmf": f"{STUDY}/paraview/{{rpm}}rpm.xdmf",
+                           "xdmf_data": f"{STUDY}/paraview/{{rpm}}rpm.h5"}}
+PARAVIEW = {name: path for kind in config["paraview"]["formats"]
+            for name, path in PARAVIEW_FILES[kind].items()}
 PARAVIEW_RINGS = f"{STUDY}/paraview/rings_{{rpm}}rpm.vtu"
 SHAFT_FILE = f"{STUDY}/shaft.h5"
 DYNAMICS_FILE = f"{STUDY}/dynamics/{{rpm}}rpm.h5"

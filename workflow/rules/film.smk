@@ -4,15 +4,13 @@
 
 rule film:
     """Film pressure, load, stiffness, damping, leakage, friction and temperature at `rpm`, plus
-    its fields for ParaView (the XDMF keeps its heavy data in the .h5 of the same stem beside it)
-    and, with thermal.model rings, the ring sections."""
+    its fields for ParaView in paraview.formats (the XDMF keeps its heavy data in the .h5 of the
+    same stem beside it) and, with thermal.model rings, the ring sections."""
     input:
         mesh=MESH_FILE,
     output:
         film=update(FILM_FILE),
-        vtu=update(PARAVIEW_VTU),
-        xdmf=update(PARAVIEW_XDMF),
-        xdmf_data=update(PARAVIEW_XDMF_DATA),
+        **{name: update(path) for name, path in PARAVIEW.items()},
         **({"rings_vtu": update(PARAVIEW_RINGS)} if config["thermal"]["model"] == "rings"
            else {}),
     params:

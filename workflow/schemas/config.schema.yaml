@@ -289,6 +289,22 @@ properties:
           optional external triangle mesh of the annulus (any meshio format), used instead of
           radial/circumferential; a relative path is taken from the working directory
 
+  paraview:
+    type: object
+    description: the film's fields for ParaView, written by each detailed speed's film job
+    additionalProperties: false
+    default: {}
+    properties:
+      formats:
+        type: array
+        items: {type: string, enum: [vtu, xdmf]}
+        uniqueItems: true
+        default: [vtu]
+        units: "1"
+        description: >
+          paraview/<n>rpm.vtu (one file) and/or paraview/<n>rpm.xdmf with its heavy data in
+          paraview/<n>rpm.h5; the same fields either way, so one is the default; [] writes none
+
   map:
     type: object
     description: the dense speed grid of the stability map and the operating curve

@@ -3,7 +3,8 @@
 Reads the study's face mesh back (`fem.export.read_mesh`) so that every speed solves on the same
 nodes, finds the gap from the force balance or takes the imposed one (`fem.FilmModel`), and
 writes the result (`sealio.film_file.write`, atomic) and the fields (`fem.export.write_fields`,
-.vtu and .xdmf with its .h5; with thermal.model rings the ring sections, `fem.export.write_rings`).
+.vtu and/or .xdmf with its .h5 as paraview.formats asks; with thermal.model rings the ring
+sections, `fem.export.write_rings`).
 A seal without an equilibrium stops the job with one line naming the closing keys (the thermal
 keys for a thermal runaway).
 """
@@ -33,12 +34,16 @@ with stage(log, f"solve the film at {rpm} rpm"):
 log_film(log, result)
 
 output = snakemake.output
+# the XDMF's .h5 is written by meshio beside the .xdmf: staged with it, not written itself
+fields = [name for name in ("vtu", "xdmf") if name in output.keys()]
+staged_names = [*fields, *(["xdmf_data"] if "xdmf" in fields else []),
+                *(["rings_vtu"] if rings is not None else [])]
 with stage(log, "write the film file and the ParaView fields"):
-    ring_files = (output.rings_vtu,) if rings is not None else ()
-    with staged_outputs(output.vtu, output.xdmf, output.xdmf_data, *ring_files) as staged:
-        write_fields(result, staged[0])
-        write_fields(result, staged[1])
+    with staged_outputs(*(getattr(output, name) for name in staged_names)) as staged:
+        paths = dict(zip(staged_names, staged))
+        for name in fields:
+            write_fields(result, paths[name])
         if rings is not None:
-            write_rings(rings, staged[3])
+            write_rings(rings, paths["rings_vtu"])
         film_file.write(result, output.film, {**params, "speed_rpm": rpm},
                         source=snakemake.scriptdir, rings=rings)
