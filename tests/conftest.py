@@ -18,6 +18,14 @@ from sealio.speeds import speed_label
 from sealio.sweep import map_batches, variant_label
 
 
+def pytest_collection_modifyitems(items):
+    """Tests of one session fixture that runs the workflow go to one xdist worker (``--dist
+    loadgroup``): each worker would otherwise run it again."""
+    for item in items:
+        if "finished" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.xdist_group("finished"))
+
+
 @pytest.fixture(scope="session")
 def study(tmp_path_factory):
     """A written study: folder, cfg, per-speed objects and files, the map, the study file."""

@@ -1,7 +1,8 @@
 """The benchmark scripts run at their small (CI) size and print their tables.
 
 They are measured by hand (figures in docs/performance.md); here they only have to keep
-working.
+working. The workflow benchmark reruns whole studies that tests/workflow already runs: it is
+marked slow (``pytest -m slow``, which .ci/run runs after the rest).
 """
 
 import subprocess
@@ -17,7 +18,7 @@ BENCHMARKS = Path(__file__).resolve().parents[2] / "benchmarks"
     ("bench_dynamics.py", ["--small"], "DOP853"),
     ("bench_film.py", ["--cases", "JFO, balanced gap"], "film job, JFO, balanced gap"),
     ("bench_film.py", ["sizes", "--grids", "8x96"], "warm"),
-    ("bench_workflow.py", ["--small"], "ratio -j1 / -j2"),
+    pytest.param("bench_workflow.py", ["--small"], "ratio -j1 / -j2", marks=pytest.mark.slow),
 ])
 def test_benchmark_runs_at_its_small_size(script, arguments, expected):
     done = subprocess.run([sys.executable, str(BENCHMARKS / script), *arguments],

@@ -214,7 +214,9 @@ def test_a_sweep_adds_map_jobs_only_for_the_films_it_changes(finished):
 
 def test_a_swept_study_tabulates_the_swept_keys_and_draws_the_envelope(plain_install, tmp_path):
     sweep = "sweep={closing.balance_ratio: [0.7, 0.8], pressure.outer: [4.0e+5, 5.0e+5]}"
-    run_snakemake(tmp_path, "-j2", "--config", sweep)
+    # one detailed speed and one map batch per combination: 13 jobs instead of 21
+    run_snakemake(tmp_path, "-j2", "--config", sweep, "speeds_rpm=[800]",
+                  "map={speeds_rpm: {start: 0, stop: 1600, step: 400}, batch: 5}")
     study = tmp_path / STUDY / "study.h5"
     with xr.open_dataset(study, group="sweep", engine="h5netcdf") as table:
         assert table["leakage_inner"].dims == ("balance_ratio", "outer", "speed")
