@@ -30,6 +30,8 @@ import numpy as np
 
 from .film import coefficients
 from .film.assembly import ReynoldsSystem
+from .film.impedance import FilmImpedance, ImpedanceOptions
+from .film.impedance import reduce as reduce_impedance
 from .film.thickness import film_thickness
 from .operating import duty_parameter, face_friction_coefficient, mean_radius
 from .parameters import FaceGeometry
@@ -48,7 +50,8 @@ class SolvedFilm:
     ``film_damping_matrix``; K[0, 0] is ``stiffness``, C[0, 0] c_e), ``leakage()`` (inner, outer)
     (m³/s), ``torque()`` (Couette, pressure) parts of the viscous friction torque (N m).
     ``transport``: the mass-conserving film's upwinded transport L (``fem.film.transport``; None for
-    the Reynolds film). ``timings``: seconds by solver stage."""
+    the Reynolds film). ``impedance(K, C)``: the film's ``fem.film.impedance.FilmImpedance`` with
+    its stiffness and damping matrices. ``timings``: seconds by solver stage."""
 
     system: ReynoldsSystem
     face: FaceGeometry
@@ -63,6 +66,7 @@ class SolvedFilm:
     damping_matrix: Callable[[], np.ndarray]
     leakage: Callable[[], tuple[float, float]]
     torque: Callable[[], tuple[float, float]]
+    impedance: Callable[[np.ndarray, np.ndarray], FilmImpedance]
     transport: object = None
     timings: dict = field(default_factory=dict)
 
@@ -92,12 +96,14 @@ class SolvedOn(Protocol):
 @dataclass(frozen=True, eq=False)
 class Film:
     """What the families read: the solved film, the model it was solved on, the closing force
-    (N; None: not given) and the gap steps of the balance (None: the gap was imposed)."""
+    (N; None: not given), the gap steps of the balance (None: the gap was imposed) and how its
+    impedance is sampled and reduced (None: not asked for; its fields come out empty)."""
 
     solved: SolvedFilm
     model: SolvedOn
     closing_force: float | None = None
     balance_iterations: int | None = None
+    impedance: ImpedanceOptions | None = None
 
 
 def film_on_mesh(film: Film, found: Mapping[str, object]) -> dict:
@@ -170,6 +176,26 @@ def film_coefficients(film: Film, found: Mapping[str, object]) -> dict:
             "film_damping_matrix": damping}
 
 
+def impedance(film: Film, found: Mapping[str, object]) -> dict:
+    """The film's dynamic impedance Z(iω) at the sampled frequencies, its high-frequency
+    stiffness K_∞ and the reduced element of its memory (``fem.film.impedance``), with the
+    stiffness and damping matrices of `film_coefficients`; empty without ``film.impedance``."""
+    if film.impedance is None:
+        return {"impedance_frequency": np.zeros(0), "film_impedance_real": np.zeros((0, 3, 3)),
+                "film_impedance_imag": np.zeros((0, 3, 3)),
+                "film_stiffness_high_frequency": np.full((3, 3), math.nan),
+                "impedance_internal": np.zeros((0, 0)), "impedance_input": np.zeros((0, 3)),
+                "impedance_output": np.zeros((3, 0)), "impedance_error": math.nan}
+    exact = film.solved.impedance(found["film_stiffness_matrix"], found["film_damping_matrix"])
+    reduced, frequencies, samples = reduce_impedance(exact, film.impedance, film.solved.speed,
+                                                     film.solved.face.outer_radius)
+    return {"impedance_frequency": frequencies, "film_impedance_real": samples.real,
+            "film_impedance_imag": samples.imag,
+            "film_stiffness_high_frequency": reduced.high_frequency_stiffness,
+            "impedance_internal": reduced.internal, "impedance_input": reduced.inputs,
+            "impedance_output": reduced.output, "impedance_error": reduced.error}
+
+
 def leakage(film: Film, found: Mapping[str, object]) -> dict:
     """The volume flows through the two edges and their imbalance."""
     inner, outer = film.solved.leakage()
@@ -220,8 +246,8 @@ def temperature(film: Film, found: Mapping[str, object]) -> dict:
 
 #: The output families, in the order they run (a family reads what those before it returned).
 FAMILIES: tuple[Callable[[Film, Mapping[str, object]], dict], ...] = (
-    film_on_mesh, load_and_contact, film_coefficients, leakage, friction, solver_report,
-    temperature)
+    film_on_mesh, load_and_contact, film_coefficients, impedance, leakage, friction,
+    solver_report, temperature)
 
 #: The field `film_result` fills itself.
 _OWN_FIELDS = frozenset({"timings"})

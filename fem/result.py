@@ -90,6 +90,34 @@ class FilmResult:
         PER_ENTRY, "film damping C_ij = -dQ_i/d(dq_j/dt), the squeeze response (JFO: cavity "
                    "content frozen, the high-frequency limit)", MATRIX,
         entry_units=_entry_units(rate=True))
+    impedance_frequency: np.ndarray = quantity(
+        "Hz", "frequencies at which the film's impedance Z(i 2 pi f) is given exactly (empty: not "
+              "asked for, config impedance)", ("frequency",))
+    film_impedance_real: np.ndarray = quantity(
+        PER_ENTRY, "real part of the film's impedance Z_ij(i omega) = -dQ_i/dq_j for a harmonic "
+                   "motion q e^(i omega t) over (z, ay, az) (JFO: the cavity's content follows "
+                   "with its transport; Z(0) = the stiffness matrix)",
+        ("frequency", *MATRIX), entry_units=_entry_units(rate=False))
+    film_impedance_imag: np.ndarray = quantity(
+        PER_ENTRY, "imaginary part of the film's impedance (omega times the damping where the "
+                   "film has no memory)", ("frequency", *MATRIX),
+        entry_units=_entry_units(rate=False))
+    film_stiffness_high_frequency: np.ndarray = quantity(
+        PER_ENTRY, "K_inf = lim Z(i omega) - i omega C: the stiffness the film shows once its "
+                   "cavity's content no longer follows (nan: impedance not asked for)", MATRIX,
+        entry_units=_entry_units(rate=False))
+    impedance_internal: np.ndarray = quantity(
+        "1/s", "reduced element: Z_r(s) = K_inf + s C + output (s I - internal)^-1 input, the "
+               "state matrix of the memory's internal states (vector fitting)", ("state", "state_j"))
+    impedance_input: np.ndarray = quantity(
+        "SI per unit coordinate (m, rad) and second", "reduced element: input matrix of the "
+        "internal states over (z, ay, az)", ("state", "generalized_coordinate"))
+    impedance_output: np.ndarray = quantity(
+        "SI force per state (N, N m)", "reduced element: output matrix, rows (F, M_y, M_z)",
+        ("generalized_force", "state"))
+    impedance_error: float = quantity(
+        "1", "reduced element's largest relative error over the band: max over the sampled "
+             "frequencies of |W (Z_r - Z) W| / |W Z W|, W = diag(1, 1/r_o, 1/r_o) (nan: none)")
     contact_stiffness: float = quantity(
         "N/m", "contact stiffness: k_c in series (hertz_series) or -dF_c/dh0 in parallel (asperity)")
     angular_contact_stiffness: float = quantity(

@@ -21,6 +21,7 @@ from skfem.mesh import Mesh
 from .contact import PAPER_HERTZ_CONTACT, AsperityContact, FaceContact, HertzContact
 from .film import coefficients
 from .film.assembly import GapChange, ViscosityField, assemble_reynolds, film_basis
+from .film.impedance import ImpedanceOptions, full_film_impedance, mass_conserving_impedance
 from .film.jfo import level_solver, solve_mass_conserving
 from .film.mesh import elimination_order, film_mesh, is_polar_grid
 from .film.nested import coarse_pressure, nested_fields
@@ -142,7 +143,8 @@ class FilmModel:
 
     def solve(self, speed: float, gap: float | None = None, squeeze_rate: float = 0.0,
               warm: FilmResult | None = None, closing_force: float | None = None,
-              viscosity: ViscosityField | None = None) -> FilmResult:
+              viscosity: ViscosityField | None = None,
+              impedance: ImpedanceOptions | None = None) -> FilmResult:
         """The film at angular speed ``speed`` (rad/s, sign = direction of rotation of the
         rotating face) and nominal gap ``gap`` h0 (m), with the gap imposed.
 
@@ -151,8 +153,9 @@ class FilmModel:
         on this model, whose pressure (and film fraction) start the cavitation solver instead of
         the coarse levels. ``closing_force``: F_close (N), reported with the imbalance.
         ``viscosity``: μ(x, y) (Pa s) of the film (``fem.film.assembly.ViscosityField``; None:
-        ``fluid.viscosity`` everywhere). Raises RuntimeError if the cavitation solver does not
-        converge.
+        ``fluid.viscosity`` everywhere). ``impedance``: how the film's impedance is sampled and
+        reduced (``fem.film.impedance.ImpedanceOptions``; None: not at all). Raises RuntimeError
+        if the cavitation solver does not converge.
         """
         finite_number("speed", speed)
         finite_number("squeeze_rate", squeeze_rate)
@@ -164,7 +167,7 @@ class FilmModel:
             # the result has the whole stiffness matrix: its columns in one solve
             solved = self._solved(float(speed), gap, float(squeeze_rate), warm, viscosity,
                                   coefficients.COORDINATES)
-            return film_result(Film(solved, self, closing_force))
+            return film_result(Film(solved, self, closing_force, impedance=impedance))
 
     def _solved(self, speed, gap, squeeze_rate, warm, viscosity,
                 stiffness_columns=("z",)) -> SolvedFilm:
@@ -200,13 +203,17 @@ class FilmModel:
         stiffness, stiffness_matrix = _stiffness(
             system, pressure, partial(coefficients.couette_sensitivity, system),
             solution.solve_free, stiffness_columns)
+
+        def damping_matrix():
+            return coefficients.film_damping_matrix(system, solution.solve_free)
         return SolvedFilm(
             system, face, speed, pressure, np.ones(system.basis.N), cavitated,
             stiffness=stiffness, stiffness_matrix=stiffness_matrix,
             iterations=solution.iterations, residual=solution.residual,
-            damping_matrix=lambda: coefficients.film_damping_matrix(system, solution.solve_free),
+            damping_matrix=damping_matrix,
             leakage=lambda: coefficients.leakage(system, pressure),
-            torque=lambda: coefficients.friction_torque(system, speed, pressure))
+            torque=lambda: coefficients.friction_torque(system, speed, pressure),
+            impedance=full_film_impedance)  # no content: Z(s) = K + sC exactly
 
     def _mass_conserving(self, system, face, speed, squeeze_rate, warm, viscosity,
                          stiffness_columns) -> SolvedFilm:
@@ -230,24 +237,39 @@ class FilmModel:
         pressure, fraction = solution.pressure, solution.film_fraction
         # the stiffness linearises at the solved state with the cavitated set held; the
         # damping is the squeeze response with the cavity's content frozen (docs/model.md)
+        sensitivity = partial(coefficients.content_sensitivity, system, transport, fraction)
         stiffness, stiffness_matrix = _stiffness(
-            system, pressure,
-            partial(coefficients.content_sensitivity, system, transport, fraction),
+            system, pressure, sensitivity,
             lambda residual: solution.solve_linearised(residual)[0], stiffness_columns)
+
+        def damping_matrix():
+            return coefficients.film_damping_matrix(system, solution.solve_full_film)
+
+        def impedance(stiffness_matrix, damping_matrix):
+            nodes = system.basis.doflocs[:, interior]
+            gap = film_thickness(face, *nodes)
+            if self.gap_change is not None:
+                gap = gap + self.gap_change(*nodes)
+            return mass_conserving_impedance(
+                system.operator[interior][:, interior], transport.matrix[interior][:, interior],
+                solution.cavitated[interior], fraction[interior], system.area[interior], gap,
+                coefficients.stiffness_sources(system, pressure, sensitivity),
+                coefficients.interior_weights(system), stiffness_matrix, damping_matrix,
+                solution.solve_full_film, self._ordering, self._banded)
         return SolvedFilm(
             system, face, speed, pressure, fraction, solution.cavitated,
             stiffness=stiffness, stiffness_matrix=stiffness_matrix,
             iterations=solution.iterations, residual=solution.complementarity_residual,
-            damping_matrix=lambda: coefficients.film_damping_matrix(system,
-                                                                    solution.solve_full_film),
+            damping_matrix=damping_matrix,
             leakage=lambda: coefficients.mass_conserving_leakage(system, transport, pressure,
                                                                  fraction),
             torque=lambda: coefficients.friction_torque(system, speed, pressure, fraction),
-            transport=transport)
+            transport=transport, impedance=impedance)
 
     def balance(self, speed: float, closing_force: float, start: float | None = None,
                 warm: FilmResult | None = None,
-                viscosity: ViscosityField | None = None) -> FilmResult:
+                viscosity: ViscosityField | None = None,
+                impedance: ImpedanceOptions | None = None) -> FilmResult:
         """The film at the gap where W(h0) + F_c(h0) = F_close (N), at ``speed`` (rad/s).
 
         Newton with the stiffness the solve gives, safeguarded by a bracket
@@ -255,7 +277,7 @@ class FilmModel:
         default: ``warm``'s gap, else the balanced gap of a coarser mesh, else
         face.film_thickness), each solve started from the last;
         the coefficients beyond load and stiffness are evaluated at the final gap only.
-        ``viscosity``: the film's μ(x, y) field, as in ``solve``.
+        ``viscosity``: the film's μ(x, y) field, ``impedance`` its options, as in ``solve``.
         Raises ``fem.operating.NoEquilibrium`` when no gap in ``fem.operating.gap_bounds``
         balances the faces (its ``remedy`` says which way to change the closing force).
         """
@@ -263,7 +285,7 @@ class FilmModel:
         closing_force = positive_number("closing_force", closing_force)
         solved, point = self.balanced(speed, closing_force, start, warm, viscosity)
         with one_blas_thread():
-            return film_result(Film(solved, self, closing_force, point.iterations))
+            return film_result(Film(solved, self, closing_force, point.iterations, impedance))
 
     def balanced(self, speed: float, closing_force: float, start: float | None = None,
                  warm: FilmResult | SolvedFilm | None = None,

@@ -15,4 +15,6 @@ Modules, in the order a solve uses them (each imports only ``fem.parameters``, `
 - ``jfo``          mass-conserving cavitation (JFO / Elrod–Adams) as a complementarity problem
 - ``nested``       first guess of the cavitated zone from coarser structured films
 - ``coefficients`` load, centre of pressure, stiffness, damping, leakage, friction, k_nx3
+- ``impedance``    the film's dynamic impedance Z(s): the exact linearisation of its state
+- ``reduction``    vector fitting: a sampled Z(s) as a few stable internal states
 """

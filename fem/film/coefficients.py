@@ -84,7 +84,9 @@ def generalized_weights(system: ReynoldsSystem,
     return _WEIGHTS[system.basis][rows]
 
 
-def _interior_weights(system: ReynoldsSystem, coordinates) -> np.ndarray:
+def interior_weights(system: ReynoldsSystem,
+                     coordinates: tuple[str, ...] = COORDINATES) -> np.ndarray:
+    """``generalized_weights`` on the interior nodes (coordinates × interior), m² per unit q."""
     return generalized_weights(system, coordinates)[:, system.interior_dofs]
 
 
@@ -130,9 +132,8 @@ def film_stiffness_matrix(system: ReynoldsSystem, pressure: np.ndarray,
     1 for z, r_o for a tilt) comes out 0: the stiffness of parallel faces, the z–γ coupling of
     an axisymmetric film. k_e (``film_stiffness``) is the (z, z) entry.
     """
-    interior = system.interior_dofs
     row_shapes, shapes = _shapes(system, rows), _shapes(system, columns)
-    weights = _interior_weights(system, rows)
+    weights = interior_weights(system, rows)
 
     def lever(shape):
         return float(np.max(np.abs(shape)))
@@ -141,16 +142,32 @@ def film_stiffness_matrix(system: ReynoldsSystem, pressure: np.ndarray,
                   * np.outer([lever(shape) for shape in row_shapes],
                              [lever(shape) for shape in shapes]))
     # the two parts of every column as right-hand sides of one solve
-    conduction_parts = conductance_action(
-        system.basis, np.array([system.film_thickness ** 2 * shape / (4.0 * system.viscosity)
-                                for shape in shapes]), pressure)
-    parts = solve_pressure_change(np.column_stack([
-        part[interior] for shape, conduction_part in zip(shapes, conduction_parts)
-        for part in (conduction_part, transport_sensitivity(shape))]))
+    parts = solve_pressure_change(_source_parts(system, pressure, transport_sensitivity, shapes))
     conduction, transport = weights @ parts[:, 0::2], weights @ parts[:, 1::2]
     entries = conduction - transport
     scale = np.abs(conduction) + np.abs(transport) + film_scale
     return np.where(np.abs(entries) <= ROUND_OFF * scale, 0.0, entries)
+
+
+def _source_parts(system, pressure, transport_sensitivity, shapes) -> np.ndarray:
+    """(∂A/∂q_j) p and ∂(L θ)/∂q_j on the interior nodes, column by column (interior × 2 per
+    shape s_j = ∂h/∂q_j at the quadrature points), m³/s per unit q_j."""
+    conduction_parts = conductance_action(
+        system.basis, np.array([system.film_thickness ** 2 * shape / (4.0 * system.viscosity)
+                                for shape in shapes]), pressure)
+    return np.column_stack([part[system.interior_dofs]
+                            for shape, conduction_part in zip(shapes, conduction_parts)
+                            for part in (conduction_part, transport_sensitivity(shape))])
+
+
+def stiffness_sources(system: ReynoldsSystem, pressure: np.ndarray,
+                      transport_sensitivity: TransportSensitivity,
+                      columns: tuple[str, ...] = COORDINATES) -> np.ndarray:
+    """∂R/∂q_j = (∂A/∂q_j) p − ∂(L θ)/∂q_j on the interior nodes (interior × columns, m³/s per
+    unit q_j): the right-hand sides of the stiffness (``film_stiffness_matrix``) and of the
+    film's impedance (``fem.film.impedance``)."""
+    parts = _source_parts(system, pressure, transport_sensitivity, _shapes(system, columns))
+    return parts[:, 0::2] - parts[:, 1::2]
 
 
 def film_stiffness(system: ReynoldsSystem, pressure: np.ndarray,
@@ -200,7 +217,7 @@ def film_damping_matrix(system: ReynoldsSystem,
     ``solve_free`` the solve on the nodes whose pressure is free (the cavitated set held; JFO:
     with its content frozen, ``fem.film.jfo.MassConservingSolution.solve_full_film``). Symmetric.
     c_e (``squeeze_damping``) is the (z, z) entry."""
-    weights = _interior_weights(system, coordinates)
+    weights = interior_weights(system, coordinates)
     return weights @ solve_free(np.ascontiguousarray(weights.T))
 
 

@@ -27,7 +27,7 @@ from typing import Callable
 
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
-from scipy.linalg.lapack import dgbtrf, dgbtrs
+from scipy.linalg.lapack import dgbtrf, dgbtrs, zgbtrf, zgbtrs
 from scipy.sparse import csc_matrix, csr_matrix
 from scipy.sparse.linalg import splu
 
@@ -159,7 +159,7 @@ class _Problem:
     The interior nodes are numbered in the order of ``interior``; ``ordered``: that order is a
     fill-reducing one (e.g. ``fem.film.mesh.nested_dissection``) and every factorisation keeps it,
     else SuperLU orders each matrix by minimum degree; ``banded``: it is a band order
-    (``fem.film.mesh.folded_band``) and every matrix is factorised as a dense band (``_BandLU``);
+    (``fem.film.mesh.folded_band``) and every matrix is factorised as a dense band (``BandLU``);
     keep_block: the pattern keeps this order's block (``fem.film.pattern.Pattern.block``).
     The nodes that are not interior hold ``boundary_pressure`` and ``boundary_fraction`` (θ = 1
     where None: the circles r_i and r_o; a settled set's band holds the rest of the film).
@@ -304,7 +304,7 @@ class _Problem:
 
     def factorised(self, matrix: csc_matrix):
         if self.banded:
-            return _BandLU(matrix)
+            return BandLU(matrix)
         # the matrices are structurally symmetric (the mesh graph) and diagonally dominant by
         # columns, so the diagonal pivots of a symmetric ordering pass the threshold and the
         # ordering's fill is kept (COLAMD with partial pivoting fills about 2.6 times more)
@@ -312,11 +312,12 @@ class _Problem:
                     diag_pivot_thresh=0.1, options={"SymmetricMode": True})
 
 
-class _BandLU:
-    """The LU of a sparse matrix in a band order, as a dense band (LAPACK's dgbtrf, partial
-    pivoting), with SuperLU's ``solve``: on a thin polar grid in its folded band order
-    (``fem.film.mesh.elimination_order``) it factorises several times faster than SuperLU in the
-    nested dissection order, for back-substitutions as fast."""
+class BandLU:
+    """The LU of a sparse matrix in a band order, as a dense band (LAPACK's dgbtrf, or zgbtrf
+    for a complex one: the film's impedance; partial pivoting), with SuperLU's ``solve``: on a
+    thin polar grid in its folded band order (``fem.film.mesh.elimination_order``) it
+    factorises several times faster than SuperLU in the nested dissection order, for
+    back-substitutions as fast."""
 
     def __init__(self, matrix: csc_matrix):
         size = matrix.shape[0]
@@ -325,15 +326,18 @@ class _BandLU:
         self._lower = max(int(np.max(rows - columns, initial=0)), 0)
         self._upper = max(int(np.max(columns - rows, initial=0)), 0)
         # LAPACK's band storage, with room for the fill of the row interchanges
-        band = np.zeros((2 * self._lower + self._upper + 1, size), order="F")
+        band = np.zeros((2 * self._lower + self._upper + 1, size), dtype=matrix.dtype, order="F")
         band[self._lower + self._upper + rows - columns, columns] = matrix.data
-        self._factor, self._pivots, info = dgbtrf(band, self._lower, self._upper,
-                                                  overwrite_ab=True)
+        complex_band = np.iscomplexobj(band)
+        factorise = zgbtrf if complex_band else dgbtrf
+        self._substitute = zgbtrs if complex_band else dgbtrs
+        self._factor, self._pivots, info = factorise(band, self._lower, self._upper,
+                                                     overwrite_ab=True)
         if info > 0:
             raise RuntimeError(f"band LU: the matrix is singular (zero pivot {info})")
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
-        solution, _ = dgbtrs(self._factor, self._lower, self._upper, rhs, self._pivots)
+        solution, _ = self._substitute(self._factor, self._lower, self._upper, rhs, self._pivots)
         return solution
 
 

@@ -47,7 +47,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.linalg import block_diag
+from scipy.linalg import block_diag, solve_continuous_lyapunov
 
 # Starting poles −α β ± iβ: lightly damped, as Gustavsen & Semlyen recommend (α = 0.01)
 _STARTING_DAMPING = 0.01
@@ -57,6 +57,8 @@ _RELAXED_BOUNDS = (1e-8, 1e8)
 _CONVERGED = 1e-12
 # least |Re p| / ω_max of a pole: a pole on the imaginary axis would be marginally stable
 _LEAST_DAMPING = 1e-10
+# Hankel singular values below this fraction of the largest are round-off: never kept
+_HANKEL_FLOOR = 1e-13
 # complex entries (sI − A) held at once while a realisation is evaluated (32 MB)
 _CHUNK_ENTRIES = 2**21
 
@@ -197,6 +199,47 @@ def fit_to_tolerance(omega, samples, tolerance: float, *, scale=None, max_order:
         if best is None or fit.error < best.error:
             best = fit
     return best
+
+
+def balanced_truncation(realization: StateSpace, omega, samples, tolerance: float, *,
+                        scale=None) -> tuple[StateSpace, float]:
+    """(the realisation of fewest states whose error on the samples is at most ``tolerance``,
+    its error): square-root balanced truncation of the stable ``realization`` (Moore 1981;
+    Laub et al. 1987). A vector fit holds every pole r times and a pole whose residue matrix is
+    nearly singular, or one that hardly matters over the band, still takes states: the
+    truncation keeps the directions that are both reachable and observable, ordered by their
+    Hankel singular values; the first order that meets the tolerance is returned (the untruncated
+    one if none does: its error then says so). omega, samples, scale as for ``vector_fit``."""
+    omega, samples = _frequencies(omega, "omega"), _samples(samples, "samples")
+    _match(omega, samples, "omega", "samples")
+    scale = _scale(scale, samples, "scale")
+    A, B, C, D = (realization.internal, realization.inputs, realization.output,
+                  realization.feedthrough)
+    s = 1j * omega
+    full_error = _error(realization(s), samples, scale)
+    if realization.order == 0:
+        return realization, full_error
+    reachable = _gramian_factor(solve_continuous_lyapunov(A, -B @ B.T))
+    observable = _gramian_factor(solve_continuous_lyapunov(A.T, -C.T @ C))
+    left, hankel, right = np.linalg.svd(observable.T @ reachable)
+    kept = int(np.sum(hankel > _HANKEL_FLOOR * hankel[0]))
+    for order in range(1, kept + 1):
+        root = 1.0 / np.sqrt(hankel[:order])
+        to_balanced = (observable @ left[:, :order]) * root          # T_l: (n, k)
+        from_balanced = (reachable @ right[:order].T) * root         # T_r: (n, k)
+        truncated = StateSpace(to_balanced.T @ A @ from_balanced, to_balanced.T @ B,
+                               C @ from_balanced, D)
+        error = _error(truncated(s), samples, scale)
+        if error <= tolerance and np.all(np.linalg.eigvals(truncated.internal).real < 0.0):
+            return truncated, error
+    return realization, full_error
+
+
+def _gramian_factor(gramian: np.ndarray) -> np.ndarray:
+    """S with S Sᵀ = the symmetric positive semi-definite ``gramian`` (its eigenvalues below
+    round-off taken as 0)."""
+    values, vectors = np.linalg.eigh(0.5 * (gramian + gramian.T))
+    return vectors * np.sqrt(np.clip(values, 0.0, None))
 
 
 def _integer(value, name, least):

@@ -157,16 +157,20 @@ def test_the_reported_error_is_recomputed_from_the_realisation():
     fit = vector_fit(OMEGA, samples, 6, scale=scale)
     assert fit.error == pytest.approx(
         largest_error(independent(fit.realization, OMEGA), samples, scale), rel=1e-9)
-    # with held-out samples the error is the larger of the two sets'
+    # with held-out samples the error is the larger of the two sets'; a tolerance out of reach
+    # gives the best of the orders tried, no exception, its error above the tolerance
+    held = non_rational(BETWEEN)
+    held_scale = np.linalg.norm(held, 2, axis=(1, 2))
     checked = fit_to_tolerance(OMEGA, samples, 1e-12, scale=scale, max_order=4,
-                               check=(BETWEEN, non_rational(BETWEEN),
-                                      np.linalg.norm(non_rational(BETWEEN), 2, axis=(1, 2))))
-    both = max(largest_error(independent(checked.realization, OMEGA), samples, scale),
-               largest_error(independent(checked.realization, BETWEEN), non_rational(BETWEEN),
-                             np.linalg.norm(non_rational(BETWEEN), 2, axis=(1, 2))))
-    assert checked.error == pytest.approx(both, rel=1e-9)
-    # a tolerance out of reach: the best fit, no exception, its error above the tolerance
-    assert checked.order in (2, 4) and checked.error > 1e-12
+                               check=(BETWEEN, held, held_scale))
+
+    def both(realization):
+        return max(largest_error(independent(realization, OMEGA), samples, scale),
+                   largest_error(independent(realization, BETWEEN), held, held_scale))
+
+    assert checked.error == pytest.approx(both(checked.realization), rel=1e-9)
+    tried = [both(vector_fit(OMEGA, samples, order, scale=scale).realization) for order in (2, 4)]
+    assert checked.error == pytest.approx(min(tried), rel=1e-9) and checked.error > 1e-12
 
 
 def test_the_weights_are_what_the_fit_minimises():
