@@ -67,6 +67,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
 
 from dynamics.quantities import Quantities, quantity
 from dynamics.validation import ParameterError, finite, non_negative, one_of, positive
@@ -185,6 +186,20 @@ class FilmElement(Quantities):
     tilt_coordinates: tuple[str, ...] = quantity(
         "-", "the tilt coordinates joined: stationary (y, z), then rotating (y, z)",
         ("tilt_side",), default=("ay1", "az1", "ay2", "az2"))
+    film_stiffness_high_frequency: tuple | None = quantity(
+        "N/m, N/rad, N m/m, N m/rad", "the film's impedance Z(s) = K_inf + s C + memory_output "
+        "(s I - memory_internal)^-1 memory_input: K_inf, its stiffness once the cavity's content "
+        "no longer follows (None: the film as K + s C)",
+        ("generalized_force", "generalized_coordinate"), default=None)
+    memory_internal: np.ndarray | None = quantity(
+        "1/s", "state matrix of the film's memory (the reduced element of its impedance)",
+        ("state", "state_j"), default=None)
+    memory_input: np.ndarray | None = quantity(
+        "SI per unit coordinate and second", "input matrix of the memory's states over (z, "
+        "gamma_y, gamma_z)", ("state", "generalized_coordinate"), default=None)
+    memory_output: np.ndarray | None = quantity(
+        "N, N m per state", "output matrix of the memory's states, rows (F, M_y, M_z)",
+        ("generalized_force", "state"), default=None)
 
     def __post_init__(self):
         # a file may give names back as bytes (h5py without asstr): accept them as text
@@ -229,6 +244,52 @@ class FilmElement(Quantities):
         object.__setattr__(self, "contact_stiffness", contact)
         object.__setattr__(self, "film_load", finite("film_load", self.film_load))
         self._check_matrices()
+        self._check_memory()
+
+    def _check_memory(self):
+        """The film's memory: K_inf and the three state matrices together, a stable state
+        matrix, and a parallel element (a memory in series with the contact is not built)."""
+        names = ("film_stiffness_high_frequency", "memory_internal", "memory_input",
+                 "memory_output")
+        given = [getattr(self, name) is not None for name in names]
+        if not any(given):
+            return
+        if not all(given):
+            missing = [name for name, there in zip(names, given) if not there]
+            raise ParameterError(f"the film's memory needs {', '.join(names)} together; "
+                                 f"missing {', '.join(missing)}", missing[0], None)
+        object.__setattr__(self, "film_stiffness_high_frequency", _matrix(
+            "film_stiffness_high_frequency", self.film_stiffness_high_frequency))
+        A, B, E = (np.array(getattr(self, name), dtype=float) for name in names[1:])
+        s = A.shape[0] if A.ndim == 2 else -1
+        if A.shape != (s, s) or B.shape != (s, 3) or E.shape != (3, s) or not (
+                np.all(np.isfinite(A)) and np.all(np.isfinite(B)) and np.all(np.isfinite(E))):
+            raise ParameterError("memory_internal (s x s), memory_input (s x 3) and memory_output "
+                                 f"(3 x s) must be finite and agree, got shapes {A.shape}, "
+                                 f"{B.shape}, {E.shape}", "memory_internal", A.shape)
+        if s and np.linalg.eigvals(A).real.max() >= 0.0:
+            raise ParameterError("memory_internal must be stable (every eigenvalue with a "
+                                 "negative real part)", "memory_internal", np.linalg.eigvals(A))
+        if s and self.arrangement != "parallel":
+            raise ParameterError("a film with memory joins the dynamics beside the asperity "
+                                 "contact (contact.model asperity); in series with a Hertz "
+                                 "contact use dynamics.film_element coefficients",
+                                 "arrangement", self.arrangement)
+        # as tuples, like the matrices: the element stays comparable and hashable
+        for name, value in zip(names[1:], (A, B, E)):
+            object.__setattr__(self, name, tuple(tuple(float(x) for x in row) for row in value))
+
+    @property
+    def has_memory(self) -> bool:
+        """The element is the film's impedance with internal states (a cavitated JFO film)."""
+        return bool(self.memory_internal)
+
+    def memory(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(A, B, E) of the memory's states: s x s, s x 3, 3 x s (s = 0: no memory)."""
+        s = len(self.memory_internal or ())
+        return (np.array(self.memory_internal or (), dtype=float).reshape(s, s),
+                np.array(self.memory_input or (), dtype=float).reshape(s, 3),
+                np.array(self.memory_output or (), dtype=float).reshape(3, s))
 
     def _check_matrices(self):
         K = _matrix("film_stiffness_matrix", self.film_stiffness_matrix)
@@ -343,9 +404,17 @@ class FilmElement(Quantities):
     def realization(self, dof) -> Realization:
         """The element in state-space form on the coordinates `dof` (`Realization`)."""
         G = self.coupling(dof)
-        K_f, C_f, K_c = self.own_matrices(self.active_rows(dof))
+        rows = list(self.active_rows(dof))
+        K_f, C_f, K_c = self.own_matrices(rows)
         r = G.shape[0]
         none = np.zeros((r, 0)), np.zeros((0, 0)), np.zeros((0, r)), np.zeros(0)
+        if self.has_memory:  # Z(s) = K_inf + s C + E (sI - A)^-1 B over the active rows
+            K_inf = np.array(self.film_stiffness_high_frequency)[np.ix_(rows, rows)]
+            A, B, E = self.memory()
+            B, E = B[:, rows], E[rows]
+            static = K_inf + E @ np.linalg.solve(-A, B) + K_c
+            scale = np.full(A.shape[0], max(float(np.linalg.norm(C_f, 2)), ROUND_OFF_RATE))
+            return Realization(G, K_inf + K_c, C_f, E, A, B, static, scale)
         if self.arrangement == "parallel":
             return Realization(G, K_f + K_c, C_f, *none[:3], K_f + K_c, none[3])
         try:
@@ -375,14 +444,22 @@ class FilmElement(Quantities):
                           film_damping_matrix=np.array(self.film_damping_matrix),
                           angular_contact_stiffness=self.angular_contact_stiffness,
                           tilt_coordinates=tuple(self.tilt_coordinates))
+        if self.film_stiffness_high_frequency is not None:
+            values.update(film_stiffness_high_frequency=np.array(
+                self.film_stiffness_high_frequency),
+                **dict(zip(("memory_internal", "memory_input", "memory_output"), self.memory())))
         return values
 
 
 def interpolate(a: FilmElement, b: FilmElement, fraction: float) -> FilmElement:
     """The element (1 - fraction) a + fraction b, field by field: the film coefficients between
-    two speeds of a map, linear in speed (both of one arrangement and coordinates)."""
-    if (a.arrangement, a.coordinates, a.tilt_coordinates, a.has_tilt) != (
-            b.arrangement, b.coordinates, b.tilt_coordinates, b.has_tilt):
+    two speeds of a map, linear in speed (both of one arrangement and coordinates). Films with
+    memory are interpolated as impedances, (1 - t) Z_a(s) + t Z_b(s): the two memories side by
+    side, their outputs weighted (the states of both)."""
+    if (a.arrangement, a.coordinates, a.tilt_coordinates, a.has_tilt,
+            a.film_stiffness_high_frequency is None) != (
+            b.arrangement, b.coordinates, b.tilt_coordinates, b.has_tilt,
+            b.film_stiffness_high_frequency is None):
         raise ParameterError("elements to interpolate must share arrangement, coordinates and "
                              "tilt", "b", b)
     t = float(fraction)
@@ -394,6 +471,13 @@ def interpolate(a: FilmElement, b: FilmElement, fraction: float) -> FilmElement:
               "film_stiffness_matrix", "film_damping_matrix", "angular_contact_stiffness")
     values = {name: mix(getattr(a, name), getattr(b, name)) for name in fields}
     values = {k: (float(v) if v is not None and np.ndim(v) == 0 else v) for k, v in values.items()}
+    if a.film_stiffness_high_frequency is not None:
+        (A_a, B_a, E_a), (A_b, B_b, E_b) = a.memory(), b.memory()
+        values.update(
+            film_stiffness_high_frequency=mix(a.film_stiffness_high_frequency,
+                                              b.film_stiffness_high_frequency),
+            memory_internal=scipy.linalg.block_diag(A_a, A_b),
+            memory_input=np.vstack((B_a, B_b)), memory_output=np.hstack(((1 - t) * E_a, t * E_b)))
     return FilmElement(a.arrangement, coordinates=a.coordinates,
                        tilt_coordinates=a.tilt_coordinates, **values)
 

@@ -115,6 +115,8 @@ class FilmResult:
     impedance_output: np.ndarray = quantity(
         "SI force per state (N, N m)", "reduced element: output matrix, rows (F, M_y, M_z)",
         ("generalized_force", "state"))
+    impedance_order: int = quantity(
+        "1", "reduced element: number of internal states (0: no memory, Z = K_inf + s C)")
     impedance_error: float = quantity(
         "1", "reduced element's largest relative error over the band: max over the sampled "
              "frequencies of |W (Z_r - Z) W| / |W Z W|, W = diag(1, 1/r_o, 1/r_o) (nan: none)")

@@ -21,11 +21,29 @@ class FilmOverrides:
     the same names under ``dynamics``).
 
     axial_film_stiffness: the axial stiffness of film and contact together, k_nx3, N/m (the
-    paper's 6.6e5); axial_film_damping: c_e, N s/m.
+    paper's 6.6e5); axial_film_damping: c_e, N s/m. film_element: ``impedance`` (the film's
+    impedance with its memory's internal states, where the film file holds them) or
+    ``coefficients`` (K + iωC, K the quasi-static stiffness).
     """
 
     axial_film_stiffness: float | None = None
     axial_film_damping: float | None = None
+    film_element: str = "impedance"
+
+    def memory(self, film) -> dict:
+        """The film's memory as FilmElement fields (K_inf and the reduced element's states), or
+        nothing: with ``coefficients``, with imposed axial coefficients (the paper's model), or
+        for a film without memory (the Reynolds film, a full film: K + sC is its impedance)."""
+        if (self.film_element != "impedance" or self.axial_film_stiffness is not None
+                or self.axial_film_damping is not None):
+            return {}
+        internal = getattr(film, "impedance_internal", None)
+        if internal is None or np.shape(internal)[0] == 0:
+            return {}
+        return {"film_stiffness_high_frequency": np.asarray(film.film_stiffness_high_frequency),
+                "memory_internal": np.asarray(internal),
+                "memory_input": np.asarray(film.impedance_input),
+                "memory_output": np.asarray(film.impedance_output)}
 
     def element(self, film, tilt: bool = False) -> FilmElement:
         """The film element of a film result (``fem.FilmResult`` or what a film file holds):
@@ -43,6 +61,11 @@ class FilmOverrides:
             if self.axial_film_stiffness is not None:
                 return FilmElement("parallel", self.axial_film_stiffness, damping, 0.0,
                                    film_load=film.opening_force)
+            memory = self.memory(film)
+            if memory:
+                return FilmElement(CONTACT_MODELS[film.contact_model], film.stiffness, damping,
+                                   film.contact_stiffness, film_load=film.opening_force,
+                                   **memory)
             return film_element(film.contact_model, film.stiffness, damping,
                                 film.contact_stiffness, film.opening_force)
         missing = [name for name in TILT_FIELDS if getattr(film, name, None) is None]
@@ -61,4 +84,5 @@ class FilmOverrides:
         return FilmElement(CONTACT_MODELS[film.contact_model], float(film.stiffness), damping,
                            float(film.contact_stiffness), film_load=film.opening_force,
                            film_stiffness_matrix=K, film_damping_matrix=C,
-                           angular_contact_stiffness=float(film.angular_contact_stiffness))
+                           angular_contact_stiffness=float(film.angular_contact_stiffness),
+                           **self.memory(film))

@@ -20,6 +20,7 @@ from fem import (AsperityContact, BoundaryPressures, ClosingForce, FaceGeometry,
                  HertzContact, MeshOptions, closing_force)
 from fem.parameters import check_cavitation_bound
 from fem.rings import RingSection, RingsModel
+from fem.film.impedance import ImpedanceOptions
 from fem.liquid import Liquid
 from fem.thermal import ThermalOptions
 from fem.liquid import ConstantViscosity, ViscosityLaw, VogelViscosity, WaltherViscosity
@@ -40,6 +41,7 @@ class FilmInputs(NamedTuple):
     closing: ClosingForce
     closing_force: float  # N
     operating_gap: str
+    impedance: ImpedanceOptions
 
 
 class DynamicsInputs(NamedTuple):
@@ -227,7 +229,8 @@ def film_inputs(cfg: dict) -> FilmInputs:
     return FilmInputs(face=face, fluid=fluid, pressures=pressures,
                       mesh=_build(MeshOptions, cfg, "mesh", ("file",)),
                       contact=contact_inputs(cfg), closing=closing, closing_force=force,
-                      operating_gap=cfg["operating"]["gap"])
+                      operating_gap=cfg["operating"]["gap"],
+                      impedance=_build(ImpedanceOptions, cfg, "impedance"))
 
 
 def mesh_file(cfg: dict) -> str | None:

@@ -27,6 +27,20 @@ SCALARS = tuple(name for name, declared in declarations(FilmResult).items()
 SMALL_DIMS = ("generalized_force", "generalized_coordinate", "tilt_axis")
 ARRAYS = tuple(name for name, declared in declarations(FilmResult).items()
                if declared["dims"] and set(declared["dims"]) <= set(SMALL_DIMS))
+#: The reduced element of the film's impedance: its state arrays, of `impedance_order` states
+#: at each speed, padded with zeros to the batch's largest order (a map file holds arrays over
+#: speed); `read` gives each speed its own states back.
+STATE_ARRAYS = ("impedance_internal", "impedance_input", "impedance_output")
+STATE_DIMS = {"state", "state_j"}
+
+
+def _padded(value: np.ndarray, dims, order: int) -> np.ndarray:
+    width = [(0, order - size if dim in STATE_DIMS else 0) for dim, size in zip(dims, value.shape)]
+    return np.pad(value, width)
+
+
+def _unpadded(value: np.ndarray, dims, order: int) -> np.ndarray:
+    return value[tuple(slice(0, order) if dim in STATE_DIMS else slice(None) for dim in dims)]
 
 
 def write(path, speeds_rpm, films, params: dict, source=None) -> None:
@@ -42,6 +56,12 @@ def write(path, speeds_rpm, films, params: dict, source=None) -> None:
         for name in SCALARS + ARRAYS:
             write_declared_values(h5file, name, np.stack([getattr(film, name) for film in films]),
                                   declared[name], leading=("speed",))
+        order = max(film.impedance_order for film in films)
+        for name in STATE_ARRAYS:
+            dims = declared[name]["dims"]
+            write_declared_values(h5file, name, np.stack([
+                _padded(np.asarray(getattr(film, name)), dims, order) for film in films]),
+                declared[name], leading=("speed",))
 
 
 def read(paths) -> tuple[np.ndarray, dict, list]:
@@ -58,9 +78,16 @@ def read(paths) -> tuple[np.ndarray, dict, list]:
                 columns.setdefault(name, []).extend(np.atleast_1d(read_dataset(h5file[name])))
             for name in ARRAYS:
                 columns.setdefault(name, []).extend(read_dataset(h5file[name]))
+            orders = np.atleast_1d(read_dataset(h5file["impedance_order"]))
+            for name in STATE_ARRAYS:
+                dims = declarations(FilmResult)[name]["dims"]
+                columns.setdefault(name, []).extend(
+                    _unpadded(value, dims, int(order))
+                    for value, order in zip(read_dataset(h5file[name]), orders))
             provenance = provenance or read_provenance(h5file)
     order = np.argsort(speeds, kind="stable")
-    table = {name: np.asarray(values)[order] for name, values in columns.items()}
+    table = {name: (np.asarray(values)[order] if name not in STATE_ARRAYS
+                    else [values[i] for i in order]) for name, values in columns.items()}
     rows = [SimpleNamespace(**{name: table[name][i] for name in table}) for i in range(len(order))]
     table["provenance"] = provenance
     return np.asarray(speeds)[order], table, rows

@@ -9,7 +9,7 @@ from sealio.inputs import fluid_inputs
 
 #: The config sections a film reads.
 FILM_SECTIONS = ("face", "fluid", "pressure", "contact", "mesh", "operating", "closing",
-                 "thermal", "rings")
+                 "thermal", "rings", "impedance")
 
 
 def film_params(cfg: dict) -> dict:

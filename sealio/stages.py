@@ -59,15 +59,17 @@ def thermal_film_at(cfg: dict, model: FilmModel, rpm, warm: FilmResult | None = 
     speed = speed_rad_s(rpm)
     balanced = inputs.operating_gap == "balanced"
     try:
+        impedance = inputs.impedance
         if thermal.options.model == "isothermal":
-            film = (model.balance(speed, inputs.closing_force, warm=warm) if balanced else
-                    model.solve(speed, warm=warm, closing_force=inputs.closing_force))
+            film = (model.balance(speed, inputs.closing_force, warm=warm, impedance=impedance)
+                    if balanced else model.solve(speed, warm=warm, impedance=impedance,
+                                                 closing_force=inputs.closing_force))
             return isothermal(model, film, thermal.options.sealed_temperature), None
         if solver is None:
             solver = thermal_solver(cfg, model)
         if balanced:
-            return solver.balance(speed, inputs.closing_force, warm=warm)
-        film, rings = solver.solve(speed, warm=warm)
+            return solver.balance(speed, inputs.closing_force, warm=warm, impedance=impedance)
+        film, rings = solver.solve(speed, warm=warm, impedance=impedance)
         return replace(film, closing_force=inputs.closing_force,
                        balance_residual=film.opening_force - inputs.closing_force), rings
     except NoEquilibrium as error:

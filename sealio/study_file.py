@@ -61,6 +61,7 @@ from sealio.hdf5 import (
     write_scale,
 )
 from sealio.film_file import write_coefficient_scales
+from sealio.map_file import STATE_ARRAYS
 from sealio.speeds import speed_label, speed_rad_s, to_rpm
 
 #: Dimensions, besides speed, that a tabulated dataset may have.
@@ -138,7 +139,8 @@ def _write_operating(group: h5py.Group, operating: dict) -> None:
     declared = declarations(FilmResult)
     write_coefficient_scales(group)
     for name, values in operating.items():
-        if name in declared:
+        # the reduced elements' states (an order per speed) stay in the map files
+        if name in declared and name not in STATE_ARRAYS:
             write_declared_values(group, name, values, declared[name], leading=("speed",))
 
 

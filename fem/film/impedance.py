@@ -143,6 +143,7 @@ class ImpedanceOptions:
 
     def __post_init__(self):
         positive_number("max_frequency", self.max_frequency)
+        object.__setattr__(self, "frequencies", tuple(self.frequencies))
         for value in self.frequencies:
             if finite_number("frequencies", value) < 0.0:
                 raise ParameterError("frequencies", value,

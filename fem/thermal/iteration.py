@@ -31,6 +31,7 @@ from typing import Callable, NamedTuple
 
 import numpy as np
 
+from ..film.impedance import ImpedanceOptions
 from ..film.thickness import film_thickness
 from ..liquid import Liquid, ViscosityLaw
 from ..operating import RELATIVE_TOLERANCE, NoEquilibrium
@@ -176,6 +177,10 @@ class _ImposedGap:
     by its load, ``load_settled``). ``load_tolerance``: N, or None (the temperature and
     separation tolerances alone end it); ``slope``: dW/dT̄ (N/K) to start from, or None."""
 
+    #: how the final film's impedance is sampled (``fem.film.impedance.ImpedanceOptions``; None:
+    #: not asked for, as for the quasi-static equilibria's films)
+    impedance = None
+
     def __init__(self, speed: float, gap: float, exponent: float = 1.0,
                  load_tolerance: float | None = None, slope: float | None = None):
         self.speed, self.gap, self.loads, self.means = speed, gap, [], []
@@ -214,7 +219,7 @@ class _ImposedGap:
         return True
 
     def result(self, solved, model) -> Film:
-        return Film(solved, model)
+        return Film(solved, model, impedance=self.impedance)
 
 
 class _BalancedGap:
@@ -231,6 +236,8 @@ class _BalancedGap:
     at 1600 r/min where the full isothermal balance first took 7 and the coupled iteration 5
     more (measured); at 20 r/min, contact-dominated, the first Newton step leaves the bounds
     and the full balance takes over: 2 films more than before."""
+
+    impedance = None  # as _ImposedGap's
 
     def __init__(self, speed: float, closing_force: float, start: float,
                  exponent: float = 1.0, slope: float | None = None):
@@ -309,7 +316,7 @@ class _BalancedGap:
             self.gap += shift
 
     def result(self, solved, model) -> Film:
-        return Film(solved, model, self.closing_force, self.steps)
+        return Film(solved, model, self.closing_force, self.steps, self.impedance)
 
 
 def isothermal(model, film: FilmResult, sealed_temperature: float) -> FilmResult:
@@ -399,12 +406,15 @@ class ThermalFilm:
         radii = self.radii
         return lambda x, y: self.law(np.interp(np.hypot(x, y), radii, temperature))
 
-    def balance(self, speed: float, closing_force: float, warm: FilmResult | None = None):
+    def balance(self, speed: float, closing_force: float, warm: FilmResult | None = None,
+                impedance: ImpedanceOptions | None = None):
         """(film, rings) at the gap balanced at the thermal equilibrium, ``speed`` in rad/s,
         ``closing_force`` in N; ``warm``: a thermal film of this model (e.g. the last speed's),
         whose gap, temperature and face separation start the iteration. The gap converges with
         the temperature (``_BalancedGap``); the film's quasi_static_stiffness is −dW/dh0 with
-        the temperature (and the thermal coning) following the gap (``_quasi_static``)."""
+        the temperature (and the thermal coning) following the gap (``_quasi_static``).
+        ``impedance``: the film's impedance options (``fem.FilmModel.solve``), with the
+        temperature frozen at its equilibrium (thermal time constants are seconds)."""
         start = self._predicted(speed, warm)
         if start is None:
             coarse = self._coarse(speed, lambda coarse: coarse.balance(speed, closing_force))
@@ -419,6 +429,7 @@ class ThermalFilm:
                     np.full(len(self.radii), self.options.sealed_temperature))))
         else:  # a map's next speed: the last balance's sensitivities start this one
             gap = _BalancedGap(speed, closing_force, start.gap, *self._sensitivities)
+        gap.impedance = impedance
         # the films and the rings' solves are many small BLAS calls (fem.serial)
         with one_blas_thread():
             film, rings, state = self._equilibrium(speed, gap, start, warm)
@@ -429,10 +440,12 @@ class ThermalFilm:
         self._remember(speed, state, sides)
         return replace(film, quasi_static_stiffness=stiffness), rings
 
-    def solve(self, speed: float, gap: float | None = None, warm: FilmResult | None = None):
+    def solve(self, speed: float, gap: float | None = None, warm: FilmResult | None = None,
+              impedance: ImpedanceOptions | None = None):
         """(film, rings) at the imposed ``gap`` (m; default face.film_thickness) at the thermal
-        equilibrium; ``warm`` as in ``balance``."""
+        equilibrium; ``warm`` and ``impedance`` as in ``balance``."""
         imposed = _ImposedGap(speed, self.model.face.film_thickness if gap is None else gap)
+        imposed.impedance = impedance
         start = self._predicted(speed, warm)
         if start is None:
             coarse = self._coarse(speed, lambda coarse: coarse.solve(speed, imposed.gap))

@@ -31,7 +31,8 @@ RESULT_TYPES = (TimeResponse, ResponseSummary, Envelope, Spectrum, Modes, Campbe
                 HarmonicResponse, ShaftComparison, StationComparison, FilmElement)
 FILE_DIMS = {"time", "dof", "dof_j", "mode", "envelope_time", "frequency", "peak", "speed",
              "order", "root", "side", "ring", "ring_j", "reading", "radial_mode",
-             "generalized_force", "generalized_coordinate", "tilt_side", "tilt_axis"}
+             "generalized_force", "generalized_coordinate", "tilt_side", "tilt_axis", "state",
+             "state_j"}
 
 
 @pytest.fixture(scope="module")

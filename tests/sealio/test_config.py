@@ -335,7 +335,7 @@ def test_a_config_that_is_not_a_mapping_or_file_is_rejected(tmp_path):
 
 def test_builders_give_the_package_inputs():
     cfg = load_config(DEFAULT_CONFIG, SCHEMA)
-    face, fluid, pressures, mesh, contact, closing, closing_force, gap = film_inputs(cfg)
+    face, fluid, pressures, mesh, contact, closing, closing_force, gap, _ = film_inputs(cfg)
     assert (face.inner_radius, face.outer_radius, face.film_thickness) == (0.0315, 0.0375, 3.43e-6)
     assert (face.coning, face.waviness_amplitude, face.waviness_count) == (1.5e-4, 0.5e-6, 3)
     # the default's Walther law (ISO VG 32) at the sealed 313.15 K: rho nu40

@@ -64,7 +64,7 @@ def test_provenance_records_the_film_config(study):
     provenance = film_file.read(study.film_files[0])["provenance"]
     assert provenance["config"]["face"] == study.cfg["face"]
     assert set(provenance["config"]) == {"face", "fluid", "pressure", "contact", "mesh",
-                                         "operating", "closing", "thermal", "rings"}
+                                         "operating", "closing", "thermal", "rings", "impedance"}
 
 
 def test_the_file_gives_back_the_film_result(study):

@@ -88,8 +88,9 @@ def test_isothermal_constant_law_reproduces_the_film_exactly(gap):
     film = stages.film_at(cfg, model, 1600)
     speed = speed_rad_s(1600)
     inputs = stages.film_inputs(cfg)
-    alone = (model.balance(speed, inputs.closing_force) if gap == "balanced"
-             else model.solve(speed, closing_force=inputs.closing_force))
+    alone = (model.balance(speed, inputs.closing_force, impedance=inputs.impedance)
+             if gap == "balanced" else model.solve(speed, closing_force=inputs.closing_force,
+                                                   impedance=inputs.impedance))
     thermal = {"temperature", "viscosity", "temperature_max", "temperature_mean",
                "heat_generated", "heat_leakage", "timings"}
     for field in fields(FilmResult):

@@ -289,6 +289,24 @@ properties:
           optional external triangle mesh of the annulus (any meshio format), used instead of
           radial/circumferential; a relative path is taken from the working directory
 
+  impedance:
+    type: object
+    description: >
+      the film's dynamic impedance Z(i omega) (docs/model.md, "The film's impedance"): sampled
+      over the band, reduced to a few internal states for the dynamics (dynamics.film_element)
+    additionalProperties: false
+    default: {}
+    properties:
+      max_frequency: {$ref: "#/$defs/positive", default: 5000.0, units: Hz, description: "the band [0, max_frequency] sampled and fitted by the reduced element: above the model's highest mode of interest"}
+      frequencies:
+        type: array
+        items: {type: number, minimum: 0}
+        default: []
+        units: Hz
+        description: extra frequencies at which the film file stores Z exactly
+      tolerance: {$ref: "#/$defs/positive", default: 0.01, units: "1", description: "the reduced element's largest relative error over the band, max |W (Z_r - Z) W| / |W Z W| (W = diag(1, 1/r_o, 1/r_o))"}
+      samples: {type: integer, minimum: 4, default: 60, units: "1", description: "frequencies of the fit (0, then geometric from 0.02 of the rotation frequency to max_frequency), with as many between them that check it"}
+
   paraview:
     type: object
     description: the film's fields for ParaView, written by each detailed speed's film job
@@ -409,6 +427,15 @@ properties:
         default: 0.0
         units: rad
         description: "stationary ring's seat tilt about y, through its mount (tilt model)"
+      film_element:
+        type: string
+        enum: [impedance, coefficients]
+        default: impedance
+        units: "-"
+        description: >
+          impedance: the film as its impedance, K_inf + s C and the reduced element's internal
+          states (exact K + s C for a film without memory); coefficients: K + i omega C with K the
+          quasi-static stiffness (the earlier element, kept to compare)
       axial_film_stiffness:
         type: [number, "null"]
         exclusiveMinimum: 0
