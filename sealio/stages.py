@@ -152,9 +152,11 @@ class MapResults(NamedTuple):
     @property
     def lowest_log_decrement(self) -> np.ndarray:
         """(speed,) the smallest log decrement of the oscillating modes (API 684's stability
-        figure; negative: unstable), NaN where no mode oscillates."""
+        figure; negative: unstable), NaN where no mode oscillates; the film's internal poles (its
+        memory's decay) are no margin of the rotor's and are left out."""
         table = self.campbell
-        lowest = np.where(table.damped_frequency > 0, table.log_decrement, np.inf).min(axis=1)
+        oscillating = (table.damped_frequency > 0) & ~table.internal_pole[None, :]
+        lowest = np.where(oscillating, table.log_decrement, np.inf).min(axis=1)
         return np.where(np.isinf(lowest), np.nan, lowest)
 
 
