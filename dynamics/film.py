@@ -248,7 +248,7 @@ class FilmElement(Quantities):
 
     def _check_memory(self):
         """The film's memory: K_inf and the three state matrices together, a stable state
-        matrix, and a parallel element (a memory in series with the contact is not built)."""
+        matrix."""
         names = ("film_stiffness_high_frequency", "memory_internal", "memory_input",
                  "memory_output")
         given = [getattr(self, name) is not None for name in names]
@@ -270,11 +270,6 @@ class FilmElement(Quantities):
         if s and np.linalg.eigvals(A).real.max() >= 0.0:
             raise ParameterError("memory_internal must be stable (every eigenvalue with a "
                                  "negative real part)", "memory_internal", np.linalg.eigvals(A))
-        if s and self.arrangement != "parallel":
-            raise ParameterError("a film with memory joins the dynamics beside the asperity "
-                                 "contact (contact.model asperity); in series with a Hertz "
-                                 "contact use dynamics.film_element coefficients",
-                                 "arrangement", self.arrangement)
         # as tuples, like the matrices: the element stays comparable and hashable
         for name, value in zip(names[1:], (A, B, E)):
             object.__setattr__(self, name, tuple(tuple(float(x) for x in row) for row in value))
@@ -408,13 +403,8 @@ class FilmElement(Quantities):
         K_f, C_f, K_c = self.own_matrices(rows)
         r = G.shape[0]
         none = np.zeros((r, 0)), np.zeros((0, 0)), np.zeros((0, r)), np.zeros(0)
-        if self.has_memory:  # Z(s) = K_inf + s C + E (sI - A)^-1 B over the active rows
-            K_inf = np.array(self.film_stiffness_high_frequency)[np.ix_(rows, rows)]
-            A, B, E = self.memory()
-            B, E = B[:, rows], E[rows]
-            static = K_inf + E @ np.linalg.solve(-A, B) + K_c
-            scale = np.full(A.shape[0], max(float(np.linalg.norm(C_f, 2)), ROUND_OFF_RATE))
-            return Realization(G, K_inf + K_c, C_f, E, A, B, static, scale)
+        if self.has_memory:
+            return self._memory_realization(G, rows, C_f, K_c)
         if self.arrangement == "parallel":
             return Realization(G, K_f + K_c, C_f, *none[:3], K_f + K_c, none[3])
         try:
@@ -432,6 +422,29 @@ class FilmElement(Quantities):
         scale = np.abs(np.diag(C_f))
         return Realization(G, K_c, np.zeros((r, r)), -K_c, internal, inputs, static,
                            np.where(scale > 0, scale, np.linalg.norm(C_f, 2)))
+
+    def _memory_realization(self, G, rows, C_f, K_c) -> Realization:
+        """The film as its impedance Z_f(s) = K_inf + sC + E (sI - A)^-1 B over the active
+        ``rows``: beside the contact (parallel), K_c + Z_f with the memory's states w; in series
+        with it, the film's compression u (C u' = K_c (y - u) - K_inf u - E w) joins them, the
+        force K_c (y - u), Z(s) = K_c (K_c + Z_f)^-1 Z_f."""
+        K_inf = np.array(self.film_stiffness_high_frequency)[np.ix_(rows, rows)]
+        A, B, E = self.memory()
+        B, E = B[:, rows], E[rows]
+        film_static = K_inf + E @ np.linalg.solve(-A, B)
+        damping_scale = max(float(np.linalg.norm(C_f, 2)), ROUND_OFF_RATE)
+        if self.arrangement == "parallel":
+            return Realization(G, K_inf + K_c, C_f, E, A, B, film_static + K_c,
+                               np.full(A.shape[0], damping_scale))
+        r, s = len(rows), A.shape[0]
+        internal = np.block([[-np.linalg.solve(C_f, K_c + K_inf), -np.linalg.solve(C_f, E)],
+                             [B, A]])
+        inputs = np.vstack((np.linalg.solve(C_f, K_c), np.zeros((s, r))))
+        output = np.hstack((-K_c, np.zeros((r, s))))
+        static = K_c @ np.linalg.solve(K_c + film_static, film_static)
+        scale = np.concatenate((np.where(np.diag(C_f) > 0, np.abs(np.diag(C_f)), damping_scale),
+                                np.full(s, damping_scale)))
+        return Realization(G, K_c, np.zeros((r, r)), output, internal, inputs, static, scale)
 
     def to_dict(self) -> dict:
         """The fields as plain values: the dynamics file's group ``film_element`` (the tilt

@@ -303,3 +303,88 @@ def test_a_negative_film_stiffness_is_a_reported_static_instability():
     assert parallel.dominant_dof[int(np.flatnonzero(parallel.unstable)[0])] in ("x1", "x2")
     # and a small negative one is held by the structure: stable
     assert natural_modes(seal(FilmElement("series", -1.0e5, C_E, K_C))).stable
+
+
+# --- the film's memory: its impedance as internal states ------------------------------------
+
+#: A memory of one real and one complex pair of poles (1/s), its inputs and outputs over
+#: (z, gamma_y, gamma_z): a stand-in for a reduced film impedance with the same structure.
+MEMORY_POLES = np.array([[-300.0, 0.0, 0.0], [0.0, -80.0, 150.0], [0.0, -150.0, -80.0]])
+MEMORY_INPUT = np.array([[1.0, 0.2, 0.0], [0.0, 1.0, 0.3], [0.5, 0.0, 1.0]])
+MEMORY_OUTPUT = np.array([[-2.0e12, 0.0, 1.0e10], [0.0, -3.0e7, 1.0e7], [1.0e8, -1.0e7, -2.0e7]])
+K_INF = np.array([[7.9e9, 0.0, 0.0], [0.0, 5.0e6, 2.0e6], [0.0, -2.0e6, 5.0e6]])
+K_TILT = np.array([[5.3e8, 0.0, 0.0], [0.0, 4.0e5, 1.5e6], [0.0, -1.5e6, 4.0e5]])
+C_TILT = np.diag([2.2e7, 1.1e3, 1.1e3])
+
+
+def with_memory(arrangement="parallel", A=MEMORY_POLES, B=MEMORY_INPUT, E=MEMORY_OUTPUT):
+    return FilmElement(arrangement, K_TILT[0, 0], C_TILT[0, 0], K_C, film_load=W0,
+                       film_stiffness_matrix=K_TILT, film_damping_matrix=C_TILT,
+                       angular_contact_stiffness=1.2e6, film_stiffness_high_frequency=K_INF,
+                       memory_internal=A, memory_input=B, memory_output=E)
+
+
+def film_impedance(omega, rows):
+    """Z_f(iω) = K_inf + iωC + E (iωI − A)⁻¹ B over `rows`, from the arrays themselves."""
+    Z = (K_INF + 1j * omega * C_TILT
+         + MEMORY_OUTPUT @ np.linalg.solve(1j * omega * np.eye(3) - MEMORY_POLES, MEMORY_INPUT))
+    return Z[np.ix_(rows, rows)]
+
+
+@pytest.mark.parametrize("dof, rows", [(("x1", "x2", "ay1", "az1", "ay2", "az2"), [0, 1, 2]),
+                                       (("x1", "x2"), [0])])
+def test_a_film_with_memory_is_its_impedance_beside_or_behind_the_contact(dof, rows):
+    contact = np.diag([K_C, 1.2e6, 1.2e6])[np.ix_(rows, rows)]
+    for omega in (0.0, 37.0, 2.0e3):
+        Z_f = film_impedance(omega, rows)
+        beside = with_memory().realization(dof).dynamic(omega)
+        np.testing.assert_allclose(beside, Z_f + contact, rtol=1e-12, atol=0)
+        behind = with_memory("series").realization(dof).dynamic(omega)
+        np.testing.assert_allclose(behind, contact @ np.linalg.solve(contact + Z_f, Z_f),
+                                   rtol=1e-9, atol=1e-9 * np.abs(behind).max())
+    assert np.allclose(with_memory().realization(dof).static, film_impedance(0.0, rows).real
+                       + contact, rtol=1e-12)
+
+
+def test_a_mass_on_a_memory_has_the_roots_of_its_characteristic_polynomial():
+    # one state: Z(s) = k + c s + e b / (s − a); m s² + Z(s) = 0 is the cubic
+    # (m s² + c s + k)(s − a) + e b = 0
+    m, a, b, e = 2.4, -400.0, 1.0, -3.0e11
+    element = FilmElement("parallel", K_E, C_E, K_C, film_stiffness_high_frequency=np.diag(
+        [K_E, 0.0, 0.0]), memory_internal=[[a]], memory_input=[[b, 0.0, 0.0]],
+        memory_output=[[e], [0.0], [0.0]])
+    model = LinearModel(("x2",), np.array([[m]]), np.zeros((1, 1)), np.zeros((1, 1)),
+                        film=element)
+    k = K_E + K_C
+    expected = np.roots(np.polymul([m, C_E, k], [1.0, -a]) + np.array([0, 0, 0, e * b]))
+    roots = np.ravel(natural_modes(model).eigenvalues)
+    assert_same_roots(roots[np.isfinite(roots)], expected, rel=1e-9)
+
+
+def test_elements_with_memory_interpolate_as_impedances():
+    from dynamics.film import interpolate
+
+    slower = with_memory(B=0.5 * MEMORY_INPUT)
+    mixed = interpolate(slower, with_memory(), 0.25)
+    dof = ("x1", "x2", "ay1", "az1", "ay2", "az2")
+    for omega in (0.0, 120.0):
+        expected = (0.75 * slower.realization(dof).dynamic(omega)
+                    + 0.25 * with_memory().realization(dof).dynamic(omega))
+        np.testing.assert_allclose(mixed.realization(dof).dynamic(omega), expected, rtol=1e-12)
+
+
+@pytest.mark.parametrize("change, field", [
+    ({"A": np.diag([-1.0, 2.0, -3.0])}, "memory_internal"),
+    ({"B": np.ones((2, 3))}, "memory_internal"),
+    ({"E": np.full((3, 3), np.nan)}, "memory_internal"),
+])
+def test_a_bad_memory_is_refused_naming_the_field(change, field):
+    with pytest.raises(ParameterError) as error:
+        with_memory(**change)
+    assert error.value.parameter == field
+
+
+def test_a_memory_needs_all_its_parts():
+    with pytest.raises(ParameterError) as error:
+        FilmElement("parallel", K_E, C_E, K_C, memory_internal=MEMORY_POLES)
+    assert error.value.parameter == "film_stiffness_high_frequency"
