@@ -53,10 +53,11 @@ is (`_round_off_free`). A model without tilt coordinates uses the z row alone: t
 matrices the element carries (``dynamics.model: paper`` is unchanged by a film with moments).
 
 Zero and negative film stiffness. A flat face has k_e = 0 in exact arithmetic; `fem` reports it
-as 0, but a film stiffness from elsewhere may carry round-off (+-1e-7 N/m). A film stiffness with |k_e| <= ``ROUND_OFF`` x the film's own scale is
-taken as exactly 0, where the scale is the larger of the contact stiffness and c_e times
-``ROUND_OFF_RATE`` (1 rad/s: far below any mode of a seal, so the tolerance is conservative):
-for the default face that is |k_e| <= 1e-9 x 4.32e8 = 0.43 N/m. A larger negative k_e (divergent
+as 0, but a film stiffness from elsewhere may carry round-off (+-1e-7 N/m). A film stiffness
+with |k_e| <= ``ROUND_OFF`` x the film's own scale, c_e times ``ROUND_OFF_RATE`` (1 rad/s: far
+below any mode of a seal, so the tolerance is conservative), is taken as exactly 0: for the
+default face |k_e| <= 1e-9 x 1.4e7 N/m = 0.014 N/m. The contact's stiffness is no scale of
+the film's: a contact made rigid (contact.stiffness 1e20) leaves the film's k_e whole. A larger negative k_e (divergent
 faces) is a physical state and is kept: the model is built and its modes show the unstable real
 root (`dynamics.modes`). The one degenerate case refused is series with k_e = -k_c (an
 element of infinite static stiffness).
@@ -139,14 +140,14 @@ def _matrix(name, value):
     return tuple(tuple(float(x) for x in row) for row in matrix)
 
 
-def _round_off_free(K: np.ndarray, C: np.ndarray, contact: float, angular: float):
+def _round_off_free(K: np.ndarray, C: np.ndarray):
     """K, C (as tuples) with the off-diagonal entries that are round-off set to 0: |X_ij| <=
-    ``ROUND_OFF`` sqrt(s_i s_j), s_i = max(|K_ii|, |C_ii| ``ROUND_OFF_RATE``, the row's contact
-    stiffness), a scale of consistent units for each entry. A film solve leaves ~1e-16 of its
-    scale in the z-gamma entries of an axisymmetric face; kept, they would join the axial and
-    the tilt modes into one group and mix them (`dynamics.modes`)."""
-    scale = np.maximum.reduce([np.abs(np.diag(K)), np.abs(np.diag(C)) * ROUND_OFF_RATE,
-                               np.array([contact, angular, angular])])
+    ``ROUND_OFF`` sqrt(s_i s_j), s_i = max(|K_ii|, |C_ii| ``ROUND_OFF_RATE``), the film's own
+    scale of consistent units for each entry's row and column (not the contact's: a contact
+    made rigid to look at the film alone must not zero the film's entries). A film solve leaves
+    ~1e-16 of its scale in the z-gamma entries of an axisymmetric face; kept, they would join
+    the axial and the tilt modes into one group and mix them (`dynamics.modes`)."""
+    scale = np.maximum(np.abs(np.diag(K)), np.abs(np.diag(C)) * ROUND_OFF_RATE)
     floor = ROUND_OFF * np.sqrt(np.outer(scale, scale))
     off = ~np.eye(3, dtype=bool)
     K = np.where(off & (np.abs(K) <= floor), 0.0, K)
@@ -224,8 +225,8 @@ class FilmElement(Quantities):
             contact = positive("contact_stiffness", self.contact_stiffness)
         else:
             contact = non_negative("contact_stiffness", self.contact_stiffness)
-        scale = max(contact, damping * ROUND_OFF_RATE)
-        if abs(stiffness) <= ROUND_OFF * scale:
+        # the film's own scale, not the contact's: a contact made rigid must not zero the film
+        if abs(stiffness) <= ROUND_OFF * damping * ROUND_OFF_RATE:
             stiffness = 0.0
         if self.arrangement == "series" and stiffness + contact == 0.0:
             raise ParameterError(
@@ -302,12 +303,11 @@ class FilmElement(Quantities):
                                       ("film_damping_matrix", C, self.film_damping)):
             if abs(matrix[0][0] - scalar) > 1e-12 * max(abs(scalar), abs(matrix[0][0])) and not (
                     field == "film_stiffness_matrix" and scalar == 0.0
-                    and abs(matrix[0][0]) <= ROUND_OFF * max(self.contact_stiffness,
-                                                             self.film_damping * ROUND_OFF_RATE)):
+                    and abs(matrix[0][0]) <= ROUND_OFF * self.film_damping * ROUND_OFF_RATE):
                 raise ParameterError(f"{field}[0][0] = {matrix[0][0]!r} must equal the axial "
                                      f"scalar {scalar!r}", field, matrix)
         K = ((self.film_stiffness,) + K[0][1:],) + K[1:]
-        K, C = _round_off_free(np.array(K), np.array(C), self.contact_stiffness, angular)
+        K, C = _round_off_free(np.array(K), np.array(C))
         if self.arrangement == "series":
             if angular <= 0.0:
                 raise ParameterError("angular_contact_stiffness must be positive for a series "

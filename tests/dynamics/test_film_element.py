@@ -262,9 +262,9 @@ def test_bad_film_elements_are_refused_naming_the_field(arguments, parameter):
 # --- zero and negative film stiffness -------------------------------------------------------------
 
 
-@pytest.mark.parametrize("round_off", [-1e-7, 1e-7, -0.4, 0.4])
+@pytest.mark.parametrize("round_off", [-1e-7, 1e-7, -0.01, 0.01])
 def test_a_flat_face_round_off_film_stiffness_is_zero(round_off):
-    # |k_e| <= 1e-9 x max(k_c, c_e x 1 rad/s) = 0.432 N/m is the film's round-off
+    # |k_e| <= 1e-9 x c_e x 1 rad/s = 0.014 N/m is the film's round-off (its own scale)
     film = FilmElement("series", round_off, C_E, K_C, film_load=W0)
     assert film.film_stiffness == 0.0
     model = seal(film, damping_ratio=0.02)
@@ -272,7 +272,7 @@ def test_a_flat_face_round_off_film_stiffness_is_zero(round_off):
     assert modes.stable
     r = simulate(model, [Load("F1x", "x2", 189.3, 1)], 125.0, 0.02, 20000.0)
     assert np.all(np.isfinite(r.opening_force))
-    assert FilmElement("series", -0.5, C_E, K_C).film_stiffness == -0.5   # above round-off: kept
+    assert FilmElement("series", -0.02, C_E, K_C).film_stiffness == -0.02  # above it: kept
     assert FilmElement("parallel", 1e-3, C_E, 0.0).film_stiffness == 0.0  # scale c_e x 1 rad/s
 
 
@@ -388,3 +388,16 @@ def test_a_memory_needs_all_its_parts():
     with pytest.raises(ParameterError) as error:
         FilmElement("parallel", K_E, C_E, K_C, memory_internal=MEMORY_POLES)
     assert error.value.parameter == "film_stiffness_high_frequency"
+
+
+def test_a_rigid_contact_leaves_the_film_its_own_stiffness():
+    # contact.stiffness 1e20 to look at the film alone: the film's k_e and K_yz are no round-off
+    K = np.array([[5.2e8, 0.0, 0.0], [0.0, 3.0e5, 8.9e6], [0.0, -8.9e6, 3.0e5]])
+    C = np.diag([1.4e7, 9.0e2, 9.0e2])
+    for arrangement in ("series", "parallel"):
+        element = FilmElement(arrangement, 5.2e8, 1.4e7, 1e20, film_stiffness_matrix=K,
+                              film_damping_matrix=C, angular_contact_stiffness=1e20)
+        assert element.film_stiffness == 5.2e8
+        np.testing.assert_array_equal(np.array(element.film_stiffness_matrix), K)
+    # a round-off k_e on the film's own scale (c_e x 1 rad/s) is still zero
+    assert FilmElement("parallel", 1e-7, 1.4e7, 1e20).film_stiffness == 0.0
