@@ -7,6 +7,7 @@ reads or writes a file.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import replace
 from typing import NamedTuple
 
@@ -127,6 +128,7 @@ def dynamics_at(cfg: dict, film, shaft_stiffness, rpm) -> Dynamics:
     speed = speed_rad_s(rpm)
     model = _model(inputs, film, shaft_stiffness, speed)
     modes = natural_modes(model)
+    _warn_if_band_too_narrow(model, modes, film)
     response = summary = None
     if modes.stable:
         spectrum = cfg["dynamics"]["spectrum"]
@@ -134,6 +136,23 @@ def dynamics_at(cfg: dict, film, shaft_stiffness, rpm) -> Dynamics:
         summary = response.summary(window=spectrum["window"], peaks=spectrum["peaks"])
     harmonic = harmonic_response([speed], model, inputs.loads, [modes])
     return Dynamics(model, modes, response, summary, harmonic)
+
+
+def _warn_if_band_too_narrow(model: LinearModel, modes: Modes, film) -> None:
+    """A mode of the film's coordinates above the band its impedance was fitted over sees the
+    reduced element outside its fit: say so, with the key that widens the band."""
+    if model.film is None or not model.film.has_memory:
+        return
+    band = float(np.max(film.impedance_frequency))
+    joined = set(model.film.coordinates) | set(model.film.tilt_coordinates)
+    above = [(frequency, name) for frequency, name, internal in zip(
+        modes.damped_frequency, modes.dominant_dof, modes.internal_pole)
+        if not internal and name in joined and frequency > band]
+    if above:
+        listed = ", ".join(f"{frequency:.5g} Hz ({name})" for frequency, name in above)
+        warnings.warn(f"modes of the film's coordinates above impedance.max_frequency {band:g} "
+                      f"Hz, where its reduced element was not fitted: {listed}; widen the band",
+                      stacklevel=2)
 
 
 class MapResults(NamedTuple):

@@ -27,6 +27,7 @@ g_Fᵀ a_F), b_C = M_h⁻¹ (G_θ,C − A_CF a_F), b_F = A_FF⁻¹ (r_F + L_FC b
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from typing import Callable
 
@@ -162,9 +163,14 @@ class ImpedanceOptions:
                                                    self.samples - 1)))
 
     def check_frequencies(self, speed: float) -> np.ndarray:
-        """Frequencies (Hz) between the fit's (geometric means), not used by the fit."""
+        """Frequencies (Hz) not used by the fit that judge it: between the fit's (geometric
+        means), the runout's and the unbalance's 1x and 2x the rotation frequency (the harmonic
+        response's) and the extra ``frequencies``, those within the band."""
         fit = self.fit_frequencies(speed)[1:]
-        return np.sqrt(fit[:-1] * fit[1:])
+        rotation = abs(speed) / (2.0 * np.pi)
+        extra = np.array([rotation, 2.0 * rotation, *self.frequencies])
+        extra = extra[(extra > 0.0) & (extra <= self.max_frequency)]
+        return np.setdiff1d(np.concatenate((np.sqrt(fit[:-1] * fit[1:]), extra)), fit)
 
 
 #: The fit's lowest positive frequency as a fraction of the rotation frequency Ω/(2π).
@@ -214,6 +220,7 @@ def reduce(impedance: FilmImpedance, options: ImpedanceOptions, speed: float,
     A fit that misses the tolerance is returned with its error (the caller reports it)."""
     fit, check = options.fit_frequencies(speed), options.check_frequencies(speed)
     frequencies = np.unique(np.concatenate((fit, check, options.frequencies)))
+    check = np.unique(check)
     samples = impedance(2j * np.pi * frequencies)
     none = np.zeros((0, 0)), np.zeros((0, 3)), np.zeros((3, 0))
     if not impedance.memory:
@@ -230,10 +237,10 @@ def reduce(impedance: FilmImpedance, options: ImpedanceOptions, speed: float,
     judged = [at[value] for value in np.concatenate((fit, check))]
     omega = 2 * np.pi * frequencies
     state, error = None, np.inf
-    # a generous fit first, then as few states as the tolerance needs (balanced truncation)
-    for order in FIT_ORDERS:
-        if order > len(fit_rows):
-            break
+    # a generous fit first, then as few states as the tolerance needs (balanced truncation);
+    # no more poles than the fit's frequencies fix (half their real equations: a margin)
+    largest = len(fit_rows) - 1
+    for order in sorted({min(order, largest) for order in FIT_ORDERS}):
         found = vector_fit(omega[fit_rows], memory[fit_rows], order, scale=norms[fit_rows])
         candidate = found.realization
         candidate_error = _error(candidate, omega[judged], memory[judged], norms[judged])
@@ -241,6 +248,11 @@ def reduce(impedance: FilmImpedance, options: ImpedanceOptions, speed: float,
             state, error = candidate, candidate_error
         if error <= FIT_MARGIN * options.tolerance:
             break
+    if error > options.tolerance:
+        warnings.warn(f"the film's reduced impedance misses impedance.tolerance "
+                      f"{options.tolerance:g}: {error:.3g} with {state.order} states at "
+                      f"{speed:.6g} rad/s (more impedance.samples, or a larger tolerance)",
+                      stacklevel=2)
     order_judged = np.argsort(omega[judged])
     state, error = balanced_truncation(state, omega[judged][order_judged],
                                        memory[judged][order_judged], options.tolerance,

@@ -155,6 +155,14 @@ def test_the_film_result_holds_the_impedance_when_asked_for():
     assert film.impedance_error <= options.tolerance
 
 
+def test_a_reduced_element_that_misses_its_tolerance_is_reported(cavitated):
+    _, _, Z, _, _ = cavitated
+    with pytest.warns(UserWarning, match="impedance.tolerance"):
+        reduced, _, _ = reduce(Z, ImpedanceOptions(samples=6, tolerance=1e-6), SPEED,
+                               FACE.outer_radius)
+    assert reduced.error > 1e-6
+
+
 @pytest.mark.parametrize("field, value", [("max_frequency", 0.0), ("tolerance", -0.01),
                                           ("frequencies", (10.0, -1.0)), ("samples", 2)])
 def test_bad_impedance_options_name_the_field(field, value):

@@ -84,3 +84,14 @@ def test_a_reynolds_film_has_no_memory_and_keeps_its_element():
                                   expected)
     assert (FilmOverrides().element(film, tilt=True)
             == FilmOverrides(film_element="coefficients").element(film, tilt=True))
+
+
+def test_modes_above_the_fitted_band_are_warned_about_with_the_key():
+    from samples import dynamics_at, film_at, small_config
+
+    cfg = small_config()
+    cfg["impedance"]["max_frequency"] = 100.0  # below the rings' tilt modes (400-500 Hz)
+    film = film_at(cfg, 1600)
+    assert film.impedance_order > 0
+    with pytest.warns(UserWarning, match="impedance.max_frequency 100 Hz"):
+        dynamics_at(cfg, 1600, film)
