@@ -7,6 +7,7 @@ the mass-conserving film's solve over the polar grid sizes against one spsolve o
     python benchmarks/bench_film.py sizes --repeats 3     # polar grids 16 x 192 ... 192 x 3072
     python benchmarks/bench_film.py sizes --grids 250x4000 --repeats 1   # 1e6 nodes, by hand
     python benchmarks/bench_film.py thermal --repeats 2   # thermal films in one process
+    python benchmarks/bench_film.py impedance --grids 16x192 96x1536   # the film's impedance
 
 Each measurement of the first form is a separate process, timed from the outside
 (``timing.measure_command``: wall time, and the CPU time of the process and its children, the
@@ -390,10 +391,45 @@ def sizes(grids, repeats: int) -> None:
                       f"{len(large)} grids of 9e3 nodes and more: k = {slope:.2f}")
 
 
+def impedance(grids, repeats: int) -> None:
+    """The film's impedance (``fem.film.impedance``) per polar grid, in this process, CPU time,
+    best of ``repeats``: the imposed-gap JFO film of the default face at 1600 rpm with all its
+    coefficients, Z at one frequency (100 Hz) against that solve, and the film with its
+    impedance sampled and reduced (``ImpedanceOptions()``) against the film without."""
+    from fem import FaceGeometry, FilmModel, Fluid, MeshOptions, BoundaryPressures
+    from fem.film.coefficients import COORDINATES
+    from fem.film.impedance import ImpedanceOptions
+
+    for radial, circumferential in grids:
+        model = FilmModel(FaceGeometry(**FACE), Fluid(viscosity=VISCOSITY, cavitation_pressure=0.0),
+                          BoundaryPressures(**PRESSURES), MeshOptions(radial, circumferential))
+        model.solve(SPEED)  # the model's caches (pattern, coarse levels) outside the timings
+
+        def best(work):
+            times = []
+            for _ in range(repeats):
+                started = time.process_time()
+                result = work()
+                times.append(time.process_time() - started)
+            return min(times), result
+
+        plain, _ = best(lambda: model.solve(SPEED))
+        solved = model._solved(SPEED, None, 0.0, None, None, COORDINATES)
+        Z = solved.impedance(solved.stiffness_matrix(), solved.damping_matrix())
+        one, _ = best(lambda: Z(2j * np.pi * 100.0))
+        full, film = best(lambda: model.solve(SPEED, impedance=ImpedanceOptions()))
+        print(f"polar grid {radial:4d} x {circumferential:5d} ({film.unknowns} nodes): film "
+              f"{plain:.3f} s CPU; Z at one frequency {one:.4f} s = {one / plain:.2f}x the film; "
+              f"the film with its impedance ({film.impedance_frequency.size} frequencies, "
+              f"{film.impedance_order} states, error {film.impedance_error:.2g}) {full:.3f} s = "
+              f"{full / plain:.2f}x", flush=True)
+
+
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("mode", nargs="?", default="compare",
-                        choices=["compare", "baseline", "film", "sizes", "solve", "thermal"])
+                        choices=["compare", "baseline", "film", "sizes", "solve", "thermal",
+                                 "impedance"])
     parser.add_argument("--radial", type=int, default=8)
     parser.add_argument("--circumferential", type=int, default=96)
     parser.add_argument("--case", choices=sorted(CASES), default="JFO, imposed gap")
@@ -411,6 +447,9 @@ def main(argv=None) -> None:
         print(json.dumps(film(arguments.case, arguments.radial, arguments.circumferential)))
     elif arguments.mode == "thermal":
         thermal(arguments.repeats)
+    elif arguments.mode == "impedance":
+        impedance([tuple(int(n) for n in grid.split("x")) for grid in arguments.grids],
+                  arguments.repeats)
     elif arguments.mode == "sizes":
         sizes([tuple(int(n) for n in grid.split("x")) for grid in arguments.grids],
               arguments.repeats)

@@ -243,6 +243,74 @@ def tilt_note(study: Path) -> str:
             f"- smallest gap of the tilted faces {np.nanmin(clearance) * 1e6:.3g} µm\n")
 
 
+def _forward(Z):
+    """Z_F = (Z_yy + Z_zz)/2 + i (Z_zy − Z_yz)/2, the forward tilt whirl's impedance."""
+    return 0.5 * (Z[..., 1, 1] + Z[..., 2, 2]) + 0.5j * (Z[..., 2, 1] - Z[..., 1, 2])
+
+
+def _reduced(file: h5py.File):
+    """Z_r(s) of a film file's reduced element."""
+    K_inf, C = file["film_stiffness_high_frequency"][()], file["film_damping_matrix"][()]
+    A, B, E = (file[name][()] for name in ("impedance_internal", "impedance_input",
+                                           "impedance_output"))
+    return lambda s: K_inf + s * C + E @ np.linalg.solve(s * np.eye(len(A)) - A, B)
+
+
+def impedance_table(study: Path) -> str:
+    """What the impedance changes, per detailed speed: the axial stiffness at rest, at 100 Hz
+    and once the content no longer follows; where Im Z_F of the forward tilt whirl crosses 0
+    (as a fraction of Ω) with the impedance and with K + iωC; Z_F at the runout's 1x."""
+    from scipy.optimize import brentq
+
+    rows = ["| speed [rpm] | k_e = Z_zz(0) [N/m] | Re Z_zz(100 Hz) [N/m] | K_inf,zz [N/m] | "
+            "Im Z_F = 0 at ω/Ω: impedance / K + iωC | Z_F(iΩ) [N m/rad]: impedance / K + iΩC | "
+            "states, error |", "|---|---|---|---|---|---|---|"]
+    for path in sorted((study / "film").glob("*rpm.h5"), key=lambda p: int(p.stem[:-3])):
+        with h5py.File(path, "r") as file:
+            speed, K = float(file["speed"][()]), file["film_stiffness_matrix"][()]
+            C = file["film_damping_matrix"][()]
+            Z, order = _reduced(file), int(file["impedance_order"][()])
+            error, K_inf = float(file["impedance_error"][()]), file["film_stiffness_high_frequency"][()]
+        crossing = brentq(lambda w: _forward(Z(1j * w)).imag, 0.05 * speed, 0.95 * speed)
+        frozen = _forward(K).imag / (-_forward(C).real) / speed  # K_F + iωC_F: Im = 0 there
+        exact, coefficients = _forward(Z(1j * speed)), _forward(K + 1j * speed * C)
+        rows.append(f"| {path.stem[:-3]} | {K[0, 0]:.3g} | {Z(2j * np.pi * 100.0)[0, 0].real:.3g} "
+                    f"| {K_inf[0, 0]:.3g} | {crossing / speed:.3f} / {frozen:.2f} | "
+                    f"{exact.real:.3g} {exact.imag:+.3g} i / {coefficients.real:.3g} "
+                    f"{coefficients.imag:+.3g} i | {order}, {error:.2g} |")
+    return "\n".join(rows) + "\n\n" + _misalignment_note(study)
+
+
+def _misalignment_note(study: Path) -> str:
+    """The runout's relative misalignment over the map with the impedance (the study file) and
+    with K + iωC (the same map files, the dynamics again with dynamics.film_element
+    coefficients), and the least damped structural mode of each."""
+    from dynamics import shaft_stiffness
+    from sealio import map_file, stages
+    from sealio.hdf5 import read_provenance
+    from sealio.inputs import shaft_inputs
+
+    with h5py.File(study / "study.h5", "r") as file:
+        cfg = read_provenance(file)["config"]  # the study job's keys: dynamics, shaft, map
+    paths = sorted((study / "map").glob("*/batch*.h5"), key=lambda p: (p.parent.name,
+                                                                         int(p.stem[5:])))
+    folder = paths[0].parent
+    speeds, operating, rows = map_file.read([p for p in paths if p.parent == folder])
+    shaft = shaft_stiffness(shaft_inputs(cfg))
+    found = {}
+    for element in ("impedance", "coefficients"):
+        cfg["dynamics"]["film_element"] = element
+        results = stages.map_dynamics(cfg, speeds, rows, operating, shaft)
+        found[element] = (results.harmonic.misalignment_amplitude(),
+                          np.nanmin(results.lowest_log_decrement))
+    (exact, delta), (frozen, frozen_delta) = found["impedance"], found["coefficients"]
+    return (f"- relative misalignment over the map ({speeds[0]:g}–{speeds[-1]:g} r/min): "
+            f"{np.nanmin(exact):.3g}–{np.nanmax(exact):.3g} rad with the impedance, "
+            f"{np.nanmin(frozen):.3g}–{np.nanmax(frozen):.3g} rad with K + iωC\n"
+            f"- lowest log decrement of the structural modes: {delta:.3g} with the impedance, "
+            f"{frozen_delta:.3g} with K + iωC\n")
+
+
 def cavitation_table() -> str:
     """Reynolds (Swift–Stieber) against mass-conserving cavitation on the default face at its
     imposed 3.43 µm and 1200 r/min, isothermal at 0.03 Pa s, both on the default mesh (the JFO
@@ -324,6 +392,7 @@ def blocks(study: Path, paper: Path | None = None,
         rendered["operating-curve"] = operating_table(study)
         rendered["thermal-heat"] = heat_table(study)
         rendered["default-tilt"] = tilt_note(study)
+        rendered["impedance-effect"] = impedance_table(study)
     if (isothermal is not None and (isothermal / "study.h5").is_file()
             and (study / "study.h5").is_file()):
         rendered["thermal-comparison"] = thermal_table(study, isothermal)
