@@ -66,11 +66,14 @@ VISCOSITY = 0.03  # Pa s
 PRESSURES = dict(inner=1.0e5, outer=5.0e5)  # Pa
 SPEED_RPM = 1600
 SPEED = speed_rad_s(SPEED_RPM)  # rad/s
-#: The isothermal film at 0.03 Pa s (the default study is thermal).
-ISOTHERMAL = ("thermal: {model: isothermal, deformation: false}\n")
+#: The isothermal film at 0.03 Pa s (the default study is thermal), without its impedance (the
+#: cases whose limits came before it; "JFO, imposed gap, impedance" measures its cost).
+NO_IMPEDANCE = "impedance: {enabled: false}\ndynamics: {film_element: coefficients}\n"
+ISOTHERMAL = "thermal: {model: isothermal, deformation: false}\n" + NO_IMPEDANCE
 #: The thermal films: ISO VG 32 (Walther), one face temperature (global, conductance from the
 #: rings) or the rings' conduction, with and without thermal coning.
-THERMAL = "fluid: {cavitation_model: jfo, viscosity_law: walther}\noperating: {gap: balanced}\n"
+THERMAL = ("fluid: {cavitation_model: jfo, viscosity_law: walther}\noperating: {gap: balanced}\n"
+           + NO_IMPEDANCE)
 #: The cases: (config lines of the study, the limit of its job's wall time, what it is a ratio
 #: to: "baseline" or another case). The mesh line is added per case (JFO: 2R x 2C).
 CASES = {
@@ -79,6 +82,10 @@ CASES = {
     "JFO, balanced gap": ("fluid: {cavitation_model: jfo, viscosity_law: constant}\n"
                           "operating: {gap: balanced}\n" + ISOTHERMAL, 1.3,
                           "JFO, imposed gap"),
+    "JFO, imposed gap, impedance": ("fluid: {cavitation_model: jfo, viscosity_law: constant}\n"
+                                    "operating: {gap: imposed}\n"
+                                    "thermal: {model: isothermal, deformation: false}\n", 1.5,
+                                    "JFO, imposed gap"),
     "Reynolds, cavitating": ("fluid: {cavitation_model: reynolds, viscosity_law: constant}\n"
                              "operating: {gap: imposed}\n" + ISOTHERMAL, 8.0, "baseline"),
     "Reynolds, no cavitation": ("fluid: {cavitation_pressure: null, viscosity_law: constant}\n"

@@ -118,6 +118,15 @@ def check_mesh_file(cfg: dict) -> None:
         raise ConfigError("mesh.file", path, f"not a mesh of the face: {reason}") from None
 
 
+def check_film_element(cfg: dict) -> None:
+    """The impedance element needs the films' impedance: dynamics.film_element impedance with
+    impedance.enabled false would run the dynamics on K + iωC under the impedance's name."""
+    if cfg["dynamics"].get("film_element") == "impedance" and not cfg["impedance"]["enabled"]:
+        raise ConfigError("impedance.enabled", False,
+                          "dynamics.film_element impedance needs the films' impedance: set "
+                          "impedance.enabled true, or dynamics.film_element coefficients")
+
+
 def check_tilt_overrides(cfg: dict) -> None:
     """No imposed axial k_nx3 with the tilt model: the paper's k_nx3 lumps film and contact into
     one axial spring, so it says nothing of the contact's share of the tilt rows, and the film's

@@ -25,8 +25,9 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-from sealio.checks import (check_finite, check_map_size, check_mesh_file, check_run_size,
-                           check_sample_rate, check_tilt_overrides, check_whole_speeds)
+from sealio.checks import (check_film_element, check_finite, check_map_size, check_mesh_file,
+                           check_run_size, check_sample_rate, check_tilt_overrides,
+                           check_whole_speeds)
 from sealio.errors import YAML_NUMBER_HINT, ConfigError, key_path
 from sealio.inputs import dynamics_inputs, film_inputs, shaft_inputs, thermal_inputs
 from sealio.sweep import check_sweep_keys, sweep_axes, sweep_variant
@@ -175,6 +176,7 @@ def validate_config(cfg: dict, schema) -> dict:
     cfg = apply_schema(cfg, schema)
     check_whole_speeds(cfg)
     check_tilt_overrides(cfg)
+    check_film_element(cfg)
     check_mesh_file(cfg)
     check_run_size(cfg)
     film_inputs(cfg)

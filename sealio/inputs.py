@@ -41,7 +41,7 @@ class FilmInputs(NamedTuple):
     closing: ClosingForce
     closing_force: float  # N
     operating_gap: str
-    impedance: ImpedanceOptions
+    impedance: ImpedanceOptions | None  # None: impedance.enabled false
 
 
 class DynamicsInputs(NamedTuple):
@@ -230,7 +230,8 @@ def film_inputs(cfg: dict) -> FilmInputs:
                       mesh=_build(MeshOptions, cfg, "mesh", ("file",)),
                       contact=contact_inputs(cfg), closing=closing, closing_force=force,
                       operating_gap=cfg["operating"]["gap"],
-                      impedance=_build(ImpedanceOptions, cfg, "impedance"))
+                      impedance=(_build(ImpedanceOptions, cfg, "impedance", ("enabled",))
+                                 if cfg["impedance"]["enabled"] else None))
 
 
 def mesh_file(cfg: dict) -> str | None:

@@ -180,6 +180,8 @@ def test_yaml_nan_is_rejected():
         ("mesh.radial", "16.5", "mesh.radial", "not of type 'integer'"),
         ("mesh.order", 3, "mesh.order", "is not one of [1, 2]"),
         ("paraview.formats", ["vtk"], "paraview.formats.0", "is not one of ['vtu', 'xdmf']"),
+        ("impedance.enabled", False, "impedance.enabled", "dynamics.film_element impedance needs"),
+        ("impedance.tolerance", 0.0, "impedance.tolerance", "less than or equal to the minimum"),
         ("paraview.formats", ["vtu", "vtu"], "paraview.formats", "non-unique"),
         ("mesh.file", "no/such/mesh.msh", "mesh.file", "no such file"),
         ("study", "../elsewhere", "study", "does not match"),

@@ -297,6 +297,7 @@ properties:
     additionalProperties: false
     default: {}
     properties:
+      enabled: {type: boolean, default: true, units: "-", description: "false: the film jobs skip the impedance (its cost grows with the mesh: docs/performance.md); dynamics.film_element must then be coefficients"}
       max_frequency: {$ref: "#/$defs/positive", default: 5000.0, units: Hz, description: "the band [0, max_frequency] sampled and fitted by the reduced element: above the model's highest mode of interest"}
       frequencies:
         type: array
