@@ -280,6 +280,16 @@ class FilmElement(Quantities):
         """The element is the film's impedance with internal states (a cavitated JFO film)."""
         return bool(self.memory_internal)
 
+    @property
+    def high_frequency_stiffness(self) -> np.ndarray:
+        """K_inf (3x3): the film's, or for a film without memory its stiffness (its K over the
+        rows it has: k_e alone for an axial element)."""
+        if self.film_stiffness_high_frequency is not None:
+            return np.array(self.film_stiffness_high_frequency)
+        if self.has_tilt:
+            return np.array(self.film_stiffness_matrix)
+        return np.diag([self.film_stiffness, 0.0, 0.0])
+
     def memory(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(A, B, E) of the memory's states: s x s, s x 3, 3 x s (s = 0: no memory)."""
         s = len(self.memory_internal or ())
@@ -469,10 +479,8 @@ def interpolate(a: FilmElement, b: FilmElement, fraction: float) -> FilmElement:
     two speeds of a map, linear in speed (both of one arrangement and coordinates). Films with
     memory are interpolated as impedances, (1 - t) Z_a(s) + t Z_b(s): the two memories side by
     side, their outputs weighted (the states of both)."""
-    if (a.arrangement, a.coordinates, a.tilt_coordinates, a.has_tilt,
-            a.film_stiffness_high_frequency is None) != (
-            b.arrangement, b.coordinates, b.tilt_coordinates, b.has_tilt,
-            b.film_stiffness_high_frequency is None):
+    if (a.arrangement, a.coordinates, a.tilt_coordinates, a.has_tilt) != (
+            b.arrangement, b.coordinates, b.tilt_coordinates, b.has_tilt):
         raise ParameterError("elements to interpolate must share arrangement, coordinates and "
                              "tilt", "b", b)
     t = float(fraction)
@@ -484,11 +492,11 @@ def interpolate(a: FilmElement, b: FilmElement, fraction: float) -> FilmElement:
               "film_stiffness_matrix", "film_damping_matrix", "angular_contact_stiffness")
     values = {name: mix(getattr(a, name), getattr(b, name)) for name in fields}
     values = {k: (float(v) if v is not None and np.ndim(v) == 0 else v) for k, v in values.items()}
-    if a.film_stiffness_high_frequency is not None:
+    if a.has_memory or b.has_memory:  # a film without memory: K_inf = K, no state
         (A_a, B_a, E_a), (A_b, B_b, E_b) = a.memory(), b.memory()
         values.update(
-            film_stiffness_high_frequency=mix(a.film_stiffness_high_frequency,
-                                              b.film_stiffness_high_frequency),
+            film_stiffness_high_frequency=mix(a.high_frequency_stiffness,
+                                              b.high_frequency_stiffness),
             memory_internal=scipy.linalg.block_diag(A_a, A_b),
             memory_input=np.vstack((B_a, B_b)), memory_output=np.hstack(((1 - t) * E_a, t * E_b)))
     return FilmElement(a.arrangement, coordinates=a.coordinates,

@@ -186,7 +186,7 @@ def impedance(film: Film, found: Mapping[str, object]) -> dict:
                 "film_stiffness_high_frequency": np.full((3, 3), math.nan),
                 "impedance_internal": np.zeros((0, 0)), "impedance_input": np.zeros((0, 3)),
                 "impedance_output": np.zeros((3, 0)), "impedance_order": 0,
-                "impedance_error": math.nan}
+                "impedance_band": math.nan, "impedance_error": math.nan}
     exact = film.solved.impedance(found["film_stiffness_matrix"], found["film_damping_matrix"])
     reduced, frequencies, samples = reduce_impedance(exact, film.impedance, film.solved.speed,
                                                      film.solved.face.outer_radius)
@@ -195,7 +195,7 @@ def impedance(film: Film, found: Mapping[str, object]) -> dict:
             "film_stiffness_high_frequency": reduced.high_frequency_stiffness,
             "impedance_internal": reduced.internal, "impedance_input": reduced.inputs,
             "impedance_output": reduced.output, "impedance_order": reduced.order,
-            "impedance_error": reduced.error}
+            "impedance_band": film.impedance.max_frequency, "impedance_error": reduced.error}
 
 
 def leakage(film: Film, found: Mapping[str, object]) -> dict:

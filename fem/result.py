@@ -115,6 +115,9 @@ class FilmResult:
     impedance_output: np.ndarray = quantity(
         "SI force per state (N, N m)", "reduced element: output matrix, rows (F, M_y, M_z)",
         ("generalized_force", "state"))
+    impedance_band: float = quantity(
+        "Hz", "reduced element: the band [0, impedance_band] it was fitted and judged over "
+              "(impedance.max_frequency; nan: none)")
     impedance_order: int = quantity(
         "1", "reduced element: number of internal states (0: no memory, Z = K_inf + s C)")
     impedance_error: float = quantity(

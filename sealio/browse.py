@@ -155,7 +155,8 @@ def stability_notes(summary: dict) -> list[str]:
         if where.size:
             notes.append(f"map ({span}): {kind} at {', '.join(f'{n:g}' for n in where)} r/min")
     if not unstable.any():
-        # the film's internal poles (its memory) are no margin of the rotor's
+        # the film's internal poles (its memory) are no margin of the rotor's while stable
+        # (here nothing is unstable: the branch is the stable map's)
         structural = ~np.atleast_1d(campbell["internal_pole"]).astype(bool)[None, :]
         delta = np.where((np.atleast_2d(campbell["damped_frequency"]) > 0) & structural,
                          np.atleast_2d(campbell["log_decrement"]), np.nan)

@@ -143,7 +143,7 @@ def _warn_if_band_too_narrow(model: LinearModel, modes: Modes, film) -> None:
     reduced element outside its fit: say so, with the key that widens the band."""
     if model.film is None or not model.film.has_memory:
         return
-    band = float(np.max(film.impedance_frequency))
+    band = float(film.impedance_band)
     joined = set(model.film.coordinates) | set(model.film.tilt_coordinates)
     above = [(frequency, name) for frequency, name, internal in zip(
         modes.damped_frequency, modes.dominant_dof, modes.internal_pole)
@@ -172,9 +172,10 @@ class MapResults(NamedTuple):
     def lowest_log_decrement(self) -> np.ndarray:
         """(speed,) the smallest log decrement of the oscillating modes (API 684's stability
         figure; negative: unstable), NaN where no mode oscillates; the film's internal poles (its
-        memory's decay) are no margin of the rotor's and are left out."""
+        memory's decay) are no margin of the rotor's and are left out while they are stable."""
         table = self.campbell
-        oscillating = (table.damped_frequency > 0) & ~table.internal_pole[None, :]
+        counted = ~table.internal_pole[None, :] | table.unstable
+        oscillating = (table.damped_frequency > 0) & counted
         lowest = np.where(oscillating, table.log_decrement, np.inf).min(axis=1)
         return np.where(np.isinf(lowest), np.nan, lowest)
 

@@ -28,7 +28,7 @@ g_Fᵀ a_F), b_C = M_h⁻¹ (G_θ,C − A_CF a_F), b_F = A_FF⁻¹ (r_F + L_FC b
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Callable
 
 import numpy as np
@@ -36,6 +36,7 @@ from scipy.sparse import csc_matrix, diags
 from scipy.sparse.linalg import splu
 
 from ..parameters import ParameterError, finite_number, positive_number, whole_number
+from .coefficients import ROUND_OFF
 from .jfo import BandLU
 from .reduction import balanced_truncation, vector_fit
 
@@ -109,6 +110,12 @@ def mass_conserving_impedance(conductance: csc_matrix, transport: csc_matrix,
                             / content[cavitated, None])
     constant = solve_full_film(sources + transport @ following)
     high_frequency = weights @ constant
+    # where K and C have no z–γ coupling (symmetry: the coefficients report it as 0), K_∞'s is
+    # the same round-off
+    coupling = np.zeros((3, 3), dtype=bool)
+    coupling[0, 1:] = coupling[1:, 0] = True
+    if not np.any(stiffness[coupling]):
+        high_frequency[coupling] = 0.0
     # every frequency's matrix in the fill-reducing order, kept by its factorisation
     order = np.arange(len(free)) if ordering is None else np.asarray(ordering)
     base, rate = full_film[order][:, order].tocsc(), diags(content[order])
@@ -157,8 +164,8 @@ class ImpedanceOptions:
         LOWEST_FRACTION of the rotation frequency (the content's transport sets the scale: the
         memory's structure lies about Ω/2) to max_frequency."""
         rotation = abs(speed) / (2.0 * np.pi)
-        lowest = min(LOWEST_FRACTION * rotation, self.max_frequency) if rotation > 0 else (
-            self.max_frequency * 1e-4)
+        lowest = (min(LOWEST_FRACTION * rotation, 1e-2 * self.max_frequency) if rotation > 0
+                  else self.max_frequency * 1e-4)
         return np.concatenate(([0.0], np.geomspace(lowest, self.max_frequency,
                                                    self.samples - 1)))
 
@@ -214,54 +221,94 @@ def reduce(impedance: FilmImpedance, options: ImpedanceOptions, speed: float,
            lever: float) -> tuple[ReducedImpedance, np.ndarray, np.ndarray]:
     """(the reduced element, the frequencies in Hz, Z there) of ``impedance`` at ``speed``
     (rad/s): Z sampled at the fit's, the check's and ``options.frequencies``; its memory part
-    fitted by vector fitting (``fem.film.reduction``) to ``options.tolerance`` on the fit's and
-    the check's frequencies, in the coordinates (z, lever ay, lever az) (``lever``: m, the face's
-    outer radius), which give every entry one unit. A film without memory is exact with no state.
-    A fit that misses the tolerance is returned with its error (the caller reports it)."""
+    fitted by vector fitting (``fem.film.reduction``) and cut by balanced truncation to
+    ``options.tolerance`` on the fit's and the check's frequencies, in the coordinates
+    (z, lever ay, lever az) (``lever``: m, the face's outer radius), which give every entry one
+    unit. Where the film's matrices leave z and the tilts uncoupled (an axisymmetric face, or
+    one with two or more waves: ``decoupled``) each block is fitted on its own, so that the
+    element keeps them apart too. A film without memory is exact with no state. A fit that
+    misses the tolerance is returned with its error, and warned about."""
     fit, check = options.fit_frequencies(speed), options.check_frequencies(speed)
     frequencies = np.unique(np.concatenate((fit, check, options.frequencies)))
-    check = np.unique(check)
     samples = impedance(2j * np.pi * frequencies)
     none = np.zeros((0, 0)), np.zeros((0, 3)), np.zeros((3, 0))
     if not impedance.memory:
         return (ReducedImpedance(impedance.high_frequency_stiffness, impedance.damping, *none,
                                  0.0), frequencies, samples)
     scaling = np.array([1.0, 1.0 / lever, 1.0 / lever])
-    scaled = samples * scaling[None, :, None] * scaling[None, None, :]
-    memory = scaled - (impedance.high_frequency_stiffness * np.outer(scaling, scaling))[None] - (
-        2j * np.pi * frequencies[:, None, None] * impedance.damping
-        * np.outer(scaling, scaling)[None])
+    weight = np.outer(scaling, scaling)
+    scaled = samples * weight[None]
+    memory = scaled - (impedance.high_frequency_stiffness * weight)[None] - (
+        2j * np.pi * frequencies[:, None, None] * impedance.damping * weight[None])
     norms = np.linalg.norm(scaled, 2, axis=(1, 2))
     at = {value: index for index, value in enumerate(frequencies)}
     fit_rows = [at[value] for value in fit]
-    judged = [at[value] for value in np.concatenate((fit, check))]
+    judged = sorted({at[value] for value in np.concatenate((fit, check))})
     omega = 2 * np.pi * frequencies
+    blocks = [[0], [1, 2]] if decoupled(impedance) else [[0, 1, 2]]
+    parts, errors = [], []
+    for block in blocks:
+        cut = np.ix_(range(len(frequencies)), block, block)
+        part, error = _fitted(omega, memory[cut], norms, fit_rows, judged, options.tolerance)
+        parts.append((block, part))
+        errors.append(error)
+    internal, inputs, output = _assembled(parts)
+    reduced = ReducedImpedance(impedance.high_frequency_stiffness, impedance.damping, internal,
+                               inputs / scaling[None, :], output / scaling[:, None], 0.0)
+    error = float(np.max(np.linalg.norm((reduced(2j * np.pi * frequencies[judged])
+                                         - samples[judged]) * weight[None], 2, axis=(1, 2))
+                         / norms[judged]))
+    if error > options.tolerance:
+        warnings.warn(f"the film's reduced impedance misses impedance.tolerance "
+                      f"{options.tolerance:g}: {error:.3g} with {reduced.order} states at "
+                      f"{speed:.6g} rad/s (more impedance.samples, or a larger tolerance)",
+                      stacklevel=2)
+    return replace(reduced, error=error), frequencies, samples
+
+
+def decoupled(impedance: FilmImpedance) -> bool:
+    """The axial and the tilt coordinates uncoupled in K, C and K_∞: their z–γ entries within
+    ``coefficients.ROUND_OFF`` of their rows' and columns' diagonals (symmetry makes them 0 on
+    an axisymmetric face or one with two or more waves): Z is block diagonal then too."""
+    for matrix in (impedance.stiffness, impedance.damping, impedance.high_frequency_stiffness):
+        diagonal = np.sqrt(np.abs(np.outer(np.diag(matrix), np.diag(matrix))))
+        floor = ROUND_OFF * diagonal
+        if np.any(np.abs(matrix[0, 1:]) > floor[0, 1:]) or np.any(
+                np.abs(matrix[1:, 0]) > floor[1:, 0]):
+            return False
+    return True
+
+
+def _fitted(omega, memory, norms, fit_rows, judged, tolerance):
+    """(the fewest-state realisation of the sampled ``memory`` block, its error): a generous
+    vector fit first, 12 poles, then 20 or 30 until one is within FIT_MARGIN of the tolerance
+    (no more poles than the fit's frequencies fix, with a margin), then balanced truncation."""
     state, error = None, np.inf
-    # a generous fit first, then as few states as the tolerance needs (balanced truncation);
-    # no more poles than the fit's frequencies fix (half their real equations: a margin)
     largest = len(fit_rows) - 1
     for order in sorted({min(order, largest) for order in FIT_ORDERS}):
-        found = vector_fit(omega[fit_rows], memory[fit_rows], order, scale=norms[fit_rows])
-        candidate = found.realization
+        candidate = vector_fit(omega[fit_rows], memory[fit_rows], order,
+                               scale=norms[fit_rows]).realization
         candidate_error = _error(candidate, omega[judged], memory[judged], norms[judged])
         if candidate_error < error:
             state, error = candidate, candidate_error
-        if error <= FIT_MARGIN * options.tolerance:
+        if error <= FIT_MARGIN * tolerance:
             break
-    if error > options.tolerance:
-        warnings.warn(f"the film's reduced impedance misses impedance.tolerance "
-                      f"{options.tolerance:g}: {error:.3g} with {state.order} states at "
-                      f"{speed:.6g} rad/s (more impedance.samples, or a larger tolerance)",
-                      stacklevel=2)
-    order_judged = np.argsort(omega[judged])
-    state, error = balanced_truncation(state, omega[judged][order_judged],
-                                       memory[judged][order_judged], options.tolerance,
-                                       scale=norms[judged][order_judged])
-    state = found.realization
-    return (ReducedImpedance(impedance.high_frequency_stiffness, impedance.damping,
-                             state.internal, state.inputs / scaling[None, :],
-                             state.output / scaling[:, None], float(error)),
-            frequencies, samples)
+    return balanced_truncation(state, omega[judged], memory[judged], tolerance,
+                               scale=norms[judged])
+
+
+def _assembled(parts):
+    """The blocks' realisations as one over (z, ay, az): block-diagonal states."""
+    total = sum(part.order for _, part in parts)
+    internal, inputs, output = np.zeros((total, total)), np.zeros((total, 3)), np.zeros((3, total))
+    first = 0
+    for block, part in parts:
+        states = slice(first, first + part.order)
+        internal[states, states] = part.internal
+        inputs[states, block] = part.inputs
+        output[block, states] = part.output
+        first += part.order
+    return internal, inputs, output
 
 
 def _error(state, omega, samples, norms) -> float:

@@ -401,3 +401,18 @@ def test_a_rigid_contact_leaves_the_film_its_own_stiffness():
         np.testing.assert_array_equal(np.array(element.film_stiffness_matrix), K)
     # a round-off k_e on the film's own scale (c_e x 1 rad/s) is still zero
     assert FilmElement("parallel", 1e-7, 1.4e7, 1e20).film_stiffness == 0.0
+
+
+def test_a_film_with_memory_interpolates_with_one_without():
+    # a map whose films turn full between two speeds: the memoryless one is K + sC, no state
+    from dynamics.film import interpolate
+
+    plain = FilmElement("parallel", K_TILT[0, 0], C_TILT[0, 0], K_C, film_load=W0,
+                        film_stiffness_matrix=K_TILT, film_damping_matrix=C_TILT,
+                        angular_contact_stiffness=1.2e6)
+    mixed = interpolate(with_memory(), plain, 0.5)
+    dof = ("x1", "x2", "ay1", "az1", "ay2", "az2")
+    for omega in (0.0, 120.0):
+        expected = 0.5 * (with_memory().realization(dof).dynamic(omega)
+                          + plain.realization(dof).dynamic(omega))
+        np.testing.assert_allclose(mixed.realization(dof).dynamic(omega), expected, rtol=1e-12)

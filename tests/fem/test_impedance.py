@@ -132,9 +132,18 @@ def test_the_reduced_element_is_stable_and_within_tolerance_between_its_samples(
     assert 0 < reduced.order <= 60 and reduced.error <= options.tolerance
     assert np.all(np.linalg.eigvals(reduced.internal).real < 0)
     np.testing.assert_array_equal(samples, Z(2j * np.pi * frequencies))
+    weight = np.diag([1.0, 1 / FACE.outer_radius, 1 / FACE.outer_radius])
+    # the error it reports is the returned element's, recomputed here over every frequency
+    recomputed = (np.linalg.norm(weight @ (reduced(2j * np.pi * frequencies) - samples) @ weight,
+                                 2, axis=(1, 2))
+                  / np.linalg.norm(weight @ samples @ weight, 2, axis=(1, 2)))
+    assert recomputed.max() == pytest.approx(reduced.error, rel=1e-9)
+    # three waves keep z and the tilts apart: so do the element's states
+    axial = reduced.inputs[:, 0] != 0
+    assert axial.any() and not np.any(reduced.inputs[axial, 1:]) and not np.any(
+        reduced.output[1:, axial]) and not np.any(reduced.inputs[~axial, 0])
     # frequencies neither the fit nor its check used: within twice the tolerance
     elsewhere = np.random.default_rng(7).uniform(0.0, options.max_frequency, 12)
-    weight = np.diag([1.0, 1 / FACE.outer_radius, 1 / FACE.outer_radius])
     exact, fitted = Z(2j * np.pi * elsewhere), reduced(2j * np.pi * elsewhere)
     errors = (np.linalg.norm(weight @ (fitted - exact) @ weight, 2, axis=(1, 2))
               / np.linalg.norm(weight @ exact @ weight, 2, axis=(1, 2)))

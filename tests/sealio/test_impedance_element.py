@@ -33,7 +33,7 @@ def forward(Z):
 def cavitated():
     model = FilmModel(FACE, Fluid(viscosity=0.015, cavitation_pressure=0.0), BoundaryPressures(
         1.0e5, 5.0e5), MeshOptions(8, 96), AsperityContact(3e-7, 6.667e9, 2e-5, 2.45e10, 0.1))
-    options = ImpedanceOptions(tolerance=1e-3)
+    options = ImpedanceOptions(tolerance=2e-4)  # the onset is as exact as the element
     film = model.solve(SPEED, impedance=options)
     exact = model._solved(SPEED, None, 0.0, None, None, ("z", "ay", "az"))
     Z = exact.impedance(film.film_stiffness_matrix, film.film_damping_matrix)
