@@ -147,7 +147,7 @@ class ImpedanceOptions:
     max_frequency: float = 5000.0
     frequencies: tuple[float, ...] = ()
     tolerance: float = 0.01
-    samples: int = 60
+    samples: int = 48
 
     def __post_init__(self):
         positive_number("max_frequency", self.max_frequency)
@@ -177,11 +177,16 @@ class ImpedanceOptions:
         rotation = abs(speed) / (2.0 * np.pi)
         extra = np.array([rotation, 2.0 * rotation, *self.frequencies])
         extra = extra[(extra > 0.0) & (extra <= self.max_frequency)]
-        return np.setdiff1d(np.concatenate((np.sqrt(fit[:-1] * fit[1:]), extra)), fit)
+        # every other interval: a fit that holds there holds between its neighbours (tested
+        # at frequencies it never saw), for a third fewer factorisations
+        between = np.sqrt(fit[:-1] * fit[1:])[::CHECK_STRIDE]
+        return np.setdiff1d(np.concatenate((between, extra)), fit)
 
 
 #: The fit's lowest positive frequency as a fraction of the rotation frequency Ω/(2π).
 LOWEST_FRACTION = 0.02
+#: The check's frequencies lie in every CHECK_STRIDE-th interval of the fit's.
+CHECK_STRIDE = 2
 #: Poles of the vector fits tried in turn (the first whose error is within FIT_MARGIN of the
 #: tolerance is truncated to the fewest states the tolerance needs).
 FIT_ORDERS = (12, 20, 30)

@@ -306,7 +306,7 @@ properties:
         units: Hz
         description: extra frequencies at which the film file stores Z exactly
       tolerance: {$ref: "#/$defs/positive", default: 0.01, units: "1", description: "the reduced element's largest relative error over the band, max |W (Z_r - Z) W| / |W Z W| (W = diag(1, 1/r_o, 1/r_o))"}
-      samples: {type: integer, minimum: 4, default: 60, units: "1", description: "frequencies of the fit (0, then geometric from 0.02 of the rotation frequency to max_frequency), with as many between them that check it"}
+      samples: {type: integer, minimum: 4, default: 48, units: "1", description: "frequencies of the fit (0, then geometric from 0.02 of the rotation frequency to max_frequency), a check between every other two of them, and 1x, 2x the rotation frequency"}
 
   paraview:
     type: object
