@@ -292,10 +292,10 @@ def _misalignment_note(study: Path) -> str:
 
     with h5py.File(study / "study.h5", "r") as file:
         cfg = read_provenance(file)["config"]  # the study job's keys: dynamics, shaft, map
-    paths = sorted((study / "map").glob("*/batch*.h5"), key=lambda p: (p.parent.name,
-                                                                         int(p.stem[5:])))
-    folder = paths[0].parent
-    speeds, operating, rows = map_file.read([p for p in paths if p.parent == folder])
+    # the study's own map: its newest film folder (a changed film key leaves the old one)
+    folder = max((study / "map").iterdir(), key=lambda path: path.stat().st_mtime)
+    speeds, operating, rows = map_file.read(sorted(folder.glob("batch*.h5"),
+                                                   key=lambda path: int(path.stem[5:])))
     shaft = shaft_stiffness(shaft_inputs(cfg))
     found = {}
     for element in ("impedance", "coefficients"):
