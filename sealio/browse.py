@@ -138,6 +138,23 @@ def summary_table(path, style: str = "text") -> str:
     return "\n".join(lines) + "\n\n" + notes
 
 
+def _without_modal_damping(campbell: dict, structural: np.ndarray, rpm: np.ndarray) -> list[str]:
+    """The map's margin without the assumed modal damping (dynamics.damping_ratio 0), where the
+    study file holds it."""
+    if "log_decrement_no_modal_damping" not in campbell:
+        return []
+    delta = np.where((np.atleast_2d(campbell["damped_frequency"]) > 0) & structural,
+                     np.atleast_2d(campbell["log_decrement_no_modal_damping"]), np.nan)
+    if not np.isfinite(delta).any():
+        return []
+    s, m = np.unravel_index(np.nanargmin(delta), delta.shape)
+    onset = float(campbell["stability_onset_speed_no_modal_damping"])
+    where = "no onset on the map" if np.isnan(onset) else f"onset at {onset:.5g} r/min"
+    return [f"without the assumed modal damping (dynamics.damping_ratio 0): lowest log "
+            f"decrement {delta[s, m]:.3g}, mode {m + 1} "
+            f"({np.atleast_2d(campbell['dominant_dof'])[s, m]}) at {rpm[s]:g} r/min; {where}"]
+
+
 def stability_notes(summary: dict) -> list[str]:
     """What the study says about stability: every speed whose model is unstable ("statically
     unstable at 1200 r/min: ..."), and over the map its unstable speeds by kind or, if none,
@@ -167,6 +184,7 @@ def stability_notes(summary: dict) -> list[str]:
             notes.append(f"map ({span}): stable; lowest log decrement {lowest}, mode {m + 1} "
                          f"({np.atleast_2d(campbell['dominant_dof'])[s, m]}) at "
                          f"{frequency:.4g} Hz, {rpm[s]:g} r/min")
+            notes.extend(_without_modal_damping(campbell, structural, rpm))
         else:
             notes.append(f"map ({span}): stable; no oscillating mode")
     onset = campbell.get("stability_onset_speed")

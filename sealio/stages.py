@@ -167,17 +167,29 @@ class MapResults(NamedTuple):
     harmonic: HarmonicResponse
     onset: StabilityOnset
     tilted_minimum_gap: np.ndarray  # (speed,) m: minimum_gap - r_o x misalignment (nan: paper)
+    #: the same map's modes and onset with dynamics.damping_ratio 0: the margins the seal has
+    #: without the assumed modal damping (the same objects where the ratio is 0)
+    campbell_no_modal_damping: CampbellTable | None = None
+    onset_no_modal_damping: StabilityOnset | None = None
 
     @property
     def lowest_log_decrement(self) -> np.ndarray:
         """(speed,) the smallest log decrement of the oscillating modes (API 684's stability
         figure; negative: unstable), NaN where no mode oscillates; the film's internal poles (its
         memory's decay) are no margin of the rotor's and are left out while they are stable."""
-        table = self.campbell
-        counted = ~table.internal_pole[None, :] | table.unstable
-        oscillating = (table.damped_frequency > 0) & counted
-        lowest = np.where(oscillating, table.log_decrement, np.inf).min(axis=1)
-        return np.where(np.isinf(lowest), np.nan, lowest)
+        return _lowest_log_decrement(self.campbell)
+
+    @property
+    def lowest_log_decrement_no_modal_damping(self) -> np.ndarray:
+        """(speed,) `lowest_log_decrement` with dynamics.damping_ratio 0."""
+        return _lowest_log_decrement(self.campbell_no_modal_damping)
+
+
+def _lowest_log_decrement(table: CampbellTable) -> np.ndarray:
+    counted = ~table.internal_pole[None, :] | table.unstable
+    oscillating = (table.damped_frequency > 0) & counted
+    lowest = np.where(oscillating, table.log_decrement, np.inf).min(axis=1)
+    return np.where(np.isinf(lowest), np.nan, lowest)
 
 
 def map_dynamics(cfg: dict, speeds_rpm, films, operating: dict, shaft_stiffness) -> MapResults:
@@ -200,5 +212,15 @@ def map_dynamics(cfg: dict, speeds_rpm, films, operating: dict, shaft_stiffness)
     if inputs.tilt is not None:
         clearance = tilted_minimum_gap(operating["minimum_gap"], inputs.face_radii[1],
                                        harmonic.misalignment_amplitude())
-    return MapResults(np.asarray(speeds_rpm, dtype=float), operating, table, harmonic,
-                      stability_onset(speeds, elements, model_at, modes), clearance)
+    onset = stability_onset(speeds, elements, model_at, modes)
+    bare_table, bare_onset = table, onset
+    if inputs.parameters.damping_ratio > 0.0:
+        bare_model_at = _model_of(inputs._replace(parameters=replace(
+            inputs.parameters, damping_ratio=0.0)), shaft_stiffness)
+        bare_modes = [natural_modes(bare_model_at(element, speed))
+                      for element, speed in zip(elements, speeds)]
+        bare_table = campbell_from_modes(speeds, bare_modes, np.asarray(models[0].M),
+                                         campbell_options["orders"], campbell_options["margin"])
+        bare_onset = stability_onset(speeds, elements, bare_model_at, bare_modes)
+    return MapResults(np.asarray(speeds_rpm, dtype=float), operating, table, harmonic, onset,
+                      clearance, bare_table, bare_onset)

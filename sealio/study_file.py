@@ -144,7 +144,11 @@ def _write_operating(group: h5py.Group, operating: dict) -> None:
             write_declared_values(group, name, values, declared[name], leading=("speed",))
 
 
-def _write_campbell(group: h5py.Group, table, onset) -> None:
+def _write_campbell(group: h5py.Group, results) -> None:
+    """The tracked modes, the onset and the margins without the assumed modal damping of a
+    `sealio.stages.MapResults`."""
+    table, onset = results.campbell, results.onset
+    bare_table, bare_onset = results.campbell_no_modal_damping, results.onset_no_modal_damping
     write_scale(group, "order", table.orders, "1", "excitation order, multiple of the shaft speed")
     write_scale(group, "mode", np.arange(1, table.natural_frequency.shape[1] + 1), "1",
                 "mode number, tracked over speed by its shape (MAC) from the first speed")
@@ -158,6 +162,14 @@ def _write_campbell(group: h5py.Group, table, onset) -> None:
                 "between the map speeds (NaN: none on the map)")
     for field in ("damped_frequency", "whirl", "dominant_dof", "unstable_from_start"):
         write_declared(group, onset, field, f"stability_onset_{field}")
+    # the margins without the assumed modal damping (dynamics.damping_ratio 0), beside them
+    write_array(group, "log_decrement_no_modal_damping", bare_table.log_decrement, "1",
+                "log decrement of each tracked mode with dynamics.damping_ratio 0: the margin "
+                "the explicit dampers and the film give, without the assumed modal damping",
+                ("speed", "mode"))
+    write_array(group, "stability_onset_speed_no_modal_damping", to_rpm(bare_onset.speed),
+                "rpm", "stability_onset_speed with dynamics.damping_ratio 0 (NaN: none on the "
+                "map)")
 
 
 def _write_harmonic(group: h5py.Group, harmonic, tilted_minimum_gap) -> None:
@@ -249,7 +261,7 @@ def write(path, speeds_rpm, film_files, dynamics_files, base, params: dict, swee
         _write_table(groups["film"], speeds_rpm, film_files, folder)
         _write_table(groups["dynamics"], speeds_rpm, dynamics_files, folder)
         _write_operating(groups["operating"], base.operating)
-        _write_campbell(groups["campbell"], base.campbell, base.onset)
+        _write_campbell(groups["campbell"], base)
         _write_harmonic(groups["harmonic"], base.harmonic, base.tilted_minimum_gap)
         if sweep is not None:
             group = h5file.create_group("sweep")

@@ -83,9 +83,10 @@ def test_the_markdown_summary(study, capsys):
     assert main([str(study.folder), "--markdown"]) == 0
     lines = capsys.readouterr().out.strip().splitlines()
     assert lines[0].startswith("| speed [rpm] |") and lines[1].startswith("|---|")
-    assert len(lines) == 7 and lines[2].startswith("| 800 |") and lines[4] == ""
+    assert len(lines) == 8 and lines[2].startswith("| 800 |") and lines[4] == ""
     assert lines[5].startswith("- map (0-1600 r/min")
-    assert lines[6].startswith("- relative misalignment ")  # the default study's tilt model
+    assert lines[6].startswith("- without the assumed modal damping (dynamics.damping_ratio 0)")
+    assert lines[7].startswith("- relative misalignment ")  # the default study's tilt model
     assert summary_table(study.path, style="markdown") == "\n".join(lines) + "\n"
     with pytest.raises(ValueError, match="style must be"):
         summary_table(study.path, style="html")

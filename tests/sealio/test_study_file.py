@@ -79,6 +79,24 @@ def test_dynamics_and_campbell_tables_over_speed(study):
         assert "campbell" in root.attrs["config"]
 
 
+def test_the_margins_without_the_assumed_modal_damping_are_the_map_at_ratio_zero(study):
+    # the study's dynamics.damping_ratio is 0.02; its margin without it is the map at 0
+    assert study.cfg["dynamics"]["damping_ratio"] > 0
+    bare = copy.deepcopy(study.cfg)
+    bare["dynamics"]["damping_ratio"] = 0.0
+    speeds, operating, rows = map_file.read(study.map_files)
+    expected = stages.map_dynamics(bare, speeds, rows, operating,
+                                   shaft_stiffness(shaft_inputs(bare)))
+    with xr.open_dataset(study.path, group="campbell", engine="h5netcdf") as campbell:
+        stored = campbell["log_decrement_no_modal_damping"]
+        assert stored.dims == ("speed", "mode") and stored.attrs["units"] == "1"
+        np.testing.assert_array_equal(stored.values, expected.campbell.log_decrement)
+        # the assumed damping is most of the margin of the lightly damped modes
+        assert np.nanmin(campbell["log_decrement"].values) > np.nanmin(stored.values)
+        onset = campbell["stability_onset_speed_no_modal_damping"].item()
+    assert onset == pytest.approx(expected.onset.speed * 30 / math.pi, nan_ok=True)
+
+
 def test_external_links_reach_the_per_speed_files_from_anywhere(study, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     with h5py.File(study.path, "r") as h5file:

@@ -126,7 +126,7 @@ def test_the_map_finds_the_onset_between_its_speeds_and_the_study_file_keeps_it(
         for name in ("campbell", "harmonic"):
             group = h5file.create_group(name)
             study_file.write_scale(group, "speed", speeds_rpm, "rpm", "shaft speed of the map")
-        study_file._write_campbell(h5file["campbell"], results.campbell, results.onset)
+        study_file._write_campbell(h5file["campbell"], results)
         study_file._write_harmonic(h5file["harmonic"], results.harmonic,
                                    results.tilted_minimum_gap)
     campbell = xarray.open_dataset(tmp_path / "study.h5", group="campbell", engine="h5netcdf")
