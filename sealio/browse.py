@@ -150,8 +150,9 @@ def _without_modal_damping(campbell: dict, structural: np.ndarray, rpm: np.ndarr
     s, m = np.unravel_index(np.nanargmin(delta), delta.shape)
     onset = float(campbell["stability_onset_speed_no_modal_damping"])
     where = "no onset on the map" if np.isnan(onset) else f"onset at {onset:.5g} r/min"
+    lowest = f"{delta[s, m]:.3g}" + (" (undamped)" if delta[s, m] == 0 else "")
     return [f"without the assumed modal damping (dynamics.damping_ratio 0): lowest log "
-            f"decrement {delta[s, m]:.3g}, mode {m + 1} "
+            f"decrement {lowest}, mode {m + 1} "
             f"({np.atleast_2d(campbell['dominant_dof'])[s, m]}) at {rpm[s]:g} r/min; {where}"]
 
 
