@@ -11,8 +11,13 @@ The film element's internal pole is its own track. ``tracking_mac`` records the 
 step (1 at the first speed): a value far below 1 says two speeds are too far apart to follow
 that mode with confidence.
 
-Near resonance: an order k excites at f = k * speed / (2 pi); it is flagged for an oscillating
-mode when |f_exc - f_d| < margin * f_d, f_d the mode's damped frequency at that speed.
+Near resonance (API 684): an order k excites at f = k * speed / (2 pi); it is flagged for an
+oscillating mode when |f_exc - f_d| < margin * f_d (f_d the mode's damped frequency at that
+speed), the mode could respond (amplification factor AF = 1/(2 zeta) >= ``AMPLIFICATION``: a
+mode damped beyond zeta = 0.2 is critically damped in API 684's sense), and the whirl can be
+excited: the 1x loads (runout, unbalance) turn forward, so a backward whirl is not flagged at
+order 1 (an isotropic rotor's backward mode is orthogonal to a forward load). The film's
+internal poles are no resonance.
 """
 
 from __future__ import annotations
@@ -26,6 +31,9 @@ from dynamics.modes import Modes, describe_root, stability_sentence
 from dynamics.quantities import Quantities, quantity
 from dynamics.validation import ParameterError, non_negative, positive, to_rpm
 
+
+#: API 684: a mode responds to a load near its frequency where 1/(2 zeta) reaches this.
+AMPLIFICATION = 2.5
 
 @dataclass(frozen=True, eq=False)
 class CampbellTable(Quantities):
@@ -45,11 +53,14 @@ class CampbellTable(Quantities):
     excitation_frequency: np.ndarray = quantity("Hz", "frequency of each order",
                                                 ("speed", "order"))
     near_resonance: np.ndarray = quantity(
-        "1", "|excitation - damped frequency| < margin * damped frequency",
+        "1", "API 684: |excitation - damped frequency| < margin * damped frequency, amplification "
+             "factor >= 2.5, and a whirl the order excites (no backward mode at 1x)",
         ("speed", "order", "mode"))
     damped_frequency: np.ndarray = quantity("Hz", "damped natural frequency (0: no oscillation)",
                                             ("speed", "mode"))
     damping_ratio: np.ndarray = quantity("1", "damping ratio", ("speed", "mode"))
+    amplification_factor: np.ndarray = quantity(
+        "1", "API 684 amplification factor 1/(2 zeta) (inf: undamped)", ("speed", "mode"))
     log_decrement: np.ndarray = quantity("1", "logarithmic decrement (< 0: unstable; inf: no "
                                          "oscillation)", ("speed", "mode"))
     decay_rate: np.ndarray = quantity("1/s", "-Re lambda of the least stable root",
@@ -264,15 +275,20 @@ def campbell_from_modes(speeds_rad_s, modes_per_speed: list[Modes], mass: np.nda
     for s, modes in enumerate(modes_per_speed):
         internal[present[s]] |= modes.internal_pole[index[s, present[s]]]
     excitation = speeds[:, None] * orders[None, :] / (2 * np.pi)
-    with np.errstate(invalid="ignore"):
-        near = ((damped[:, None, :] > 0)
+    zeta = gather("damping_ratio", np.nan)
+    whirl = gather("whirl", "", dtype=object).astype(str)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        amplification = np.where(zeta > 0, 1.0 / (2.0 * zeta), np.inf)
+        responds = (damped > 0) & (amplification >= AMPLIFICATION) & ~internal[None, :]
+        excitable = ~((orders[None, :, None] == 1) & (whirl[:, None, :] == "backward"))
+        near = (responds[:, None, :] & excitable
                 & (np.abs(excitation[:, :, None] - damped[:, None, :]) < margin * damped[:, None, :]))
     return CampbellTable(
         speed=speeds, natural_frequency=gather("undamped_frequency", np.nan),
         dominant_dof=gather("dominant_dof", "", dtype=object).astype(str), orders=orders,
         margin=float(margin), excitation_frequency=excitation, near_resonance=near,
-        damped_frequency=damped, damping_ratio=gather("damping_ratio", np.nan),
+        damped_frequency=damped, damping_ratio=zeta, amplification_factor=amplification,
         log_decrement=gather("log_decrement", np.nan), decay_rate=gather("decay_rate", np.nan),
         eigenvalue=eigenvalue, kind=gather("kind", "", dtype=object).astype(str),
         unstable=gather("unstable", False, dtype=bool), internal_pole=internal,
-        tracking_mac=mac, whirl=gather("whirl", "", dtype=object).astype(str))
+        tracking_mac=mac, whirl=whirl)

@@ -38,6 +38,11 @@ class StabilityOnset(Quantities):
     whirl: str = quantity("-", "whirl of that mode: forward, backward or none ('' if no onset)")
     dominant_dof: str = quantity("-", "dominant coordinate of that mode ('' if no onset)")
     unstable_from_start: bool = quantity("1", "the map's first speed is already unstable")
+    stable_again_speed: float = quantity(
+        "rad/s", "where the first unstable window ends: the least stable root's real part is "
+        "zero again (nan: unstable to the map's end, or no onset)", default=math.nan)
+    windows: int = quantity("1", "unstable windows over the map (sign changes of the growth "
+                            "rate from stable to unstable, each bracketed)", default=0)
 
 
 def growth_rate(modes: Modes) -> tuple[float, int]:
@@ -69,28 +74,37 @@ def stability_onset(speeds_rad_s, elements, model_at, modes_per_speed=None,
     if modes_per_speed is None:
         modes_per_speed = [natural_modes(model_at(e, w)) for e, w in zip(elements, speeds)]
     growth = [growth_rate(modes)[0] for modes in modes_per_speed]
-    unstable = [modes.unstable.any() for modes in modes_per_speed]
-    none = StabilityOnset(math.nan, math.nan, "", "", bool(unstable[0]))
-    if unstable[0]:
-        return none
-    for i in range(speeds.size - 1):
-        if unstable[i + 1]:
-            break
-    else:
-        return none
-
-    def modes_at(speed):
-        t = (speed - speeds[i]) / (speeds[i + 1] - speeds[i])
-        return natural_modes(model_at(interpolate(elements[i], elements[i + 1], t), speed))
-
-    if growth[i] >= 0.0:  # neutral within round-off at the stable speed: the onset is there
-        onset = float(speeds[i])
-    else:
-        from scipy.optimize import brentq  # here, not at the top: slow to import
-
-        onset = brentq(lambda w: growth_rate(modes_at(w))[0], speeds[i], speeds[i + 1],
-                       xtol=tolerance * abs(speeds[i + 1]), rtol=max(tolerance, 4e-16))
-    modes = modes_at(onset)
+    unstable = [bool(modes.unstable.any()) for modes in modes_per_speed]
+    # every change between stable and unstable map speeds is a bracket: the windows' edges
+    rising = [i for i in range(speeds.size - 1) if not unstable[i] and unstable[i + 1]]
+    falling = [i for i in range(speeds.size - 1) if unstable[i] and not unstable[i + 1]]
+    if unstable[0] or not rising:
+        return StabilityOnset(math.nan, math.nan, "", "", unstable[0], windows=len(rising))
+    first = rising[0]
+    onset = _crossing(speeds, elements, model_at, growth, first, tolerance)
+    modes = _modes_between(speeds, elements, model_at, first, onset)
     _, k = growth_rate(modes)
+    after = [i for i in falling if i > first]
+    again = (_crossing(speeds, elements, model_at, growth, after[0], tolerance) if after
+             else math.nan)
     return StabilityOnset(float(onset), float(modes.damped_frequency[k]), modes.whirl[k],
-                          modes.dominant_dof[k], False)
+                          modes.dominant_dof[k], False, float(again), len(rising))
+
+
+def _modes_between(speeds, elements, model_at, i, speed) -> Modes:
+    """The modes at `speed` between map speeds i and i + 1, the film interpolated there."""
+    t = (speed - speeds[i]) / (speeds[i + 1] - speeds[i])
+    return natural_modes(model_at(interpolate(elements[i], elements[i + 1], t), speed))
+
+
+def _crossing(speeds, elements, model_at, growth, i, tolerance) -> float:
+    """The speed between map speeds i and i + 1 (one stable, one not) where the growth rate
+    crosses zero; the stable speed itself where it is neutral within round-off there."""
+    stable = i if growth[i] < growth[i + 1] else i + 1
+    if growth[stable] >= 0.0:
+        return float(speeds[stable])
+    from scipy.optimize import brentq  # here, not at the top: slow to import
+
+    return brentq(lambda w: growth_rate(_modes_between(speeds, elements, model_at, i, w))[0],
+                  speeds[i], speeds[i + 1], xtol=tolerance * abs(speeds[i + 1]),
+                  rtol=max(tolerance, 4e-16))

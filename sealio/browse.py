@@ -11,6 +11,7 @@ A missing or unreadable file is a one-line message and exit code 2.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 
@@ -190,10 +191,12 @@ def stability_notes(summary: dict) -> list[str]:
             notes.append(f"map ({span}): stable; no oscillating mode")
     onset = campbell.get("stability_onset_speed")
     if onset is not None and np.isfinite(onset):
+        end = float(campbell.get("stability_window_end_speed", math.nan))
         notes.append(f"stability onset (root bracketing between map speeds): {float(onset):.5g} "
                      f"r/min, {campbell['stability_onset_whirl']} whirl of "
                      f"{campbell['stability_onset_dominant_dof']} at "
-                     f"{float(campbell['stability_onset_damped_frequency']):.4g} Hz")
+                     f"{float(campbell['stability_onset_damped_frequency']):.4g} Hz"
+                     + (f", stable again from {end:.5g} r/min" if np.isfinite(end) else ""))
     harmonic = summary["harmonic"]
     if "misalignment_ratio" in harmonic:
         ratio = np.atleast_1d(harmonic["misalignment_ratio"])

@@ -160,8 +160,11 @@ def _write_campbell(group: h5py.Group, results) -> None:
     write_array(group, "stability_onset_speed", to_rpm(onset.speed), "rpm",
                 "speed where the least stable mode's real part crosses zero, by root bracketing "
                 "between the map speeds (NaN: none on the map)")
-    for field in ("damped_frequency", "whirl", "dominant_dof", "unstable_from_start"):
+    for field in ("damped_frequency", "whirl", "dominant_dof", "unstable_from_start", "windows"):
         write_declared(group, onset, field, f"stability_onset_{field}")
+    write_array(group, "stability_window_end_speed", to_rpm(onset.stable_again_speed), "rpm",
+                "where the first unstable window ends, by root bracketing (NaN: unstable to the "
+                "map's end, or no onset)")
     # the margins without the assumed modal damping (dynamics.damping_ratio 0), beside them
     write_array(group, "log_decrement_no_modal_damping", bare_table.log_decrement, "1",
                 "log decrement of each tracked mode with dynamics.damping_ratio 0: the margin "

@@ -219,3 +219,36 @@ def test_forward_and_backward_whirl_keep_their_tracks_whatever_basis_the_solver_
         assert np.all(np.diff(backward) < 0) and np.all(np.diff(forward) > 0)
         assert set(table.whirl[1:, 0]) == {"backward"} and set(table.whirl[1:, 1]) == {"forward"}
         assert np.nanmin(table.tracking_mac[2:]) > 0.99
+
+
+def damped_oscillator(zeta, frequency_hz=NATURAL_HZ, mass=2.0):
+    omega = 2 * np.pi * frequency_hz
+    return LinearModel(dof=("x",), M=np.array([[mass]]), C=np.array([[2 * zeta * mass * omega]]),
+                       K=np.array([[mass * omega ** 2]]))
+
+
+def test_api_684_flags_only_modes_that_amplify():
+    # AF = 1/(2 zeta) >= 2.5: zeta 0.1 (AF 5) responds, zeta 0.3 (AF 1.7) is critically damped
+    for zeta, flagged in ((0.1, True), (0.3, False)):
+        model = damped_oscillator(zeta)
+        f_d = NATURAL_HZ * math.sqrt(1 - zeta ** 2)
+        table = campbell(speeds_for([f_d]), [model], orders=[1], margin=0.05)
+        assert table.amplification_factor[0, 0] == pytest.approx(1 / (2 * zeta), rel=1e-9)
+        assert table.near_resonance[0, 0, 0] == flagged
+
+
+def test_a_forward_1x_load_does_not_flag_a_backward_mode():
+    # an isotropic rotor with a gyroscopic coupling: backward and forward whirl split about 20 Hz
+    mass, k, gyro = 2.0, 2.0 * (2 * np.pi * NATURAL_HZ) ** 2, 60.0
+    rotor = LinearModel(dof=("y1", "z1"), M=np.diag([mass, mass]),
+                        C=np.array([[0.0, gyro], [-gyro, 0.0]]), K=np.diag([k, k]))
+    modes = natural_modes(rotor)
+    by_whirl = {whirl: f for whirl, f in zip(modes.whirl, modes.damped_frequency)}
+    assert set(by_whirl) == {"forward", "backward"}
+    for whirl, flagged in (("forward", True), ("backward", False)):
+        table = campbell(speeds_for([by_whirl[whirl]]), [rotor], orders=[1, 2], margin=0.01)
+        mode = list(table.whirl[0]).index(whirl)
+        assert table.near_resonance[0, 0, mode] == flagged
+    # twice the speed excites either way: 2x at a backward mode's frequency is flagged
+    table = campbell(speeds_for([by_whirl["backward"] / 2]), [rotor], orders=[2], margin=0.01)
+    assert table.near_resonance[0, 0, list(table.whirl[0]).index("backward")]

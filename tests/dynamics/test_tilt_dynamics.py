@@ -93,6 +93,29 @@ def test_onset_speed_is_twice_the_natural_frequency_times_one_plus_the_damping_r
     assert math.isnan(late.speed) and late.unstable_from_start
 
 
+def test_a_narrow_unstable_window_is_found_at_both_ends_and_a_second_counted():
+    """The stator goes unstable where the cross-coupling kappa exceeds omega_n (D_s + D): a film
+    whose kappa rises and falls over the map (linear between its speeds, as the search
+    interpolates it) opens a window one map step wide at each end; a second window is counted."""
+    critical = OMEGA_N * (D_S + D)
+    speeds = np.arange(1.0, 8.0) * 100.0
+    factors = [0.5, 0.9, 1.2, 0.9, 0.6, 1.1, 0.8]
+
+    def film(speed, factor):
+        element = full_film(speed)
+        K = np.array(element.film_stiffness_matrix)
+        K[1, 2], K[2, 1] = factor * critical, -factor * critical
+        return FilmElement("parallel", K_ZZ, C_ZZ, 0.0, film_stiffness_matrix=K,
+                           film_damping_matrix=element.film_damping_matrix)
+
+    onset = stability_onset(speeds, [film(w, f) for w, f in zip(speeds, factors)], stator_at)
+    step = speeds[1] - speeds[0]
+    # kappa = critical a third of the way from 0.9 to 1.2, and two thirds from 1.2 back to 0.9
+    assert onset.speed == pytest.approx(speeds[1] + step / 3, rel=1e-6)
+    assert onset.stable_again_speed == pytest.approx(speeds[2] + 2 * step / 3, rel=1e-6)
+    assert onset.windows == 2 and onset.whirl == "forward"
+
+
 def test_the_interpolated_element_is_linear_in_speed():
     a, b = full_film(100.0), full_film(300.0)
     middle = interpolate(a, b, 0.25)
