@@ -24,7 +24,7 @@ import numpy as np
 
 from dynamics.coordinates import DOF, model_dof
 from dynamics.film import FilmElement
-from dynamics.modes import undamped_modes
+from dynamics.modes import natural_modes, undamped_modes
 from dynamics.network import (SHAFT_MODELS, damping_matrix, mass_matrix as assemble_mass,
                               network_stiffness, seal_inertias, seal_springs, tilt_network)
 from dynamics.parameters import SealParameters, TiltParameters
@@ -39,11 +39,32 @@ def mass_matrix(params: SealParameters, tilt: TiltParameters | None = None) -> n
     return assemble_mass(dof, seal_inertias(params, tilt))
 
 
-def modal_damping(M: np.ndarray, K: np.ndarray, damping_ratio: float) -> np.ndarray:
-    """C (N s/m) giving every undamped mode of (M, K) the damping ratio `damping_ratio` (1)."""
+def modal_damping(M: np.ndarray, K: np.ndarray, damping_ratio: float,
+                  explicit=None) -> np.ndarray:
+    """C (N s/m) that brings every undamped mode of (M, K) to the damping ratio `damping_ratio`
+    (1) where the explicit damping leaves it short: ``explicit`` (None: none) holds the ratio
+    each mode already has from the dashpots and the film (`explicit_ratios`), and mode k,
+    mass-normalised, gets 2 omega_k min(zeta, max(0, zeta - zeta_k)): assumed damping is added
+    where nothing else damps, not on top of a film or a dashpot, continuously (a dashpot that
+    fades lets it back in), and never more than zeta (it does not hide a growing mode more)."""
     omega, shapes = undamped_modes(M, K)
+    added = np.full(omega.shape, damping_ratio)
+    if explicit is not None:
+        explicit = np.asarray(explicit, dtype=float)
+        # a ratio the modes cannot give (a rigid body, a root lost to round-off) counts as none
+        explicit = np.where(np.isfinite(explicit), explicit, 0.0)
+        added = np.clip(damping_ratio - explicit, 0.0, damping_ratio)
     left = M @ shapes
-    return left @ np.diag(2.0 * damping_ratio * omega) @ left.T
+    return left @ np.diag(2.0 * added * omega) @ left.T
+
+
+def explicit_ratios(model: LinearModel) -> np.ndarray:
+    """The damping ratio of each structural mode of `model` (its dashpots and film element, no
+    assumed damping), in the order of the undamped modes: from the damped modes themselves,
+    not from a projection on the undamped shapes, which a heavily damped film misleads (its
+    x1-x2 motion locks, and the mode it leaves moves undamped)."""
+    modes = natural_modes(model)
+    return np.asarray(modes.damping_ratio)[~np.asarray(modes.internal_pole)]
 
 
 def build_model(params: SealParameters, shaft_stiffness, film: FilmElement | None,
@@ -81,7 +102,8 @@ def build_model(params: SealParameters, shaft_stiffness, film: FilmElement | Non
     C = damping_matrix(dof, dashpots, gyroscopes, speed)
     if params.damping_ratio > 0.0:
         structure = LinearModel(dof=dof, M=M, C=C, K=K, film=film, springs=springs)
-        C = C + modal_damping(M, structure.conservative_stiffness, params.damping_ratio)
+        C = C + modal_damping(M, structure.conservative_stiffness, params.damping_ratio,
+                              explicit_ratios(structure))
     return LinearModel(dof=dof, M=M, C=C, K=K, film=film, springs=springs)
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from dynamics.film import FilmElement
-from dynamics.model import build_model, mass_matrix
+from dynamics.model import build_model, explicit_ratios, mass_matrix, modal_damping
 from dynamics.modes import natural_modes
 from dynamics.network import Spring, stiffness_matrix
 from dynamics.parameters import PRESETS, paper_parameters
@@ -117,6 +117,28 @@ def test_modal_damping_gives_every_mode_the_requested_ratio(preset):
     assert modes.damping_ratio == pytest.approx(np.full(len(DOF), zeta), rel=1e-8)
     assert modes.damped_frequency == pytest.approx(
         modes.undamped_frequency * np.sqrt(1 - zeta**2), rel=1e-8)
+
+
+def test_modal_damping_tops_up_only_what_the_explicit_dampers_leave():
+    # two uncoupled oscillators (10 and 30 Hz): one with a dashpot of ratio zeta_e, one
+    # without: the assumed ratio 0.02 is added in full to the free one, topped up to 0.02 on a
+    # lightly damped one, and not at all on one damped beyond it
+    M, K = np.diag([2.0, 1.0]), np.diag([2.0 * (2 * np.pi * 10) ** 2, (2 * np.pi * 30) ** 2])
+    omega = np.sqrt(np.diag(K) / np.diag(M))
+    for own in (0.05, 0.005):
+        dashpot = np.diag([2 * own * M[0, 0] * omega[0], 0.0])
+        explicit = explicit_ratios(LinearModel(("a", "b"), M, dashpot, K))
+        np.testing.assert_allclose(explicit, [own, 0.0], rtol=1e-9, atol=1e-15)
+        C = modal_damping(M, K, 0.02, explicit)
+        added = max(0.0, 0.02 - own)
+        np.testing.assert_allclose(np.diag(C), [2 * added * M[0, 0] * omega[0],
+                                                2 * 0.02 * M[1, 1] * omega[1]], rtol=1e-9)
+        total = LinearModel(("a", "b"), M, C + dashpot, K)
+        assert natural_modes(total).damping_ratio == pytest.approx(
+            [max(own, 0.02), 0.02], rel=1e-9)
+    # a growing mode (negative explicit ratio) gets no more than the assumed ratio itself
+    assert np.diag(modal_damping(M, K, 0.02, [-0.01, 0.0]))[0] == pytest.approx(
+        2 * 0.02 * M[0, 0] * omega[0], rel=1e-12)
 
 
 def test_two_mass_chain_through_the_network_matches_the_closed_form():
