@@ -243,11 +243,6 @@ def tilt_note(study: Path) -> str:
             f"- smallest gap of the tilted faces {np.nanmin(clearance) * 1e6:.3g} µm\n")
 
 
-def _forward(Z):
-    """Z_F = (Z_yy + Z_zz)/2 + i (Z_zy − Z_yz)/2, the forward tilt whirl's impedance."""
-    return 0.5 * (Z[..., 1, 1] + Z[..., 2, 2]) + 0.5j * (Z[..., 2, 1] - Z[..., 1, 2])
-
-
 def _reduced(file: h5py.File):
     """Z_r(s) of a film file's reduced element."""
     K_inf, C = file["film_stiffness_high_frequency"][()], file["film_damping_matrix"][()]
@@ -261,6 +256,8 @@ def impedance_table(study: Path) -> str:
     and once the content no longer follows; where Im Z_F of the forward tilt whirl crosses 0
     (as a fraction of Ω) with the impedance and with K + iωC; Z_F at the runout's 1x."""
     from scipy.optimize import brentq
+
+    from fem.film.impedance import forward_whirl as _forward
 
     rows = ["| speed [rpm] | k_e = Z_zz(0) [N/m] | Re Z_zz(100 Hz) [N/m] | K_inf,zz [N/m] | "
             "Im Z_F = 0 at ω/Ω: impedance / K + iωC | Z_F(iΩ) [N m/rad]: impedance / K + iΩC | "

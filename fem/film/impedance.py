@@ -38,7 +38,7 @@ from scipy.sparse.linalg import splu
 from ..parameters import ParameterError, finite_number, positive_number, whole_number
 from .coefficients import ROUND_OFF
 from .jfo import BandLU
-from .reduction import balanced_truncation, vector_fit
+from .reduction import StateSpace, balanced_truncation, relative_error, vector_fit
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,11 +68,11 @@ class FilmImpedance:
             values = np.array([self._evaluate(point) for point in points])
         return values if np.ndim(s) else values[0]
 
-    def memory_part(self, s) -> np.ndarray:
-        """H(s) = Z(s) − K_∞ − sC: the strictly proper part, which the reduced element fits."""
-        points = np.asarray(s, dtype=complex)
-        return (self(points) - self.high_frequency_stiffness
-                - points[..., None, None] * self.damping)
+
+def forward_whirl(Z: np.ndarray) -> np.ndarray:
+    """Z_F = (Z_yy + Z_zz)/2 + i (Z_zy − Z_yz)/2 (N m/rad) of (..., 3, 3) impedances: what the
+    film answers a forward tilt whirl γ_y + i γ_z with (physics.md section 7)."""
+    return 0.5 * (Z[..., 1, 1] + Z[..., 2, 2]) + 0.5j * (Z[..., 2, 1] - Z[..., 1, 2])
 
 
 def full_film_impedance(stiffness: np.ndarray, damping: np.ndarray) -> FilmImpedance:
@@ -213,12 +213,10 @@ class ReducedImpedance:
 
     def __call__(self, s) -> np.ndarray:
         points = np.atleast_1d(np.asarray(s, dtype=complex))
-        identity = np.eye(self.order)
-        memory = np.array([self.output @ np.linalg.solve(point * identity - self.internal,
-                                                         self.inputs) if self.order else
-                           np.zeros((3, 3)) for point in points])
-        values = (self.high_frequency_stiffness[None] + points[:, None, None] * self.damping[None]
-                  + memory)
+        values = self.high_frequency_stiffness[None] + points[:, None, None] * self.damping[None]
+        if self.order:
+            values = values + StateSpace(self.internal, self.inputs, self.output,
+                                         np.zeros((3, 3)))(points)
         return values if np.ndim(s) else values[0]
 
 
@@ -242,27 +240,23 @@ def reduce(impedance: FilmImpedance, options: ImpedanceOptions, speed: float,
                                  0.0), frequencies, samples)
     scaling = np.array([1.0, 1.0 / lever, 1.0 / lever])
     weight = np.outer(scaling, scaling)
-    scaled = samples * weight[None]
-    memory = scaled - (impedance.high_frequency_stiffness * weight)[None] - (
-        2j * np.pi * frequencies[:, None, None] * impedance.damping * weight[None])
-    norms = np.linalg.norm(scaled, 2, axis=(1, 2))
+    omega = 2 * np.pi * frequencies
+    # H = Z − K_∞ − sC, the strictly proper part the reduced element fits
+    memory = (samples - impedance.high_frequency_stiffness
+              - 1j * omega[:, None, None] * impedance.damping) * weight
+    norms = np.linalg.norm(samples * weight, 2, axis=(1, 2))
     at = {value: index for index, value in enumerate(frequencies)}
     fit_rows = [at[value] for value in fit]
     judged = sorted({at[value] for value in np.concatenate((fit, check))})
-    omega = 2 * np.pi * frequencies
     blocks = [[0], [1, 2]] if decoupled(impedance) else [[0, 1, 2]]
-    parts, errors = [], []
-    for block in blocks:
-        cut = np.ix_(range(len(frequencies)), block, block)
-        part, error = _fitted(omega, memory[cut], norms, fit_rows, judged, options.tolerance)
-        parts.append((block, part))
-        errors.append(error)
+    parts = [(block, _fitted(omega, memory[np.ix_(range(len(frequencies)), block, block)],
+                             norms, fit_rows, judged, options.tolerance)[0]) for block in blocks]
     internal, inputs, output = _assembled(parts)
     reduced = ReducedImpedance(impedance.high_frequency_stiffness, impedance.damping, internal,
                                inputs / scaling[None, :], output / scaling[:, None], 0.0)
-    error = float(np.max(np.linalg.norm((reduced(2j * np.pi * frequencies[judged])
-                                         - samples[judged]) * weight[None], 2, axis=(1, 2))
-                         / norms[judged]))
+    # the assembled element's own error, in the coordinates the blocks were judged in
+    error = relative_error(reduced(1j * omega[judged]) * weight, samples[judged] * weight,
+                           norms[judged])
     if error > options.tolerance:
         warnings.warn(f"the film's reduced impedance misses impedance.tolerance "
                       f"{options.tolerance:g}: {error:.3g} with {reduced.order} states at "
@@ -293,7 +287,8 @@ def _fitted(omega, memory, norms, fit_rows, judged, tolerance):
     for order in sorted({min(order, largest) for order in FIT_ORDERS}):
         candidate = vector_fit(omega[fit_rows], memory[fit_rows], order,
                                scale=norms[fit_rows]).realization
-        candidate_error = _error(candidate, omega[judged], memory[judged], norms[judged])
+        candidate_error = relative_error(candidate(1j * omega[judged]), memory[judged],
+                                         norms[judged])
         if candidate_error < error:
             state, error = candidate, candidate_error
         if error <= FIT_MARGIN * tolerance:
@@ -314,7 +309,3 @@ def _assembled(parts):
         output[block, states] = part.output
         first += part.order
     return internal, inputs, output
-
-
-def _error(state, omega, samples, norms) -> float:
-    return float(np.max(np.linalg.norm(state(1j * omega) - samples, 2, axis=(1, 2)) / norms))

@@ -155,7 +155,7 @@ def vector_fit(omega, samples, order: int, *, scale=None, iterations: int = 20,
         poles = relocated
     _, poles, coefficients, iteration = best
     realization = _realize(poles, coefficients, samples.shape[1], constant)
-    return Fit(realization, _error(realization(s), samples, scale), order, iteration)
+    return Fit(realization, relative_error(realization(s), samples, scale), order, iteration)
 
 
 def fit_to_tolerance(omega, samples, tolerance: float, *, scale=None, max_order: int = 30,
@@ -192,7 +192,7 @@ def fit_to_tolerance(omega, samples, tolerance: float, *, scale=None, max_order:
     for order in range(2, min(max_order, _largest_order(omega, constant)) + 1, 2):
         fit = vector_fit(omega, samples, order, scale=scale, constant=constant)
         if check is not None:
-            held_error = _error(fit.realization(1j * held_omega), held, held_scale)
+            held_error = relative_error(fit.realization(1j * held_omega), held, held_scale)
             fit = replace(fit, error=max(fit.error, held_error))
         if fit.error <= tolerance:
             return fit
@@ -216,7 +216,7 @@ def balanced_truncation(realization: StateSpace, omega, samples, tolerance: floa
     A, B, C, D = (realization.internal, realization.inputs, realization.output,
                   realization.feedthrough)
     s = 1j * omega
-    full_error = _error(realization(s), samples, scale)
+    full_error = relative_error(realization(s), samples, scale)
     if realization.order == 0:
         return realization, full_error
     reachable = _gramian_factor(solve_continuous_lyapunov(A, -B @ B.T))
@@ -229,7 +229,7 @@ def balanced_truncation(realization: StateSpace, omega, samples, tolerance: floa
         from_balanced = (reachable @ right[:order].T) * root         # T_r: (n, k)
         truncated = StateSpace(to_balanced.T @ A @ from_balanced, to_balanced.T @ B,
                                C @ from_balanced, D)
-        error = _error(truncated(s), samples, scale)
+        error = relative_error(truncated(s), samples, scale)
         if error <= tolerance and np.all(np.linalg.eigvals(truncated.internal).real < 0.0):
             return truncated, error
     return realization, full_error
@@ -412,5 +412,6 @@ def _realize(poles, coefficients, r, constant):
     return StateSpace(internal, inputs, np.hstack(output), feedthrough)
 
 
-def _error(values, samples, scale):
+def relative_error(values, samples, scale) -> float:
+    """max_k ||values_k − samples_k||_2 / scale_k over stacked (m, r, r) matrices."""
     return float(np.max(np.linalg.norm(values - samples, ord=2, axis=(1, 2)) / scale))

@@ -14,7 +14,7 @@ from scipy.sparse.linalg import splu
 
 from fem import BoundaryPressures, FaceGeometry, Fluid, FilmModel, MeshOptions, ParameterError
 from fem.film import coefficients
-from fem.film.impedance import ImpedanceOptions, reduce
+from fem.film.impedance import ImpedanceOptions, forward_whirl, reduce
 from fem.film.thickness import film_thickness
 
 FACE = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=1.55e-6,
@@ -34,11 +34,6 @@ def solved(radial=8, circumferential=96, fluid=JFO, face=FACE, speed=SPEED):
 @pytest.fixture(scope="module")
 def cavitated():
     return solved()
-
-
-def forward_whirl(Z):
-    """Z_F = (Z_yy + Z_zz)/2 + i (Z_zy − Z_yz)/2 of the tilt block (physics.md section 7)."""
-    return 0.5 * (Z[..., 1, 1] + Z[..., 2, 2]) + 0.5j * (Z[..., 2, 1] - Z[..., 1, 2])
 
 
 def test_z_at_rest_is_the_stiffness_and_its_slope_the_damping(cavitated):

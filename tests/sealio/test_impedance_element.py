@@ -16,17 +16,13 @@ from scipy.optimize import brentq
 
 from dynamics import LinearModel
 from fem import AsperityContact, BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions
-from fem.film.impedance import ImpedanceOptions
+from fem.film.impedance import ImpedanceOptions, forward_whirl as forward
 from sealio.film_element import FilmOverrides
 
 FACE = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=1.55e-6,
                     coning=1.5e-4, waviness_amplitude=0.5e-6, waviness_count=3)
 SPEED = 1600 * 2 * np.pi / 60  # rad/s
 K_S = 2.0e3  # N m/rad
-
-
-def forward(Z):
-    return 0.5 * (Z[1, 1] + Z[2, 2]) + 0.5j * (Z[2, 1] - Z[1, 2])
 
 
 @pytest.fixture(scope="module")
