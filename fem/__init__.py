@@ -21,30 +21,17 @@ The rooms, from the ground up (each imports only the rooms above it in this list
 - ``export``       the only file I/O: meshio conversion, XDMF/VTU fields, reading a mesh file
 """
 
+from . import rings
 from .contact import AsperityContact, HertzContact
 from .operating import ClosingForce, NoEquilibrium, closing_force
-from .parameters import (
-                    BoundaryPressures,
-                    FaceGeometry,
-                    Fluid,
-                    MeshOptions,
-                    ParameterError,
-)
+from .parameters import BoundaryPressures, FaceGeometry, Fluid, MeshOptions, ParameterError
 from .result import FilmResult
-from .rings import (
-                    ROTATING_RING,
-                    STATIONARY_RING,
-                    RingConduction,
-                    RingDeformation,
-                    RingSection,
-                    RingsModel,
-                    RingTemperature,
-)
+from .rings import (ROTATING_RING, STATIONARY_RING, RingConduction, RingDeformation, RingSection,
+                    RingsModel, RingTemperature)
 from .rings.convection import becker_convection
 from .solve import FilmModel, solve_film, solve_operating_point
 
 __all__ = ["FaceGeometry", "Fluid", "BoundaryPressures", "MeshOptions", "HertzContact",
            "AsperityContact", "ClosingForce", "closing_force", "FilmModel", "solve_film",
            "solve_operating_point", "FilmResult", "ParameterError", "NoEquilibrium"]
-__all__ += ["RingSection", "ROTATING_RING", "STATIONARY_RING", "RingsModel", "RingConduction",
-            "RingTemperature", "RingDeformation", "becker_convection"]
+__all__ += [*rings.__all__, "becker_convection"]

@@ -9,15 +9,8 @@ the sealed liquid, the convection that takes it there, and their axisymmetric de
 Each imports only ``fem.parameters``, ``fem.quantities`` and its neighbours here.
 """
 
-from .conduction import (
-                         ROTATING_RING,
-                         STATIONARY_RING,
-                         RingConduction,
-                         RingDeformation,
-                         RingSection,
-                         RingsModel,
-                         RingTemperature,
-)
+from .conduction import (ROTATING_RING, STATIONARY_RING, RingConduction, RingDeformation,
+                         RingSection, RingsModel, RingTemperature)
 
 __all__ = ["RingSection", "ROTATING_RING", "STATIONARY_RING", "RingsModel", "RingConduction",
            "RingTemperature", "RingDeformation"]

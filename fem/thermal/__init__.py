@@ -6,12 +6,6 @@ iteration of film, heat and force balance.
 - ``iteration``    the film, the heat balance and the force balance converged together
 """
 
-from .iteration import (
-    THERMAL_MODELS,
-    RingsState,
-    ThermalFilm,
-    ThermalOptions,
-    isothermal,
-)
+from .iteration import THERMAL_MODELS, RingsState, ThermalFilm, ThermalOptions, isothermal
 
 __all__ = ["ThermalFilm", "ThermalOptions", "RingsState", "isothermal", "THERMAL_MODELS"]
