@@ -139,19 +139,28 @@ def summary_table(path, style: str = "text") -> str:
     return "\n".join(lines) + "\n\n" + notes
 
 
+def _least_damped(campbell: dict, name: str, structural: np.ndarray):
+    """(speed index, mode index, its log decrement as text) of the least damped oscillating
+    structural mode in the log decrements ``campbell[name]``; None if no mode oscillates."""
+    delta = np.where((np.atleast_2d(campbell["damped_frequency"]) > 0) & structural,
+                     np.atleast_2d(campbell[name]), np.nan)
+    if not np.isfinite(delta).any():
+        return None
+    s, m = np.unravel_index(np.nanargmin(delta), delta.shape)
+    return s, m, f"{delta[s, m]:.3g}" + (" (undamped)" if delta[s, m] == 0 else "")
+
+
 def _without_modal_damping(campbell: dict, structural: np.ndarray, rpm: np.ndarray) -> list[str]:
     """The map's margin without the assumed modal damping (dynamics.damping_ratio 0), where the
     study file holds it."""
     if "log_decrement_no_modal_damping" not in campbell:
         return []
-    delta = np.where((np.atleast_2d(campbell["damped_frequency"]) > 0) & structural,
-                     np.atleast_2d(campbell["log_decrement_no_modal_damping"]), np.nan)
-    if not np.isfinite(delta).any():
+    found = _least_damped(campbell, "log_decrement_no_modal_damping", structural)
+    if found is None:
         return []
-    s, m = np.unravel_index(np.nanargmin(delta), delta.shape)
+    s, m, lowest = found
     onset = float(campbell["stability_onset_speed_no_modal_damping"])
     where = "no onset on the map" if np.isnan(onset) else f"onset at {onset:.5g} r/min"
-    lowest = f"{delta[s, m]:.3g}" + (" (undamped)" if delta[s, m] == 0 else "")
     return [f"without the assumed modal damping (dynamics.damping_ratio 0): lowest log "
             f"decrement {lowest}, mode {m + 1} "
             f"({np.atleast_2d(campbell['dominant_dof'])[s, m]}) at {rpm[s]:g} r/min; {where}"]
@@ -177,12 +186,10 @@ def stability_notes(summary: dict) -> list[str]:
         # the film's internal poles (its memory) are no margin of the rotor's while stable
         # (here nothing is unstable: the branch is the stable map's)
         structural = ~np.atleast_1d(campbell["internal_pole"]).astype(bool)[None, :]
-        delta = np.where((np.atleast_2d(campbell["damped_frequency"]) > 0) & structural,
-                         np.atleast_2d(campbell["log_decrement"]), np.nan)
-        if np.isfinite(delta).any():
-            s, m = np.unravel_index(np.nanargmin(delta), delta.shape)
+        found = _least_damped(campbell, "log_decrement", structural)
+        if found is not None:
+            s, m, lowest = found
             frequency = np.atleast_2d(campbell["damped_frequency"])[s, m]
-            lowest = f"{delta[s, m]:.3g}" + (" (undamped)" if delta[s, m] == 0 else "")
             notes.append(f"map ({span}): stable; lowest log decrement {lowest}, mode {m + 1} "
                          f"({np.atleast_2d(campbell['dominant_dof'])[s, m]}) at "
                          f"{frequency:.4g} Hz, {rpm[s]:g} r/min")
