@@ -24,7 +24,7 @@ import numpy as np
 
 from dynamics.coordinates import DOF, model_dof
 from dynamics.film import FilmElement
-from dynamics.modes import natural_modes, undamped_modes
+from dynamics.modes import Modes, natural_modes, undamped_modes
 from dynamics.network import (SHAFT_MODELS, damping_matrix, mass_matrix as assemble_mass,
                               network_stiffness, seal_inertias, seal_springs, tilt_network)
 from dynamics.parameters import SealParameters, TiltParameters
@@ -58,18 +58,17 @@ def modal_damping(M: np.ndarray, K: np.ndarray, damping_ratio: float,
     return left @ np.diag(2.0 * added * omega) @ left.T
 
 
-def explicit_ratios(model: LinearModel) -> np.ndarray:
-    """The damping ratio of each structural mode of `model` (its dashpots and film element, no
-    assumed damping), in the order of the undamped modes: from the damped modes themselves,
-    not from a projection on the undamped shapes, which a heavily damped film misleads (its
-    x1-x2 motion locks, and the mode it leaves moves undamped)."""
-    modes = natural_modes(model)
+def explicit_ratios(modes: Modes) -> np.ndarray:
+    """The damping ratio of each structural mode of a model's `modes` (``natural_modes`` of its
+    dashpots and film element, no assumed damping), in the order of the undamped modes: from
+    the damped modes themselves, not from a projection on the undamped shapes, which a heavily
+    damped film misleads (its x1-x2 motion locks, and the mode it leaves moves undamped)."""
     return np.asarray(modes.damping_ratio)[~np.asarray(modes.internal_pole)]
 
 
 def build_model(params: SealParameters, shaft_stiffness, film: FilmElement | None,
                 shaft_model: str = "two_station", tilt: TiltParameters | None = None,
-                speed: float = 0.0) -> LinearModel:
+                speed: float = 0.0, explicit: Modes | None = None) -> LinearModel:
     """The `LinearModel` of one speed.
 
     params -- `SealParameters` (masses, springs, preset, modal damping ratio);
@@ -79,7 +78,9 @@ def build_model(params: SealParameters, shaft_stiffness, film: FilmElement | Non
     shaft_model -- ``"two_station"`` (default: k_ey2 at the stationary-ring station) or
     ``"rotating_station"`` (the earlier one-station reading), see `dynamics.network`;
     tilt -- `TiltParameters` for the tilt model (None: the paper's 11 coordinates);
-    speed -- shaft speed (rad/s) of the gyroscopic coupling (tilt model only).
+    speed -- shaft speed (rad/s) of the gyroscopic coupling (tilt model only);
+    explicit -- the modes of this model without the modal damping, where in hand (the modal
+    damping tops up what they leave, `modal_damping`; None: solved here).
     """
     if not isinstance(params, SealParameters):
         raise ParameterError(f"params must be a SealParameters, got {type(params).__name__}",
@@ -102,8 +103,10 @@ def build_model(params: SealParameters, shaft_stiffness, film: FilmElement | Non
     C = damping_matrix(dof, dashpots, gyroscopes, speed)
     if params.damping_ratio > 0.0:
         structure = LinearModel(dof=dof, M=M, C=C, K=K, film=film, springs=springs)
+        if explicit is None:
+            explicit = natural_modes(structure)
         C = C + modal_damping(M, structure.conservative_stiffness, params.damping_ratio,
-                              explicit_ratios(structure))
+                              explicit_ratios(explicit))
     return LinearModel(dof=dof, M=M, C=C, K=K, film=film, springs=springs)
 
 

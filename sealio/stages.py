@@ -113,11 +113,12 @@ def _model(inputs, film, shaft_stiffness, speed: float) -> LinearModel:
 
 
 def _model_of(inputs, shaft_stiffness):
-    """model(element, speed): the inputs' model with a given film element (the stability onset
-    rebuilds it between map speeds)."""
-    def model(element, speed):
+    """model(element, speed, explicit=None): the inputs' model with a given film element (the
+    stability onset rebuilds it between map speeds); ``explicit``: its modes without the modal
+    damping, where in hand (`dynamics.build_model`)."""
+    def model(element, speed, explicit=None):
         return build_model(inputs.parameters, shaft_stiffness, element, tilt=inputs.tilt,
-                           speed=speed)
+                           speed=speed, explicit=explicit)
     return model
 
 
@@ -203,8 +204,15 @@ def map_dynamics(cfg: dict, speeds_rpm, films, operating: dict, shaft_stiffness)
     speeds = [speed_rad_s(rpm) for rpm in speeds_rpm]
     elements = [inputs.overrides.element(film, tilt=inputs.face_radii is not None) for film in films]
     model_at = _model_of(inputs, shaft_stiffness)
-    models = [model_at(element, speed) for element, speed in zip(elements, speeds)]
-    modes = [natural_modes(model) for model in models]
+    bare_model_at = _model_of(inputs._replace(parameters=replace(
+        inputs.parameters, damping_ratio=0.0)), shaft_stiffness)
+    # the modes without the assumed damping: a margin of their own, and what it tops up
+    models = [bare_model_at(element, speed) for element, speed in zip(elements, speeds)]
+    modes = bare_modes = [natural_modes(model) for model in models]
+    if inputs.parameters.damping_ratio > 0.0:
+        models = [model_at(element, speed, explicit) for element, speed, explicit
+                  in zip(elements, speeds, bare_modes)]
+        modes = [natural_modes(model) for model in models]
     table = campbell_from_modes(speeds, modes, np.asarray(models[0].M),
                                 campbell_options["orders"], campbell_options["margin"])
     harmonic = harmonic_response(speeds, models, inputs.loads, modes)
@@ -215,10 +223,6 @@ def map_dynamics(cfg: dict, speeds_rpm, films, operating: dict, shaft_stiffness)
     onset = stability_onset(speeds, elements, model_at, modes)
     bare_table, bare_onset = table, onset
     if inputs.parameters.damping_ratio > 0.0:
-        bare_model_at = _model_of(inputs._replace(parameters=replace(
-            inputs.parameters, damping_ratio=0.0)), shaft_stiffness)
-        bare_modes = [natural_modes(bare_model_at(element, speed))
-                      for element, speed in zip(elements, speeds)]
         bare_table = campbell_from_modes(speeds, bare_modes, np.asarray(models[0].M),
                                          campbell_options["orders"], campbell_options["margin"])
         bare_onset = stability_onset(speeds, elements, bare_model_at, bare_modes)

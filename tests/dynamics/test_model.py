@@ -127,7 +127,7 @@ def test_modal_damping_tops_up_only_what_the_explicit_dampers_leave():
     omega = np.sqrt(np.diag(K) / np.diag(M))
     for own in (0.05, 0.005):
         dashpot = np.diag([2 * own * M[0, 0] * omega[0], 0.0])
-        explicit = explicit_ratios(LinearModel(("a", "b"), M, dashpot, K))
+        explicit = explicit_ratios(natural_modes(LinearModel(("a", "b"), M, dashpot, K)))
         np.testing.assert_allclose(explicit, [own, 0.0], rtol=1e-9, atol=1e-15)
         C = modal_damping(M, K, 0.02, explicit)
         added = max(0.0, 0.02 - own)
