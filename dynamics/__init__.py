@@ -44,8 +44,9 @@ from dynamics.harmonic import HarmonicResponse, harmonic_response, tilted_minimu
 from dynamics.loads import Load, Runout, default_loads, tilt_loads
 from dynamics.model import StationComparison, build_model, shaft_station_comparison
 from dynamics.modes import Modes, natural_modes
-from dynamics.network import Dashpot, Gyroscope, Inertia, Spring, StiffnessBlock
-from dynamics.parameters import (TABLE_4, RingSection, SealParameters, TiltParameters,
+from dynamics.network import (Dashpot, Gyroscope, Inertia, OffsetMass, RotatingDashpot, Spring,
+                              StiffnessBlock)
+from dynamics.parameters import (TABLE_4, RingBody, SealParameters, TiltParameters,
                                  paper_parameters)
 from dynamics.stability import StabilityOnset, stability_onset
 from dynamics.quantities import quantity, units_of
@@ -53,7 +54,7 @@ from dynamics.response import (Envelope, ResponseSummary, TimeResponse, Unstable
                                coordinate_unit, simulate)
 from dynamics.shaft import (PAPER_SHAFT_STIFFNESS, ShaftComparison, ShaftParameters,
                             beam_fe_flexibility, paper_comparison, paper_shaft, shaft_flexibility,
-                            shaft_stiffness)
+                            shaft_stiffness, shaft_stiffness_with_slope)
 from dynamics.spectrum import Spectrum, amplitude_spectrum
 from dynamics.system import DOF, LinearModel
 from dynamics.torsion import (PAPER_RING_TORSIONAL_STIFFNESS, RingGeometry, paper_ring,
@@ -63,11 +64,13 @@ from dynamics.validation import ParameterError
 __all__ = [
     "DOF", "LinearModel", "coordinate_unit", "Coordinate", "MODELS", "model_dof",
     "FilmElement", "film_element",
-    "SealParameters", "paper_parameters", "TABLE_4", "TiltParameters", "RingSection",
+    "SealParameters", "paper_parameters", "TABLE_4", "TiltParameters", "RingBody",
     "ShaftParameters", "paper_shaft", "shaft_flexibility", "shaft_stiffness",
+    "shaft_stiffness_with_slope",
     "beam_fe_flexibility", "PAPER_SHAFT_STIFFNESS", "paper_comparison", "ShaftComparison",
     "RingGeometry", "paper_ring", "ring_torsional_stiffness", "PAPER_RING_TORSIONAL_STIFFNESS",
-    "Spring", "StiffnessBlock", "Inertia", "Dashpot", "Gyroscope", "build_model",
+    "Spring", "StiffnessBlock", "Inertia", "OffsetMass", "Dashpot", "RotatingDashpot", "Gyroscope",
+    "build_model",
     "shaft_station_comparison",
     "StationComparison",
     "Load", "Runout", "default_loads", "tilt_loads", "simulate", "TimeResponse", "ResponseSummary", "Envelope",

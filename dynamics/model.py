@@ -4,14 +4,17 @@ the shaft's bending matrix, and the film element of that speed.
 * the coordinates of the model (`dynamics.coordinates.MODELS`): ``paper`` (11) or, with
   `TiltParameters`, ``tilt`` (15: the rings' tilts ay1, az1, ay2, az2);
 * K from the declared spring network of `params.preset` and the shaft reading `shaft_model`
-  (`dynamics.network`; the shaft at the stationary-ring station is a massless coordinate,
-  condensed out exactly), plus the tilt mounts;
-* M diagonal from the declared inertias (`dynamics.network.seal_inertias`);
-* C = modal damping of ratio zeta on every undamped mode of the conservative model (the film
-  element at its static stiffness, symmetric part): C_modal = M Phi diag(2 zeta omega_n) Phi^T M
-  with mass-normalised Phi, which gives each undamped mode exactly zeta when the film has no
-  damping (and is the same matrix whichever basis a pair of repeated frequencies gets); plus,
-  with tilt, the mount dashpots and the rotating ring's gyroscopic I_p Omega at `speed`;
+  (`dynamics.network`; the shaft's stations without mass -- its deflection at the stationary
+  ring, its slope at the rotating ring -- condensed out exactly), plus the tilt mounts, the
+  rotating ring's on the shaft's slope (`TiltParameters.shaft_slope`), and the circulatory
+  Omega D_r of its dashpot turning with the shaft;
+* M from the declared inertias (`dynamics.network.seal_inertias`): diagonal, except that the
+  rotating ring's mass centre behind its face couples its tilt and radial motion
+  (`dynamics.network.ring_offsets`);
+* C = the modal damping that tops up each undamped mode of the conservative model (the film
+  element at its static stiffness, symmetric part) to the ratio zeta where the dashpots and
+  the film leave it short (`modal_damping`); plus, with tilt, the mount dashpots and the
+  rotating ring's gyroscopic I_p Omega at `speed`;
 * the film (k_e, c_e, the contact, W0; with tilt its 3x3 matrices) is the model's
   `FilmElement`, not part of M, C, K.
 """
@@ -25,8 +28,9 @@ import numpy as np
 from dynamics.coordinates import DOF, model_dof
 from dynamics.film import FilmElement
 from dynamics.modes import Modes, natural_modes, undamped_modes
-from dynamics.network import (SHAFT_MODELS, damping_matrix, mass_matrix as assemble_mass,
-                              network_stiffness, seal_inertias, seal_springs, tilt_network)
+from dynamics.network import (SHAFT_MODELS, circulatory_stiffness, damping_matrix,
+                              mass_matrix as assemble_mass, project, ring_offsets, seal_inertias,
+                              seal_springs, station_map, stiffness_matrix, tilt_network)
 from dynamics.parameters import SealParameters, TiltParameters
 from dynamics.quantities import Quantities, quantity
 from dynamics.system import LinearModel
@@ -35,8 +39,9 @@ from dynamics.validation import ParameterError, finite
 
 def mass_matrix(params: SealParameters, tilt: TiltParameters | None = None) -> np.ndarray:
     """Diagonal M (kg, kg m^2) over the model's coordinates (`DOF`, or the tilt model's)."""
-    dof = DOF if tilt is None else model_dof("tilt")
-    return assemble_mass(dof, seal_inertias(params, tilt))
+    if tilt is None:
+        return assemble_mass(DOF, seal_inertias(params))
+    return assemble_mass(model_dof("tilt"), seal_inertias(params, tilt), ring_offsets(tilt))
 
 
 def modal_damping(M: np.ndarray, K: np.ndarray, damping_ratio: float,
@@ -96,11 +101,21 @@ def build_model(params: SealParameters, shaft_stiffness, film: FilmElement | Non
     springs = seal_springs(params, shaft_stiffness, shaft_model)
     dashpots = gyroscopes = ()
     if tilt is not None:
+        if tilt.shaft_slope and np.shape(shaft_stiffness) != (3, 3):
+            raise ParameterError("the rotating ring's seat on the shaft's slope (shaft_slope) "
+                                 "needs the 3x3 shaft_stiffness with the slope "
+                                 "(dynamics.shaft.shaft_stiffness_with_slope), got shape "
+                                 f"{np.shape(shaft_stiffness)}", "shaft_stiffness",
+                                 shaft_stiffness)
         mounts, dashpots, gyroscopes = tilt_network(params, tilt)
         springs = springs + mounts
-    M = assemble_mass(dof, seal_inertias(params, tilt))
-    K = network_stiffness(dof, springs)
-    C = damping_matrix(dof, dashpots, gyroscopes, speed)
+    M = mass_matrix(params, tilt)
+    # the shaft's massless stations follow the model's coordinates statically; a dashpot on
+    # one is seen through them too (its own moment on the shaft's slope is left out)
+    full, P = station_map(dof, springs)
+    K = project(P, stiffness_matrix(full, springs))
+    K = (K + K.T) / 2 + project(P, circulatory_stiffness(full, dashpots, speed))
+    C = project(P, damping_matrix(full, dashpots, gyroscopes, speed))
     if params.damping_ratio > 0.0:
         structure = LinearModel(dof=dof, M=M, C=C, K=K, film=film, springs=springs)
         if explicit is None:

@@ -361,7 +361,7 @@ def describe_root(where: str, damped_frequency: float, log_decrement: float,
 
 def natural_modes(model: LinearModel) -> Modes:
     """Undamped and damped natural modes of `model` (see `Modes` and the module docstring);
-    ValueError unless M is symmetric positive definite and K symmetric."""
+    ValueError unless M is symmetric positive definite."""
     model.mass_factor()
     M, C, K = (np.asarray(matrix, dtype=float) for matrix in (model.M, model.C, model.K))
     n = len(model.dof)

@@ -81,8 +81,9 @@ from dynamics.validation import ParameterError, non_negative, one_of, positive
 #: Shaft readings (module docstring).
 SHAFT_MODELS = ("two_station", "rotating_station")
 
-#: The massless coordinates of the shaft at the stationary-ring station, condensed out.
-STATION_COORDINATES = ("y3_stationary", "z3_stationary")
+#: The massless coordinates of the shaft, condensed out: its deflection at the stationary-ring
+#: station and its rotation (slope) at the rotating ring's (about y, z).
+STATION_COORDINATES = ("y3_stationary", "z3_stationary", "ay3", "az3")
 
 
 @dataclass(frozen=True)
@@ -140,6 +141,26 @@ class Inertia:
 
 
 @dataclass(frozen=True)
+class OffsetMass:
+    """A body of `mass` (kg) whose mass centre lies `offset` (m) along +x from the point the
+    coordinates `translation` (y, z) and `tilt` (about y, about z) describe: a tilt then moves
+    it, y_c = y + offset az, z_c = z - offset ay, so its kinetic energy adds m d to M[y, az],
+    -m d to M[z, ay] and m d^2 to both tilts (the radial force at the face tilts the ring).
+    Its mass and inertias themselves are `Inertia` entries."""
+
+    name: str
+    translation: tuple[str, str]
+    tilt: tuple[str, str]
+    mass: float
+    offset: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "mass", positive(f"mass of {self.name!r}", self.mass, "mass"))
+        object.__setattr__(self, "offset", non_negative(f"offset of {self.name!r}", self.offset,
+                                                        "offset"))
+
+
+@dataclass(frozen=True)
 class Dashpot:
     """A linear dashpot `name` of `damping` (N s/m, or N m s/rad) between coordinate `a` and
     `b` (``None`` = ground)."""
@@ -147,6 +168,25 @@ class Dashpot:
     name: str
     a: str
     b: str | None
+    damping: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "damping", non_negative(f"damping of dashpot {self.name!r}",
+                                                         self.damping, "damping"))
+
+
+@dataclass(frozen=True)
+class RotatingDashpot:
+    """A dashpot `name` of `damping` (N m s/rad, or N s/m) on a pair of coordinates `a` = (about
+    or along y, z) against the pair `b` (None = ground) that turns with the shaft: it damps the
+    relative motion r = a - b seen in the frame spinning at the shaft speed w about +x, the
+    moment -D (r' - i w r) in complex form r = r_y + i r_z. So besides D on the pair's rates it
+    adds the circulatory (skew) stiffness w D [[0, 1], [-1, 0]] over (r_y, r_z)
+    (`circulatory_stiffness`), which feeds forward whirl below w: internal damping."""
+
+    name: str
+    a: tuple[str, str]
+    b: tuple[str, str] | None
     damping: float
 
     def __post_init__(self):
@@ -205,9 +245,10 @@ def stiffness_matrix(dof: tuple[str, ...], springs) -> np.ndarray:
                            if not isinstance(s, StiffnessBlock)), blocks)
 
 
-def mass_matrix(dof: tuple[str, ...], inertias) -> np.ndarray:
-    """Diagonal M (kg, kg m^2) over `dof` from the `Inertia` entries (each coordinate exactly
-    once; ParameterError for a missing or a doubled one)."""
+def mass_matrix(dof: tuple[str, ...], inertias, offsets=()) -> np.ndarray:
+    """M (kg, kg m^2) over `dof`: diagonal from the `Inertia` entries (each coordinate exactly
+    once; ParameterError for a missing or a doubled one), plus the couplings of the
+    `OffsetMass` entries `offsets`."""
     dof = tuple(dof)
     index = {name: i for i, name in enumerate(dof)}
     diagonal = np.full(len(dof), np.nan)
@@ -221,16 +262,28 @@ def mass_matrix(dof: tuple[str, ...], inertias) -> np.ndarray:
     missing = [dof[i] for i in np.flatnonzero(np.isnan(diagonal))]
     if missing:
         raise ParameterError(f"coordinates {missing} have no inertia", "coordinate", missing[0])
-    return np.diag(diagonal)
+    M = np.diag(diagonal)
+    for body in offsets:
+        _check_names(body.name, body.translation + body.tilt, index, dof)
+        (y, z), (ay, az) = ([index[c] for c in pair] for pair in (body.translation, body.tilt))
+        moment = body.mass * body.offset
+        M[y, az] += moment
+        M[az, y] += moment
+        M[z, ay] -= moment
+        M[ay, z] -= moment
+        M[ay, ay] += moment * body.offset
+        M[az, az] += moment * body.offset
+    return M
 
 
 def damping_matrix(dof: tuple[str, ...], dashpots, gyroscopes=(), speed: float = 0.0) -> np.ndarray:
-    """C (N s/m, N m s/rad) over `dof` of the `dashpots` and, at shaft speed `speed` (rad/s), the
-    `gyroscopes`. A spin w about +x with the tilts (ay, az) about +y, +z gives the angular
-    momentum I_p w (1, az, -ay) + I_t (0, ay', az'), hence I_t ay'' + I_p w az' = M_y and
-    I_t az'' - I_p w ay' = M_z: C[ay, az] = +I_p w, C[az, ay] = -I_p w."""
+    """C (N s/m, N m s/rad) over `dof` of the `dashpots` (`Dashpot`, `RotatingDashpot`) and, at
+    shaft speed `speed` (rad/s), the `gyroscopes`. A spin w about +x with the tilts (ay, az)
+    about +y, +z gives the angular momentum I_p w (1, az, -ay) + I_t (0, ay', az'), hence
+    I_t ay'' + I_p w az' = M_y and I_t az'' - I_p w ay' = M_z: C[ay, az] = +I_p w,
+    C[az, ay] = -I_p w."""
     dof = tuple(dof)
-    C = _assemble(dof, ((d.name, d.a, d.b, d.damping) for d in dashpots))
+    C = _assemble(dof, _dashpot_links(dashpots))
     index = {name: i for i, name in enumerate(dof)}
     for gyroscope in gyroscopes:
         _check_names(gyroscope.name, gyroscope.coordinates, index, dof)
@@ -240,16 +293,56 @@ def damping_matrix(dof: tuple[str, ...], dashpots, gyroscopes=(), speed: float =
     return C
 
 
-def condense(K: np.ndarray, keep, drop) -> np.ndarray:
-    """Exact static condensation of the massless, undamped coordinates `drop` (indices) out of
-    K: K_kk - K_kd K_dd^-1 K_dk over the `keep` indices. Exact in dynamics too, since nothing
-    but springs acts on a dropped coordinate (its equation of motion is K_dk q_k + K_dd q_d = 0)."""
-    keep, drop = np.asarray(keep, dtype=int), np.asarray(drop, dtype=int)
-    if drop.size == 0:
-        return K[np.ix_(keep, keep)]
-    K_kd = K[np.ix_(keep, drop)]
-    condensed = K[np.ix_(keep, keep)] - K_kd @ np.linalg.solve(K[np.ix_(drop, drop)], K_kd.T)
-    return (condensed + condensed.T) / 2
+def _dashpot_links(dashpots):
+    for dashpot in dashpots:
+        if isinstance(dashpot, RotatingDashpot):
+            for k in range(2):
+                yield (dashpot.name, dashpot.a[k],
+                       None if dashpot.b is None else dashpot.b[k], dashpot.damping)
+        else:
+            yield dashpot.name, dashpot.a, dashpot.b, dashpot.damping
+
+
+def circulatory_stiffness(dof: tuple[str, ...], dashpots, speed: float) -> np.ndarray:
+    """The skew stiffness (N/m, N m/rad) over `dof` of the `RotatingDashpot` among `dashpots`
+    at shaft speed `speed` (rad/s): w D (g_y^T g_z - g_z^T g_y), g the row of each relative
+    coordinate r = a - b (`RotatingDashpot`); the other dashpots add nothing."""
+    dof = tuple(dof)
+    index = {name: i for i, name in enumerate(dof)}
+    K = np.zeros((len(dof), len(dof)))
+    for dashpot in dashpots:
+        if not isinstance(dashpot, RotatingDashpot):
+            continue
+        rows = np.zeros((2, len(dof)))
+        for k in range(2):
+            ends = (dashpot.a[k], None if dashpot.b is None else dashpot.b[k])
+            _check_names(dashpot.name, ends, index, dof)
+            rows[k, index[ends[0]]] = 1.0
+            if ends[1] is not None:
+                rows[k, index[ends[1]]] = -1.0
+        skew = np.outer(rows[0], rows[1]) - np.outer(rows[1], rows[0])
+        K += speed * dashpot.damping * skew
+    return K
+
+
+def _shaft_bending(axis: str, shaft_stiffness: np.ndarray, shaft_model: str):
+    """The shaft's bending spring in the x-`axis` plane: its deflections at the two stations
+    (``two_station``) or at the rotating one (``rotating_station``) and, with a 3x3
+    `shaft_stiffness`, its slope at the rotating ring as the rotation ``az3`` (y plane: dy/dx
+    turns +x towards +y) or ``ay3`` (z plane: dz/dx = -ay3)."""
+    station, shaft = f"{axis}3_stationary", f"{axis}3"
+    slope = shaft_stiffness.shape == (3, 3)
+    sign = np.diag([1.0, 1.0, 1.0 if axis == "y" else -1.0])
+    if slope:
+        shaft_stiffness = sign @ shaft_stiffness @ sign
+    coordinates = (station, shaft) + ((("az3" if axis == "y" else "ay3"),) if slope else ())
+    name = f"shaft bending {axis}"
+    if shaft_model == "two_station":
+        return StiffnessBlock(name, coordinates, shaft_stiffness)
+    if not slope:
+        return Spring(name, shaft, None, condensed_stiffness(shaft_stiffness))
+    # the stationary-ring station force-free: the inverse of the rest of the flexibility
+    return StiffnessBlock(name, coordinates[1:], np.linalg.inv(np.linalg.inv(shaft_stiffness)[1:, 1:]))
 
 
 def _common_springs(params: SealParameters, shaft_stiffness: np.ndarray, shaft_model: str):
@@ -259,16 +352,10 @@ def _common_springs(params: SealParameters, shaft_stiffness: np.ndarray, shaft_m
     for axis, (k_t, k_e2, k_e4, k_e3) in (("y", (p.k_ty3, p.k_ey2, p.k_ey4, p.k_ey3)),
                                           ("z", (p.k_tz3, p.k_ez2, p.k_ez4, p.k_ez3))):
         ring1, ring2, shaft = f"{axis}1", f"{axis}2", f"{axis}3"
-        if shaft_model == "two_station":
-            station = f"{axis}3_stationary"
-            stationary_to_shaft = Spring(f"k_e{axis}2", ring1, station, k_e2)
-            bending = StiffnessBlock(f"shaft bending {axis}", (station, shaft), shaft_stiffness)
-        else:
-            stationary_to_shaft = Spring(f"k_e{axis}2", ring1, shaft, k_e2)
-            bending = Spring(f"shaft bending {axis}", shaft, None, condensed_stiffness(shaft_stiffness))
-        radial += [Spring(f"k_t{axis}3", ring1, ring2, k_t), stationary_to_shaft,
+        station = f"{axis}3_stationary" if shaft_model == "two_station" else shaft
+        radial += [Spring(f"k_t{axis}3", ring1, ring2, k_t), Spring(f"k_e{axis}2", ring1, station, k_e2),
                    Spring(f"k_e{axis}4", ring2, shaft, k_e4), Spring(f"k_e{axis}3", ring1, None, k_e3),
-                   bending]
+                   _shaft_bending(axis, shaft_stiffness, shaft_model)]
     return (
         Spring("k_nx4 (rotating ring - shaft)", "x2", "x3", p.k_nx4),
         Spring("k_nx2", "x3", None, p.k_nx2),
@@ -282,7 +369,9 @@ def _common_springs(params: SealParameters, shaft_stiffness: np.ndarray, shaft_m
 def seal_springs(params: SealParameters, shaft_stiffness, shaft_model: str = "two_station"):
     """The spring network of `params.preset` and `shaft_model` (module docstring) as a tuple of
     `Spring` and `StiffnessBlock`; `shaft_stiffness` is the 2x2 lateral bending stiffness (N/m)
-    at the (stationary, rotating) ring stations."""
+    at the (stationary, rotating) ring stations, or the 3x3 with the slope at the rotating ring
+    (`dynamics.shaft.shaft_stiffness_with_slope`), which a model without the seat on it
+    condenses out moment-free (the 2x2 again)."""
     one_of("shaft_model", shaft_model, SHAFT_MODELS)
     shaft_stiffness = check_shaft_stiffness(shaft_stiffness)
     stationary_axial = {
@@ -292,22 +381,40 @@ def seal_springs(params: SealParameters, shaft_stiffness, shaft_model: str = "tw
     return (stationary_axial, *_common_springs(params, shaft_stiffness, shaft_model))
 
 
+def station_map(dof: tuple[str, ...], springs) -> tuple[tuple[str, ...], np.ndarray]:
+    """(dof + the massless station coordinates the `springs` touch, P): P ((n + e) x n) gives
+    every coordinate of the network from the model's, q_full = P q, the stations where the
+    springs leave them (static condensation, `condense`: P = [I; -K_dd^-1 K_dk])."""
+    springs, dof = tuple(springs), tuple(dof)
+    named = {c for s in springs for c in ((s.coordinates if isinstance(s, StiffnessBlock)
+                                            else (s.a, s.b)))}
+    full = dof + tuple(c for c in STATION_COORDINATES if c in named)
+    n = len(dof)
+    P = np.vstack([np.eye(n), np.zeros((len(full) - n, n))])
+    if len(full) > n:
+        K = stiffness_matrix(full, springs)
+        P[n:] = -np.linalg.solve(K[n:, n:], K[n:, :n])
+    return full, P
+
+
+def project(P: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """P^T matrix P: a matrix over the network's coordinates seen by the model's."""
+    return P.T @ matrix @ P
+
+
 def network_stiffness(dof: tuple[str, ...], springs) -> np.ndarray:
     """K over `dof` of a network that may also touch the massless station coordinates
     (`STATION_COORDINATES`): assembled over dof + stations, the stations condensed out."""
-    springs = tuple(springs)
-    named = {c for s in springs for c in ((s.coordinates if isinstance(s, StiffnessBlock)
-                                            else (s.a, s.b)))}
-    extra = tuple(c for c in STATION_COORDINATES if c in named)
-    full = stiffness_matrix(tuple(dof) + extra, springs)
-    n = len(dof)
-    return condense(full, range(n), range(n, n + len(extra)))
+    full, P = station_map(dof, springs)
+    K = project(P, stiffness_matrix(full, springs))
+    return (K + K.T) / 2
 
 
 def seal_inertias(params: SealParameters, tilt: TiltParameters | None = None) -> tuple[Inertia, ...]:
-    """Each coordinate's mass or inertia: the rings' and the shaft's masses on their x, y, z, the
-    polar inertias of the rotating ring and the shaft on theta1, theta2 and, with `tilt`, the
-    rings' transverse inertias on their tilts."""
+    """Each coordinate's mass or inertia: the rings' (with their seats) and the shaft's masses
+    on their x, y, z, the polar inertias of the rotating ring (with its seat) and the shaft on
+    theta1, theta2 and, with `tilt`, the rings' own transverse inertias about their mass
+    centres on their tilts (`TiltParameters.bodies`; the offset's m d^2 is `ring_offsets`')."""
     p = params
     inertias = [Inertia(f"mass {body}", f"{axis}{k}", mass)
                 for k, (body, mass) in enumerate((("stationary ring", p.mass_stationary_ring),
@@ -317,21 +424,39 @@ def seal_inertias(params: SealParameters, tilt: TiltParameters | None = None) ->
     inertias += [Inertia("mass shaft", f"{axis}3", p.mass_shaft) for axis in "xyz"]
     inertias.append(Inertia("polar inertia shaft", "theta2", p.inertia_shaft))
     if tilt is not None:
-        stationary, rotating = tilt.transverse_inertias(params)
-        inertias += [Inertia(f"transverse inertia {ring}", f"a{axis}{k}", value)
-                     for k, ring, value in ((1, "stationary ring", stationary),
-                                            (2, "rotating ring", rotating)) for axis in "yz"]
+        tilt.check_masses(params)
+        inertias += [Inertia(f"transverse inertia {ring}", f"a{axis}{k}", body.transverse_inertia)
+                     for k, ring, body in zip((1, 2), ("stationary ring", "rotating ring"),
+                                              tilt.bodies()) for axis in "yz"]
     return tuple(inertias)
+
+
+def ring_offsets(tilt: TiltParameters) -> tuple[OffsetMass, ...]:
+    """The rotating ring's mass centre behind its face (`OffsetMass`; none at offset 0)."""
+    rotating = tilt.bodies()[1]
+    if rotating.offset == 0.0:
+        return ()
+    return (OffsetMass("rotating ring mass centre", ("y2", "z2"), ("ay2", "az2"), rotating.mass,
+                       rotating.offset),)
 
 
 def tilt_network(params: SealParameters, tilt: TiltParameters):
     """(springs, dashpots, gyroscopes) of the tilt coordinates (module docstring, "Tilt")."""
     springs, dashpots = [], []
-    for k, ring in ((1, "stationary"), (2, "rotating")):
+    seat = ("ay3", "az3") if tilt.shaft_slope else (None, None)
+    for k, ring, ends in ((1, "stationary", (None, None)), (2, "rotating", seat)):
         stiffness = getattr(tilt, f"mount_{ring}_stiffness")
-        damping = getattr(tilt, f"mount_{ring}_damping")
-        for axis in "yz":
-            springs.append(Spring(f"mount {ring} {axis}", f"a{axis}{k}", None, stiffness))
-            dashpots.append(Dashpot(f"mount {ring} {axis}", f"a{axis}{k}", None, damping))
-    gyroscopes = (Gyroscope("rotating ring spin", ("ay2", "az2"), params.inertia_rotating_ring),)
+        for axis, end in zip("yz", ends):
+            springs.append(Spring(f"mount {ring} {axis}", f"a{axis}{k}", end, stiffness))
+    dashpots = [Dashpot(f"mount stationary {axis}", f"a{axis}1", None, tilt.mount_stationary_damping)
+                for axis in "yz"]
+    if tilt.mount_rotating_damping_frame == "rotating":
+        dashpots.append(RotatingDashpot("mount rotating", ("ay2", "az2"),
+                                        seat if tilt.shaft_slope else None,
+                                        tilt.mount_rotating_damping))
+    else:
+        dashpots += [Dashpot(f"mount rotating {axis}", f"a{axis}2", end,
+                             tilt.mount_rotating_damping) for axis, end in zip("yz", seat)]
+    polar = tilt.bodies()[1].polar_inertia
+    gyroscopes = (Gyroscope("rotating ring spin", ("ay2", "az2"), polar),)
     return tuple(springs), tuple(dashpots), gyroscopes

@@ -37,6 +37,8 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 from typing import NamedTuple
 
+import numpy as np
+
 from dynamics.validation import ParameterError, finite, non_negative, one_of, positive
 
 #: Spring networks `dynamics.network` can assemble (see there for what each spring is).
@@ -144,76 +146,175 @@ def paper_parameters(preset: str = "paper", damping_ratio: float = 0.0) -> SealP
 
 
 @dataclass(frozen=True)
-class RingSection:
-    """A ring's meridian section: inner and outer radius, axial length (m)."""
+class RingBody:
+    """A seal ring as a rigid body: its meridian section (inner and outer radius, axial length,
+    m) filled with a material of `density` (kg/m^3). The ring alone, without its seat: it is
+    what tilts on its secondary seal (docs/model.md, "The rings as bodies")."""
 
     inner_radius: float
     outer_radius: float
     length: float
+    density: float
 
     def __post_init__(self):
-        for name in ("inner_radius", "outer_radius", "length"):
+        for name in ("inner_radius", "outer_radius", "length", "density"):
             object.__setattr__(self, name, positive(name, getattr(self, name)))
         if self.inner_radius >= self.outer_radius:
             raise ParameterError(f"inner_radius {self.inner_radius!r} must be below outer_radius "
                                  f"{self.outer_radius!r}", "inner_radius", self.inner_radius)
 
-    def transverse_inertia(self, mass: float) -> float:
-        """I_t = m (3 (R_o^2 + R_i^2) + L^2) / 12 (kg m^2): the ring of `mass` kg about a
-        diameter through its centre."""
-        return (positive("mass", mass) * (3 * (self.outer_radius**2 + self.inner_radius**2)
-                                          + self.length**2) / 12.0)
+    @property
+    def mass(self) -> float:
+        """m = rho pi (R_o^2 - R_i^2) L (kg)."""
+        return (self.density * np.pi * (self.outer_radius**2 - self.inner_radius**2)
+                * self.length)
+
+    @property
+    def polar_inertia(self) -> float:
+        """I_p = m (R_o^2 + R_i^2) / 2 (kg m^2), about the ring's axis."""
+        return self.mass * (self.outer_radius**2 + self.inner_radius**2) / 2.0
+
+    @property
+    def transverse_inertia(self) -> float:
+        """I_t = m (3 (R_o^2 + R_i^2) + L^2) / 12 (kg m^2), about a diameter through the mass
+        centre: I_p / 2 + m L^2 / 12, so I_p <= 2 I_t with equality only for a thin disc."""
+        return self.mass * (3 * (self.outer_radius**2 + self.inner_radius**2)
+                            + self.length**2) / 12.0
 
 
-#: The paper's Table 1 rings: rotating ID 63 / OD 80 mm x 30 mm, stationary 60 / 75 mm x 10 mm.
-ROTATING_RING_SECTION = RingSection(0.0315, 0.040, 0.030)
-STATIONARY_RING_SECTION = RingSection(0.030, 0.0375, 0.010)
+#: The paper's Table 1 rings with their materials' densities (interface: ``rings.*.density``):
+#: the rotating ring ID 63 / OD 80 mm x 30 mm of carbon graphite (1850 kg/m^3, 0.106 kg), the
+#: stationary ring ID 60 / OD 75 mm x 10 mm of sintered SiC (3100 kg/m^3, 0.049 kg).
+ROTATING_RING = RingBody(0.0315, 0.040, 0.030, 1850.0)
+STATIONARY_RING = RingBody(0.030, 0.0375, 0.010, 3100.0)
+
+#: Frames a mount's dashpot may act in (`TiltParameters.mount_rotating_damping_frame`).
+DAMPING_FRAMES = ("rotating", "stationary")
+
+
+class TiltBody(NamedTuple):
+    """What a ring brings to the tilt model: the ring's `mass` (kg), its polar and transverse
+    inertias about its mass centre (kg m^2) and the mass centre's distance behind the face
+    (`offset`, m, along the ring's own side of the face)."""
+
+    mass: float
+    polar_inertia: float
+    transverse_inertia: float
+    offset: float
 
 
 @dataclass(frozen=True)
 class TiltParameters:
-    """The tilt model's additions (config ``dynamics.mount.*``, ``dynamics.inertia_transverse_*``,
-    ``dynamics.runout``, ``dynamics.initial_misalignment``; docs/model.md, "Tilt").
+    """The tilt model's additions (config ``dynamics.mount.*``, ``dynamics.inertia_*``,
+    ``dynamics.mass_centre_offset_rotating``, ``dynamics.shaft_slope``, ``dynamics.runout``,
+    ``dynamics.initial_misalignment``, the rings' ``rings.*.density``; docs/model.md, "Tilt"
+    and "The rings as bodies").
 
-    Mounts, per tilt axis, to ground: the stationary ring's seat / O-ring
-    (`mount_stationary_stiffness` N m/rad, `mount_stationary_damping` N m s/rad; config
-    ``dynamics.mount.stationary_*``) and the rotating ring's seat on the shaft
-    (`mount_rotating_*`). The paper gives no value; the defaults are the interface's
-    check values (2e3 N m/rad, 2 N m s/rad; 5e4 N m/rad, 5 N m s/rad), an O-ring seated stator
-    some 60 times the size of the small gas-seal stator of the literature (31 N m/rad, 1.4 N m
-    s/rad), scaled with the ring. Transverse inertias (kg m^2): None takes I_t of the ring's
-    section (`ROTATING_RING_SECTION`, `STATIONARY_RING_SECTION`) with the ring's mass
-    (`SealParameters.mass_*`, seat included): 1.735e-3 (rotating, 2.4 kg) and 4.632e-3
-    (stationary, 7.92 kg). `runout` (rad, >= 0): the rotating face's tilt to the shaft axis,
-    turning with the shaft; `initial_misalignment` (rad): the stationary ring's seat tilt about
-    y, acting through the stationary mount.
+    Mounts, per tilt axis: the stationary ring's seat / O-ring to the housing
+    (`mount_stationary_stiffness` N m/rad, `mount_stationary_damping` N m s/rad) and the
+    rotating ring's seat on the shaft (`mount_rotating_*`), whose dashpot turns with the shaft
+    (`mount_rotating_damping_frame` ``"rotating"``: it damps the tilt rate seen by the seat,
+    a circulatory stiffness Omega D_r; ``"stationary"``: the earlier model, for comparison).
+    The paper gives no value; the defaults are the interface's check values (2e3 N m/rad,
+    2 N m s/rad; 5e4 N m/rad, 5 N m s/rad), an O-ring seated stator some 60 times the size of
+    the small gas-seal stator of the literature (31 N m/rad, 1.4 N m s/rad), scaled with the
+    ring.
+
+    The rings tilt alone, without their seats: `rotating_ring`, `stationary_ring` (`RingBody`)
+    give each ring's mass and inertias; `inertia_transverse_*`, `inertia_polar_rotating`
+    (kg m^2, about the mass centre) replace them where given, and are refused where no rigid
+    body containing the ring can have them (below the ring's own, or I_p > 2 I_t).
+    `mass_centre_offset_rotating` (m, 0 .. the ring's length): the rotating ring's mass centre
+    behind its face, which couples its tilt and radial motion. `shaft_slope`: the rotating
+    ring's seat sits on the bending shaft (its slope and angular stiffness at the ring's
+    station, `dynamics.shaft`); False: on a shaft that stays square. `runout` (rad, >= 0): the
+    rotating face's tilt to the shaft axis, turning with the shaft; `initial_misalignment`
+    (rad): the stationary ring's seat tilt about y, acting through the stationary mount.
     """
 
     mount_stationary_stiffness: float = 2.0e3
     mount_stationary_damping: float = 2.0
     mount_rotating_stiffness: float = 5.0e4
     mount_rotating_damping: float = 5.0
+    mount_rotating_damping_frame: str = "rotating"
+    rotating_ring: RingBody = ROTATING_RING
+    stationary_ring: RingBody = STATIONARY_RING
     inertia_transverse_stationary: float | None = None
     inertia_transverse_rotating: float | None = None
+    inertia_polar_rotating: float | None = None
+    mass_centre_offset_rotating: float = 0.015
+    shaft_slope: bool = True
     runout: float = 1.0e-4
     initial_misalignment: float = 0.0
 
     def __post_init__(self):
         for name in ("mount_stationary_stiffness", "mount_stationary_damping",
-                     "mount_rotating_stiffness", "mount_rotating_damping", "runout"):
+                     "mount_rotating_stiffness", "mount_rotating_damping", "runout",
+                     "mass_centre_offset_rotating"):
             object.__setattr__(self, name, non_negative(name, getattr(self, name)))
-        for name in ("inertia_transverse_stationary", "inertia_transverse_rotating"):
+        one_of("mount_rotating_damping_frame", self.mount_rotating_damping_frame, DAMPING_FRAMES)
+        for name in ("rotating_ring", "stationary_ring"):
+            if not isinstance(getattr(self, name), RingBody):
+                raise ParameterError(f"{name} must be a RingBody, got {getattr(self, name)!r}",
+                                     name, getattr(self, name))
+        if not isinstance(self.shaft_slope, bool):
+            raise ParameterError(f"shaft_slope must be true or false, got {self.shaft_slope!r}",
+                                 "shaft_slope", self.shaft_slope)
+        if self.mass_centre_offset_rotating > self.rotating_ring.length:
+            raise ParameterError(
+                f"mass_centre_offset_rotating {self.mass_centre_offset_rotating!r} m lies beyond "
+                f"the rotating ring's back (its length is {self.rotating_ring.length!r} m)",
+                "mass_centre_offset_rotating", self.mass_centre_offset_rotating)
+        for name in ("inertia_transverse_stationary", "inertia_transverse_rotating",
+                     "inertia_polar_rotating"):
             if getattr(self, name) is not None:
                 object.__setattr__(self, name, positive(name, getattr(self, name)))
         object.__setattr__(self, "initial_misalignment",
                            finite("initial_misalignment", self.initial_misalignment))
+        self._check_rigid(*self.bodies())
 
-    def transverse_inertias(self, params: SealParameters) -> tuple[float, float]:
-        """(stationary, rotating) I_t (kg m^2): the given values, else from the ring sections."""
-        stationary = self.inertia_transverse_stationary
-        rotating = self.inertia_transverse_rotating
-        if stationary is None:
-            stationary = STATIONARY_RING_SECTION.transverse_inertia(params.mass_stationary_ring)
-        if rotating is None:
-            rotating = ROTATING_RING_SECTION.transverse_inertia(params.mass_rotating_ring)
-        return stationary, rotating
+    def bodies(self) -> tuple[TiltBody, TiltBody]:
+        """(stationary, rotating) `TiltBody`: each ring's own mass and inertias, replaced by the
+        given ones; the stationary ring's mass centre taken at its face (it has no spin, and
+        its offset is left out: docs/model.md)."""
+        stationary, rotating = self.stationary_ring, self.rotating_ring
+        return (TiltBody(stationary.mass, stationary.polar_inertia,
+                         _given(self.inertia_transverse_stationary, stationary.transverse_inertia),
+                         0.0),
+                TiltBody(rotating.mass, _given(self.inertia_polar_rotating, rotating.polar_inertia),
+                         _given(self.inertia_transverse_rotating, rotating.transverse_inertia),
+                         self.mass_centre_offset_rotating))
+
+    def _check_rigid(self, stationary: TiltBody, rotating: TiltBody) -> None:
+        """A body that contains the ring has at least the ring's inertias, and every rigid
+        body has I_p <= 2 I_t (equality: a thin disc)."""
+        own = {"inertia_transverse_stationary": self.stationary_ring.transverse_inertia,
+               "inertia_transverse_rotating": self.rotating_ring.transverse_inertia,
+               "inertia_polar_rotating": self.rotating_ring.polar_inertia}
+        for name, minimum in own.items():
+            value = getattr(self, name)
+            if value is not None and value < minimum * (1 - 1e-12):
+                raise ParameterError(f"{name} {value!r} kg m^2 is below the ring's own "
+                                     f"{minimum:.4g} kg m^2 (its section and density): no body "
+                                     "containing the ring has less", name, value)
+        if rotating.polar_inertia > 2 * rotating.transverse_inertia * (1 + 1e-12):
+            name = ("inertia_polar_rotating" if self.inertia_polar_rotating is not None
+                    else "inertia_transverse_rotating")
+            raise ParameterError(
+                f"{name} {getattr(self, name)!r} kg m^2: the rotating ring's I_p = "
+                f"{rotating.polar_inertia:.4g} exceeds 2 I_t = {2 * rotating.transverse_inertia:.4g}"
+                " kg m^2, which no rigid body can have", name, getattr(self, name))
+
+    def check_masses(self, params: SealParameters) -> None:
+        """ParameterError naming ``mass_*_ring`` where `params` gives a ring with its seat less
+        mass than the ring alone (the seats' masses are what is left)."""
+        for name, ring in (("mass_stationary_ring", self.stationary_ring),
+                           ("mass_rotating_ring", self.rotating_ring)):
+            if getattr(params, name) < ring.mass:
+                raise ParameterError(f"{name} {getattr(params, name)!r} kg (ring and seat) is below "
+                                     f"the ring's own {ring.mass:.4g} kg (its section and density)",
+                                     name, getattr(params, name))
+
+
+def _given(value: float | None, default: float) -> float:
+    return default if value is None else value

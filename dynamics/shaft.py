@@ -126,21 +126,61 @@ def shaft_stiffness(shaft: ShaftParameters) -> np.ndarray:
     return np.linalg.inv(shaft_flexibility(shaft))
 
 
+def point_load_slope(shaft: ShaftParameters, load_position: float, x) -> np.ndarray:
+    """Slope dv/dx (rad/N) at `x` (m) per unit point load at `load_position`: the derivative of
+    `point_load_deflection`, [b (L^2 - b^2 - 3 x^2) + 3 L <x - a>^2] / (6 E I L)."""
+    x = np.asarray(x, dtype=float)
+    b = shaft.length - load_position
+    beyond = np.clip(x - load_position, 0.0, None)
+    return (b * (shaft.length**2 - b**2 - 3 * x**2) + 3 * shaft.length * beyond**2) / (
+        6.0 * shaft.bending_rigidity * shaft.length)
+
+
+def angular_flexibility(shaft: ShaftParameters) -> float:
+    """Rotation (rad) at the rotating ring's station per unit moment (N m) there, both stations
+    otherwise free: (a^3 + b^3) / (3 E I L^2) with b = L - a (the unit-load integral of the
+    moment line x/L, (L - x)/L)."""
+    a = shaft.rotating_ring_position
+    b = shaft.length - a
+    return (a**3 + b**3) / (3.0 * shaft.bending_rigidity * shaft.length**2)
+
+
+def shaft_flexibility_with_slope(shaft: ShaftParameters) -> np.ndarray:
+    """3x3 flexibility of the shaft over (force at the stationary ring, force at the rotating
+    ring, moment at the rotating ring) -> (deflection, deflection, slope there): m/N, m/(N m),
+    rad/N, rad/(N m). The slope column is the slope row by Maxwell's reciprocity."""
+    flexibility = np.zeros((3, 3))
+    flexibility[:2, :2] = shaft_flexibility(shaft)
+    slope = [point_load_slope(shaft, a, shaft.rotating_ring_position) for a in shaft.ring_positions]
+    flexibility[2, :2] = flexibility[:2, 2] = slope
+    flexibility[2, 2] = angular_flexibility(shaft)
+    return flexibility
+
+
+def shaft_stiffness_with_slope(shaft: ShaftParameters) -> np.ndarray:
+    """3x3 stiffness over (deflection at the stationary ring, deflection at the rotating ring,
+    slope at the rotating ring) (N/m, N/rad, N m/rad): what the tilt model's rotating-ring seat
+    sits on. Its slope condensed out moment-free is `shaft_stiffness`."""
+    return np.linalg.inv(shaft_flexibility_with_slope(shaft))
+
+
 def check_shaft_stiffness(stiffness) -> np.ndarray:
-    """`stiffness` as a float 2x2 array if it is finite, symmetric and positive definite (a
-    stable elastic shaft), else ParameterError naming ``shaft_stiffness`` -- the paper's printed
-    matrix (negative diagonal) is rejected here."""
+    """`stiffness` as a float array if it is a finite, symmetric and positive definite 2x2
+    (deflections at the two ring stations) or 3x3 (and the slope at the rotating ring,
+    `shaft_stiffness_with_slope`) matrix: a stable elastic shaft; else ParameterError naming
+    ``shaft_stiffness`` -- the paper's printed matrix (negative diagonal) is rejected here."""
     try:
         matrix = np.array(stiffness, dtype=float)
     except (TypeError, ValueError):
         matrix = np.full((0,), np.nan)
-    if matrix.shape != (2, 2) or not np.all(np.isfinite(matrix)):
-        raise ParameterError(f"shaft_stiffness must be a finite 2x2 matrix (N/m), got "
-                             f"{stiffness!r}", "shaft_stiffness", stiffness)
-    if not np.isclose(matrix[0, 1], matrix[1, 0], rtol=1e-9, atol=0.0):
+    if matrix.shape not in ((2, 2), (3, 3)) or not np.all(np.isfinite(matrix)):
+        raise ParameterError(f"shaft_stiffness must be a finite 2x2 or 3x3 matrix (N/m, with the "
+                             f"slope N/rad, N m/rad), got {stiffness!r}", "shaft_stiffness",
+                             stiffness)
+    if not np.allclose(matrix, matrix.T, rtol=1e-9, atol=0.0):
         raise ParameterError(f"shaft_stiffness must be symmetric, got {matrix.tolist()!r}",
                              "shaft_stiffness", stiffness)
-    if matrix[0, 0] <= 0.0 or np.linalg.det(matrix) <= 0.0:
+    if np.any(np.linalg.eigvalsh((matrix + matrix.T) / 2) <= 0.0):
         raise ParameterError("shaft_stiffness must be positive definite (a stable elastic "
                              f"shaft), got {matrix.tolist()!r}", "shaft_stiffness", stiffness)
     return matrix
@@ -157,10 +197,10 @@ def condensed_stiffness(stiffness: np.ndarray) -> float:
     for a static load applied at the rotating ring alone. The default model keeps both stations
     instead (`dynamics.network`), where k_ey2 acts at the stationary-ring station.
 
-    ParameterError unless `stiffness` is a finite, symmetric, positive definite 2x2 matrix.
+    ParameterError unless `stiffness` is a finite, symmetric, positive definite 2x2 (or, with
+    the slope, 3x3) matrix.
     """
-    matrix = check_shaft_stiffness(stiffness)
-    return float(matrix[1, 1] - matrix[0, 1] * matrix[1, 0] / matrix[0, 0])
+    return float(1.0 / np.linalg.inv(check_shaft_stiffness(stiffness))[1, 1])
 
 
 def hermite_beam_flexibility(shaft: ShaftParameters, nodes, points) -> np.ndarray:

@@ -20,7 +20,8 @@ B = k_c / c_e, i.e. F_el = k_c (dh - u) = k_e u + c_e u' (u = x2 - xi, the film'
 compression, m); without internal state (parallel, or series with c_e = 0) K_d is the
 element's static stiffness and C_d its damping. In first-order form the state is z = (q, q', u):
 2n + s states (`state_matrices`). C may hold a skew-symmetric gyroscopic part (the rotating
-ring's I_p Omega), so only M and K are symmetric by construction.
+ring's I_p Omega) and K a skew-symmetric circulatory one (its seat's dashpot turning with the
+shaft, Omega D_r), so only M is symmetric by construction.
 """
 
 from __future__ import annotations
@@ -74,8 +75,8 @@ class LinearModel:
 
     def mass_factor(self) -> np.ndarray:
         """L of M = L L^T after checking the matrices: M, C, K n x n and finite, M symmetric
-        positive definite, K symmetric (C may hold a skew gyroscopic part); ParameterError
-        naming the matrix otherwise."""
+        positive definite (C may hold a skew gyroscopic part, K a skew circulatory one);
+        ParameterError naming the matrix otherwise."""
         n = len(self.dof)
         for name in ("M", "C", "K"):
             matrix = np.asarray(getattr(self, name))
@@ -84,12 +85,9 @@ class LinearModel:
                                      f"shape {matrix.shape}", name, matrix)
             if not np.all(np.isfinite(matrix)):
                 raise ParameterError(f"model.{name} must be finite", name, matrix)
-        for name in ("M", "K"):
-            matrix = np.asarray(getattr(self, name), dtype=float)
-            if not np.allclose(matrix, matrix.T, rtol=1e-10, atol=1e-12 * np.abs(matrix).max()):
-                raise ParameterError(f"model.{name} must be symmetric, got {matrix.tolist()!r}",
-                                     name, matrix)
         M = np.asarray(self.M, dtype=float)
+        if not np.allclose(M, M.T, rtol=1e-10, atol=1e-12 * np.abs(M).max()):
+            raise ParameterError(f"model.M must be symmetric, got {M.tolist()!r}", "M", M)
         try:
             return scipy.linalg.cholesky(M, lower=True)
         except np.linalg.LinAlgError:

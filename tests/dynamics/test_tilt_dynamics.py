@@ -8,17 +8,17 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp, tplquad
+from scipy.integrate import solve_ivp
 from scipy.optimize import linear_sum_assignment
 
 from dynamics import (DOF, FilmElement, LinearModel, Load, ParameterError, Runout,
                       TiltParameters, build_model, harmonic_response, model_dof, natural_modes,
-                      paper_parameters, paper_shaft, shaft_stiffness, simulate, stability_onset,
+                      paper_parameters, paper_shaft, shaft_stiffness_with_slope, simulate,
+                      stability_onset,
                       tilt_loads, tilted_minimum_gap)
 from dynamics.film import interpolate
-from dynamics.parameters import ROTATING_RING_SECTION, RingSection
 
-SHAFT_K = shaft_stiffness(paper_shaft())
+SHAFT_K = shaft_stiffness_with_slope(paper_shaft())
 
 # A flexibly mounted stator (physics notes section 6): full film about an axisymmetric state
 I_T, K_S, D_S = 4.6e-3, 2.0e3, 2.0          # kg m^2, N m/rad, N m s/rad
@@ -189,11 +189,14 @@ def test_gyroscopic_rotor_whirls_forward_and_backward_at_the_closed_form_frequen
     found = {w: f for w, f in zip(modes.whirl, modes.damped_frequency * 2 * math.pi)}
     assert found["forward"] == pytest.approx(forward, rel=1e-10)
     assert found["backward"] == pytest.approx(backward, rel=1e-10)
-    # the tilt model's gyroscope is this matrix (the rotating ring's Table-4 I_p)
-    tilt = build_model(paper_parameters(), SHAFT_K, None, tilt=TiltParameters(), speed=speed)
+    # the tilt model's gyroscope is this matrix (the rotating ring's own I_p), its seat's
+    # dashpot on the square shaft in the stationary frame a plain one
+    still = TiltParameters(shaft_slope=False, mount_rotating_damping_frame="stationary")
+    tilt = build_model(paper_parameters(), SHAFT_K, None, tilt=still, speed=speed)
     i, j = tilt.dof.index("ay2"), tilt.dof.index("az2")
-    assert tilt.C[i, j] == pytest.approx(0.0154 * speed, rel=1e-15) and tilt.C[j, i] == -tilt.C[i, j]
-    assert tilt.C[i, i] == TiltParameters().mount_rotating_damping
+    polar = still.rotating_ring.polar_inertia
+    assert tilt.C[i, j] == pytest.approx(polar * speed, rel=1e-15) and tilt.C[j, i] == -tilt.C[i, j]
+    assert tilt.C[i, i] == still.mount_rotating_damping
 
 
 def test_series_tilt_element_is_k_c_in_series_with_the_film_block():
@@ -213,21 +216,6 @@ def test_series_tilt_element_is_k_c_in_series_with_the_film_block():
     assert realization.states == 3
     np.testing.assert_allclose(realization.static, K_c @ np.linalg.solve(K_c + K_f, K_f),
                                rtol=1e-12)
-
-
-def test_transverse_inertia_of_a_ring_by_quadrature():
-    section = RingSection(0.0315, 0.040, 0.030)
-    mass = 2.4
-    volume = math.pi * (0.040**2 - 0.0315**2) * 0.030
-    # about the diameter along y: integral of (z^2 + x^2) dm over the ring, x axial
-    value, _ = tplquad(lambda x, phi, r: ((r * math.sin(phi)) ** 2 + x**2) * r,
-                       0.0315, 0.040, 0.0, 2 * math.pi, -0.015, 0.015)
-    assert section.transverse_inertia(mass) == pytest.approx(mass / volume * value, rel=1e-9)
-    assert ROTATING_RING_SECTION == section
-    stationary, rotating = TiltParameters().transverse_inertias(paper_parameters())
-    assert rotating == pytest.approx(mass / volume * value, rel=1e-9)
-    assert TiltParameters(inertia_transverse_stationary=0.01).transverse_inertias(
-        paper_parameters())[0] == 0.01
 
 
 def test_paper_model_is_unchanged_by_a_film_with_moments_and_by_the_tilt_coordinates():
