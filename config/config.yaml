@@ -32,11 +32,11 @@ thermal:                       # the seal at its temperature (docs/model.md)
   sealed_temperature: 313.15   # K, the sealed oil
   convection: {rotating: becker, stationary: becker}   # W/(m^2 K) or becker (Becker 1963)
   deformation: true            # thermal coning: the rings' thermoelastic coning joins the gap
-rings:                         # paper Table 1 sections; materials: carbon-graphite / SiC
+rings:                         # paper Table 1 sections; materials: carbon-graphite / SiC; density: the ring's mass and inertias (kg/m^3)
   rotating: {inner_radius: 0.0315, outer_radius: 0.040, length: 0.030, conductivity: 10.0,
-             expansion: 4.9e-6, youngs_modulus: 1.3e+10, poisson_ratio: 0.2}
+             expansion: 4.9e-6, youngs_modulus: 1.3e+10, poisson_ratio: 0.2, density: 1850.0}
   stationary: {inner_radius: 0.030, outer_radius: 0.0375, length: 0.010, conductivity: 120.0,
-               expansion: 4.3e-6, youngs_modulus: 4.1e+11, poisson_ratio: 0.15}
+               expansion: 4.3e-6, youngs_modulus: 4.1e+11, poisson_ratio: 0.15, density: 3100.0}
 pressure:
   inner: 1.0e+5                # Pa (absolute) at r = inner_radius
   outer: 5.0e+5                # Pa (absolute) at r = outer_radius
@@ -70,8 +70,12 @@ dynamics:
     stationary_damping: 2.0        # N m s/rad
     rotating_stiffness: 5.0e+4     # N m/rad, rotating ring's seat on the shaft
     rotating_damping: 5.0          # N m s/rad
-  inertia_transverse_stationary: null  # kg m^2; null: from the 60/75 mm x 10 mm ring and its mass (4.632e-3)
-  inertia_transverse_rotating: null    # kg m^2; null: from the 63/80 mm x 30 mm ring and its mass (1.735e-3)
+    rotating_damping_frame: rotating   # the seat's dashpot turns with the shaft (internal damping) | stationary
+  inertia_transverse_stationary: null  # kg m^2 about the mass centre; null: the ring's own from rings.stationary (2.88e-5)
+  inertia_transverse_rotating: null    # kg m^2; null: the ring's own from rings.rotating (7.66e-5)
+  inertia_polar_rotating: null         # kg m^2, its gyroscopic I_p; null: the ring's own (1.373e-4); Table 4's 0.0154 is ring + seat
+  mass_centre_offset_rotating: 0.015   # m, the rotating ring's mass centre behind its face (half its 30 mm)
+  shaft_slope: true            # the rotating ring's seat on the bending shaft's slope
   runout: 1.0e-4               # rad, tilt of the rotating face to the shaft axis, turning at 1x
   initial_misalignment: 0.0    # rad, stationary ring's seat tilt about y
   axial_film_stiffness: null   # N/m; null: k_nx3 from the film solve of each speed (paper: 6.6e+5)

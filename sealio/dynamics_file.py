@@ -60,13 +60,16 @@ MATRICES = (("M", "kg or kg m^2", "mass matrix"),
             ("K", "N/m or N m/rad", "stiffness matrix of the structure (the film element apart)"))
 
 
-def write(path, model, modes, response, summary, harmonic, params: dict, source=None) -> None:
+def write(path, model, modes, response, summary, harmonic, bodies, params: dict,
+          source=None) -> None:
     """Write one speed's dynamics atomically to `path`.
 
     model: dynamics.LinearModel (structure + film element); modes: its dynamics.Modes;
     response: the dynamics.TimeResponse from rest, or None where the model is unstable;
     summary: response.summary(...) (its spectrum is stored), None with no response;
     harmonic: dynamics.HarmonicResponse of this speed (its steady amplitudes are stored);
+    bodies: the tilt model's rings as bodies (`dynamics.TiltParameters.bodies()`: stationary,
+    rotating), None for the paper model;
     params: the config values used (`sealio.params.dynamics_params(cfg)`), recorded as
     provenance with the git revision of the folder `source`.
     """
@@ -108,8 +111,26 @@ def write(path, model, modes, response, summary, harmonic, params: dict, source=
             write_array(h5file, name, harmonic.steady_amplitude(coordinate)[0],
                         harmonic.unit(coordinate), description)
         write_array(h5file, "speed_rpm", response.speed_rpm, "rpm", "shaft speed")
+        if bodies is not None:
+            _write_ring_bodies(h5file, bodies)
         _write_film_element(h5file.create_group("film_element"), model.film)
         _write_spectrum(h5file.create_group("spectrum"), summary.opening_force_spectrum)
+
+
+def _write_ring_bodies(h5file: h5py.File, bodies) -> None:
+    """The rings as the bodies that tilt, rotating first (interface: dimension ``ring``)."""
+    stationary, rotating = bodies
+    write_scale(h5file, "ring", ["rotating", "stationary"], "-", "the seal's two rings")
+    for field, name, units, description in (
+            ("mass", "ring_mass", "kg", "the ring's own mass (section and density; its seat "
+             "is in the translational masses m1, m2 only)"),
+            ("polar_inertia", "ring_polar_inertia", "kg m^2", "polar inertia about the ring's "
+             "axis (the rotating ring's gyroscopic I_p)"),
+            ("transverse_inertia", "ring_transverse_inertia", "kg m^2", "transverse inertia "
+             "about a diameter through the mass centre"),
+            ("offset", "ring_mass_centre_offset", "m", "the mass centre behind the face")):
+        write_array(h5file, name, [getattr(rotating, field), getattr(stationary, field)], units,
+                    description, ("ring",))
 
 
 def _no_response(model: LinearModel, harmonic) -> tuple[TimeResponse, ResponseSummary]:

@@ -14,8 +14,8 @@ import dataclasses
 import functools
 from typing import NamedTuple
 
-from dynamics import (Load, SealParameters, ShaftParameters, TiltParameters, default_loads,
-                      paper_parameters, tilt_loads)
+from dynamics import (Load, RingBody, SealParameters, ShaftParameters, TiltParameters,
+                      default_loads, paper_parameters, tilt_loads)
 from fem import (AsperityContact, BoundaryPressures, ClosingForce, FaceGeometry, Fluid,
                  HertzContact, MeshOptions, closing_force)
 from fem.parameters import check_cavitation_bound
@@ -175,7 +175,8 @@ def thermal_inputs(cfg: dict) -> ThermalInputs:
     options = _build(ThermalOptions, cfg, "thermal")
     sections = []
     for ring in ("rotating", "stationary"):
-        values = dict(cfg["rings"][ring])
+        # the density is the ring as a body in the dynamics (`ring_body`), not its heat
+        values = {key: value for key, value in cfg["rings"][ring].items() if key != "density"}
         sections.append(_construct(RingSection, values,
                                    {key: ("rings", ring, key) for key in values}))
     face = cfg["face"]
@@ -276,16 +277,37 @@ def seal_parameters(cfg: dict) -> SealParameters:
     return _construct(SealParameters, values, paths)
 
 
+def ring_body(cfg: dict, ring: str) -> RingBody:
+    """The ring `ring` (rotating | stationary) as a rigid body: its section and density
+    (rings.<ring>)."""
+    names = _field_names(RingBody)
+    values = {name: cfg["rings"][ring][name] for name in names}
+    return _construct(RingBody, values, {name: ("rings", ring, name) for name in names})
+
+
 def tilt_parameters(cfg: dict) -> TiltParameters | None:
     """TiltParameters of `dynamics.model: tilt` from its keys (`dynamics.mount.*` as
-    ``mount_*``, `dynamics.inertia_transverse_*`, `dynamics.runout`,
-    `dynamics.initial_misalignment`); None for the paper model."""
+    ``mount_*``, `dynamics.inertia_*`, `dynamics.mass_centre_offset_rotating`,
+    `dynamics.shaft_slope`, `dynamics.runout`, `dynamics.initial_misalignment`) and the rings'
+    bodies (`ring_body`), checked against the rings' masses with their seats
+    (`dynamics.parameters.mass_*_ring`); None for the paper model."""
     if cfg["dynamics"].get("model", "paper") != "tilt":
         return None
     values, paths = section_fields(cfg, "dynamics")
     names = [name for name in _field_names(TiltParameters) if name in values]
-    return _construct(TiltParameters, {name: values[name] for name in names},
-                      {name: paths[name] for name in names})
+    tilt = _construct(TiltParameters,
+                      {**{name: values[name] for name in names},
+                       "rotating_ring": ring_body(cfg, "rotating"),
+                       "stationary_ring": ring_body(cfg, "stationary")},
+                      {**{name: paths[name] for name in names},
+                       "rotating_ring": ("rings", "rotating"),
+                       "stationary_ring": ("rings", "stationary")})
+    try:
+        tilt.check_masses(seal_parameters(cfg))
+    except ValueError as error:
+        raise ConfigError(f"dynamics.parameters.{error.parameter}",
+                          getattr(seal_parameters(cfg), error.parameter), str(error)) from None
+    return tilt
 
 
 def dynamics_inputs(cfg: dict) -> DynamicsInputs:

@@ -94,19 +94,21 @@ def map_films(cfg: dict, speeds_rpm, annulus=None, on_film=None) -> list[FilmRes
 class Dynamics(NamedTuple):
     """The dynamics of one speed: the model, its modes, the response from rest and its summary
     (None where the model is unstable: no response from rest is bounded), the steady harmonic
-    response."""
+    response; and, in the tilt model, the rings as the bodies that tilt (`TiltParameters.bodies`:
+    stationary, rotating; None in the paper model)."""
 
     model: LinearModel
     modes: Modes
     response: TimeResponse | None
     summary: ResponseSummary | None
     harmonic: HarmonicResponse
+    bodies: tuple | None = None
 
 
 def _model(inputs, film, shaft_stiffness, speed: float) -> LinearModel:
     """The model of `inputs` (`sealio.inputs.DynamicsInputs`: 11 coordinates, or 15 with tilt)
     with the film element of `film` (a FilmResult, or the film file's content as one; the
-    config's dynamics.axial_film_* overrides applied), the 2x2 lateral `shaft_stiffness` (N/m)
+    config's dynamics.axial_film_* overrides applied), the lateral `shaft_stiffness` (N/m; 3x3 with the slope)
     and the gyroscopic coupling at `speed` (rad/s)."""
     return _model_of(inputs, shaft_stiffness)(inputs.overrides.element(film, tilt=inputs.face_radii is not None),
                                               speed)
@@ -136,7 +138,8 @@ def dynamics_at(cfg: dict, film, shaft_stiffness, rpm) -> Dynamics:
         response = simulate(model, inputs.loads, speed, inputs.duration, inputs.sample_rate)
         summary = response.summary(window=spectrum["window"], peaks=spectrum["peaks"])
     harmonic = harmonic_response([speed], model, inputs.loads, [modes])
-    return Dynamics(model, modes, response, summary, harmonic)
+    return Dynamics(model, modes, response, summary, harmonic,
+                    None if inputs.tilt is None else inputs.tilt.bodies())
 
 
 def _warn_if_band_too_narrow(model: LinearModel, modes: Modes, film) -> None:

@@ -10,7 +10,7 @@ import pytest
 
 import samples
 from samples import REPOSITORY, SPEEDS_RPM, dynamics_at, film_at, run_snakemake, small_config
-from dynamics import shaft_stiffness
+from dynamics import shaft_stiffness_with_slope
 from sealio import dynamics_file, film_file, map_file, stages, study_file
 from sealio.inputs import shaft_inputs
 from sealio.params import dynamics_params, film_params, study_params
@@ -31,7 +31,7 @@ def study(tmp_path_factory):
     """A written study: folder, cfg, per-speed objects and files, the map, the study file."""
     cfg = small_config()
     folder = tmp_path_factory.mktemp("results") / cfg["study"]
-    shaft = shaft_stiffness(shaft_inputs(cfg))
+    shaft = shaft_stiffness_with_slope(shaft_inputs(cfg))
     films, runs, film_files, dynamics_files = [], [], [], []
     for rpm in SPEEDS_RPM:
         film = film_at(cfg, rpm)

@@ -18,7 +18,7 @@ import pytest
 from scipy.integrate import quad
 from skfem import Functional
 
-from dynamics import shaft_stiffness
+from dynamics import shaft_stiffness_with_slope
 from fem import BoundaryPressures, FaceGeometry
 from sealio import stages
 from sealio.config import load_config
@@ -108,7 +108,7 @@ def dynamics_at(cfg: dict, rpm, film) -> stages.Dynamics:
     with warnings.catch_warnings():
         # the paper's stiff torsion modes (23, 48 kHz) alias at 20 kHz; known and irrelevant here
         warnings.filterwarnings("ignore", message=".*above the Nyquist frequency")
-        return stages.dynamics_at(cfg, film, shaft_stiffness(shaft_inputs(cfg)), rpm)
+        return stages.dynamics_at(cfg, film, shaft_stiffness_with_slope(shaft_inputs(cfg)), rpm)
 
 
 def mirror_permutation(points):

@@ -145,7 +145,7 @@ def test_table_and_plot():
 
 @pytest.mark.parametrize("M, C, K, word", [
     ([[1.0, 0.0], [0.0, 0.0]], np.zeros((2, 2)), np.eye(2), "M must be positive definite"),
-    (np.eye(2), np.zeros((2, 2)), [[2.0, -1.0], [0.0, 2.0]], "K must be symmetric"),
+    ([[1.0, 0.5], [0.0, 1.0]], np.zeros((2, 2)), np.eye(2), "M must be symmetric"),
 ])
 def test_unphysical_models_are_rejected(M, C, K, word):
     with pytest.raises(ValueError, match=word):

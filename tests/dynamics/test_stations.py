@@ -14,7 +14,7 @@ from dynamics.shaft import condensed_stiffness
 
 SHAFT_K = shaft_stiffness(paper_shaft())
 I = {name: i for i, name in enumerate(DOF)}
-FULL = DOF + STATION_COORDINATES  # the 11 coordinates and the two massless shaft stations
+FULL = DOF + STATION_COORDINATES[:2]  # the 11 coordinates and the two massless shaft stations
 
 
 def full_stiffness(params):

@@ -234,8 +234,11 @@ def test_paper_model_is_unchanged_by_a_film_with_moments_and_by_the_tilt_coordin
     r1, r2 = (simulate(m, loads, 125.66, 0.05, 20000.0) for m in (paper, same))
     np.testing.assert_array_equal(r1.q, r2.q)
     # the tilt model holds the paper model's 11 coordinates unchanged beside the tilts: with no
-    # z-gamma coupling in the film, its non-tilt modes are the paper model's
-    tilt = build_model(params, SHAFT_K, tilted, tilt=TiltParameters(), speed=125.66)
+    # z-gamma coupling in the film, a seat on a square shaft and the ring's mass centre at its
+    # face, its non-tilt modes are the paper model's (the shaft's slope and the offset couple
+    # them: test_ring_bodies)
+    apart = TiltParameters(shaft_slope=False, mass_centre_offset_rotating=0.0)
+    tilt = build_model(params, SHAFT_K, tilted, tilt=apart, speed=125.66)
     assert tilt.dof == DOF + ("ay1", "az1", "ay2", "az2")
     np.testing.assert_array_equal(tilt.K[:11, :11], paper.K)
     np.testing.assert_array_equal(tilt.M[:11, :11], paper.M)

@@ -10,7 +10,7 @@ from sealio import dynamics_file
 
 
 def test_the_run_is_stored_whole(study):
-    model, modes, response, summary, _ = study.runs[1]
+    model, modes, response, summary, *_ = study.runs[1]
     spectrum = summary.opening_force_spectrum
     content = dynamics_file.read(study.dynamics_files[1])
     # the sample study is the default's: the tilt model's 15 coordinates
@@ -55,7 +55,7 @@ def test_summary_scalars_match_an_independent_reduction_of_the_stored_histories(
 
 
 def test_the_dynamics_file_opens_in_xarray_with_named_dimensions(study):
-    model, modes, response, _, _ = study.runs[0]
+    model, modes, response, *_ = study.runs[0]
     with xr.open_dataset(study.dynamics_files[0], engine="h5netcdf") as ds:
         assert ds["q"].dims == ("time", "dof") and ds["K"].dims == ("dof", "dof_j")
         assert float(ds["K"].sel(dof="x1", dof_j="x2")) == model.K[0, 3]
@@ -82,11 +82,12 @@ def test_the_spectrum_peaks_are_stored_largest_first(study):
 
 
 def test_mismatched_coordinates_are_rejected(study, tmp_path):
-    model, modes, response, summary, harmonic = study.runs[0]
+    model, modes, response, summary, harmonic, _ = study.runs[0]
     reordered = type(model)(dof=tuple(reversed(model.dof)), M=model.M, C=model.C, K=model.K,
                             film=model.film)
     with pytest.raises(ValueError, match="share one dof order"):
-        dynamics_file.write(tmp_path / "bad.h5", reordered, modes, response, summary, harmonic, {})
+        dynamics_file.write(tmp_path / "bad.h5", reordered, modes, response, summary, harmonic, None,
+                            {})
     assert not (tmp_path / "bad.h5").exists()
 
 
@@ -134,7 +135,7 @@ def test_the_film_element_group_holds_the_interface_names(study):
 
 
 def test_stability_and_the_steady_amplitudes_are_stored(study):
-    _, modes, _, _, harmonic = study.runs[1]
+    _, modes, _, _, harmonic, _ = study.runs[1]
     content = dynamics_file.read(study.dynamics_files[1])
     assert content["stable"] == 1 and content["stability"].startswith("stable at 1200 r/min")
     np.testing.assert_array_equal(content["log_decrement"], modes.log_decrement)
@@ -144,14 +145,14 @@ def test_stability_and_the_steady_amplitudes_are_stored(study):
 
 
 def test_an_unstable_speed_is_written_without_a_response(study, tmp_path):
-    model, _, _, _, harmonic = study.runs[0]
+    model, _, _, _, harmonic, _ = study.runs[0]
     diverging = type(model)(dof=model.dof, M=model.M, C=model.C, K=model.K,
                             film=FilmElement("parallel", -1.0e9, model.film.film_damping, 0.0,
                                              film_load=700.0))
     modes = natural_modes(diverging)
     assert modes.statically_unstable
     path = tmp_path / "unstable.h5"
-    dynamics_file.write(path, diverging, modes, None, None, harmonic, {})
+    dynamics_file.write(path, diverging, modes, None, None, harmonic, None, {})
     content = dynamics_file.read(path)
     assert content["stable"] == 0 and content["stability"].startswith("statically unstable")
     assert content["q"].shape == (0, len(model.dof)) and np.isnan(content["opening_force_amplitude"])

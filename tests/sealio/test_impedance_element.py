@@ -86,8 +86,8 @@ def test_modes_above_the_fitted_band_are_warned_about_with_the_key():
     from samples import dynamics_at, film_at, small_config
 
     cfg = small_config()
-    cfg["impedance"]["max_frequency"] = 100.0  # below the rings' tilt modes (400-500 Hz)
+    cfg["impedance"]["max_frequency"] = 50.0  # below the axial mode of the rings (97 Hz)
     film = film_at(cfg, 1600)
     assert film.impedance_order > 0
-    with pytest.warns(UserWarning, match="impedance.max_frequency 100 Hz"):
+    with pytest.warns(UserWarning, match="impedance.max_frequency 50 Hz"):
         dynamics_at(cfg, 1600, film)

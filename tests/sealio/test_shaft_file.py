@@ -4,8 +4,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from dynamics.shaft import (beam_fe_flexibility, condensed_stiffness, paper_comparison,
-                            paper_shaft, shaft_flexibility, shaft_stiffness)
+from dynamics.shaft import (angular_flexibility, beam_fe_flexibility, condensed_stiffness,
+                            paper_comparison,
+                            paper_shaft, shaft_flexibility, shaft_stiffness,
+                            shaft_stiffness_with_slope)
 from sealio import shaft_file
 
 
@@ -16,7 +18,8 @@ def written(tmp_path_factory):
     beam = beam_fe_flexibility(shaft, 6)
     path = tmp_path_factory.mktemp("shaft") / "shaft.h5"
     shaft_file.write(path, shaft, flexibility, stiffness, beam, 6, paper_comparison(shaft),
-                     condensed_stiffness(stiffness), {"shaft": {"diameter": shaft.diameter}})
+                     condensed_stiffness(stiffness), shaft_stiffness_with_slope(shaft),
+                     {"shaft": {"diameter": shaft.diameter}})
     return path, flexibility, stiffness, beam
 
 
@@ -32,6 +35,13 @@ def test_the_matrices_are_stored_beside_the_paper_s(written):
     # what y3/z3 see: the rotating-ring point with the stationary-ring point force-free
     assert content["condensed_stiffness"] == pytest.approx(1.0 / flexibility[1, 1], rel=1e-12)
     assert content["provenance"]["config"] == {"shaft": {"diameter": 0.057}}
+    # the tilt model's: the slope at the rotating ring beside the deflections, its 2x2 the
+    # deflections' with the slope moment-free
+    with_slope = shaft_file.model_stiffness(path)
+    np.testing.assert_allclose(np.linalg.inv(np.linalg.inv(with_slope)[:2, :2]), stiffness,
+                               rtol=1e-10)
+    assert content["angular_stiffness"] == pytest.approx(
+        1 / angular_flexibility(paper_shaft()), rel=1e-12)
 
 
 def test_every_dataset_has_units_and_opens_in_xarray(written):

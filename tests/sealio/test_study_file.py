@@ -10,7 +10,7 @@ import pytest
 import xarray as xr
 from samples import SCHEMA, SPEEDS_RPM
 
-from dynamics import shaft_stiffness
+from dynamics import shaft_stiffness_with_slope
 from fem import BoundaryPressures, FilmModel
 from sealio import map_file, stages, study_file
 from sealio.config import validate_config
@@ -86,7 +86,7 @@ def test_the_margins_without_the_assumed_modal_damping_are_the_map_at_ratio_zero
     bare["dynamics"]["damping_ratio"] = 0.0
     speeds, operating, rows = map_file.read(study.map_files)
     expected = stages.map_dynamics(bare, speeds, rows, operating,
-                                   shaft_stiffness(shaft_inputs(bare)))
+                                   shaft_stiffness_with_slope(shaft_inputs(bare)))
     with xr.open_dataset(study.path, group="campbell", engine="h5netcdf") as campbell:
         stored = campbell["log_decrement_no_modal_damping"]
         assert stored.dims == ("speed", "mode") and stored.attrs["units"] == "1"
@@ -198,7 +198,7 @@ def test_a_sweep_is_a_named_dimension_and_each_combination_is_its_own_balance(st
     cfg = validate_config(cfg, SCHEMA)
     axes = [SweepAxis(key, name, values, key_units(SCHEMA, key))
             for key, name, values in sweep_axes(cfg)]
-    shaft = shaft_stiffness(shaft_inputs(cfg))
+    shaft = shaft_stiffness_with_slope(shaft_inputs(cfg))
     grid = {}
     for variant in study_variants(cfg)[1:]:  # as the map and study jobs do, one batch each
         batch = tmp_path / variant["film"] / "batch0.h5"

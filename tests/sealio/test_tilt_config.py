@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import xarray
 
-from dynamics import TiltParameters, natural_modes
+from dynamics import TiltParameters, natural_modes, paper_shaft, shaft_stiffness_with_slope
 from dynamics.stability import growth_rate
 from sealio import stages, study_file
 from sealio.browse import stability_notes
@@ -69,6 +69,11 @@ def test_the_tilt_keys_build_tilt_parameters_with_the_documented_defaults():
     ("runout", -1e-4),
     ("model", "tilted"),
     ("axial_film_stiffness", 6.6e5),   # the paper's lumped k_nx3 has no tilt rows
+    ("inertia_polar_rotating", 0.0154),  # Table 4's, ring + seat: > 2 I_t of the ring
+    ("inertia_transverse_rotating", 1e-5),  # below the ring's own 7.66e-5
+    ("mass_centre_offset_rotating", 0.05),  # behind the 30 mm ring's back
+    ("mount", {"rotating_damping_frame": "spinning"}),
+    ("shaft_slope", "yes"),
 ])
 def test_bad_tilt_keys_stop_the_run_naming_the_key(key, value):
     cfg = load_config(DEFAULT_CONFIG, SCHEMA)
@@ -76,6 +81,24 @@ def test_bad_tilt_keys_stop_the_run_naming_the_key(key, value):
     with pytest.raises(ConfigError) as error:
         validate_config(cfg, SCHEMA)
     assert error.value.key.startswith(f"dynamics.{key}")
+
+
+@pytest.mark.parametrize("path, value, key", [
+    (("rings", "rotating", "density"), -1850.0, "rings.rotating.density"),
+    (("rings", "stationary", "density"), 0.0, "rings.stationary.density"),
+    (("dynamics", "parameters", "mass_rotating_ring"), 0.05, "dynamics.parameters.mass_rotating_ring"),
+])
+def test_bad_ring_bodies_stop_the_run_naming_the_key(path, value, key):
+    cfg = load_config(DEFAULT_CONFIG, SCHEMA)
+    cfg["dynamics"]["model"] = "tilt"
+    *parents, last = path
+    section = cfg
+    for part in parents:
+        section = section.setdefault(part, {})
+    section[last] = value
+    with pytest.raises(ConfigError) as error:
+        validate_config(cfg, SCHEMA)
+    assert error.value.key == key
 
 
 def test_the_adapter_joins_the_film_matrices_and_the_contact_angular_stiffness():
@@ -105,7 +128,7 @@ def test_the_map_finds_the_onset_between_its_speeds_and_the_study_file_keeps_it(
     speeds_rpm = np.arange(0.0, 4001.0, 500.0)
     films = [film(2 * math.pi * rpm / 60) for rpm in speeds_rpm]
     operating = {"minimum_gap": np.full(speeds_rpm.size, 2.0e-6)}
-    shaft = np.array([[6.0e7, -3.0e7], [-3.0e7, 2.0e7]])
+    shaft = shaft_stiffness_with_slope(paper_shaft())
     results = stages.map_dynamics(cfg, speeds_rpm, films, operating, shaft)
     onset = results.onset
     below = speeds_rpm[results.campbell.stable].max()
@@ -151,14 +174,15 @@ def test_the_map_finds_the_onset_between_its_speeds_and_the_study_file_keeps_it(
 
 
 def test_a_runout_that_closes_the_gap_is_reported_in_the_map_not_raised():
-    # rings held stiffly cannot follow: the relative tilt is the runout, r_o 1e-4 > h_min
-    cfg = tilt_config(runout=1.0e-4, mount={"stationary_stiffness": 1.0e9,
-                                            "rotating_stiffness": 1.0e9})
+    # rings held stiffly (the rotating one on a square shaft: the bending shaft's own 4.7e5
+    # N m/rad would let it follow) cannot follow: the relative tilt is the runout, r_o 1e-4 > h_min
+    cfg = tilt_config(runout=1.0e-4, shaft_slope=False,
+                      mount={"stationary_stiffness": 1.0e9, "rotating_stiffness": 1.0e9})
     speeds_rpm = np.array([0.0, 1000.0])
     films = [film(2 * math.pi * rpm / 60, angular=1e5, damping=9e4) for rpm in speeds_rpm]
     operating = {"minimum_gap": np.full(2, 2.0e-6)}
     results = stages.map_dynamics(cfg, speeds_rpm, films, operating,
-                                  np.array([[6.0e7, -3.0e7], [-3.0e7, 2.0e7]]))
+                                  shaft_stiffness_with_slope(paper_shaft()))
     assert np.all(results.tilted_minimum_gap < 0)
     assert results.harmonic.misalignment_ratio() == pytest.approx([1.0, 1.0], abs=0.05)
     assert math.isnan(results.onset.speed)
@@ -169,14 +193,14 @@ def test_a_tilt_dynamics_file_rebuilds_its_model_and_keeps_the_whirl(tmp_path):
     from sealio.params import dynamics_params
 
     cfg = tilt_config(duration=0.02)
-    shaft = np.array([[6.0e7, -3.0e7], [-3.0e7, 2.0e7]])
+    shaft = shaft_stiffness_with_slope(paper_shaft())
     with warnings.catch_warnings():  # the paper's torsion modes (23, 48 kHz) alias at 20 kHz
         warnings.filterwarnings("ignore", message=".*above the Nyquist frequency")
         result = stages.dynamics_at(cfg, film(125.66), shaft, 1200)
     assert result.model.dof[-4:] == ("ay1", "az1", "ay2", "az2") and result.response is not None
     path = tmp_path / "1200rpm.h5"
     dynamics_file.write(path, result.model, result.modes, result.response, result.summary,
-                        result.harmonic, dynamics_params(cfg))
+                        result.harmonic, result.bodies, dynamics_params(cfg))
     rebuilt = dynamics_file.read_model(path)
     assert rebuilt.film == result.model.film and rebuilt.dof == result.model.dof
     np.testing.assert_array_equal(rebuilt.C, result.model.C)   # the gyroscope's skew part kept
@@ -185,6 +209,11 @@ def test_a_tilt_dynamics_file_rebuilds_its_model_and_keeps_the_whirl(tmp_path):
     stored = xarray.open_dataset(path, engine="h5netcdf")
     assert set(np.unique(stored.whirl.values)) <= {"forward", "backward", "none"}
     assert list(stored.dof_units.values[-4:]) == ["rad"] * 4
+    # the rings as bodies: the rotating ring's own mass from its section and density
+    assert list(stored.ring.values) == ["rotating", "stationary"]
+    assert float(stored.ring_mass[0]) == pytest.approx(
+        1850.0 * np.pi * (0.040**2 - 0.0315**2) * 0.030, rel=1e-12)
+    assert stored.ring_transverse_inertia.attrs["units"] == "kg m^2"
     element = xarray.open_dataset(path, group="film_element", engine="h5netcdf")
     assert element.film_stiffness_matrix.dims == ("generalized_force", "generalized_coordinate")
     assert list(element.generalized_coordinate.values) == ["z", "ay", "az"]

@@ -193,6 +193,7 @@ properties:
           expansion: {type: number, default: 4.9e-6, units: 1/K, description: "thermal expansion coefficient alpha"}
           youngs_modulus: {$ref: "#/$defs/positive", default: 1.3e+10, units: Pa, description: "Young's modulus"}
           poisson_ratio: {type: number, default: 0.2, units: "1", description: "Poisson ratio (-1 to 0.5)"}
+          density: {$ref: "#/$defs/positive", default: 1850.0, units: kg/m^3, description: "density: the ring's mass, I_p and I_t in the tilt model (carbon graphite)"}
       stationary:
         type: object
         additionalProperties: false
@@ -206,6 +207,7 @@ properties:
           expansion: {type: number, default: 4.3e-6, units: 1/K, description: "thermal expansion coefficient alpha"}
           youngs_modulus: {$ref: "#/$defs/positive", default: 4.1e+11, units: Pa, description: "Young's modulus"}
           poisson_ratio: {type: number, default: 0.15, units: "1", description: "Poisson ratio (-1 to 0.5)"}
+          density: {$ref: "#/$defs/positive", default: 3100.0, units: kg/m^3, description: "density: the ring's mass and inertias in the tilt model (sintered SiC)"}
   pressure:
     type: object
     additionalProperties: false
@@ -406,18 +408,37 @@ properties:
           stationary_damping: {$ref: "#/$defs/non_negative", default: 2.0, units: N m s/rad, description: "stationary ring's seat / O-ring"}
           rotating_stiffness: {$ref: "#/$defs/non_negative", default: 5.0e+4, units: N m/rad, description: "rotating ring's seat on the shaft"}
           rotating_damping: {$ref: "#/$defs/non_negative", default: 5.0, units: N m s/rad, description: "rotating ring's seat on the shaft"}
+          rotating_damping_frame:
+            enum: [rotating, stationary]
+            default: rotating
+            description: "rotating: the seat's dashpot turns with the shaft (circulatory stiffness Omega D_r, internal damping); stationary: the earlier model, for comparison"
       inertia_transverse_stationary:
         type: [number, "null"]
         exclusiveMinimum: 0
         default: null
         units: kg m^2
-        description: "stationary ring's transverse inertia; null: m (3 (R_o^2 + R_i^2) + L^2)/12 of the paper's 60/75 mm x 10 mm ring, 7.92 kg (4.632e-3)"
+        description: "stationary ring's transverse inertia about its mass centre; null: the ring's own from rings.stationary (section, density); refused below it"
       inertia_transverse_rotating:
         type: [number, "null"]
         exclusiveMinimum: 0
         default: null
         units: kg m^2
-        description: "rotating ring's transverse inertia; null: the paper's 63/80 mm x 30 mm ring, 2.4 kg (1.735e-3)"
+        description: "rotating ring's transverse inertia about its mass centre; null: the ring's own from rings.rotating; refused below it and below I_p / 2"
+      inertia_polar_rotating:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+        units: kg m^2
+        description: "rotating ring's polar inertia in its gyroscopic term; null: the ring's own from rings.rotating; refused below it and above 2 I_t (no rigid body has more)"
+      mass_centre_offset_rotating:
+        $ref: "#/$defs/non_negative"
+        default: 0.015
+        units: m
+        description: "the rotating ring's mass centre behind its face (0 to its length): couples its tilt and radial motion"
+      shaft_slope:
+        type: boolean
+        default: true
+        description: "the rotating ring's seat sits on the bending shaft (its slope and angular stiffness at the ring's station); false: on a shaft that stays square"
       runout:
         $ref: "#/$defs/non_negative"
         default: 1.0e-4

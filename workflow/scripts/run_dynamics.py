@@ -19,7 +19,7 @@ params = snakemake.params.dynamics
 
 with stage(log, "read the film and shaft files"):
     film = film_file.read_result(snakemake.input.film)
-    shaft_stiffness = shaft_file.read(snakemake.input.shaft)["stiffness"]  # N/m, 2x2
+    shaft_stiffness = shaft_file.model_stiffness(snakemake.input.shaft)  # N/m (with the slope)
 
 with stage(log, f"model, modes, response from rest and harmonic response at {rpm} rpm"):
     run = dynamics_at(params, film, shaft_stiffness, rpm)

@@ -4,11 +4,12 @@ Beside each other: the flexibility and stiffness by superposition of point-load 
 (`dynamics.shaft_flexibility`, `shaft_stiffness`), the same from the independent Hermite beam
 finite-element model (`dynamics.beam_fe_flexibility`), the paper's printed matrix and the
 comparison with it (`dynamics.shaft.paper_comparison`), and the condensed stiffness of the shaft
-coordinate y3/z3 that the dynamics model uses; written by `sealio.shaft_file`.
+coordinate y3/z3, and the 3x3 stiffness with the slope at the rotating ring that the tilt
+model's seat sits on; written by `sealio.shaft_file`.
 """
 
 from dynamics.shaft import (beam_fe_flexibility, condensed_stiffness, paper_comparison,
-                            shaft_flexibility, shaft_stiffness)
+                            shaft_flexibility, shaft_stiffness, shaft_stiffness_with_slope)
 from sealio import shaft_file
 from sealio.inputs import shaft_inputs
 
@@ -30,4 +31,5 @@ log.info("stiffness %s N/m; beam FE vs superposition: %.2e relative", stiffness.
 with stage(log, f"write {snakemake.output.shaft}"):
     shaft_file.write(snakemake.output.shaft, shaft, flexibility, stiffness, beam_flexibility,
                      BEAM_ELEMENTS, comparison, condensed_stiffness(stiffness),
-                     snakemake.params.shaft, source=snakemake.scriptdir)
+                     shaft_stiffness_with_slope(shaft), snakemake.params.shaft,
+                     source=snakemake.scriptdir)

@@ -16,7 +16,7 @@ from job_log import job_logger, stage
 
 log = job_logger(snakemake)
 params = snakemake.params
-shaft_stiffness = shaft_file.read(snakemake.input.shaft)["stiffness"]  # N/m, 2x2
+shaft_stiffness = shaft_file.model_stiffness(snakemake.input.shaft)  # N/m (with the slope)
 
 maps = {}
 with stage(log, f"modes, stability and harmonic response of {len(params.variants)} map(s)"):
