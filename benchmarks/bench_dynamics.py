@@ -2,7 +2,7 @@
 
     python benchmarks/bench_dynamics.py           # 5 s at 20 kHz; solve_ivp over 0.05 s
     python benchmarks/bench_dynamics.py --small   # CI size: 0.5 s; solve_ivp over 0.005 s
-    python benchmarks/bench_dynamics.py --map     # the map's dynamics: tilt / paper ratio only
+    python benchmarks/bench_dynamics.py --map     # the map's dynamics: the ratios only
 
 Two models of the paper's seal (`paper_parameters`, 2 % modal damping, the computed shaft
 bending) at 1200 r/min under the Table-2 loads (`default_loads`): the paper's film, one spring
@@ -16,10 +16,13 @@ simulated second. The accuracy of both is measured against DOP853 at rtol 1e-12 
 The map (`--map`, and after the table otherwise): the dynamics part of a 200-speed map
 (0-3000 r/min) as the workflow's map job does it -- per speed the model, its modes and the
 steady harmonic response; then the Campbell table and, for tilt, the stability onset -- once
-with `dynamics.model: paper` (11 coordinates, the axial series element) and once with `tilt`
-(15, the film's 3x3 matrices of a full film, k = w D / 2, the default mounts, runout), best of
-3 each, alternating, in one run: the ratio tilt / paper is the figure (issue 16: <= 1.5).
-Prints a table; writes nothing.
+with `dynamics.model: paper` (11 coordinates, the axial series element), with `tilt` (15, the
+film's 3x3 matrices of a full film, k = w D / 2, the default mounts, runout) as the rings were
+before issue 27 (the seat's dashpot standing still, a square shaft, the mass centre at the face)
+and with the rings as bodies (the default: the dashpot turning, the seat on the shaft's slope,
+the mass centre behind the face), best of 3 each, alternating, in one run. The figures: tilt /
+paper (issue 16: <= 1.5) and bodies / before (issue 27: <= 1.2). The API 684 flags are in
+every run (the Campbell table always computes them). Prints a table; writes nothing.
 """
 
 from __future__ import annotations
@@ -38,7 +41,7 @@ from dynamics.loads import default_loads, harmonics
 from dynamics.model import build_model
 from dynamics.parameters import paper_parameters
 from dynamics.response import simulate
-from dynamics.shaft import paper_shaft, shaft_stiffness
+from dynamics.shaft import paper_shaft, shaft_stiffness, shaft_stiffness_with_slope
 from sealio.speeds import speed_rad_s
 
 SPEED = speed_rad_s(1200)  # rad/s
@@ -145,10 +148,19 @@ def map_film(speed: float, tilt: bool) -> FilmElement:
                        angular_contact_stiffness=2.59e5)
 
 
-def run_map(tilt: bool) -> float:
-    """Wall time (s) of the map's dynamics (module docstring)."""
-    params, shaft = paper_parameters(damping_ratio=0.02), shaft_stiffness(paper_shaft())
-    parameters = TiltParameters() if tilt else None
+#: The map's variants: (film with tilt, TiltParameters or None).
+MAP_VARIANTS = {
+    "paper (11 dof)": (False, None),
+    "tilt, rings before": (True, TiltParameters(mount_rotating_damping_frame="stationary",
+                                                shaft_slope=False, mass_centre_offset_rotating=0.0)),
+    "tilt, rings as bodies": (True, TiltParameters()),
+}
+
+
+def run_map(variant: str) -> float:
+    """Wall time (s) of the map's dynamics (module docstring) of one of `MAP_VARIANTS`."""
+    tilt, parameters = MAP_VARIANTS[variant]
+    params, shaft = paper_parameters(damping_ratio=0.02), shaft_stiffness_with_slope(paper_shaft())
     loads = default_loads() + (tilt_loads(parameters) if tilt else ())
 
     def model_at(film, speed):
@@ -166,21 +178,23 @@ def run_map(tilt: bool) -> float:
 
 
 def compare_map(repeats: int = 3) -> None:
-    best = {False: math.inf, True: math.inf}
+    best = dict.fromkeys(MAP_VARIANTS, math.inf)
     for _ in range(repeats):
-        for tilt in (False, True):
-            best[tilt] = min(best[tilt], run_map(tilt))
+        for variant in MAP_VARIANTS:
+            best[variant] = min(best[variant], run_map(variant))
     print(f"map dynamics, {MAP_SPEEDS.size} speeds (model, modes, Campbell, harmonic response; "
           f"tilt: + onset), best of {repeats}:")
-    print(f"  paper (11 dof)  {best[False]:.3f} s")
-    print(f"  tilt  (15 dof)  {best[True]:.3f} s")
-    print(f"  ratio tilt / paper: {best[True] / best[False]:.2f} (target <= 1.5)")
+    for variant, seconds in best.items():
+        print(f"  {variant:<24s}{seconds:.3f} s")
+    paper, before, bodies = best.values()
+    print(f"  ratio tilt (before) / paper: {before / paper:.2f} (target <= 1.5)")
+    print(f"  ratio bodies / before:       {bodies / before:.2f} (target <= 1.2)")
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--small", action="store_true", help="CI size: 0.5 s, solve_ivp over 5 ms")
-    parser.add_argument("--map", action="store_true", help="the map's tilt / paper ratio only")
+    parser.add_argument("--map", action="store_true", help="the map's ratios only")
     args = parser.parse_args()
     if not args.map:
         duration, window = (0.5, 0.005) if args.small else (5.0, 0.05)

@@ -424,6 +424,22 @@ def test_each_stage_sees_only_its_keys():
     assert set(study_params(base)) == {"study", "speeds_rpm", "map", "sweep", "dynamics", "shaft"}
 
 
+def test_the_tilt_models_dynamics_see_the_rings_bodies_not_their_heat():
+    base = validate_config(load_config(DEFAULT_CONFIG, SCHEMA), SCHEMA)
+    assert base["dynamics"]["model"] == "tilt"
+    denser = copy.deepcopy(base)
+    denser["rings"]["rotating"]["density"] = 2000.0
+    denser = validate_config(denser, SCHEMA)
+    assert dynamics_params(denser) != dynamics_params(base)
+    assert study_params(denser) != study_params(base)
+    assert film_params(denser) == film_params(base)   # the film's heat is the rings' conduction
+    conductive = copy.deepcopy(base)
+    conductive["rings"]["rotating"]["conductivity"] = 20.0
+    conductive = validate_config(conductive, SCHEMA)
+    assert dynamics_params(conductive) == dynamics_params(base)
+    assert dynamics_inputs(denser).tilt.rotating_ring.density == 2000.0
+
+
 @dataclasses.dataclass(frozen=True)
 class _Pair:
     low: float
