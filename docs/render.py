@@ -14,6 +14,7 @@ README shows are copied from the default study into docs/figures/.
 from __future__ import annotations
 
 import argparse
+import copy
 import re
 import shutil
 import sys
@@ -282,10 +283,8 @@ def _misalignment_note(study: Path) -> str:
     """The runout's relative misalignment over the map with the impedance (the study file) and
     with K + iωC (the same map files, the dynamics again with dynamics.film_element
     coefficients), and the least damped structural mode of each."""
-    from dynamics import shaft_stiffness
-    from sealio import map_file, stages
+    from sealio import map_file, shaft_file, stages
     from sealio.hdf5 import read_provenance
-    from sealio.inputs import shaft_inputs
 
     with h5py.File(study / "study.h5", "r") as file:
         cfg = read_provenance(file)["config"]  # the study job's keys: dynamics, shaft, map
@@ -293,7 +292,7 @@ def _misalignment_note(study: Path) -> str:
     folder = max((study / "map").iterdir(), key=lambda path: path.stat().st_mtime)
     speeds, operating, rows = map_file.read(sorted(folder.glob("batch*.h5"),
                                                    key=lambda path: int(path.stem[5:])))
-    shaft = shaft_stiffness(shaft_inputs(cfg))
+    shaft = shaft_file.model_stiffness(study / "shaft.h5")
     found = {}
     for element in ("impedance", "coefficients"):
         cfg["dynamics"]["film_element"] = element
@@ -306,6 +305,57 @@ def _misalignment_note(study: Path) -> str:
             f"{np.nanmin(frozen):.3g}–{np.nanmax(frozen):.3g} rad with K + iωC\n"
             f"- lowest log decrement of the structural modes: {delta:.3g} with the impedance, "
             f"{frozen_delta:.3g} with K + iωC\n")
+
+
+#: The rings of the tilt model three ways (`ring_bodies_table`): the dynamics keys each changes.
+RING_VARIANTS = (
+    ("Table 4's polar inertias, I_t = I_p / 2 (a ring and seat that tilt together)",
+     {"inertia_polar_rotating": 0.0154, "inertia_transverse_rotating": 0.0077,
+      "inertia_transverse_stationary": 0.1283}),
+    ("the rings' own bodies on a square shaft, the seat's dashpot standing still",
+     {"shaft_slope": False, "mass_centre_offset_rotating": 0.0,
+      "mount": {"rotating_damping_frame": "stationary"}}),
+    ("the rings' own bodies, the seat on the shaft's slope, its dashpot turning (default)", {}),
+)
+
+
+def ring_bodies_table(study: Path) -> str:
+    """The default study's map dynamics with the rings three ways (`RING_VARIANTS`) on the same
+    map files: the least damped tilting mode (with and without the assumed modal damping; the
+    map's modes are numbered alike in both), the map's lowest log decrement, the onset and the
+    relative misalignment."""
+    from sealio import map_file, shaft_file, stages
+    from sealio.hdf5 import read_provenance
+
+    with h5py.File(study / "study.h5", "r") as file:
+        cfg = read_provenance(file)["config"]
+    folder = max((study / "map").iterdir(), key=lambda path: path.stat().st_mtime)
+    speeds, operating, films = map_file.read(sorted(folder.glob("batch*.h5"),
+                                                    key=lambda path: int(path.stem[5:])))
+    shaft = shaft_file.model_stiffness(study / "shaft.h5")
+    rows = [f"| rings | least damped tilting mode (at {speeds[-1]:g} r/min) | its smallest log "
+            "decrement, with / without the modal damping | lowest log decrement of the map | "
+            "onset [r/min] | misalignment / runout |", "| --- | --- | --- | --- | --- | --- |"]
+    for label, keys in RING_VARIANTS:
+        variant = copy.deepcopy(cfg)
+        mount = keys.get("mount", {})
+        variant["dynamics"].update({key: value for key, value in keys.items() if key != "mount"})
+        variant["dynamics"]["mount"].update(mount)
+        results = stages.map_dynamics(variant, speeds, films, operating, shaft)
+        table, bare = results.campbell, results.campbell_no_modal_damping
+        tilting = [m for m in range(table.dominant_dof.shape[1])
+                   if str(table.dominant_dof[-1, m]).startswith(("ay", "az"))
+                   and not table.internal_pole[m]]
+        least = min(tilting, key=lambda m: np.nanmin(table.log_decrement[:, m]))
+        onset = results.onset.speed
+        onset = "none" if np.isnan(onset) else f"{onset * 60 / (2 * np.pi):.0f}"
+        rows.append(f"| {label} | {table.dominant_dof[-1, least]}, "
+                    f"{table.damped_frequency[-1, least]:.1f} Hz {table.whirl[-1, least]} | "
+                    f"{np.nanmin(table.log_decrement[:, least]):.3g} / "
+                    f"{np.nanmin(bare.log_decrement[:, least]):.3g} | "
+                    f"{np.nanmin(results.lowest_log_decrement):.3g} | {onset} | "
+                    f"{np.nanmax(results.harmonic.misalignment_ratio()):.3g} |")
+    return "\n".join(rows) + "\n"
 
 
 def cavitation_table() -> str:
@@ -390,6 +440,7 @@ def blocks(study: Path, paper: Path | None = None,
         rendered["thermal-heat"] = heat_table(study)
         rendered["default-tilt"] = tilt_note(study)
         rendered["impedance-effect"] = impedance_table(study)
+        rendered["ring-bodies"] = ring_bodies_table(study)
     if (isothermal is not None and (isothermal / "study.h5").is_file()
             and (study / "study.h5").is_file()):
         rendered["thermal-comparison"] = thermal_table(study, isothermal)

@@ -118,7 +118,9 @@ def _write_table(group: h5py.Group, speeds_rpm, paths: list[Path], study_folder:
         files = [stack.enter_context(h5py.File(path, "r")) for path in paths]
         for h5file, path, rpm in zip(files, paths, speeds_rpm, strict=True):
             _check_speed(path, h5file, rpm)
-        first = files[0]
+        # the modes of a film element with memory number with its reduced order, which may
+        # differ between speeds: the table runs to the longest, the rest padded (NaN, "")
+        first = max(files, key=lambda h5file: h5file["mode"].size if "mode" in h5file else 0)
         for dim in _TABLE_DIMS:
             if dim in first:
                 _copy_scale(group, first[dim], dim)
@@ -126,13 +128,30 @@ def _write_table(group: h5py.Group, speeds_rpm, paths: list[Path], study_folder:
             lacking = [str(path) for h5file, path in zip(files, paths, strict=True) if name not in h5file]
             if lacking:
                 raise ValueError(f"{name!r} is in {paths[0]} but not in {', '.join(lacking)}")
-            values = np.stack([np.asarray(read_dataset(h5file[name])) for h5file in files])
+            values = _stacked([np.asarray(read_dataset(h5file[name])) for h5file in files])
             attrs = first[name].attrs
             write_array(group, name, values, attrs["units"], attrs["description"],
                         ("speed", *_dims(first[name])))
     relative = [os.path.relpath(path.resolve(), study_folder) for path in paths]
     write_array(group, "file", relative, "-", "per-speed file, relative to the study file's folder",
                 ("speed",))
+
+
+def _stacked(values: list[np.ndarray]) -> np.ndarray:
+    """The per-speed arrays stacked over speed, each padded at its end to the largest shape
+    (NaN for numbers, "" for text)."""
+    if len({value.shape for value in values}) == 1:
+        return np.stack(values)
+    shape = np.max([value.shape for value in values], axis=0)
+    padded = []
+    for value in values:
+        width = [(0, int(n - m)) for n, m in zip(shape, value.shape)]
+        if value.dtype.kind in "OUS":
+            padded.append(np.pad(value.astype(str), width, constant_values=""))
+        else:
+            padded.append(np.pad(value.astype(complex if value.dtype.kind == "c" else float),
+                                 width, constant_values=np.nan))
+    return np.stack(padded)
 
 
 def _write_operating(group: h5py.Group, operating: dict) -> None:

@@ -236,3 +236,17 @@ def test_a_sweep_is_a_named_dimension_and_each_combination_is_its_own_balance(st
         # stable over every map: no onset in any combination
         assert sweep["stability_onset_speed"].dims == ("balance_ratio", "outer")
         assert np.isnan(sweep["stability_onset_speed"].values).all()
+
+
+def test_per_speed_mode_tables_of_different_lengths_are_padded():
+    # a film element with memory gives each speed as many modes as its reduced order needs
+    from sealio.study_file import _stacked
+
+    stacked = _stacked([np.array([1.0, 2.0]), np.array([3.0, 4.0, 5.0])])
+    np.testing.assert_array_equal(stacked, [[1.0, 2.0, np.nan], [3.0, 4.0, 5.0]])
+    whirl = _stacked([np.array(["forward"]), np.array(["forward", "none"])])
+    assert whirl.tolist() == [["forward", ""], ["forward", "none"]]
+    flags = _stacked([np.array([True]), np.array([False, True])])
+    assert flags[0, 0] == 1.0 and np.isnan(flags[0, 1])
+    same = _stacked([np.array(3), np.array(4)])
+    assert same.tolist() == [3, 4]
