@@ -224,3 +224,22 @@ def test_seat_in_series_with_the_shafts_angular_stiffness():
         rotation = np.linalg.solve(model.K, load)[model.dof.index(coordinate)]
         expected = 1 / tilt.mount_rotating_stiffness + angular_flexibility(SHAFT)
         assert rotation == pytest.approx(expected, rel=1e-9)
+
+
+def test_internal_damping_does_not_damp_the_synchronous_whirl():
+    # an unbalance F e^{i Omega t} drives r = F / (k - m Omega^2 + i c_s Omega): the rotating
+    # dashpot sees the synchronous whirl standing still (Omega - Omega = 0), so c_r drops out --
+    # in the harmonic response and in the time response from rest once the transient is gone
+    from dynamics import Load, harmonic_response, simulate
+
+    speed = 0.6 * math.sqrt(STIFFNESS / MASS)
+    model = jeffcott(speed)
+    unbalance = [Load("unbalance", ("y2", "z2"), 50.0, 1)]
+    expected = 50.0 / abs(STIFFNESS - MASS * speed**2 + 1j * EXTERNAL * speed)
+    harmonic = harmonic_response([speed], model, unbalance)
+    assert harmonic.steady_amplitude("y2")[0] == pytest.approx(expected, rel=1e-12)
+    decay = (EXTERNAL + INTERNAL) / (2 * MASS)           # 1/s, the slowest root's order
+    response = simulate(model, unbalance, speed, 12 / decay, 40 * speed / (2 * math.pi))
+    late = response.time > 10 / decay
+    radius = np.hypot(response.q[late, 0], response.q[late, 1])
+    np.testing.assert_allclose(radius, expected, rtol=1e-3)
