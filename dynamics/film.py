@@ -99,12 +99,15 @@ class Realization:
     C_d (r x r), `output` E (r x s), `internal` A (s x s), `input` B (s x r), `static` Z(0)
     (r x r), `scale` (s,) the damping behind each internal state (N s/m or N m s/rad), for
     conditioning. Frequency-dependent through its internal states:
-    Z(w) = K_d + i w C_d + E (i w I - A)^-1 B (`dynamic`)."""
+    Z(w) = K_d + i w C_d + E (i w I - A)^-1 B (`dynamic`); `exact` (w -> Z, or None) the
+    element's exact Z where its film gives one, for the harmonic response (`harmonic`)."""
 
-    def __init__(self, coupling, stiffness, damping, output, internal, inputs, static, scale):
+    def __init__(self, coupling, stiffness, damping, output, internal, inputs, static, scale,
+                 exact=None):
         self.coupling, self.stiffness, self.damping = coupling, stiffness, damping
         self.output, self.internal, self.input = output, internal, inputs
         self.static, self.scale = static, scale
+        self._exact = exact
 
     @property
     def rows(self) -> int:
@@ -124,6 +127,12 @@ class Realization:
         if self.states:
             Z = Z + self.output @ self.internal_response(omega)
         return Z
+
+    def harmonic(self, omega: float) -> np.ndarray:
+        """Z(w) for a steady harmonic at `omega` rad/s: the element built on the film's exact
+        impedance where the film gives it there (`FilmElement.harmonic_frequency`), else
+        `dynamic` -- the reduced element the modes and the time response share."""
+        return self.dynamic(omega) if self._exact is None else self._exact(omega)
 
 
 def _matrix(name, value):
@@ -201,6 +210,17 @@ class FilmElement(Quantities):
     memory_output: np.ndarray | None = quantity(
         "N, N m per state", "output matrix of the memory's states, rows (F, M_y, M_z)",
         ("generalized_force", "state"), default=None)
+    harmonic_frequency: tuple | None = quantity(
+        "rad/s", "angular frequencies at which the film's exact impedance is given (1x and 2x "
+        "the shaft speed, for the harmonic response; None: the reduced element everywhere)",
+        ("harmonic",), default=None)
+    harmonic_impedance_real: tuple | None = quantity(
+        "N/m, N/rad, N m/m, N m/rad", "real part of the film's exact impedance there, rows "
+        "(F, M_y, M_z), columns (z, gamma_y, gamma_z)",
+        ("harmonic", "generalized_force", "generalized_coordinate"), default=None)
+    harmonic_impedance_imag: tuple | None = quantity(
+        "N/m, N/rad, N m/m, N m/rad", "imaginary part of the film's exact impedance there",
+        ("harmonic", "generalized_force", "generalized_coordinate"), default=None)
 
     def __post_init__(self):
         # a file may give names back as bytes (h5py without asstr): accept them as text
@@ -246,6 +266,57 @@ class FilmElement(Quantities):
         object.__setattr__(self, "film_load", finite("film_load", self.film_load))
         self._check_matrices()
         self._check_memory()
+        self._check_harmonic()
+
+    def _check_harmonic(self):
+        """The film's exact impedance at its harmonic frequencies: all three fields or none."""
+        names = ("harmonic_frequency", "harmonic_impedance_real", "harmonic_impedance_imag")
+        given = [getattr(self, name) is not None for name in names]
+        if not any(given):
+            return
+        frequency, real, imag = (np.array(getattr(self, name), dtype=float)
+                                 if there else None for name, there in zip(names, given))
+        n = frequency.size if frequency is not None else -1
+        if (not all(given) or frequency.shape != (n,) or real.shape != (n, 3, 3)
+                or imag.shape != (n, 3, 3) or not (np.all(np.isfinite(frequency))
+                                                   and np.all(np.isfinite(real))
+                                                   and np.all(np.isfinite(imag)))):
+            raise ParameterError("harmonic_frequency (n), harmonic_impedance_real and _imag "
+                                 "(n x 3 x 3) come together, finite", "harmonic_frequency",
+                                 getattr(self, "harmonic_frequency"))
+        object.__setattr__(self, "harmonic_frequency", tuple(float(w) for w in frequency))
+        for name, value in zip(names[1:], (real, imag)):
+            object.__setattr__(self, name, tuple(tuple(tuple(float(x) for x in row)
+                                                       for row in matrix) for matrix in value))
+
+    def film_impedance(self, omega: float, rows=(0, 1, 2)) -> np.ndarray:
+        """The film's own Z_f(i w) over `rows` at `omega` rad/s (signed; Z_f(-w) = conj Z_f(w)):
+        exact where the film gives it (`harmonic_frequency`, within 1e-9), else its memory's
+        reduced element, else K_f + i w C_f."""
+        rows = list(rows)
+        if self.harmonic_frequency is not None:
+            frequency = np.array(self.harmonic_frequency)
+            match = np.flatnonzero(np.isclose(frequency, abs(omega), rtol=1e-9, atol=0.0))
+            if match.size:
+                Z = (np.array(self.harmonic_impedance_real[match[0]])
+                     + 1j * np.array(self.harmonic_impedance_imag[match[0]]))[np.ix_(rows, rows)]
+                return Z if omega >= 0 else np.conj(Z)
+        K_f, C_f, _ = self.own_matrices(rows)
+        if not self.has_memory:
+            return K_f + 1j * omega * C_f
+        A, B, E = self.memory()
+        K_inf = self.high_frequency_stiffness[np.ix_(rows, rows)]
+        response = np.linalg.solve(1j * omega * np.eye(A.shape[0]) - A, B[:, rows])
+        return K_inf + 1j * omega * C_f + E[rows] @ response
+
+    def element_impedance(self, omega: float, rows=(0, 1, 2)) -> np.ndarray:
+        """The element's Z(i w) over `rows`: the film's (`film_impedance`) beside the contact,
+        K_c + Z_f (parallel), or in series with it, K_c (K_c + Z_f)^-1 Z_f."""
+        Z_f = self.film_impedance(omega, rows)
+        K_c = self.own_matrices(rows)[2]
+        if self.arrangement == "parallel":
+            return K_c + Z_f
+        return K_c @ np.linalg.solve(K_c + Z_f, Z_f)
 
     def _check_memory(self):
         """The film's memory: K_inf and the three state matrices together, a stable state
@@ -407,16 +478,19 @@ class FilmElement(Quantities):
         return K_f, C_f, np.diag(contact[rows])
 
     def realization(self, dof) -> Realization:
-        """The element in state-space form on the coordinates `dof` (`Realization`)."""
+        """The element in state-space form on the coordinates `dof` (`Realization`), with the
+        film's exact impedance at its harmonic frequencies for the harmonic response."""
         G = self.coupling(dof)
         rows = list(self.active_rows(dof))
+        exact = (None if self.harmonic_frequency is None
+                 else lambda omega: self.element_impedance(omega, rows))
         K_f, C_f, K_c = self.own_matrices(rows)
         r = G.shape[0]
         none = np.zeros((r, 0)), np.zeros((0, 0)), np.zeros((0, r)), np.zeros(0)
         if self.has_memory:
-            return self._memory_realization(G, rows, C_f, K_c)
+            return self._memory_realization(G, rows, C_f, K_c, exact)
         if self.arrangement == "parallel":
-            return Realization(G, K_f + K_c, C_f, *none[:3], K_f + K_c, none[3])
+            return Realization(G, K_f + K_c, C_f, *none[:3], K_f + K_c, none[3], exact)
         try:
             static = K_c @ np.linalg.solve(K_c + K_f, K_f) if r > 1 else np.array(
                 [[self.combined_stiffness]])
@@ -425,15 +499,15 @@ class FilmElement(Quantities):
                                  "series element of infinite static stiffness",
                                  "film_stiffness_matrix", self.film_stiffness_matrix) from None
         if not self.has_internal_state or not np.any(C_f):
-            return Realization(G, static, np.zeros((r, r)), *none[:3], static, none[3])
+            return Realization(G, static, np.zeros((r, r)), *none[:3], static, none[3], exact)
         # C_f u' = K_c y - (K_c + K_f) u: the film's own compression u, one state per row
         internal = -np.linalg.solve(C_f, K_c + K_f)
         inputs = np.linalg.solve(C_f, K_c)
         scale = np.abs(np.diag(C_f))
         return Realization(G, K_c, np.zeros((r, r)), -K_c, internal, inputs, static,
-                           np.where(scale > 0, scale, np.linalg.norm(C_f, 2)))
+                           np.where(scale > 0, scale, np.linalg.norm(C_f, 2)), exact)
 
-    def _memory_realization(self, G, rows, C_f, K_c) -> Realization:
+    def _memory_realization(self, G, rows, C_f, K_c, exact) -> Realization:
         """The film as its impedance Z_f(s) = K_inf + sC + E (sI - A)^-1 B over the active
         ``rows``: beside the contact (parallel), K_c + Z_f with the memory's states w; in series
         with it, the film's compression u (C u' = K_c (y - u) - K_inf u - E w) joins them, the
@@ -445,7 +519,7 @@ class FilmElement(Quantities):
         damping_scale = max(float(np.linalg.norm(C_f, 2)), ROUND_OFF_RATE)
         if self.arrangement == "parallel":
             return Realization(G, K_inf + K_c, C_f, E, A, B, film_static + K_c,
-                               np.full(A.shape[0], damping_scale))
+                               np.full(A.shape[0], damping_scale), exact)
         r, s = len(rows), A.shape[0]
         internal = np.block([[-np.linalg.solve(C_f, K_c + K_inf), -np.linalg.solve(C_f, E)],
                              [B, A]])
@@ -454,7 +528,8 @@ class FilmElement(Quantities):
         static = K_c @ np.linalg.solve(K_c + film_static, film_static)
         scale = np.concatenate((np.where(np.diag(C_f) > 0, np.abs(np.diag(C_f)), damping_scale),
                                 np.full(s, damping_scale)))
-        return Realization(G, K_c, np.zeros((r, r)), output, internal, inputs, static, scale)
+        return Realization(G, K_c, np.zeros((r, r)), output, internal, inputs, static, scale,
+                           exact)
 
     def to_dict(self) -> dict:
         """The fields as plain values: the dynamics file's group ``film_element`` (the tilt
@@ -471,6 +546,10 @@ class FilmElement(Quantities):
             values.update(film_stiffness_high_frequency=np.array(
                 self.film_stiffness_high_frequency),
                 **dict(zip(("memory_internal", "memory_input", "memory_output"), self.memory())))
+        if self.harmonic_frequency is not None:
+            values.update(harmonic_frequency=np.array(self.harmonic_frequency),
+                          harmonic_impedance_real=np.array(self.harmonic_impedance_real),
+                          harmonic_impedance_imag=np.array(self.harmonic_impedance_imag))
         return values
 
 

@@ -7,9 +7,12 @@ steady response to it is q(t) = Re(X e^{i W t}) with
 
     (K - W^2 M + i W C + Z(W) g g^T) X = F,
 
-Z the film element's exact complex stiffness (`dynamics.film.FilmElement.complex_stiffness`:
-the Zener element k_c (k_e + i W c_e)/(k_c + k_e + i W c_e) for series; no internal state needs
-to be carried, its amplitude follows as u = k_c dh / (k_c + k_e + i W c_e), xi = x2 - u). The
+Z the film element's complex stiffness at W (`dynamics.film.Realization.harmonic`): built on
+the film's exact impedance Z_f(i k w) where the film gives it (1x and 2x the speed, the film
+file's ``harmonic_impedance_*``), else on its reduced element -- k_c (Z_f)/(k_c + Z_f) for
+series, Z_f + k_asp for parallel, with Z_f = k_e + i W c_e for a film without memory; no
+internal state needs to be carried, its amplitude follows as u = k_c dh / (k_c + Z_f),
+xi = x2 - u. The
 complex load amplitudes are those of `dynamics.loads`: F_a = A e^{i p} on the first coordinate
 and -i A e^{i p} on the second of a rotating load (A cos(W t + p), A sin(W t + p)). Order 0 is
 the static deflection under the constant loads (W = 0). The opening force's fluctuation is
@@ -268,10 +271,10 @@ def harmonic_response(speeds_rad_s, models_per_speed, loads, modes=None) -> Harm
         element = model.element
         for k, order in enumerate(orders):
             omega = order * speed
-            D = model.dynamic_stiffness(omega)
+            D = model.dynamic_stiffness(omega, harmonic=True)
             rhs = F[k]
             if element is not None:
-                Z = element.dynamic(omega)
+                Z = element.harmonic(omega)
                 e = np.zeros(element.rows, dtype=complex)
                 e[:inputs.shape[1]] = inputs[k]
                 rhs = rhs - element.coupling.T @ (Z @ e)
@@ -289,8 +292,10 @@ def harmonic_response(speeds_rad_s, models_per_speed, loads, modes=None) -> Harm
             if tilted:
                 relative_tilt[s, k] = y[1:3]
             if model.film.arrangement == "series":
-                K_f, C_f, K_c = model.film.own_matrices(model.film.active_rows(dof))
-                u = np.linalg.solve(K_c + K_f + 1j * omega * C_f, K_c @ y)[0]
+                rows = model.film.active_rows(dof)
+                K_c = model.film.own_matrices(rows)[2]
+                Z_f = model.film.film_impedance(omega, rows)
+                u = np.linalg.solve(K_c + Z_f, K_c @ y)[0]
                 stationary, rotating = model.film.coordinates
                 x2 = X[dof.index(rotating)] if rotating in dof else 0.0
                 internal[s, k] = x2 - u

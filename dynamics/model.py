@@ -38,7 +38,8 @@ from dynamics.validation import ParameterError, finite
 
 
 def mass_matrix(params: SealParameters, tilt: TiltParameters | None = None) -> np.ndarray:
-    """Diagonal M (kg, kg m^2) over the model's coordinates (`DOF`, or the tilt model's)."""
+    """M (kg, kg m^2) over the model's coordinates (`DOF`: diagonal; the tilt model's: with the
+    rotating ring's mass centre behind its face, `dynamics.network.ring_offsets`)."""
     if tilt is None:
         return assemble_mass(DOF, seal_inertias(params))
     return assemble_mass(model_dof("tilt"), seal_inertias(params, tilt), ring_offsets(tilt))

@@ -52,15 +52,22 @@ Preset ``"paper"`` -- the reproduction of the paper's reading:
 | torsion | k_theta2 | theta2 - ground | shaft torsion |
 
 Tilt (``dynamics.model: tilt``, `tilt_network`): each ring's tilt coordinates on its angular
-mount to ground, per axis (the shaft carries no tilt coordinate: the rotating ring's mount is
-taken to a shaft that stays square, its bending slope at the station neglected):
+mount, per axis; the rotating ring's seat sits on the shaft's slope at its station (the massless
+rotations ay3, az3 of the 3x3 shaft block, condensed; to ground with `shaft_slope` false):
 
 | direction | element | joins | what it is |
 | --- | --- | --- | --- |
 | tilt y, z | `mount stationary` spring + dashpot | ay1, az1 - ground | the stationary ring's seat / O-ring |
-| tilt y, z | `mount rotating` spring + dashpot | ay2, az2 - ground | the rotating ring on the shaft |
-| tilt | gyroscope I_p Omega | (ay2, az2) | the rotating ring's spin (I_p = `inertia_rotating_ring`) |
+| tilt y, z | `mount rotating` spring | ay2, az2 - ay3, az3 | the rotating ring's seat on the shaft |
+| tilt | `mount rotating` `RotatingDashpot` | (ay2, az2) - (ay3, az3) | its dashpot, turning with the shaft |
+| tilt | gyroscope I_p Omega | (ay2, az2) | the rotating ring's spin (I_p its own, `TiltParameters.bodies`) |
+| tilt, radial | `OffsetMass` | (y2, z2) - (ay2, az2) | the rotating ring's mass centre behind its face |
 | tilt | film element | (ay1, ay2), (az1, az2) | the film's angular block (`dynamics.film`) |
+
+The seat of the rotating ring is in Table 4's m2 on y2, as the paper has it (ring and seat
+translate together, on k_ey4 to the shaft), while its angular spring joins the ring's tilt to
+the shaft's slope: a seat clamped to the shaft would move with y3 instead. The choice is the
+paper's; docs/model.md says what it changes.
 
 Preset ``"seated"`` -- physically consistent axially: a stationary ring sits in its seat in the
 housing and does not touch the shaft, so x1 - x3 (k_nx4) is replaced by x1 - ground (k_ex3, the

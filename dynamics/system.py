@@ -140,14 +140,17 @@ class LinearModel:
         C, K = self.plant_matrices()
         return np.asarray(self.M, dtype=float), C, K
 
-    def dynamic_stiffness(self, omega: float) -> np.ndarray:
+    def dynamic_stiffness(self, omega: float, harmonic: bool = False) -> np.ndarray:
         """K - w^2 M + i w C + G^T Z(w) G (complex, dof x dof) at `omega` rad/s (signed), with
-        the element's exact frequency-dependent matrix Z (`Realization.dynamic`)."""
+        the element's frequency-dependent matrix Z: its realization's (`Realization.dynamic`),
+        or with `harmonic` the film's exact impedance where the film gives it
+        (`Realization.harmonic`: 1x and 2x the shaft speed)."""
         omega = float(omega)
         D = (np.asarray(self.K, dtype=float) - omega**2 * np.asarray(self.M, dtype=float)
              + 1j * omega * np.asarray(self.C, dtype=float))
         if self.element is not None:
-            D = D + self._folded(self.element.dynamic(omega))
+            Z = self.element.harmonic(omega) if harmonic else self.element.dynamic(omega)
+            D = D + self._folded(Z)
         return D
 
     def plant_matrices(self) -> tuple[np.ndarray, np.ndarray]:

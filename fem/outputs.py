@@ -176,22 +176,46 @@ def film_coefficients(film: Film, found: Mapping[str, object]) -> dict:
             "film_damping_matrix": damping}
 
 
+def _sampled_at(frequency, frequencies, samples, exact) -> np.ndarray:
+    """Z at ``frequency`` (Hz): the sample there (the check frequencies hold 1x and 2x the
+    rotation within the band), else solved."""
+    match = np.flatnonzero(np.isclose(frequencies, frequency, rtol=1e-12, atol=0.0))
+    return samples[match[0]] if match.size else exact(2j * math.pi * frequency)
+
+
+#: The multiples of the shaft speed at which the film's impedance is given exactly for the
+#: harmonic response (the runout and the unbalance turn at 1x; 2x for the second harmonics).
+HARMONIC_ORDERS = (1, 2)
+
+
 def impedance(film: Film, found: Mapping[str, object]) -> dict:
     """The film's dynamic impedance Z(iω) at the sampled frequencies, its high-frequency
     stiffness K_∞ and the reduced element of its memory (``fem.film.impedance``), with the
-    stiffness and damping matrices of `film_coefficients`; empty without ``film.impedance``."""
+    stiffness and damping matrices of `film_coefficients`, and Z exactly at ``HARMONIC_ORDERS``
+    times the shaft speed (K + ikΩC without ``film.impedance``: the film as its coefficients)."""
+    K, C = found["film_stiffness_matrix"], found["film_damping_matrix"]
+    harmonic = np.array(HARMONIC_ORDERS) * abs(film.solved.speed)
+    harmonic_frequency = harmonic / (2.0 * math.pi)
     if film.impedance is None:
+        at_orders = K[None] + 1j * harmonic[:, None, None] * C[None]
         return {"impedance_frequency": np.zeros(0), "film_impedance_real": np.zeros((0, 3, 3)),
                 "film_impedance_imag": np.zeros((0, 3, 3)),
+                "harmonic_impedance_frequency": harmonic_frequency,
+                "harmonic_impedance_real": at_orders.real,
+                "harmonic_impedance_imag": at_orders.imag,
                 "film_stiffness_high_frequency": np.full((3, 3), math.nan),
                 "impedance_internal": np.zeros((0, 0)), "impedance_input": np.zeros((0, 3)),
                 "impedance_output": np.zeros((3, 0)), "impedance_order": 0,
                 "impedance_band": math.nan, "impedance_error": math.nan}
-    exact = film.solved.impedance(found["film_stiffness_matrix"], found["film_damping_matrix"])
+    exact = film.solved.impedance(K, C)
     reduced, frequencies, samples = reduce_impedance(exact, film.impedance, film.solved.speed,
                                                      film.solved.face.outer_radius)
+    at_orders = np.array([_sampled_at(f, frequencies, samples, exact)
+                          for f in harmonic_frequency])
     return {"impedance_frequency": frequencies, "film_impedance_real": samples.real,
             "film_impedance_imag": samples.imag,
+            "harmonic_impedance_frequency": harmonic_frequency,
+            "harmonic_impedance_real": at_orders.real, "harmonic_impedance_imag": at_orders.imag,
             "film_stiffness_high_frequency": reduced.high_frequency_stiffness,
             "impedance_internal": reduced.internal, "impedance_input": reduced.inputs,
             "impedance_output": reduced.output, "impedance_order": reduced.order,

@@ -102,6 +102,17 @@ class FilmResult:
         PER_ENTRY, "imaginary part of the film's impedance (omega times the damping where the "
                    "film has no memory)", ("frequency", *MATRIX),
         entry_units=_entry_units(rate=False))
+    harmonic_impedance_frequency: np.ndarray = quantity(
+        "Hz", "1x and 2x the rotation frequency: where the film's impedance is also given as "
+              "harmonic_impedance_*, for the harmonic response of the runout and the unbalance",
+        ("harmonic_order",))
+    harmonic_impedance_real: np.ndarray = quantity(
+        PER_ENTRY, "real part of the film's exact impedance Z(i k Omega) at k = 1, 2 (K + i k "
+                   "Omega C where the film has no memory or the impedance is not asked for)",
+        ("harmonic_order", *MATRIX), entry_units=_entry_units(rate=False))
+    harmonic_impedance_imag: np.ndarray = quantity(
+        PER_ENTRY, "imaginary part of the film's exact impedance at 1x and 2x the shaft speed",
+        ("harmonic_order", *MATRIX), entry_units=_entry_units(rate=False))
     film_stiffness_high_frequency: np.ndarray = quantity(
         PER_ENTRY, "K_inf = lim Z(i omega) - i omega C: the stiffness the film shows once its "
                    "cavity's content no longer follows (nan: impedance not asked for)", MATRIX,

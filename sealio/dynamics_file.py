@@ -160,12 +160,16 @@ def _write_film_element(group: h5py.Group, element: FilmElement) -> None:
     write_scale(group, "side", ["stationary", "rotating"], "-",
                 "the two ends of the element, stationary side first")
     stored = element.to_dict()
-    if element.has_tilt:
+    if element.has_tilt or element.film_stiffness_high_frequency is not None:
         for dim in ("generalized_force", "generalized_coordinate"):
             write_scale(group, dim, list(ROWS), "-", "the film's generalized coordinates "
                         "(z, ay, az): relative gap and tilts; as forces (F, M_y, M_z)")
+    if element.has_tilt:
         write_scale(group, "tilt_side", ["stationary y", "stationary z", "rotating y",
                                          "rotating z"], "-", "the tilt coordinates joined")
+    if element.harmonic_frequency is not None:
+        write_scale(group, "harmonic", np.arange(1, len(element.harmonic_frequency) + 1), "1",
+                    "the frequencies at which the film's exact impedance is given")
     for field in declarations(element):
         if field in stored:
             write_declared(group, element, field)

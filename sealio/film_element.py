@@ -31,8 +31,8 @@ class FilmOverrides:
     film_element: str = "impedance"
 
     def memory(self, film) -> dict:
-        """The film's memory as FilmElement fields (K_inf and the reduced element's states), or
-        nothing: with ``coefficients``, with imposed axial coefficients (the paper's model), or
+        """The film's memory as FilmElement fields (K_inf and the reduced element's states, and
+        its exact impedance at 1x and 2x the speed for the harmonic response), or nothing: with ``coefficients``, with imposed axial coefficients (the paper's model), or
         for a film without memory (the Reynolds film, a full film: K + sC is its impedance)."""
         if (self.film_element != "impedance" or self.axial_film_stiffness is not None
                 or self.axial_film_damping is not None):
@@ -40,10 +40,17 @@ class FilmOverrides:
         internal = getattr(film, "impedance_internal", None)
         if internal is None or np.shape(internal)[0] == 0:
             return {}
-        return {"film_stiffness_high_frequency": np.asarray(film.film_stiffness_high_frequency),
-                "memory_internal": np.asarray(internal),
-                "memory_input": np.asarray(film.impedance_input),
-                "memory_output": np.asarray(film.impedance_output)}
+        memory = {"film_stiffness_high_frequency": np.asarray(film.film_stiffness_high_frequency),
+                  "memory_internal": np.asarray(internal),
+                  "memory_input": np.asarray(film.impedance_input),
+                  "memory_output": np.asarray(film.impedance_output)}
+        frequency = getattr(film, "harmonic_impedance_frequency", None)
+        if frequency is not None and np.size(frequency):
+            # the harmonic response at 1x and 2x from the film's exact impedance there
+            memory.update(harmonic_frequency=2.0 * np.pi * np.asarray(frequency),
+                          harmonic_impedance_real=np.asarray(film.harmonic_impedance_real),
+                          harmonic_impedance_imag=np.asarray(film.harmonic_impedance_imag))
+        return memory
 
     def element(self, film, tilt: bool = False) -> FilmElement:
         """The film element of a film result (``fem.FilmResult`` or what a film file holds):

@@ -25,6 +25,7 @@ import h5py
 
 from fem import FilmResult
 from fem.film.coefficients import COORDINATES
+from fem.outputs import HARMONIC_ORDERS
 
 from sealio.speeds import to_rpm
 from sealio.hdf5 import (atomic_h5, declarations, provenance, read_group, read_provenance,
@@ -70,6 +71,8 @@ def write_coefficient_scales(group: h5py.Group) -> None:
                 "relative axial gap z (m) and tilts ay, az (rad) of the stationary face")
     write_scale(group, "tilt_axis", ["y", "z"], "-",
                 "axis of the relative tilt and of its moment: M_y (ay), M_z (az)")
+    write_scale(group, "harmonic_order", list(HARMONIC_ORDERS), "1",
+                "multiple of the shaft speed at which the film's impedance is given exactly")
 
 
 def _write_rings(group, rings) -> None:

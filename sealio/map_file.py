@@ -23,8 +23,9 @@ from sealio.hdf5 import (atomic_h5, declarations, provenance, read_dataset, read
 #: is the scale, in rpm).
 SCALARS = tuple(name for name, declared in declarations(FilmResult).items()
                 if not declared["dims"] and name not in ("timings", "cell_type", "speed"))
-#: The per-speed arrays a map keeps: the film's generalized-force matrices and moments.
-SMALL_DIMS = ("generalized_force", "generalized_coordinate", "tilt_axis")
+#: The per-speed arrays a map keeps: the film's generalized-force matrices and moments, and its
+#: impedance at 1x and 2x the speed.
+SMALL_DIMS = ("generalized_force", "generalized_coordinate", "tilt_axis", "harmonic_order")
 ARRAYS = tuple(name for name, declared in declarations(FilmResult).items()
                if declared["dims"] and set(declared["dims"]) <= set(SMALL_DIMS))
 #: The reduced element of the film's impedance: its state arrays, of `impedance_order` states

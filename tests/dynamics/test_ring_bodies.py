@@ -243,3 +243,24 @@ def test_internal_damping_does_not_damp_the_synchronous_whirl():
     late = response.time > 10 / decay
     radius = np.hypot(response.q[late, 0], response.q[late, 1])
     np.testing.assert_allclose(radius, expected, rtol=1e-3)
+
+
+def test_the_tilt_model_is_axisymmetric():
+    # turning every lateral pair by 90 degrees about the shaft (y -> z, z -> -y; ay -> az,
+    # az -> -ay) leaves M, C and K as they are: the seat's dashpot on the shaft's slope, the
+    # z plane's slope sign, the mass centre's coupling and the gyroscope all agree with it
+    model = build_model(paper_parameters(damping_ratio=0.0), SHAFT_3, None,
+                        tilt=TiltParameters(), speed=314.0)
+    dof = model.dof
+    R = np.eye(len(dof))
+    for a, b in (("y1", "z1"), ("y2", "z2"), ("y3", "z3"), ("ay1", "az1"), ("ay2", "az2")):
+        i, j = dof.index(a), dof.index(b)
+        R[i, i] = R[j, j] = 0.0
+        R[i, j], R[j, i] = -1.0, 1.0
+    for name in ("M", "C", "K"):
+        matrix = getattr(model, name)
+        np.testing.assert_allclose(R @ matrix @ R.T, matrix, rtol=0,
+                                   atol=1e-12 * np.abs(matrix).max())
+    # and the seat's dashpot turning with the shaft is what makes K skew there
+    i, j = dof.index("ay2"), dof.index("az2")
+    assert model.K[i, j] == pytest.approx(-model.K[j, i]) and model.K[i, j] > 0
