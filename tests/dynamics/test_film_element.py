@@ -3,6 +3,7 @@ against an independent integration with the internal coordinate, the parallel an
 spring as limits, the model rebuilt from the data a file holds, zero and negative film
 stiffness."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -416,3 +417,69 @@ def test_a_film_with_memory_interpolates_with_one_without():
         expected = 0.5 * (with_memory().realization(dof).dynamic(omega)
                           + plain.realization(dof).dynamic(omega))
         np.testing.assert_allclose(mixed.realization(dof).dynamic(omega), expected, rtol=1e-12)
+
+
+# --- the film's exact impedance at the harmonic frequencies -----------------------------------
+
+#: 1x and 2x of 125 rad/s, and a film's exact impedance there: the reduced element's, off by a
+#: few per cent (what a fit within its tolerance leaves), so that the two can be told apart
+HARMONIC = np.array([125.0, 250.0])
+EXACT = np.array([film_impedance(w, [0, 1, 2]) * (1.03 + 0.02j) for w in HARMONIC])
+
+
+def with_exact(arrangement="parallel"):
+    return dataclasses.replace(with_memory(arrangement), harmonic_frequency=HARMONIC,
+                               harmonic_impedance_real=EXACT.real,
+                               harmonic_impedance_imag=EXACT.imag)
+
+
+@pytest.mark.parametrize("arrangement", ["parallel", "series"])
+@pytest.mark.parametrize("dof, rows", [(("x1", "x2", "ay1", "az1", "ay2", "az2"), [0, 1, 2]),
+                                       (("x1", "x2"), [0])])
+def test_the_harmonic_response_takes_the_films_exact_impedance_where_it_has_one(
+        arrangement, dof, rows):
+    contact = np.diag([K_C, 1.2e6, 1.2e6])[np.ix_(rows, rows)]
+    realization = with_exact(arrangement).realization(dof)
+    reduced = with_memory(arrangement).realization(dof)
+    for omega, Z_f in zip((125.0, -250.0), (EXACT[0], np.conj(EXACT[1]))):
+        Z_f = Z_f[np.ix_(rows, rows)]
+        expected = (Z_f + contact if arrangement == "parallel"
+                    else contact @ np.linalg.solve(contact + Z_f, Z_f))
+        np.testing.assert_allclose(realization.harmonic(omega), expected, rtol=1e-12,
+                                   atol=1e-12 * np.abs(expected).max())
+        # the modes and the time response keep the reduced element
+        np.testing.assert_array_equal(realization.dynamic(omega), reduced.dynamic(omega))
+    # elsewhere the exact element is the reduced one
+    np.testing.assert_allclose(realization.harmonic(80.0), reduced.dynamic(80.0), rtol=1e-10,
+                               atol=1e-10 * np.abs(reduced.dynamic(80.0)).max())
+
+
+def test_the_harmonic_response_at_1x_is_the_direct_solve_with_the_exact_impedance():
+    from dynamics import Load, harmonic_response
+
+    dof = ("x1", "x2", "ay1", "az1", "ay2", "az2")
+    M = np.diag([7.92, 2.4, 3e-5, 3e-5, 1e-4, 1e-4])
+    K = np.diag([6.6e7, 6.6e7, 2e3, 2e3, 5e4, 5e4])
+    C = np.diag([0.0, 0.0, 2.0, 2.0, 5.0, 5.0])
+    model = LinearModel(dof, M, C, K, film=with_exact())
+    load = [Load("shake", ("x2",), 100.0, 1)]
+    response = harmonic_response([125.0], model, load)
+    G = model.element_coupling
+    Z = EXACT[0] + np.diag([K_C, 1.2e6, 1.2e6])
+    D = K - 125.0**2 * M + 125.0j * C + G.T @ Z @ G
+    F = np.zeros(len(dof), dtype=complex)
+    F[1] = 100.0
+    order = list(response.order).index(1)
+    np.testing.assert_allclose(response.displacement[0, order], np.linalg.solve(D, F),
+                               rtol=1e-10)
+
+
+def test_exact_impedance_samples_come_together_and_survive_the_file_fields():
+    with pytest.raises(ParameterError) as error:
+        dataclasses.replace(with_memory(), harmonic_frequency=HARMONIC)
+    assert error.value.parameter == "harmonic_frequency"
+    element = with_exact()
+    assert FilmElement(**element.to_dict()) == element
+    # an element interpolated between two speeds has no exact samples at its own speed
+    from dynamics.film import interpolate
+    assert interpolate(element, element, 0.5).harmonic_frequency is None

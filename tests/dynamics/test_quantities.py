@@ -32,7 +32,7 @@ RESULT_TYPES = (TimeResponse, ResponseSummary, Envelope, Spectrum, Modes, Campbe
 FILE_DIMS = {"time", "dof", "dof_j", "mode", "envelope_time", "frequency", "peak", "speed",
              "order", "root", "side", "ring", "ring_j", "reading", "radial_mode",
              "generalized_force", "generalized_coordinate", "tilt_side", "tilt_axis", "state",
-             "state_j"}
+             "state_j", "harmonic"}
 
 
 @pytest.fixture(scope="module")

@@ -173,3 +173,22 @@ def test_bad_impedance_options_name_the_field(field, value):
     with pytest.raises(ParameterError) as error:
         ImpedanceOptions(**{field: value})
     assert error.value.parameter == field
+
+
+def test_the_film_result_holds_the_exact_impedance_at_1x_and_2x(cavitated):
+    # the harmonic response's: Z at k Omega, the exact linearisation (not the reduced element)
+    _, _, Z, K, C = cavitated
+    model = FilmModel(FACE, JFO, PRESSURES, MeshOptions(8, 96))
+    film = model.solve(SPEED, impedance=ImpedanceOptions())
+    np.testing.assert_allclose(film.harmonic_impedance_frequency,
+                               [SPEED / (2 * np.pi), SPEED / np.pi], rtol=1e-15)
+    for k, order in enumerate((1, 2)):
+        expected = Z(1j * order * SPEED)
+        np.testing.assert_allclose(
+            film.harmonic_impedance_real[k] + 1j * film.harmonic_impedance_imag[k], expected,
+            rtol=1e-9, atol=1e-9 * np.abs(expected).max())
+    # without the impedance asked for, the film as its coefficients: K + i k Omega C
+    plain = model.solve(SPEED)
+    np.testing.assert_allclose(plain.harmonic_impedance_imag[1],
+                               2 * SPEED * plain.film_damping_matrix, rtol=1e-15)
+    np.testing.assert_array_equal(plain.harmonic_impedance_real[0], plain.film_stiffness_matrix)
