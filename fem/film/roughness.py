@@ -1,0 +1,238 @@
+"""The film at the roughness scale: Patir & Cheng's average flow model (physics notes section 9).
+
+With the nominal separation h of the faces' mean planes, the combined RMS roughness
+σ = (σ_rot² + σ_stat²)^½ and H = h/σ, the mean flow through a rough gap is
+
+    q = −φ_p h³/(12μ) ∇p̄ + (U/2) h̄_T + (U/2) σ φ_s,
+
+the pressure flow factors φ_p radial and circumferential (the roughness's orientation: the
+Peklenik number γ = λ_θ/λ_r, correlation lengths circumferential over radial; γ > 1 a
+circumferential lay), the shear flow factor φ_s (which face is rough and moving), and the mean
+gap h̄_T = E[max(h + δ, 0)] over a Gaussian height δ (its derivative is the contact factor φ_c).
+The viscous shear stress on the faces carries the shear-stress factors φ_f, φ_fs, φ_fp
+(Patir & Cheng 1979). H → ∞ gives the smooth film: φ_p, φ_c, φ_f, φ_fp → 1, φ_s, φ_fs → 0.
+
+The fits and where they were read:
+
+* φ_p (Patir & Cheng, J. Lubr. Technol. 100 (1978) 12–17, Table 1): for γ ≤ 1
+  φ_x = 1 − C e^{−rH}, for γ > 1 φ_x = 1 + C H^{−r}, x the sliding direction, and
+  φ_y(H, γ) = φ_x(H, 1/γ). The rows ``PRESSURE_FLOW`` as the paper tabulates them; checked
+  against the closed fits of C(γ), r(γ) in R. Boman's EHD code (github rboman/progs,
+  apps/EHD/EHD/ehd_flow_factors.c), which follow them within 5 % (tests).
+* Φ_s (Patir & Cheng, J. Lubr. Technol. 101 (1979) 220–229, Table 1): A1 H^{α1}
+  e^{−α2 H + α3 H²} for H ≤ 5, A2 e^{−H/4} above; the rows ``SHEAR_FLOW``. Each row's two
+  branches meet at H = 5 to 4 digits (tests): a check of the row that no single source gives.
+  φ_s = (V_rot − V_stat) Φ_s with V the faces' shares of σ² (`Roughness.rotating_share`):
+  equal roughness cancels it.
+* φ_f (1979, eq. for the polynomial height distribution that Patir & Cheng use, ±3σ): the two
+  branches at z = H/3 ≤ 1 and > 1; φ_fs = (V_rot − V_stat) A3 H^{α4} e^{−α5 H + α6 H²} for
+  H ≤ 7 (0 above), φ_fp = 1 − D e^{−sH} (1979, Table 2: ``SHEAR_STRESS``). The isotropic rows
+  (γ = 1) and φ_f as in R. Boman's EHD code (apps/EHD/EHD/ehd_flow_cisail.c); the other
+  orientations' rows of Table 2 from the paper alone.
+
+Between the tabulated orientations the factors are interpolated linearly in ln γ; outside
+[1/9, 9] none is given and `Roughness` refuses the orientation. The fits hold for Gaussian
+surfaces and H ≥ ``VALID_FROM`` (0.5): below, the factors are taken at 0.5 and the film says so.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.special import erf
+
+from ..parameters import ParameterError, finite_number, positive_number
+
+#: How the film treats the faces' roughness (config ``roughness.model``).
+ROUGHNESS_MODELS = ("smooth", "patir_cheng")
+
+#: The smallest H at which Patir & Cheng's fits hold; below it they are taken at this value.
+VALID_FROM = 0.5
+
+#: Peklenik numbers of Patir & Cheng's tables.
+ORIENTATIONS = (1 / 9, 1 / 6, 1 / 3, 1.0, 3.0, 6.0, 9.0)
+#: φ_x: (C, r) per orientation (1978, Table 1).
+PRESSURE_FLOW = ((1.48, 0.42), (1.38, 0.42), (1.18, 0.42), (0.90, 0.56), (0.225, 1.5),
+                 (0.520, 1.5), (0.870, 1.5))
+#: Φ_s: (A1, α1, α2, α3, A2) per orientation (1979, Table 1).
+SHEAR_FLOW = ((2.046, 1.12, 0.78, 0.03, 1.856), (1.962, 1.08, 0.77, 0.03, 1.754),
+              (1.858, 1.01, 0.76, 0.03, 1.561), (1.899, 0.98, 0.92, 0.05, 1.126),
+              (1.560, 0.85, 1.13, 0.08, 0.556), (1.290, 0.62, 1.09, 0.08, 0.388),
+              (1.011, 0.54, 1.07, 0.08, 0.295))
+#: Φ_fs: (A3, α4, α5, α6) and φ_fp: (D, s) per orientation (1979, Table 2).
+SHEAR_STRESS = (((14.1, 2.45, 2.30, 0.10), (1.51, 0.52)), ((13.4, 2.42, 2.30, 0.10), (1.51, 0.54)),
+                ((12.3, 2.32, 2.30, 0.10), (1.47, 0.58)), ((11.1, 2.31, 2.38, 0.11), (1.40, 0.66)),
+                ((9.8, 2.25, 2.80, 0.18), (0.98, 0.79)), ((10.1, 2.25, 2.90, 0.18), (0.97, 0.91)),
+                ((8.7, 2.15, 2.97, 0.18), (0.73, 0.91)))
+
+
+@dataclass(frozen=True)
+class Roughness:
+    """The faces' roughness as the film sees it (config ``roughness``).
+
+    model: ``smooth`` (the smooth-film Reynolds equation, bit for bit) or ``patir_cheng``;
+    rms: σ, the combined RMS height of both faces, m; orientation: γ = λ_θ/λ_r (1: isotropic,
+    > 1 a circumferential lay), within [1/9, 9]; rotating_share: σ_rot²/σ², the rotating face's
+    share of the roughness (0.5: both alike, no shear flow).
+    """
+
+    model: str = "smooth"
+    rms: float = 0.3e-6
+    orientation: float = 1.0
+    rotating_share: float = 0.5
+
+    def __post_init__(self):
+        if self.model not in ROUGHNESS_MODELS:
+            raise ParameterError("model", self.model, f"roughness model must be one of "
+                                 f"{', '.join(ROUGHNESS_MODELS)}, got {self.model!r}")
+        positive_number("rms", self.rms)
+        gamma = positive_number("orientation", self.orientation)
+        if not ORIENTATIONS[0] * (1 - 1e-12) <= gamma <= ORIENTATIONS[-1] * (1 + 1e-12):
+            raise ParameterError("orientation", self.orientation,
+                                 "orientation (Peklenik gamma) must lie in [1/9, 9], where "
+                                 f"Patir & Cheng's fits are given, got {self.orientation!r}")
+        share = finite_number("rotating_share", self.rotating_share)
+        if not 0.0 <= share <= 1.0:
+            raise ParameterError("rotating_share", self.rotating_share,
+                                 f"rotating_share must lie in [0, 1], got {self.rotating_share!r}")
+
+    @property
+    def rough(self) -> bool:
+        """The film takes the flow factors (not the smooth film)."""
+        return self.model != "smooth"
+
+    def film_parameter(self, gap) -> np.ndarray:
+        """H = h/σ at the gaps `gap` (m)."""
+        return np.asarray(gap, dtype=float) / self.rms
+
+    def flow_factors(self, gap) -> FlowFactors:
+        """Every factor at the nominal gaps `gap` (m), with its derivative along h (1/m)."""
+        return flow_factors(self.film_parameter(gap), self.orientation, self.rotating_share,
+                            self.rms)
+
+
+@dataclass(frozen=True)
+class FlowFactors:
+    """The average flow model's factors at a set of gaps (arrays of their shape, 1) and their
+    derivatives along the nominal gap h (the same names with ``_slope``, 1/m): pressure flow
+    radial and circumferential, shear flow, mean gap h̄_T (m) and the contact factor
+    φ_c = dh̄_T/dh, shear stress φ_f, φ_fs, φ_fp."""
+
+    radial: np.ndarray
+    circumferential: np.ndarray
+    shear: np.ndarray
+    mean_gap: np.ndarray
+    contact: np.ndarray
+    shear_stress: np.ndarray
+    shear_stress_sliding: np.ndarray
+    shear_stress_pressure: np.ndarray
+    radial_slope: np.ndarray
+    circumferential_slope: np.ndarray
+    shear_slope: np.ndarray
+    contact_slope: np.ndarray
+
+
+def pressure_flow(H, gamma: float) -> np.ndarray:
+    """φ_x(H, γ): the pressure flow factor along the direction whose correlation length is γ
+    times the other's (1978), H taken at VALID_FROM below it."""
+    H = np.maximum(np.asarray(H, dtype=float), VALID_FROM)
+    rows = [(c, r, along > 1.0) for (c, r), along in zip(PRESSURE_FLOW, ORIENTATIONS)]
+    return _interpolated(gamma, lambda row: (1.0 + row[0] * H ** -row[1] if row[2]
+                                             else 1.0 - row[0] * np.exp(-row[1] * H)), rows)
+
+
+def shear_flow(H, gamma: float) -> np.ndarray:
+    """Φ_s(H, γ) of a face that carries all the roughness (1979)."""
+    H = np.maximum(np.asarray(H, dtype=float), VALID_FROM)
+    low = np.minimum(H, 5.0)  # the branch below 5 only where it holds (its e^{α3 H²} grows)
+    return _interpolated(gamma, lambda row: np.where(
+        H <= 5.0, row[0] * low ** row[1] * np.exp(-row[2] * low + row[3] * low * low),
+        row[4] * np.exp(-0.25 * H)), SHEAR_FLOW)
+
+
+def mean_gap(H) -> np.ndarray:
+    """h̄_T/σ = (H/2)(1 + erf(H/√2)) + e^{−H²/2}/√(2π): the mean local gap over a Gaussian height
+    distribution, the faces in contact where h + δ < 0 holding none."""
+    H = np.asarray(H, dtype=float)
+    return 0.5 * H * (1.0 + erf(H / math.sqrt(2.0))) + np.exp(-0.5 * H * H) / math.sqrt(2 * math.pi)
+
+
+def contact_factor(H) -> np.ndarray:
+    """φ_c = dh̄_T/dh = (1 + erf(H/√2))/2: the share of the face not in contact."""
+    return 0.5 * (1.0 + erf(np.asarray(H, dtype=float) / math.sqrt(2.0)))
+
+
+def shear_stress(H) -> np.ndarray:
+    """φ_f(H): the mean of h/h_T for Patir & Cheng's polynomial height distribution (±3σ), the
+    local gap's cut at the contact taken at h_T = σ/100 (their ε* = 1/300 of 3σ)."""
+    z = np.maximum(np.asarray(H, dtype=float), VALID_FROM) / 3.0
+    cube = (1.0 - z * z) ** 3
+    low = 35 / 32 * z * (cube * np.log(300.0 * (z + 1.0)) + (-55.0 + z * (132.0 + z * (
+        345.0 + z * (-160.0 + z * (-405.0 + z * (60.0 + 147.0 * z)))))) / 60.0)
+    safe = np.where(z > 1.0, z, 2.0)
+    high = 35 / 32 * safe * ((1.0 - safe * safe) ** 3 * np.log((safe + 1.0) / (safe - 1.0))
+                             + safe / 15.0 * (66.0 + safe * safe * (30.0 * safe * safe - 80.0)))
+    return np.where(z <= 1.0, low, high)
+
+
+def sliding_shear_stress(H, gamma: float) -> np.ndarray:
+    """Φ_fs(H, γ) of a face that carries all the roughness, 0 above H = 7 (1979)."""
+    H = np.maximum(np.asarray(H, dtype=float), VALID_FROM)
+    low = np.minimum(H, 7.0)
+    return _interpolated(gamma, lambda row: np.where(
+        H <= 7.0, row[0] * low ** row[1] * np.exp(-row[2] * low + row[3] * low * low), 0.0),
+        [stress for stress, _ in SHEAR_STRESS])
+
+
+def pressure_shear_stress(H, gamma: float) -> np.ndarray:
+    """φ_fp(H, γ) = 1 − D e^{−sH} (1979)."""
+    H = np.maximum(np.asarray(H, dtype=float), VALID_FROM)
+    return _interpolated(gamma, lambda row: 1.0 - row[0] * np.exp(-row[1] * H),
+                         [pressure for _, pressure in SHEAR_STRESS])
+
+
+def flow_factors(H, gamma: float, rotating_share: float, rms: float) -> FlowFactors:
+    """`FlowFactors` at the film parameters `H` (γ = λ_θ/λ_r the orientation, the rotating
+    face's share of σ², σ = `rms` in m for the derivatives along h = H σ). The derivatives are
+    central differences of the fits over 1e-6 in H (the fits are smooth there; the mean gap's
+    and the contact factor's are exact)."""
+    H = np.asarray(H, dtype=float)
+    sign = 2.0 * rotating_share - 1.0  # V_rot − V_stat
+
+    def radial(x):
+        return pressure_flow(x, 1.0 / gamma)
+
+    def circumferential(x):
+        return pressure_flow(x, gamma)
+
+    def shear(x):
+        return sign * shear_flow(x, gamma)
+
+    def slope(function):
+        step = 1e-6
+        return (function(H + step) - function(H - step)) / (2.0 * step * rms)
+
+    contact = contact_factor(H)
+    return FlowFactors(
+        radial=radial(H), circumferential=circumferential(H), shear=shear(H),
+        mean_gap=rms * mean_gap(H), contact=contact, shear_stress=shear_stress(H),
+        shear_stress_sliding=sign * sliding_shear_stress(H, gamma),
+        shear_stress_pressure=pressure_shear_stress(H, gamma),
+        radial_slope=slope(radial), circumferential_slope=slope(circumferential),
+        shear_slope=slope(shear),
+        contact_slope=np.exp(-0.5 * H * H) / (math.sqrt(2 * math.pi) * rms))
+
+
+def _interpolated(gamma: float, evaluate, rows):
+    """The factor at orientation γ: at a tabulated one its row, between two linear in ln γ."""
+    logs = np.log(ORIENTATIONS)
+    where = float(np.log(gamma))
+    k = int(np.clip(np.searchsorted(logs, where), 1, len(logs) - 1))
+    if math.isclose(where, logs[k - 1], abs_tol=1e-12):
+        return evaluate(rows[k - 1])
+    if math.isclose(where, logs[k], abs_tol=1e-12):
+        return evaluate(rows[k])
+    t = (where - logs[k - 1]) / (logs[k] - logs[k - 1])
+    return (1.0 - t) * evaluate(rows[k - 1]) + t * evaluate(rows[k])
