@@ -61,6 +61,49 @@ def check_radii(inner_radius, outer_radius) -> tuple[float, float]:
     return inner, outer
 
 
+#: How the film treats the faces' roughness (config ``roughness.model``).
+ROUGHNESS_MODELS = ("smooth", "patir_cheng")
+#: Peklenik numbers of Patir & Cheng's tables (``fem.film.roughness``).
+ORIENTATIONS = (1 / 9, 1 / 6, 1 / 3, 1.0, 3.0, 6.0, 9.0)
+
+
+@dataclass(frozen=True)
+class Roughness:
+    """The faces' roughness as the film sees it (config ``roughness``; the flow factors:
+    ``fem.film.roughness``).
+
+    model: ``smooth`` (the smooth-film Reynolds equation, bit for bit) or ``patir_cheng``;
+    rms: σ, the combined RMS height of both faces, m; orientation: γ = λ_θ/λ_r (1: isotropic,
+    > 1 a circumferential lay), within [1/9, 9]; rotating_share: σ_rot²/σ², the rotating face's
+    share of the roughness (0.5: both alike, no shear flow).
+    """
+
+    model: str = "smooth"
+    rms: float = 0.3e-6
+    orientation: float = 1.0
+    rotating_share: float = 0.5
+
+    def __post_init__(self):
+        if self.model not in ROUGHNESS_MODELS:
+            raise ParameterError("model", self.model, f"roughness model must be one of "
+                                 f"{', '.join(ROUGHNESS_MODELS)}, got {self.model!r}")
+        positive_number("rms", self.rms)
+        gamma = positive_number("orientation", self.orientation)
+        if not ORIENTATIONS[0] * (1 - 1e-12) <= gamma <= ORIENTATIONS[-1] * (1 + 1e-12):
+            raise ParameterError("orientation", self.orientation,
+                                 "orientation (Peklenik gamma) must lie in [1/9, 9], where "
+                                 f"Patir & Cheng's fits are given, got {self.orientation!r}")
+        share = finite_number("rotating_share", self.rotating_share)
+        if not 0.0 <= share <= 1.0:
+            raise ParameterError("rotating_share", self.rotating_share,
+                                 f"rotating_share must lie in [0, 1], got {self.rotating_share!r}")
+
+    @property
+    def rough(self) -> bool:
+        """The film takes the flow factors (not the smooth film)."""
+        return self.model != "smooth"
+
+
 @dataclass(frozen=True)
 class FaceGeometry:
     """The contact annulus r_i <= r <= r_o and its gap h(r, θ) = h0 + β (r − r_i) + a cos(N θ).
@@ -68,7 +111,9 @@ class FaceGeometry:
     inner_radius, outer_radius: m. film_thickness: h0, the gap at r_i where cos(Nθ) = 0, m.
     coning: β, radial slope of the gap (rad, i.e. m/m; positive opens towards r_o).
     waviness_amplitude: a, m (>= 0). waviness_count: N, waves per revolution (>= 0).
-    A gap that closes anywhere on the annulus is contact, not a film, and is rejected.
+    roughness: the faces' `Roughness` (smooth by default); with it h is the nominal separation
+    of the faces' mean planes. A gap that closes anywhere on the annulus is contact, not a film,
+    and is rejected.
     """
 
     inner_radius: float
@@ -77,6 +122,7 @@ class FaceGeometry:
     coning: float = 0.0
     waviness_amplitude: float = 0.0
     waviness_count: int = 0
+    roughness: Roughness = Roughness()
 
     def __post_init__(self):
         check_radii(self.inner_radius, self.outer_radius)
@@ -86,6 +132,9 @@ class FaceGeometry:
             raise ParameterError("waviness_amplitude", self.waviness_amplitude,
                                  f"waviness_amplitude must be >= 0, got {self.waviness_amplitude!r}")
         whole_number("waviness_count", self.waviness_count, minimum=0)
+        if not isinstance(self.roughness, Roughness):
+            raise ParameterError("roughness", self.roughness,
+                                 f"roughness must be a Roughness, got {self.roughness!r}")
         gap, radius, angle = self.minimum_gap()
         if gap <= 0.0:
             raise ParameterError(

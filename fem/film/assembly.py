@@ -19,6 +19,7 @@ from ..parameters import FaceGeometry, Fluid, ParameterError
 from . import forms
 from .mesh import boundary_circles, boundary_vertices
 from .pattern import Pattern
+from .roughness import FlowFactors, factors_of
 from .thickness import film_thickness
 
 ELEMENTS = {1: ElementTriP1, 2: ElementTriP2}
@@ -41,6 +42,8 @@ class ReynoldsSystem:
     viscosity: μ there, Pa s: the one place every term that has μ (conductance, shear, the
     stiffness's ∂k/∂h) reads it.
     inner_dofs / outer_dofs: nodes on the circles r_i / r_o; interior_dofs: the rest.
+    flow: the average flow model's terms at the quadrature points (`RoughFilm`) of rough faces
+    (``face.roughness``); None: the smooth film, whose terms are h itself.
     """
 
     basis: Basis
@@ -53,12 +56,44 @@ class ReynoldsSystem:
     inner_dofs: np.ndarray
     outer_dofs: np.ndarray
     interior_dofs: np.ndarray
+    flow: RoughFilm | None = None
+
+    @property
+    def transport_gap(self) -> np.ndarray:
+        """The gap the sliding face drags the liquid through, m: h, or h̄_T + σ φ_s."""
+        return self.film_thickness if self.flow is None else self.flow.transport_gap
 
     @property
     def mean_viscosity(self) -> float:
         """The area-weighted mean of μ over the face, Pa s."""
         weights = self.basis.dx
         return float(np.sum(self.viscosity * weights) / np.sum(weights))
+
+
+@dataclass(frozen=True, eq=False)
+class RoughFilm:
+    """The average flow model's terms at the quadrature points (``fem.film.roughness``):
+    ``factors`` (`FlowFactors` of the nominal gap), and from them the conductance's derivative
+    along h, d(φ_p h³)/dh /(12μ) (m²/(Pa s)), the transport gap h̄_T + σ φ_s and its derivative
+    φ_c + σ φ_s′ (m, 1): what the stiffness, the damping and the impedance linearise."""
+
+    factors: FlowFactors
+    conductance_slope: np.ndarray
+    transport_gap: np.ndarray
+    transport_slope: np.ndarray
+
+    @classmethod
+    def of(cls, roughness, gap: np.ndarray, viscosity: np.ndarray) -> RoughFilm:
+        if roughness.orientation != 1.0:
+            raise ParameterError("orientation", roughness.orientation,
+                                 "the film takes isotropic roughness (orientation 1) so far: "
+                                 "an oriented one needs the conductance as a tensor, not built "
+                                 f"yet; got orientation {roughness.orientation!r}")
+        factors = factors_of(roughness, gap)
+        pressure_flow = factors.radial  # = circumferential: isotropic
+        slope = (factors.radial_slope * gap + 3.0 * pressure_flow) * gap**2 / (12.0 * viscosity)
+        return cls(factors, slope, factors.mean_gap + roughness.rms * factors.shear,
+                   factors.contact + roughness.rms * factors.shear_slope)
 
 
 #: The vertex (trapezoidal) rule on the reference square: each cell corner, weight 1/4.
@@ -129,12 +164,19 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
     mu = viscosity_at(fluid, viscosity, x, y)
     velocity = speed * np.array([-y, x])
     conductance = gap ** 3 / (12.0 * mu)
+    flow = RoughFilm.of(face.roughness, gap, mu) if face.roughness.rough else None
+    # rough faces: φ_p h³/(12μ), the mean flow h̄_T + σ φ_s dragged, the mean gap's rate φ_c ḣ
+    dragged, squeezed = gap, np.ones_like(gap)
+    if flow is not None:
+        conductance = flow.factors.radial * conductance
+        dragged, squeezed = flow.transport_gap, flow.factors.contact
     if isinstance(basis.elem, ElementQuad1):
         cells = QuadCells.of(basis)
         inner_dofs, outer_dofs = cells.boundary(face.inner_radius, face.outer_radius)
         operator = cells.stiffness(conductance)
         area = cells.area
-        couette = cells.load(0.5 * gap * velocity)
+        couette = cells.load(0.5 * dragged * velocity)
+        squeeze = area if flow is None else cells.load(squeezed, values=True)
     else:
         inner_facets, outer_facets = boundary_circles(basis.mesh, face.inner_radius,
                                                       face.outer_radius)
@@ -142,13 +184,14 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
         outer_dofs = basis.get_dofs(outer_facets).all()
         operator = asm(forms.film_conductance, basis, conductance=conductance).tocsr()
         area = nodal_area(basis)
-        couette = asm(forms.couette_flow, basis, film_thickness=gap, sliding_velocity=velocity)
+        couette = asm(forms.couette_flow, basis, film_thickness=dragged, sliding_velocity=velocity)
+        squeeze = area if flow is None else asm(forms.weighted_source, basis, weight=squeezed)
     interior = np.ones(basis.N, dtype=bool)
     interior[inner_dofs] = interior[outer_dofs] = False
     return ReynoldsSystem(
         basis=basis,
         operator=operator,
-        rhs=couette - squeeze_rate * area,
+        rhs=couette - squeeze_rate * squeeze,
         area=area,
         film_thickness=gap,
         sliding_velocity=velocity,
@@ -156,6 +199,7 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
         inner_dofs=inner_dofs,
         outer_dofs=outer_dofs,
         interior_dofs=np.flatnonzero(interior),
+        flow=flow,
     )
 
 

@@ -153,11 +153,26 @@ def _source_parts(system, pressure, transport_sensitivity, shapes) -> np.ndarray
     """(∂A/∂q_j) p and ∂(L θ)/∂q_j on the interior nodes, column by column (interior × 2 per
     shape s_j = ∂h/∂q_j at the quadrature points), m³/s per unit q_j."""
     conduction_parts = conductance_action(
-        system.basis, np.array([system.film_thickness ** 2 * shape / (4.0 * system.viscosity)
-                                for shape in shapes]), pressure)
+        system.basis, np.array([_conductance_change(system, shape) for shape in shapes]),
+        pressure)
     return np.column_stack([part[system.interior_dofs]
                             for shape, conduction_part in zip(shapes, conduction_parts)
                             for part in (conduction_part, transport_sensitivity(shape))])
+
+
+def _conductance_change(system: ReynoldsSystem, shape: np.ndarray) -> np.ndarray:
+    """∂k/∂q of the conductance at the quadrature points for a gap change of shape s: 3h² s/(12μ),
+    or with rough faces d(φ_p h³)/dh s/(12μ) (``fem.film.assembly.RoughFilm``)."""
+    if system.flow is None:
+        return system.film_thickness ** 2 * shape / (4.0 * system.viscosity)
+    return system.flow.conductance_slope * shape
+
+
+def _dragged_change(system: ReynoldsSystem, shape: np.ndarray | None) -> np.ndarray:
+    """The change of the transport gap for a gap change of shape s (None: 1): s, or with rough
+    faces (φ_c + σ φ_s′) s."""
+    shape = np.ones_like(system.film_thickness) if shape is None else shape
+    return shape if system.flow is None else system.flow.transport_slope * shape
 
 
 def stiffness_sources(system: ReynoldsSystem, pressure: np.ndarray,
@@ -185,8 +200,7 @@ def couette_sensitivity(system: ReynoldsSystem, shape: np.ndarray | None = None)
     """∂(Couette flow)/∂q = ∫ (s/2) U·∇φ_i dA, m²/s per unit q, for a gap change of shape
     s = ∂h/∂q at the quadrature points (None: 1, a uniform change of h0): the transport
     sensitivity of a full film."""
-    return asm(forms.couette_flow, system.basis,
-               film_thickness=np.ones_like(system.film_thickness) if shape is None else shape,
+    return asm(forms.couette_flow, system.basis, film_thickness=_dragged_change(system, shape),
                sliding_velocity=system.sliding_velocity)
 
 
@@ -198,11 +212,11 @@ def content_sensitivity(system: ReynoldsSystem, transport: UpwindedTransport,
     T of the gap s, and D following the upwinding pattern of T. On the polar grid's vertex rule
     the entry T_ij of a gap is read at node j alone, so T(s) = T(h) diag(s/h) with s and h at
     the nodes: a scaling of the film's own T instead of an assembly."""
-    gap = np.ones_like(system.film_thickness) if shape is None else shape
+    gap = _dragged_change(system, shape)
     if isinstance(system.basis.elem, ElementQuad1):
         cells = QuadCells.of(system.basis)
         pattern = transport.pattern
-        ratio = cells.nodal(gap) / cells.nodal(system.film_thickness)
+        ratio = cells.nodal(gap) / cells.nodal(system.transport_gap)
         change = pattern.matrix(pattern.data(transport.galerkin) * ratio[pattern.indices])
     else:
         change = galerkin_transport(system.basis, gap, system.sliding_velocity)
@@ -213,12 +227,25 @@ def film_damping_matrix(system: ReynoldsSystem,
                         solve_free: Callable[[np.ndarray], np.ndarray],
                         coordinates: tuple[str, ...] = COORDINATES) -> np.ndarray:
     """C_ij = −∂Q_i/∂q̇_j over ``coordinates`` (SI: N s/m, N s/rad, N m s/m, N m s/rad): a rate
-    q̇_j is the squeeze source q̇_j g_j (``generalized_weights``), so C_ij = g_iᵀ A_FF⁻¹ g_j,
-    ``solve_free`` the solve on the nodes whose pressure is free (the cavitated set held; JFO:
-    with its content frozen, ``fem.film.jfo.MassConservingSolution.solve_full_film``). Symmetric.
+    q̇_j is the squeeze source q̇_j g_j (``generalized_weights``; rough faces: ``squeeze_weights``),
+    so C_ij = g_iᵀ A_FF⁻¹ g_j, ``solve_free`` the solve on the nodes whose pressure is free (the
+    cavitated set held; JFO: with its content frozen,
+    ``fem.film.jfo.MassConservingSolution.solve_full_film``). Symmetric for smooth faces.
     c_e (``squeeze_damping``) is the (z, z) entry."""
     weights = interior_weights(system, coordinates)
-    return weights @ solve_free(np.ascontiguousarray(weights.T))
+    return weights @ solve_free(np.ascontiguousarray(squeeze_weights(system, coordinates).T))
+
+
+def squeeze_weights(system: ReynoldsSystem,
+                    coordinates: tuple[str, ...] = COORDINATES) -> np.ndarray:
+    """The squeeze source per unit rate q̇_j on the interior nodes (coordinates × interior, m²):
+    ``interior_weights``, or with rough faces ∫ φ_i φ_c ∂h/∂q_j dA (the mean gap's rate is φ_c ḣ,
+    so C is no longer symmetric)."""
+    if system.flow is None:
+        return interior_weights(system, coordinates)
+    contact = system.flow.factors.contact
+    return np.array([asm(forms.weighted_source, system.basis, weight=contact * shape)
+                     for shape in _shapes(system, coordinates)])[:, system.interior_dofs]
 
 
 def squeeze_damping(system: ReynoldsSystem,

@@ -87,7 +87,8 @@ def mass_conserving_impedance(conductance: csc_matrix, transport: csc_matrix,
                               stiffness: np.ndarray, damping: np.ndarray,
                               solve_full_film: Callable[[np.ndarray], np.ndarray],
                               ordering: np.ndarray | None = None,
-                              banded: bool = False) -> FilmImpedance:
+                              banded: bool = False,
+                              squeeze_weights: np.ndarray | None = None) -> FilmImpedance:
     """The descriptor system of a solved mass-conserving film, all over its interior nodes:
     ``conductance`` A_II and ``transport`` L_II (m³/(Pa s), m³/s), ``cavitated`` C (bool),
     ``film_fraction`` θ, ``nodal_area`` m_i (m²) and ``nodal_gap`` h_i (m) there, ``sources``
@@ -95,12 +96,15 @@ def mass_conserving_impedance(conductance: csc_matrix, transport: csc_matrix,
     ``stiffness`` K and ``damping`` C as the film reports them, ``solve_full_film`` r ↦ A_FF⁻¹ r_F
     (zero on C; ``fem.film.jfo.MassConservingSolution``). ``ordering``: a fill-reducing order of
     the interior nodes kept by every complex factorisation (None: SuperLU's own); ``banded``: it
-    is a band order, factorised as a dense band (``fem.film.jfo.BandLU``), as the film's own."""
+    is a band order, factorised as a dense band (``fem.film.jfo.BandLU``), as the film's own.
+    Rough faces: ``nodal_gap`` the mean gap h̄_T, ``squeeze_weights`` the mean gap's rate per
+    unit q̇ (``fem.film.coefficients.squeeze_weights``; None: ``weights``)."""
     free = ~cavitated
     if not cavitated.any():
         return full_film_impedance(stiffness, damping)
     content = np.where(cavitated, nodal_area * nodal_gap, 0.0)
-    squeeze = (weights * film_fraction[None, :]).T
+    squeeze = ((weights if squeeze_weights is None else squeeze_weights)
+               * film_fraction[None, :]).T
     full_film = (conductance @ diags(free.astype(float))
                  - transport @ diags(cavitated.astype(float))).tocsc()
     # K_∞ from the two leading orders of the response in 1/s (the module's docstring)

@@ -43,16 +43,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import erf
 
-from ..parameters import ParameterError, finite_number, positive_number
+from ..parameters import ORIENTATIONS, Roughness
 
-#: How the film treats the faces' roughness (config ``roughness.model``).
-ROUGHNESS_MODELS = ("smooth", "patir_cheng")
+__all__ = ["Roughness", "FlowFactors", "flow_factors", "factors_of"]
 
 #: The smallest H at which Patir & Cheng's fits hold; below it they are taken at this value.
 VALID_FROM = 0.5
 
-#: Peklenik numbers of Patir & Cheng's tables.
-ORIENTATIONS = (1 / 9, 1 / 6, 1 / 3, 1.0, 3.0, 6.0, 9.0)
 #: φ_x: (C, r) per orientation (1978, Table 1).
 PRESSURE_FLOW = ((1.48, 0.42), (1.38, 0.42), (1.18, 0.42), (0.90, 0.56), (0.225, 1.5),
                  (0.520, 1.5), (0.870, 1.5))
@@ -66,51 +63,6 @@ SHEAR_STRESS = (((14.1, 2.45, 2.30, 0.10), (1.51, 0.52)), ((13.4, 2.42, 2.30, 0.
                 ((12.3, 2.32, 2.30, 0.10), (1.47, 0.58)), ((11.1, 2.31, 2.38, 0.11), (1.40, 0.66)),
                 ((9.8, 2.25, 2.80, 0.18), (0.98, 0.79)), ((10.1, 2.25, 2.90, 0.18), (0.97, 0.91)),
                 ((8.7, 2.15, 2.97, 0.18), (0.73, 0.91)))
-
-
-@dataclass(frozen=True)
-class Roughness:
-    """The faces' roughness as the film sees it (config ``roughness``).
-
-    model: ``smooth`` (the smooth-film Reynolds equation, bit for bit) or ``patir_cheng``;
-    rms: σ, the combined RMS height of both faces, m; orientation: γ = λ_θ/λ_r (1: isotropic,
-    > 1 a circumferential lay), within [1/9, 9]; rotating_share: σ_rot²/σ², the rotating face's
-    share of the roughness (0.5: both alike, no shear flow).
-    """
-
-    model: str = "smooth"
-    rms: float = 0.3e-6
-    orientation: float = 1.0
-    rotating_share: float = 0.5
-
-    def __post_init__(self):
-        if self.model not in ROUGHNESS_MODELS:
-            raise ParameterError("model", self.model, f"roughness model must be one of "
-                                 f"{', '.join(ROUGHNESS_MODELS)}, got {self.model!r}")
-        positive_number("rms", self.rms)
-        gamma = positive_number("orientation", self.orientation)
-        if not ORIENTATIONS[0] * (1 - 1e-12) <= gamma <= ORIENTATIONS[-1] * (1 + 1e-12):
-            raise ParameterError("orientation", self.orientation,
-                                 "orientation (Peklenik gamma) must lie in [1/9, 9], where "
-                                 f"Patir & Cheng's fits are given, got {self.orientation!r}")
-        share = finite_number("rotating_share", self.rotating_share)
-        if not 0.0 <= share <= 1.0:
-            raise ParameterError("rotating_share", self.rotating_share,
-                                 f"rotating_share must lie in [0, 1], got {self.rotating_share!r}")
-
-    @property
-    def rough(self) -> bool:
-        """The film takes the flow factors (not the smooth film)."""
-        return self.model != "smooth"
-
-    def film_parameter(self, gap) -> np.ndarray:
-        """H = h/σ at the gaps `gap` (m)."""
-        return np.asarray(gap, dtype=float) / self.rms
-
-    def flow_factors(self, gap) -> FlowFactors:
-        """Every factor at the nominal gaps `gap` (m), with its derivative along h (1/m)."""
-        return flow_factors(self.film_parameter(gap), self.orientation, self.rotating_share,
-                            self.rms)
 
 
 @dataclass(frozen=True)
@@ -132,6 +84,13 @@ class FlowFactors:
     circumferential_slope: np.ndarray
     shear_slope: np.ndarray
     contact_slope: np.ndarray
+
+
+def factors_of(roughness: Roughness, gap) -> FlowFactors:
+    """Every factor at the nominal gaps `gap` (m) of faces of `roughness`, with its derivative
+    along h (1/m)."""
+    return flow_factors(np.asarray(gap, dtype=float) / roughness.rms, roughness.orientation,
+                        roughness.rotating_share, roughness.rms)
 
 
 def pressure_flow(H, gamma: float) -> np.ndarray:

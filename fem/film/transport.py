@@ -122,4 +122,4 @@ def content_transport(basis: Basis, film_thickness: np.ndarray,
 def film_content_transport(system: ReynoldsSystem) -> UpwindedTransport:
     """The upwinded Couette transport of the film of an assembled Reynolds ``system`` (P1 or the
     polar grid's Q1)."""
-    return content_transport(system.basis, system.film_thickness, system.sliding_velocity)
+    return content_transport(system.basis, system.transport_gap, system.sliding_velocity)

@@ -9,7 +9,7 @@ import pytest
 from scipy.integrate import quad
 
 from fem import ParameterError
-from fem.film.roughness import (ORIENTATIONS, PRESSURE_FLOW, SHEAR_FLOW, Roughness,
+from fem.film.roughness import (ORIENTATIONS, PRESSURE_FLOW, SHEAR_FLOW, Roughness, factors_of,
                                 contact_factor, mean_gap, pressure_flow, shear_flow,
                                 shear_stress)
 
@@ -25,7 +25,7 @@ def test_the_smooth_film_is_the_limit_of_a_large_separation():
     H = np.array([10.0, 30.0, 100.0])
     assert np.all(np.abs(mean_gap(H) - H) <= 1e-15 * H)     # e^(-H^2/2): round-off at H = 10
     np.testing.assert_array_equal(contact_factor(H), 1.0)
-    factors = Roughness("patir_cheng", 0.3e-6, 1.0, 1.0).flow_factors(H * 0.3e-6)
+    factors = factors_of(Roughness("patir_cheng", 0.3e-6, 1.0, 1.0), H * 0.3e-6)
     assert np.all(np.diff(np.abs(1.0 - factors.radial)) < 0)
     assert abs(1.0 - factors.radial[-1]) < 1e-20 and abs(factors.shear[-1]) < 2e-11
     assert np.all(factors.shear_stress_sliding[1:] == 0.0)
@@ -34,20 +34,20 @@ def test_the_smooth_film_is_the_limit_of_a_large_separation():
 
 def test_isotropic_roughness_flows_alike_both_ways_and_a_lay_favours_its_direction():
     H = np.linspace(0.5, 8.0, 16)
-    isotropic = Roughness("patir_cheng", 1e-6, 1.0).flow_factors(H * 1e-6)
+    isotropic = factors_of(Roughness("patir_cheng", 1e-6, 1.0), H * 1e-6)
     np.testing.assert_array_equal(isotropic.radial, isotropic.circumferential)
-    lay = Roughness("patir_cheng", 1e-6, 3.0).flow_factors(H * 1e-6)
+    lay = factors_of(Roughness("patir_cheng", 1e-6, 3.0), H * 1e-6)
     assert np.all(lay.circumferential > lay.radial)
     # phi_y(H, gamma) = phi_x(H, 1/gamma): the radial factor of a lay is the other's circumferential
-    across = Roughness("patir_cheng", 1e-6, 1 / 3).flow_factors(H * 1e-6)
+    across = factors_of(Roughness("patir_cheng", 1e-6, 1 / 3), H * 1e-6)
     np.testing.assert_array_equal(lay.radial, across.circumferential)
 
 
 def test_equal_roughness_on_both_faces_cancels_the_shear_terms():
-    factors = Roughness("patir_cheng", 1e-6, 3.0, 0.5).flow_factors(np.linspace(0.5, 6, 8) * 1e-6)
+    factors = factors_of(Roughness("patir_cheng", 1e-6, 3.0, 0.5), np.linspace(0.5, 6, 8) * 1e-6)
     assert np.all(factors.shear == 0.0) and np.all(factors.shear_stress_sliding == 0.0)
-    rough_rotor = Roughness("patir_cheng", 1e-6, 3.0, 1.0).flow_factors([2e-6])
-    rough_stator = Roughness("patir_cheng", 1e-6, 3.0, 0.0).flow_factors([2e-6])
+    rough_rotor = factors_of(Roughness("patir_cheng", 1e-6, 3.0, 1.0), [2e-6])
+    rough_stator = factors_of(Roughness("patir_cheng", 1e-6, 3.0, 0.0), [2e-6])
     assert rough_rotor.shear[0] == -rough_stator.shear[0] > 0
 
 
@@ -103,7 +103,7 @@ def test_the_shear_stress_factor_is_the_mean_inverse_gap_of_the_polynomial_heigh
 def test_the_slopes_along_the_gap_are_the_fits_derivatives():
     sigma = 0.4e-6
     H = np.array([0.8, 1.7, 3.2, 6.0])
-    factors = Roughness("patir_cheng", sigma, 1.0, 1.0).flow_factors(H * sigma)
+    factors = factors_of(Roughness("patir_cheng", sigma, 1.0, 1.0), H * sigma)
     np.testing.assert_allclose(factors.radial_slope, 0.90 * 0.56 * np.exp(-0.56 * H) / sigma,
                                rtol=1e-6)
     np.testing.assert_allclose(factors.contact_slope,
