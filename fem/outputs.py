@@ -32,6 +32,7 @@ from .film import coefficients
 from .film.assembly import ReynoldsSystem
 from .film.impedance import FilmImpedance, ImpedanceOptions
 from .film.impedance import reduce as reduce_impedance
+from .film.roughness import factors_of
 from .film.thickness import film_thickness
 from .operating import duty_parameter, face_friction_coefficient, mean_radius
 from .parameters import FaceGeometry
@@ -250,6 +251,24 @@ def friction(film: Film, found: Mapping[str, object]) -> dict:
     }
 
 
+def roughness(film: Film, found: Mapping[str, object]) -> dict:
+    """The average flow model at the nodes (reads the nodal gap of `film_on_mesh`): its flow
+    factors, the face mean of the mean gap h̄_T and the smallest h/σ."""
+    face, gap = film.solved.face, np.asarray(found["film_thickness"])
+    area = film.solved.system.area
+    if not face.roughness.rough:
+        return {"mean_gap": float(area @ gap / area.sum()), "film_parameter_min": math.nan,
+                "flow_factor_pressure_radial": np.ones_like(gap),
+                "flow_factor_pressure_circumferential": np.ones_like(gap),
+                "flow_factor_shear": np.zeros_like(gap)}
+    factors = factors_of(face.roughness, gap)
+    return {"mean_gap": float(area @ factors.mean_gap / area.sum()),
+            "film_parameter_min": float(found["minimum_gap"]) / face.roughness.rms,
+            "flow_factor_pressure_radial": factors.radial,
+            "flow_factor_pressure_circumferential": factors.circumferential,
+            "flow_factor_shear": factors.shear}
+
+
 def solver_report(film: Film, found: Mapping[str, object]) -> dict:
     """How the cavitation solver did."""
     return {"active_set_iterations": film.solved.iterations,
@@ -272,7 +291,7 @@ def temperature(film: Film, found: Mapping[str, object]) -> dict:
 
 #: The output families, in the order they run (a family reads what those before it returned).
 FAMILIES: tuple[Callable[[Film, Mapping[str, object]], dict], ...] = (
-    film_on_mesh, load_and_contact, film_coefficients, impedance, leakage, friction,
+    film_on_mesh, load_and_contact, film_coefficients, impedance, leakage, friction, roughness,
     solver_report, temperature)
 
 #: The field `film_result` fills itself.

@@ -160,6 +160,17 @@ class FilmResult:
     friction_coefficient: float = quantity("1", "face friction coefficient T / (F_open r_m)")
     duty_parameter: float = quantity(
         "1", "Lebeck's duty parameter G = mu V b / F_open, V = |omega| r_m, b the face width")
+    mean_gap: float = quantity(
+        "m", "face mean of the mean local gap h_T (Patir & Cheng; smooth faces: of h)")
+    film_parameter_min: float = quantity(
+        "1", "h_min / sigma, the smallest separation over the film's combined RMS roughness "
+             "(roughness.rms; nan for smooth faces): the average flow model's fits hold above 0.5")
+    flow_factor_pressure_radial: np.ndarray = quantity(
+        "1", "pressure flow factor phi_r at each node (1: smooth)", ("node",))
+    flow_factor_pressure_circumferential: np.ndarray = quantity(
+        "1", "pressure flow factor phi_theta at each node (1: smooth)", ("node",))
+    flow_factor_shear: np.ndarray = quantity(
+        "1", "shear flow factor phi_s at each node (0: smooth or faces alike)", ("node",))
     gap_to_roughness: float = quantity(
         "1", "h_min / sigma_s (asperity contact; the smooth film holds above about "
              f"{SMOOTH_FILM_LIMIT:g})")

@@ -8,8 +8,8 @@ import copy
 from sealio.inputs import fluid_inputs
 
 #: The config sections a film reads.
-FILM_SECTIONS = ("face", "fluid", "pressure", "contact", "mesh", "operating", "closing",
-                 "thermal", "rings", "impedance")
+FILM_SECTIONS = ("face", "roughness", "fluid", "pressure", "contact", "mesh", "operating",
+                 "closing", "thermal", "rings", "impedance")
 
 
 def film_params(cfg: dict) -> dict:

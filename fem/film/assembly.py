@@ -70,6 +70,16 @@ class ReynoldsSystem:
         return float(np.sum(self.viscosity * weights) / np.sum(weights))
 
 
+def check_film_roughness(roughness) -> None:
+    """ParameterError ``orientation`` unless the film can take ``roughness``: isotropic (γ = 1)
+    so far, an oriented roughness needing the conductance as a tensor (not built yet)."""
+    if roughness.rough and roughness.orientation != 1.0:
+        raise ParameterError("orientation", roughness.orientation,
+                             "the film takes isotropic roughness (orientation 1) so far: an "
+                             "oriented one needs the conductance as a tensor, not built yet; "
+                             f"got orientation {roughness.orientation!r}")
+
+
 @dataclass(frozen=True, eq=False)
 class RoughFilm:
     """The average flow model's terms at the quadrature points (``fem.film.roughness``):
@@ -84,11 +94,7 @@ class RoughFilm:
 
     @classmethod
     def of(cls, roughness, gap: np.ndarray, viscosity: np.ndarray) -> RoughFilm:
-        if roughness.orientation != 1.0:
-            raise ParameterError("orientation", roughness.orientation,
-                                 "the film takes isotropic roughness (orientation 1) so far: "
-                                 "an oriented one needs the conductance as a tensor, not built "
-                                 f"yet; got orientation {roughness.orientation!r}")
+        check_film_roughness(roughness)
         factors = factors_of(roughness, gap)
         pressure_flow = factors.radial  # = circumferential: isotropic
         slope = (factors.radial_slope * gap + 3.0 * pressure_flow) * gap**2 / (12.0 * viscosity)

@@ -271,20 +271,33 @@ def friction_torque(system: ReynoldsSystem, speed: float, pressure: np.ndarray,
     """(Couette part, pressure-gradient part) of the moment on the rotating face, N m.
 
     With the rotating face at z = h over the stationary one, u = U z/h + (z² − z h) ∇p/(2μ), and
-    the shear on the rotating face is μU/h + (h/2)∇p. Its moment against the rotation is
+    the shear on the rotating face is μU/h + (h/2)∇p; rough faces scale the two by their shear
+    stress factors (``shear_factors``). Its moment against the rotation is
     T = ∫ θ μ|ω| r²/h dA + sign(ω) ∫ (h/2) ∂p/∂θ dA (the stationary face feels the same Couette part
     and the pressure part with the opposite sign), θ the film fraction: the gas of a cavity
     carries no shear. ``film_fraction`` None (the Reynolds condition, which has none) takes the
     cavitated zone as full of liquid, an upper bound. ∇p = 0 in a cavity: no pressure part there.
     """
     fraction = (np.ones(system.basis.N) if film_fraction is None else film_fraction)
+    sliding, pressure_flow = shear_factors(system)
     couette = asm(forms.partial_film_couette_torque, system.basis, viscosity=system.viscosity,
                   speed=speed, film_thickness=system.film_thickness,
-                  film_fraction=interpolate(system.basis, fraction))
+                  film_fraction=interpolate(system.basis, fraction), shear_factor=sliding)
     poiseuille = asm(forms.poiseuille_torque, system.basis,
                      pressure=interpolate(system.basis, pressure),
-                     film_thickness=system.film_thickness)
+                     film_thickness=system.film_thickness, shear_factor=pressure_flow)
     return float(couette), float(np.sign(speed) * poiseuille)
+
+
+def shear_factors(system: ReynoldsSystem) -> tuple[np.ndarray, np.ndarray]:
+    """The shear stress's factors at the quadrature points (Patir & Cheng 1979): of the sliding
+    part, φ_f + φ_fs, and of the pressure part, φ_fp; ones for smooth faces. φ_fs takes the sign
+    of the rotating face's excess of roughness (``fem.film.roughness``; 0 for faces alike)."""
+    if system.flow is None:
+        ones = np.ones_like(system.film_thickness)
+        return ones, ones
+    factors = system.flow.factors
+    return factors.shear_stress + factors.shear_stress_sliding, factors.shear_stress_pressure
 
 
 def mass_conserving_leakage(system: ReynoldsSystem, transport: UpwindedTransport,

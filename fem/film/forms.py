@@ -52,14 +52,17 @@ def weighted_source(v, w):
 
 @Functional
 def partial_film_couette_torque(w):
-    """∫ θ μ |ω| r² / h dA: the shear torque of a partial film, θ = w.film_fraction the share of
-    the gap filled with liquid (1 in a full film)."""
-    return w.film_fraction * w.viscosity * abs(w.speed) * dot(w.x, w.x) / w.film_thickness
+    """∫ θ φ μ |ω| r² / h dA: the shear torque of a partial film, θ = w.film_fraction the share
+    of the gap filled with liquid (1 in a full film), φ = w.shear_factor (1 for smooth faces,
+    φ_f + φ_fs for rough ones)."""
+    return (w.film_fraction * w.shear_factor * w.viscosity * abs(w.speed) * dot(w.x, w.x)
+            / w.film_thickness)
 
 
 @Functional
 def poiseuille_torque(w):
-    """∫ (h/2) ∂p/∂θ dA = ∫ (h/2) (x ∂p/∂y − y ∂p/∂x) dA: the shear torque of the pressure flow."""
+    """∫ φ (h/2) ∂p/∂θ dA = ∫ φ (h/2) (x ∂p/∂y − y ∂p/∂x) dA: the shear torque of the pressure
+    flow, φ = w.shear_factor (1 for smooth faces, φ_fp for rough ones)."""
     x, y = w.x
     p_x, p_y = grad(w.pressure)
-    return 0.5 * w.film_thickness * (x * p_y - y * p_x)
+    return 0.5 * w.shear_factor * w.film_thickness * (x * p_y - y * p_x)

@@ -148,6 +148,10 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
     pressure_gradient = np.asarray(interpolate(basis, film.pressure).grad)
     couette = fraction * mu * (speed * radius) ** 2 / gap * weights
     poiseuille = gap ** 3 / (12.0 * mu) * np.sum(pressure_gradient ** 2, axis=0) * weights
+    flow = getattr(system, "flow", None)
+    if flow is not None:  # rough faces: the sliding shear's φ_f + φ_fs, the pressure flow's φ_p
+        couette = couette * (flow.factors.shear_stress + flow.factors.shear_stress_sliding)
+        poiseuille = poiseuille * flow.factors.radial
     reformation = reformation_heat(model, film, gap)
     if model.asperities is not None:
         contact = (model.contact.friction_coefficient

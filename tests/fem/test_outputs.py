@@ -43,7 +43,9 @@ def test_the_result_gives_its_units_a_table_of_its_nodes_and_its_figure():
     rows = film.to_table()
     assert len(rows) == film.unknowns == len(film.points)
     assert list(rows[0]) == ["x", "y", "pressure", "film_thickness", "film_fraction",
-                             "cavitated", "contact_pressure", "temperature", "viscosity"]
+                             "cavitated", "contact_pressure", "flow_factor_pressure_radial",
+                             "flow_factor_pressure_circumferential", "flow_factor_shear",
+                             "temperature", "viscosity"]
     node = len(rows) // 2
     radius = math.hypot(rows[node]["x"], rows[node]["y"])
     assert PARALLEL.inner_radius - 1e-15 <= radius <= PARALLEL.outer_radius + 1e-15

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from fem import BoundaryPressures, FaceGeometry, Fluid, FilmModel, MeshOptions, ParameterError
-from fem.film.roughness import Roughness, pressure_flow
+from fem.film.roughness import Roughness, mean_gap, pressure_flow, shear_stress
 
 PRESSURES = BoundaryPressures(1.0e5, 5.0e5)
 FACE = FaceGeometry(inner_radius=0.0315, outer_radius=0.0375, film_thickness=1.2e-6,
@@ -126,3 +126,18 @@ def test_the_rough_films_impedance_starts_at_its_stiffness_and_ends_on_its_dampi
     omega = 1e7  # rad/s: Z - i omega C -> K_inf, so (Z(2w) - Z(w)) / (i w) -> C
     slope = (Z(2j * omega) - Z(1j * omega)) / (1j * omega)
     np.testing.assert_allclose(slope.real, C, rtol=1e-3, atol=1e-3 * np.abs(C).max())
+
+
+@pytest.mark.parametrize("sigma", [0.25e-6, 0.5e-6])
+def test_a_flat_face_shears_phi_f_times_the_smooth_film(sigma):
+    # uniform H: the Couette torque scales by phi_f(H) (+ phi_fs, 0 for faces alike) exactly,
+    # and an axisymmetric pressure has no circumferential gradient to shear
+    flat = FaceGeometry(0.0315, 0.0375, 1.0e-6)
+    smooth = film(flat, JFO)
+    alike = film(rough(flat, replace(ROUGH, rms=sigma, rotating_share=0.5)), JFO)
+    assert alike.friction_torque_couette == pytest.approx(
+        shear_stress(1.0e-6 / sigma) * smooth.friction_torque_couette, rel=1e-12)
+    assert abs(alike.friction_torque_pressure) <= 1e-12 * alike.friction_torque_couette
+    assert alike.mean_gap == pytest.approx(sigma * float(mean_gap(1e-6 / sigma)), rel=1e-12)
+    assert alike.film_parameter_min == pytest.approx(1e-6 / sigma, rel=1e-12)
+    np.testing.assert_array_equal(alike.flow_factor_shear, 0.0)

@@ -506,3 +506,31 @@ def test_the_carbon_on_sic_contact_defaults_are_in_the_ranges_they_cite():
     # carbon-graphite 25 GPa, nu 0.2 on SiC 415 GPa, nu 0.16 (Munro 1997): the carbon sets E'
     assert contact.modulus == pytest.approx(combined_modulus(25e9, 0.2, 415e9, 0.16), rel=2e-3)
     assert 0.05 <= contact.friction_coefficient <= 0.1
+
+
+@pytest.mark.parametrize("values, key", [
+    ({"rms": -1e-7}, "roughness.rms"),
+    ({"rms": 0.0}, "roughness.rms"),
+    ({"orientation": 0.0}, "roughness.orientation"),
+    ({"orientation": 20.0}, "roughness.orientation"),
+    ({"orientation": 3.0}, "roughness.orientation"),   # the film takes isotropic roughness so far
+    ({"rotating_share": 1.5}, "roughness.rotating_share"),
+    ({"model": "rough"}, "roughness.model"),
+])
+def test_bad_roughness_stops_the_run_naming_the_key(values, key):
+    cfg = load_config(DEFAULT_CONFIG, SCHEMA)
+    cfg["roughness"] = {"model": "patir_cheng", **values}
+    with pytest.raises(ConfigError) as error:
+        validate_config(cfg, SCHEMA)
+    assert error.value.key == key
+
+
+def test_the_roughness_reaches_the_films_face_and_reruns_the_films():
+    base = validate_config(load_config(DEFAULT_CONFIG, SCHEMA), SCHEMA)
+    rough = copy.deepcopy(base)
+    rough["roughness"] = {**rough["roughness"], "model": "patir_cheng", "rms": 0.4e-6}
+    rough = validate_config(rough, SCHEMA)
+    assert film_inputs(base).face.roughness.model == "smooth"
+    assert film_inputs(rough).face.roughness.rms == 0.4e-6
+    assert film_params(rough) != film_params(base)
+    assert dynamics_params(rough) == dynamics_params(base)

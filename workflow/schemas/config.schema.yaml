@@ -92,6 +92,19 @@ properties:
         properties:
           amplitude: {type: number, default: 0.0, units: m, description: circumferential waviness amplitude}
           count: {type: integer, minimum: 0, default: 0, units: "1", description: waves per revolution}
+  roughness:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >
+      the faces' roughness in the film (docs/model.md, "The film at the roughness scale"):
+      smooth, or Patir & Cheng's average flow model with its published fits; face.film_thickness
+      is then the nominal separation of the faces' mean planes
+    properties:
+      model: {enum: [smooth, patir_cheng], default: smooth, description: "smooth: the smooth-film Reynolds equation; patir_cheng: flow factors, mean gap, shear-stress factors"}
+      rms: {$ref: "#/$defs/positive", default: 3.0e-7, units: m, description: "sigma, the combined RMS height of both faces"}
+      orientation: {$ref: "#/$defs/positive", default: 1.0, units: "1", description: "Peklenik gamma = correlation length circumferential / radial (1: isotropic, the only one the film takes so far)"}
+      rotating_share: {type: number, minimum: 0, maximum: 1, default: 0.5, units: "1", description: "sigma_rotating^2 / sigma^2: the shear flow factor's sign and size (0.5: faces alike, none)"}
   fluid:
     type: object
     additionalProperties: false

@@ -59,6 +59,7 @@ def stop_without_equilibrium(logger: logging.Logger, params: dict):
 def log_film(logger: logging.Logger, result) -> None:
     """The film's figures of merit, and warnings where the model is stretched."""
     from fem.contact import SMOOTH_FILM_LIMIT
+    from fem.film.roughness import VALID_FROM
 
     logger.info("%d unknowns, %d solver iterations; %s gap h0 = %.6g m after %d balance "
                 "iterations, h_min / sigma = %.3g", result.unknowns, result.active_set_iterations,
@@ -80,7 +81,12 @@ def log_film(logger: logging.Logger, result) -> None:
     if result.stiffness < 0.0:
         logger.warning("the film has a negative axial stiffness (k_e = %.6g N/m): the faces "
                        "diverge; the dynamics reports the static instability", result.stiffness)
-    if result.gap_to_roughness < SMOOTH_FILM_LIMIT:
+    if result.film_parameter_min == result.film_parameter_min:  # the average flow model
+        if result.film_parameter_min < VALID_FROM:
+            logger.warning("h_min / sigma = %.3g < %g: below where Patir & Cheng's flow factors "
+                           "are fitted (taken at %g there)", result.film_parameter_min,
+                           VALID_FROM, VALID_FROM)
+    elif result.gap_to_roughness < SMOOTH_FILM_LIMIT:
         logger.warning("h_min / sigma_s = %.3g < %g: the smooth-film Reynolds equation loses "
-                       "validity here (no flow factors)", result.gap_to_roughness,
-                       SMOOTH_FILM_LIMIT)
+                       "validity here (roughness.model smooth: no flow factors)",
+                       result.gap_to_roughness, SMOOTH_FILM_LIMIT)
