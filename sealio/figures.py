@@ -139,6 +139,38 @@ def operating_curve(study_path) -> Figure:
     return figure
 
 
+def stribeck_curve(study_path) -> Figure:
+    """The seal's Stribeck curve over the map speeds: the face friction coefficient against
+    Lebeck's duty parameter G = μ ω r_m b / F_open (log), its asperity part (mixed friction at
+    low G), and the share of the load the asperities carry with h_min/σ beside."""
+    with h5py.File(study_path, "r") as file:
+        table = {name: file["operating"][name][()] for name in file["operating"]}
+    duty, friction = table["duty_parameter"], table["friction_coefficient"]
+    moving = np.isfinite(duty) & (duty > 0) & np.isfinite(friction)
+    asperity = friction * table["friction_torque_contact"] / table["friction_torque"]
+    figure = Figure(figsize=(10.0, 4.5), layout="constrained")
+    curve, share = figure.subplots(1, 2, sharex=True)
+    curve.loglog(duty[moving], friction[moving], "o-", ms=3, color="black", label="face")
+    curve.loglog(duty[moving], asperity[moving], ":", color="C3", label="its asperity part")
+    curve.set_xlabel("duty parameter G = μ ω r_m b / F_open")
+    curve.set_ylabel("friction coefficient T / (F_open r_m)")
+    curve.legend(fontsize="small")
+    curve.set_title("Stribeck curve: mixed friction at low G, viscous at high G", loc="left",
+                    fontsize="medium")
+    share.semilogx(duty[moving], 100.0 * table["contact_share"][moving], color="C2")
+    share.set_ylabel("load carried by the asperities [%]", color="C2")
+    share.set_xlabel("duty parameter G")
+    ratio = share.twinx()
+    parameter = table.get("film_parameter_min")
+    shown = parameter if parameter is not None and np.isfinite(parameter).any() else \
+        table["gap_to_roughness"]
+    ratio.semilogx(duty[moving], shown[moving], ":", color="C3")
+    ratio.set_ylabel("h_min / σ", color="C3")
+    for ax in (curve, share):
+        ax.grid(True, which="both", alpha=0.3)
+    return figure
+
+
 def _temperature_panels(rpm, table, temperature, heat) -> None:
     """The face temperature over speed (°C), and the heat the film makes with where it goes."""
     temperature.plot(rpm, table["temperature_max"] - 273.15, label="highest")

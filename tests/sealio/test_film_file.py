@@ -63,7 +63,7 @@ def test_the_film_file_opens_in_xarray_with_named_dimensions(study):
 def test_provenance_records_the_film_config(study):
     provenance = film_file.read(study.film_files[0])["provenance"]
     assert provenance["config"]["face"] == study.cfg["face"]
-    assert set(provenance["config"]) == {"face", "fluid", "pressure", "contact", "mesh",
+    assert set(provenance["config"]) == {"face", "roughness", "fluid", "pressure", "contact", "mesh",
                                          "operating", "closing", "thermal", "rings", "impedance"}
 
 

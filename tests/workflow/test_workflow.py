@@ -118,7 +118,7 @@ def test_dynamics_file_holds_the_interface_names(finished):
 
 def test_figures_are_pngs(finished):
     figures = sorted((finished / STUDY / "figures").glob("*.png"))
-    expected = {"campbell.png", "harmonic.png", "operating.png",
+    expected = {"campbell.png", "harmonic.png", "operating.png", "stribeck.png",
                 *(f"{kind}_{n}rpm.png" for kind in ("pressure", "response", "spectrum")
                   for n in SPEEDS)}
     assert {path.name for path in figures} == expected

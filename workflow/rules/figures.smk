@@ -7,9 +7,10 @@ SPECTRUM_FIGURE = f"{FIGURES}/spectrum_{{rpm}}rpm.png"
 CAMPBELL_FIGURE = f"{FIGURES}/campbell.png"
 HARMONIC_FIGURE = f"{FIGURES}/harmonic.png"
 OPERATING_FIGURE = f"{FIGURES}/operating.png"
+STRIBECK_FIGURE = f"{FIGURES}/stribeck.png"
 ENVELOPE_FIGURE = f"{FIGURES}/envelope.png"
 
-STUDY_FIGURES = [CAMPBELL_FIGURE, HARMONIC_FIGURE, OPERATING_FIGURE,
+STUDY_FIGURES = [CAMPBELL_FIGURE, HARMONIC_FIGURE, OPERATING_FIGURE, STRIBECK_FIGURE,
                  *([ENVELOPE_FIGURE] if SWEEP_AXES else [])]
 ALL_FIGURES = [
     *expand(PRESSURE_FIGURE, rpm=SPEEDS),
@@ -54,7 +55,8 @@ rule speed_figures:
 
 rule study_figures:
     """The Campbell diagram with damping, the Bode figure of the harmonic response, the operating
-    curve over the map speeds (and the operating envelope of a sweep), and the summary table."""
+    curve and the Stribeck curve over the map speeds (and the operating envelope of a sweep),
+    and the summary table."""
     input:
         study=STUDY_FILE,
     output:
@@ -64,6 +66,8 @@ rule study_figures:
                         category="Stability map", labels={"figure": "harmonic response"}),
         operating=report(OPERATING_FIGURE, caption="../report/operating.rst",
                          category="Operating curve", labels={"figure": "operating curve"}),
+        stribeck=report(STRIBECK_FIGURE, caption="../report/stribeck.rst",
+                        category="Operating curve", labels={"figure": "Stribeck curve"}),
         **ENVELOPE_OUTPUT,
         table=report(SUMMARY_TABLE, caption="../report/summary.rst", category="Summary",
                      labels={"table": "per-speed summary"}),

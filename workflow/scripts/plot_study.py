@@ -10,7 +10,7 @@ log = job_logger(snakemake)
 output = snakemake.output
 study = snakemake.input.study
 drawn = [(figures.campbell_diagram, output.campbell), (figures.harmonic_bode, output.harmonic),
-         (figures.operating_curve, output.operating)]
+         (figures.operating_curve, output.operating), (figures.stribeck_curve, output.stribeck)]
 if hasattr(output, "envelope"):
     drawn.append((figures.sweep_envelope, output.envelope))
 with staged_outputs(*(path for _, path in drawn), output.table) as staged:
