@@ -1,6 +1,6 @@
 # Default study: the paper's seal (Tables 1-4) with a coned, wavy face: at each speed the gap
-# where the mass-conserving film and the asperity contact carry the closing force at the film's
-# own temperature (ISO VG 32, heat through both rings, thermal coning), the film
+# where the mass-conserving film (with Patir & Cheng's flow factors of the faces' roughness) and
+# the asperity contact carry the closing force at the film's own temperature (ISO VG 32, heat through both rings, thermal coning), the film
 # element of the 11-DOF model, a stability map over 0-3000 r/min. SI units; speeds in rpm.
 # Every key and its default: docs/configuration.md.
 study: example
@@ -16,6 +16,11 @@ face:                          # the contact annulus between the rings (Table 1 
   waviness:
     amplitude: 0.5e-6          # m
     count: 3                   # waves per revolution
+roughness:                     # the faces at the roughness scale (docs/model.md): Patir & Cheng's average flow
+  model: patir_cheng           # smooth | patir_cheng
+  rms: 0.32e-6                 # m, sigma of both faces: lapped carbon Rq 0.3 um with SiC 0.1 um; the contact's sigma_s = 0.95 sigma
+  orientation: 1.0             # Peklenik gamma: lapped faces, isotropic
+  rotating_share: 0.5          # sigma_rot^2 / sigma^2: taken alike (no shear flow) until the shear flow's sign is checked on a surface
 fluid:
   viscosity: 0.03              # Pa s: the constant law's (viscosity_law: constant)
   cavitation_pressure: 0.0     # Pa (absolute); null switches cavitation off

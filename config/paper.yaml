@@ -11,6 +11,8 @@ map:
 # through the Hertz contact (its eq. 12). It shows a pressure field with p >= 0 and no film
 # fraction, so we read it as the Reynolds (Swift-Stieber) condition. The film here only gives W0:
 # the axial stiffness and damping are the paper's own (below).
+roughness:
+  model: smooth                # the paper's film is the smooth Reynolds equation
 fluid:
   cavitation_model: reynolds
   viscosity_law: constant      # the paper's film: 0.03 Pa s, isothermal

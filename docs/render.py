@@ -153,16 +153,36 @@ THERMAL_COLUMNS = (("gap", "h0 [µm]", 1e6, ".3g"),
 def thermal_table(thermal: Path, isothermal: Path) -> str:
     """The operating curves of the isothermal and the thermal study side by side at
     THERMAL_SPEEDS: each quantity as isothermal / thermal."""
-    curves = [_operating_curve(study, THERMAL_COLUMNS) for study in (isothermal, thermal)]
-    rows = ["| speed [r/min] | " + " | ".join(f"{header} iso / thermal"
-                                              for _, header, _, _ in THERMAL_COLUMNS) + " |",
-            "|" + "---|" * (len(THERMAL_COLUMNS) + 1)]
-    for speed in THERMAL_SPEEDS:
+    return _side_by_side((isothermal, thermal), ("iso", "thermal"), THERMAL_COLUMNS,
+                         THERMAL_SPEEDS)
+
+
+#: The smooth-against-average-flow table: the thermal table's speeds, its quantities and the
+#: friction coefficient.
+ROUGHNESS_COLUMNS = (*THERMAL_COLUMNS[:4],
+                     ("friction_coefficient", "friction coeff.", 1.0, ".3g"),
+                     ("contact_share", "asperity share", 1.0, ".3g"))
+
+
+def roughness_table(average: Path, smooth: Path) -> str:
+    """The operating curves of the smooth-faced and the default (average flow) study side by side
+    at THERMAL_SPEEDS: each quantity as smooth / average flow."""
+    return _side_by_side((smooth, average), ("smooth", "average"), ROUGHNESS_COLUMNS,
+                         THERMAL_SPEEDS)
+
+
+def _side_by_side(studies, labels, columns, speeds) -> str:
+    """Two studies' operating curves at `speeds`: each quantity as first / second."""
+    curves = [_operating_curve(study, columns) for study in studies]
+    pair = " / ".join(labels)
+    rows = ["| speed [r/min] | " + " | ".join(f"{header} {pair}" for _, header, _, _ in columns)
+            + " |", "|" + "---|" * (len(columns) + 1)]
+    for speed in speeds:
         hits = [np.flatnonzero(np.isclose(curve["speed"], speed)) for curve in curves]
         if all(hit.size for hit in hits):
             cells = [" / ".join(_cell(name, curve[name][hit[0]], scale, style)
                                 for curve, hit in zip(curves, hits))
-                     for name, _, scale, style in THERMAL_COLUMNS]
+                     for name, _, scale, style in columns]
             rows.append(f"| {speed:g} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"
 
@@ -424,7 +444,7 @@ def table_4() -> str:
 
 
 def blocks(study: Path, paper: Path | None = None,
-           isothermal: Path | None = None) -> dict[str, str]:
+           isothermal: Path | None = None, smooth: Path | None = None) -> dict[str, str]:
     """Block name -> its Markdown, for every block whose sources exist."""
     study_config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
     rendered = {"config-reference": config_reference(SCHEMA, study_config)}
@@ -444,6 +464,9 @@ def blocks(study: Path, paper: Path | None = None,
     if (isothermal is not None and (isothermal / "study.h5").is_file()
             and (study / "study.h5").is_file()):
         rendered["thermal-comparison"] = thermal_table(study, isothermal)
+    if (smooth is not None and (smooth / "study.h5").is_file()
+            and (study / "study.h5").is_file()):
+        rendered["roughness-comparison"] = roughness_table(study, smooth)
     if paper is not None and (paper / "study.h5").is_file():
         rendered["paper-table"] = paper_table(paper)
         rendered["paper-summary"] = summary_table(paper / "study.h5", style="markdown")
@@ -471,9 +494,12 @@ def main(argv=None) -> int:
     parser.add_argument("--paper", type=Path, default=REPOSITORY / "results" / "paper")
     parser.add_argument("--isothermal", type=Path, default=REPOSITORY / "results" / "isothermal",
                         help="the default study held isothermal (config/isothermal.yaml)")
+    parser.add_argument("--smooth", type=Path, default=REPOSITORY / "results" / "smooth",
+                        help="the default study with smooth faces (config/smooth.yaml)")
     parser.add_argument("--check", action="store_true", help="only report out-of-date docs")
     args = parser.parse_args(argv)
-    rendered = {**blocks(args.study, args.paper, args.isothermal), **computed_blocks()}
+    rendered = {**blocks(args.study, args.paper, args.isothermal, args.smooth),
+                **computed_blocks()}
     if not args.check:
         (DOCS / "figures").mkdir(exist_ok=True)
         for name in FIGURES:
