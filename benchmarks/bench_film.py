@@ -8,6 +8,7 @@ the mass-conserving film's solve over the polar grid sizes against one spsolve o
     python benchmarks/bench_film.py sizes --grids 250x4000 --repeats 1   # 1e6 nodes, by hand
     python benchmarks/bench_film.py thermal --repeats 2   # thermal films in one process
     python benchmarks/bench_film.py impedance --grids 16x192 96x1536   # the film's impedance
+    python benchmarks/bench_film.py roughness --grids 16x192 48x768 --repeats 3  # flow factors
 
 Each measurement of the first form is a separate process, timed from the outside
 (``timing.measure_command``: wall time, and the CPU time of the process and its children, the
@@ -432,11 +433,43 @@ def impedance(grids, repeats: int) -> None:
               f"{full / plain:.2f}x", flush=True)
 
 
+def roughness(grids, repeats: int) -> None:
+    """The film with Patir & Cheng's flow factors against the smooth film (issue 28: <= 1.3x),
+    per polar grid, in this process, CPU time, best of ``repeats``: the imposed-gap JFO film of
+    the default face at 1600 rpm with all its coefficients, and the balanced one, both with the
+    default study's roughness (σ 0.32 µm, isotropic) and without."""
+    from dataclasses import replace
+
+    from fem import BoundaryPressures, FaceGeometry, FilmModel, Fluid, MeshOptions
+    from fem.parameters import Roughness
+
+    rough = Roughness("patir_cheng", 0.32e-6, 1.0, 0.5)
+    for radial, circumferential in grids:
+        models = {name: FilmModel(replace(FaceGeometry(**FACE), roughness=faces),
+                                  Fluid(viscosity=VISCOSITY, cavitation_pressure=0.0),
+                                  BoundaryPressures(**PRESSURES), MeshOptions(radial, circumferential))
+                  for name, faces in (("smooth", Roughness()), ("rough", rough))}
+        closing = models["smooth"].solve(SPEED).load
+        best = {}
+        for _ in range(repeats):
+            for name, model in models.items():
+                for kind, work in (("imposed", lambda: model.solve(SPEED)),
+                                   ("balanced", lambda: model.balance(SPEED, closing))):
+                    started = time.process_time()
+                    work()
+                    best[name, kind] = min(best.get((name, kind), np.inf),
+                                           time.process_time() - started)
+        for kind in ("imposed", "balanced"):
+            print(f"polar grid {radial:4d} x {circumferential:5d}, {kind} gap: smooth "
+                  f"{best['smooth', kind]:.3f} s CPU, with flow factors {best['rough', kind]:.3f} "
+                  f"s = {best['rough', kind] / best['smooth', kind]:.2f}x (limit 1.3)", flush=True)
+
+
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("mode", nargs="?", default="compare",
                         choices=["compare", "baseline", "film", "sizes", "solve", "thermal",
-                                 "impedance"])
+                                 "impedance", "roughness"])
     parser.add_argument("--radial", type=int, default=8)
     parser.add_argument("--circumferential", type=int, default=96)
     parser.add_argument("--case", choices=sorted(CASES), default="JFO, imposed gap")
@@ -456,6 +489,9 @@ def main(argv=None) -> None:
         thermal(arguments.repeats)
     elif arguments.mode == "impedance":
         impedance([tuple(int(n) for n in grid.split("x")) for grid in arguments.grids],
+                  arguments.repeats)
+    elif arguments.mode == "roughness":
+        roughness([tuple(int(n) for n in grid.split("x")) for grid in arguments.grids],
                   arguments.repeats)
     elif arguments.mode == "sizes":
         sizes([tuple(int(n) for n in grid.split("x")) for grid in arguments.grids],

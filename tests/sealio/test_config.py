@@ -18,6 +18,7 @@ from sealio.params import dynamics_params, film_params, shaft_params, study_para
 from sealio.speeds import speed_label, speed_rad_s
 from fem import AsperityContact, ClosingForce, HertzContact
 from fem.contact import combined_modulus
+from fem.parameters import Roughness
 from sealio.inputs import _construct
 from samples import DEFAULT_CONFIG, SCHEMA
 
@@ -530,7 +531,7 @@ def test_the_roughness_reaches_the_films_face_and_reruns_the_films():
     rough = copy.deepcopy(base)
     rough["roughness"] = {**rough["roughness"], "model": "patir_cheng", "rms": 0.4e-6}
     rough = validate_config(rough, SCHEMA)
-    assert film_inputs(base).face.roughness.model == "smooth"
+    assert film_inputs(base).face.roughness == Roughness("patir_cheng", 0.32e-6, 1.0, 0.5)
     assert film_inputs(rough).face.roughness.rms == 0.4e-6
     assert film_params(rough) != film_params(base)
     assert dynamics_params(rough) == dynamics_params(base)

@@ -84,6 +84,9 @@ def test_isothermal_constant_law_reproduces_the_film_exactly(gap):
     cfg["operating"]["gap"] = gap
     cfg["thermal"].update(model="isothermal", deformation=False)
     cfg["fluid"]["viscosity_law"] = "constant"
+    # smooth faces: the heat is then the friction power to the pressure work (with flow factors
+    # Patir & Cheng's phi_fp on the torque and phi_p on the pressure flow's heat differ)
+    cfg["roughness"]["model"] = "smooth"
     model = stages.film_model(cfg)
     film = stages.film_at(cfg, model, 1600)
     speed = speed_rad_s(1600)
