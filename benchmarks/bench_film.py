@@ -449,7 +449,8 @@ def roughness(grids, repeats: int) -> None:
                                   Fluid(viscosity=VISCOSITY, cavitation_pressure=0.0),
                                   BoundaryPressures(**PRESSURES), MeshOptions(radial, circumferential))
                   for name, faces in (("smooth", Roughness()), ("rough", rough))}
-        closing = models["smooth"].solve(SPEED).load
+        # a closing force that neither film carries at the start: both balance
+        closing = 1.2 * models["smooth"].solve(SPEED).load
         best = {}
         for _ in range(repeats):
             for name, model in models.items():

@@ -83,10 +83,12 @@ def check_film_roughness(roughness) -> None:
 @dataclass(frozen=True, eq=False)
 class RoughFilm:
     """The average flow model's terms at the quadrature points (``fem.film.roughness``):
-    ``factors`` (`FlowFactors` of the nominal gap), and from them the conductance's derivative
+    ``roughness`` (the faces' `Roughness`), ``factors`` (`FlowFactors` of the nominal gap),
+    and from them the conductance's derivative
     along h, d(φ_p h³)/dh /(12μ) (m²/(Pa s)), the transport gap h̄_T + σ φ_s and its derivative
     φ_c + σ φ_s′ (m, 1): what the stiffness, the damping and the impedance linearise."""
 
+    roughness: object
     factors: FlowFactors
     conductance_slope: np.ndarray
     transport_gap: np.ndarray
@@ -98,7 +100,7 @@ class RoughFilm:
         factors = factors_of(roughness, gap)
         pressure_flow = factors.radial  # = circumferential: isotropic
         slope = (factors.radial_slope * gap + 3.0 * pressure_flow) * gap**2 / (12.0 * viscosity)
-        return cls(factors, slope, factors.mean_gap + roughness.rms * factors.shear,
+        return cls(roughness, factors, slope, factors.mean_gap + roughness.rms * factors.shear,
                    factors.contact + roughness.rms * factors.shear_slope)
 
 

@@ -17,6 +17,7 @@ from skfem import ElementQuad1, asm
 from ..parameters import ParameterError
 from . import forms
 from .assembly import QuadCells, ReynoldsSystem, conductance_action, interpolate
+from .roughness import shear_stress_factors
 from .transport import UpwindedTransport, galerkin_transport
 
 
@@ -296,8 +297,7 @@ def shear_factors(system: ReynoldsSystem) -> tuple[np.ndarray, np.ndarray]:
     if system.flow is None:
         ones = np.ones_like(system.film_thickness)
         return ones, ones
-    factors = system.flow.factors
-    return factors.shear_stress + factors.shear_stress_sliding, factors.shear_stress_pressure
+    return shear_stress_factors(system.flow.roughness, system.film_thickness)
 
 
 def mass_conserving_leakage(system: ReynoldsSystem, transport: UpwindedTransport,

@@ -45,7 +45,7 @@ from scipy.special import erf
 
 from ..parameters import ORIENTATIONS, Roughness
 
-__all__ = ["Roughness", "FlowFactors", "flow_factors", "factors_of"]
+__all__ = ["Roughness", "FlowFactors", "flow_factors", "factors_of", "shear_stress_factors"]
 
 #: The smallest H at which Patir & Cheng's fits hold; below it they are taken at this value.
 VALID_FROM = 0.5
@@ -67,19 +67,16 @@ SHEAR_STRESS = (((14.1, 2.45, 2.30, 0.10), (1.51, 0.52)), ((13.4, 2.42, 2.30, 0.
 
 @dataclass(frozen=True)
 class FlowFactors:
-    """The average flow model's factors at a set of gaps (arrays of their shape, 1) and their
+    """The average flow model's flow terms at a set of gaps (arrays of their shape, 1) and their
     derivatives along the nominal gap h (the same names with ``_slope``, 1/m): pressure flow
     radial and circumferential, shear flow, mean gap h̄_T (m) and the contact factor
-    φ_c = dh̄_T/dh, shear stress φ_f, φ_fs, φ_fp."""
+    φ_c = dh̄_T/dh (the shear stress's factors: `shear_stress_factors`, on demand)."""
 
     radial: np.ndarray
     circumferential: np.ndarray
     shear: np.ndarray
     mean_gap: np.ndarray
     contact: np.ndarray
-    shear_stress: np.ndarray
-    shear_stress_sliding: np.ndarray
-    shear_stress_pressure: np.ndarray
     radial_slope: np.ndarray
     circumferential_slope: np.ndarray
     shear_slope: np.ndarray
@@ -91,6 +88,16 @@ def factors_of(roughness: Roughness, gap) -> FlowFactors:
     along h (1/m)."""
     return flow_factors(np.asarray(gap, dtype=float) / roughness.rms, roughness.orientation,
                         roughness.rotating_share, roughness.rms)
+
+
+def shear_stress_factors(roughness: Roughness, gap) -> tuple[np.ndarray, np.ndarray]:
+    """The viscous shear stress's factors at the nominal gaps `gap` (m): of its sliding part
+    φ_f + φ_fs (φ_fs with the sign of the rotating face's excess of roughness, V_rot − V_stat)
+    and of its pressure part φ_fp (Patir & Cheng 1979)."""
+    H = np.asarray(gap, dtype=float) / roughness.rms
+    sign = 2.0 * roughness.rotating_share - 1.0
+    return (shear_stress(H) + sign * sliding_shear_stress(H, roughness.orientation),
+            pressure_shear_stress(H, roughness.orientation))
 
 
 def pressure_flow(H, gamma: float) -> np.ndarray:
@@ -123,17 +130,30 @@ def contact_factor(H) -> np.ndarray:
     return 0.5 * (1.0 + erf(np.asarray(H, dtype=float) / math.sqrt(2.0)))
 
 
+#: Above this H the mean of h/h_T is summed from the heights' moments: the closed form's two
+#: terms then cancel to their round-off (1e9 of each other at H = 100).
+SERIES_FROM = 9.0
+#: E[δ^(2k)]/σ^(2k), k = 1 .. 12, of Patir & Cheng's heights 35/96 (1 − u²)³ on u = δ/3σ in
+#: [−1, 1]: 35/96 · 2 · 3^(2k+1) Σ_j C(3, j) (−1)^j / (2k + 2j + 1).
+_MOMENTS = tuple(35 / 96 * 2 * 3 ** (2 * k + 1) * sum(
+    math.comb(3, j) * (-1) ** j / (2 * k + 2 * j + 1) for j in range(4)) for k in range(1, 13))
+
+
 def shear_stress(H) -> np.ndarray:
     """φ_f(H): the mean of h/h_T for Patir & Cheng's polynomial height distribution (±3σ), the
-    local gap's cut at the contact taken at h_T = σ/100 (their ε* = 1/300 of 3σ)."""
-    z = np.maximum(np.asarray(H, dtype=float), VALID_FROM) / 3.0
+    local gap's cut at the contact taken at h_T = σ/100 (their ε* = 1/300 of 3σ); above
+    ``SERIES_FROM`` the series 1 + Σ E[δ^2k]/h^2k."""
+    H = np.maximum(np.asarray(H, dtype=float), VALID_FROM)
+    z = np.minimum(H, SERIES_FROM) / 3.0
     cube = (1.0 - z * z) ** 3
     low = 35 / 32 * z * (cube * np.log(300.0 * (z + 1.0)) + (-55.0 + z * (132.0 + z * (
         345.0 + z * (-160.0 + z * (-405.0 + z * (60.0 + 147.0 * z)))))) / 60.0)
     safe = np.where(z > 1.0, z, 2.0)
     high = 35 / 32 * safe * ((1.0 - safe * safe) ** 3 * np.log((safe + 1.0) / (safe - 1.0))
                              + safe / 15.0 * (66.0 + safe * safe * (30.0 * safe * safe - 80.0)))
-    return np.where(z <= 1.0, low, high)
+    inverse = 1.0 / np.maximum(H, SERIES_FROM) ** 2
+    series = 1.0 + sum(moment * inverse ** k for k, moment in enumerate(_MOMENTS, start=1))
+    return np.where(H > SERIES_FROM, series, np.where(z <= 1.0, low, high))
 
 
 def sliding_shear_stress(H, gamma: float) -> np.ndarray:
@@ -176,10 +196,7 @@ def flow_factors(H, gamma: float, rotating_share: float, rms: float) -> FlowFact
     contact = contact_factor(H)
     return FlowFactors(
         radial=radial(H), circumferential=circumferential(H), shear=shear(H),
-        mean_gap=rms * mean_gap(H), contact=contact, shear_stress=shear_stress(H),
-        shear_stress_sliding=sign * sliding_shear_stress(H, gamma),
-        shear_stress_pressure=pressure_shear_stress(H, gamma),
-        radial_slope=slope(radial), circumferential_slope=slope(circumferential),
+        mean_gap=rms * mean_gap(H), contact=contact, radial_slope=slope(radial), circumferential_slope=slope(circumferential),
         shear_slope=slope(shear),
         contact_slope=np.exp(-0.5 * H * H) / (math.sqrt(2 * math.pi) * rms))
 

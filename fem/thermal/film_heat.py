@@ -21,6 +21,7 @@ from skfem import ElementQuad1
 
 from .. import contact as asperity
 from ..film.assembly import interpolate, nodal_area
+from ..film.roughness import shear_stress_factors
 from ..film.thickness import film_thickness
 from ..film.transport import content_transport
 from ..result import FilmResult
@@ -150,7 +151,7 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
     poiseuille = gap ** 3 / (12.0 * mu) * np.sum(pressure_gradient ** 2, axis=0) * weights
     flow = getattr(system, "flow", None)
     if flow is not None:  # rough faces: the sliding shear's φ_f + φ_fs, the pressure flow's φ_p
-        couette = couette * (flow.factors.shear_stress + flow.factors.shear_stress_sliding)
+        couette = couette * shear_stress_factors(flow.roughness, gap)[0]
         poiseuille = poiseuille * flow.factors.radial
     reformation = reformation_heat(model, film, gap)
     if model.asperities is not None:

@@ -11,7 +11,7 @@ from scipy.integrate import quad
 from fem import ParameterError
 from fem.film.roughness import (ORIENTATIONS, PRESSURE_FLOW, SHEAR_FLOW, Roughness, factors_of,
                                 contact_factor, mean_gap, pressure_flow, shear_flow,
-                                shear_stress)
+                                shear_stress, shear_stress_factors)
 
 
 def test_the_values_the_physics_notes_quote():
@@ -25,11 +25,13 @@ def test_the_smooth_film_is_the_limit_of_a_large_separation():
     H = np.array([10.0, 30.0, 100.0])
     assert np.all(np.abs(mean_gap(H) - H) <= 1e-15 * H)     # e^(-H^2/2): round-off at H = 10
     np.testing.assert_array_equal(contact_factor(H), 1.0)
-    factors = factors_of(Roughness("patir_cheng", 0.3e-6, 1.0, 1.0), H * 0.3e-6)
+    rough_rotor = Roughness("patir_cheng", 0.3e-6, 1.0, 1.0)
+    factors = factors_of(rough_rotor, H * 0.3e-6)
     assert np.all(np.diff(np.abs(1.0 - factors.radial)) < 0)
     assert abs(1.0 - factors.radial[-1]) < 1e-20 and abs(factors.shear[-1]) < 2e-11
-    assert np.all(factors.shear_stress_sliding[1:] == 0.0)
-    assert abs(factors.shear_stress[-1] - 1.0) < 1e-3
+    sliding, pressure = shear_stress_factors(rough_rotor, H * 0.3e-6)
+    assert abs(sliding[-1] - 1.0) < 1e-3 and abs(pressure[-1] - 1.0) < 1e-20
+    np.testing.assert_allclose(sliding[1:], shear_stress(H[1:]), rtol=1e-14)  # phi_fs 0 above 7
 
 
 def test_isotropic_roughness_flows_alike_both_ways_and_a_lay_favours_its_direction():
@@ -44,8 +46,11 @@ def test_isotropic_roughness_flows_alike_both_ways_and_a_lay_favours_its_directi
 
 
 def test_equal_roughness_on_both_faces_cancels_the_shear_terms():
-    factors = factors_of(Roughness("patir_cheng", 1e-6, 3.0, 0.5), np.linspace(0.5, 6, 8) * 1e-6)
-    assert np.all(factors.shear == 0.0) and np.all(factors.shear_stress_sliding == 0.0)
+    alike = Roughness("patir_cheng", 1e-6, 3.0, 0.5)
+    gaps = np.linspace(0.5, 6, 8) * 1e-6
+    assert np.all(factors_of(alike, gaps).shear == 0.0)
+    np.testing.assert_allclose(shear_stress_factors(alike, gaps)[0], shear_stress(gaps / 1e-6),
+                               rtol=1e-14)
     rough_rotor = factors_of(Roughness("patir_cheng", 1e-6, 3.0, 1.0), [2e-6])
     rough_stator = factors_of(Roughness("patir_cheng", 1e-6, 3.0, 0.0), [2e-6])
     assert rough_rotor.shear[0] == -rough_stator.shear[0] > 0
@@ -92,11 +97,11 @@ def test_the_shear_stress_factor_is_the_mean_inverse_gap_of_the_polynomial_heigh
     # phi_f = E[h / h_T] with Patir & Cheng's f(d) = 35/96 (1 - d^2/9)^3 on |d| <= 3 (units of
     # sigma); for H > 3 the gap never closes and the mean is exact
     density = lambda d: 35 / 96 * (1 - d * d / 9) ** 3  # noqa: E731
-    for H in (3.5, 5.0, 10.0):
+    for H in (3.5, 5.0, 8.9, 9.1, 30.0, 100.0):
         expected = quad(lambda d: H / (H + d) * density(d), -3.0, 3.0, epsabs=0.0,
                         epsrel=1e-13)[0]
-        assert shear_stress(H) == pytest.approx(expected, rel=1e-10)
-    # and its two branches meet at H = 3
+        assert shear_stress(H) == pytest.approx(expected, rel=1e-12)
+    # and its two branches meet at H = 3 (the series takes over at H = 9, as exact)
     assert shear_stress(3.0 - 1e-9) == pytest.approx(shear_stress(3.0 + 1e-9), rel=1e-7)
 
 
