@@ -18,7 +18,6 @@ from dynamics import (Load, RingBody, SealParameters, ShaftParameters, TiltParam
                       default_loads, paper_parameters, tilt_loads)
 from fem import (AsperityContact, BoundaryPressures, ClosingForce, FaceGeometry, Fluid,
                  HertzContact, MeshOptions, closing_force)
-from fem.film.assembly import check_film_roughness
 from fem.parameters import Roughness
 from fem.parameters import check_cavitation_bound
 from fem.rings import RingSection, RingsModel
@@ -216,12 +215,8 @@ def contact_inputs(cfg: dict) -> HertzContact | AsperityContact:
 
 def film_inputs(cfg: dict) -> FilmInputs:
     """Face, fluid, boundary pressures, mesh options, contact, closing force and gap mode."""
-    roughness = _build(Roughness, cfg, "roughness")
-    try:
-        check_film_roughness(roughness)
-    except ValueError as error:
-        raise ConfigError("roughness.orientation", roughness.orientation, str(error)) from None
-    face = dataclasses.replace(_build(FaceGeometry, cfg, "face"), roughness=roughness)
+    face = dataclasses.replace(_build(FaceGeometry, cfg, "face"),
+                               roughness=_build(Roughness, cfg, "roughness"))
     fluid = fluid_inputs(cfg)
     pressures = _build(BoundaryPressures, cfg, "pressure")
     try:

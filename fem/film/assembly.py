@@ -70,16 +70,6 @@ class ReynoldsSystem:
         return float(np.sum(self.viscosity * weights) / np.sum(weights))
 
 
-def check_film_roughness(roughness) -> None:
-    """ParameterError ``orientation`` unless the film can take ``roughness``: isotropic (γ = 1)
-    so far, an oriented roughness needing the conductance as a tensor (not built yet)."""
-    if roughness.rough and roughness.orientation != 1.0:
-        raise ParameterError("orientation", roughness.orientation,
-                             "the film takes isotropic roughness (orientation 1) so far: an "
-                             "oriented one needs the conductance as a tensor, not built yet; "
-                             f"got orientation {roughness.orientation!r}")
-
-
 @dataclass(frozen=True, eq=False)
 class RoughFilm:
     """The average flow model's terms at the quadrature points (``fem.film.roughness``):
@@ -90,17 +80,26 @@ class RoughFilm:
 
     roughness: object
     factors: FlowFactors
+    conductance: np.ndarray
     conductance_slope: np.ndarray
     transport_gap: np.ndarray
     transport_slope: np.ndarray
 
     @classmethod
-    def of(cls, roughness, gap: np.ndarray, viscosity: np.ndarray) -> RoughFilm:
-        check_film_roughness(roughness)
+    def of(cls, roughness, gap: np.ndarray, viscosity: np.ndarray, x: np.ndarray,
+           y: np.ndarray) -> RoughFilm:
         factors = factors_of(roughness, gap)
-        pressure_flow = factors.radial  # = circumferential: isotropic
-        slope = (factors.radial_slope * gap + 3.0 * pressure_flow) * gap**2 / (12.0 * viscosity)
-        return cls(roughness, factors, slope, factors.mean_gap + roughness.rms * factors.shear,
+        radius = np.hypot(x, y)
+        radial, circumferential = np.array([x, y]) / radius, np.array([-y, x]) / radius
+        along_r = radial[:, None] * radial[None, :]
+        along_theta = circumferential[:, None] * circumferential[None, :]
+        scale = gap**3 / (12.0 * viscosity)
+        conductance = scale * (factors.radial * along_r + factors.circumferential * along_theta)
+        slope = ((factors.radial_slope * gap + 3.0 * factors.radial) * along_r
+                 + (factors.circumferential_slope * gap + 3.0 * factors.circumferential)
+                 * along_theta) * gap**2 / (12.0 * viscosity)
+        return cls(roughness, factors, conductance, slope,
+                   factors.mean_gap + roughness.rms * factors.shear,
                    factors.contact + roughness.rms * factors.shear_slope)
 
 
@@ -172,11 +171,12 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
     mu = viscosity_at(fluid, viscosity, x, y)
     velocity = speed * np.array([-y, x])
     conductance = gap ** 3 / (12.0 * mu)
-    flow = RoughFilm.of(face.roughness, gap, mu) if face.roughness.rough else None
-    # rough faces: φ_p h³/(12μ), the mean flow h̄_T + σ φ_s dragged, the mean gap's rate φ_c ḣ
+    flow = RoughFilm.of(face.roughness, gap, mu, x, y) if face.roughness.rough else None
+    # rough faces: the conductance tensor, the mean flow h̄_T + σ φ_s dragged, the mean gap's
+    # rate φ_c ḣ
     dragged, squeezed = gap, np.ones_like(gap)
     if flow is not None:
-        conductance = flow.factors.radial * conductance
+        conductance = flow.conductance
         dragged, squeezed = flow.transport_gap, flow.factors.contact
     if isinstance(basis.elem, ElementQuad1):
         cells = QuadCells.of(basis)
@@ -190,7 +190,8 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
                                                       face.outer_radius)
         inner_dofs = basis.get_dofs(inner_facets).all()
         outer_dofs = basis.get_dofs(outer_facets).all()
-        operator = asm(forms.film_conductance, basis, conductance=conductance).tocsr()
+        operator = asm(forms.film_conductance if flow is None else forms.film_conductance_tensor,
+                       basis, conductance=conductance).tocsr()
         area = nodal_area(basis)
         couette = asm(forms.couette_flow, basis, film_thickness=dragged, sliding_velocity=velocity)
         squeeze = area if flow is None else asm(forms.weighted_source, basis, weight=squeezed)
@@ -268,14 +269,26 @@ class QuadCells:
     # einsum's plain loops: its optimised paths (transposes and batched products) cost two to
     # three times more at the default mesh's 3 072 cells (measured)
     def stiffness(self, conductance: np.ndarray) -> csr_matrix:
-        """∫ k ∇φ_j·∇φ_i dA with k at the quadrature points (``forms.film_conductance``)."""
+        """∫ k ∇φ_j·∇φ_i dA with k at the quadrature points (``forms.film_conductance``), or
+        ∫ ∇φ_i·K ∇φ_j dA with a tensor K (2, 2, cells, points) (``film_conductance_tensor``)."""
+        if conductance.ndim == 4:
+            return self.matrix(np.einsum("ideq,dfeq,jfeq->ije", self._gradients,
+                                         conductance * self.basis.dx, self._gradients))
         return self.matrix(np.einsum("ideq,jdeq,eq->ije", self._gradients, self._gradients,
                                      conductance * self.basis.dx))
 
     def stiffness_action(self, conductance: np.ndarray, values: np.ndarray) -> np.ndarray:
         """``stiffness(conductance) @ values`` without the matrix: ∫ k ∇v·∇φ_i dA, v the field
-        of the nodal ``values``; for conductances stacked (k, cells, points), one row each."""
-        tested = np.einsum("ideq,deq->ieq", self._gradients, self.interpolate(values).grad)
+        of the nodal ``values``; for conductances stacked (k, cells, points), one row each; with
+        tensors (2, 2, cells, points), or stacked (k, 2, 2, cells, points), ∫ ∇φ_i·K ∇v dA."""
+        gradient = self.interpolate(values).grad
+        if conductance.ndim in (4, 5):
+            parts = conductance if conductance.ndim == 5 else conductance[None]
+            rows = np.array([self._summed(np.einsum("ideq,dfeq,feq->ie", self._gradients,
+                                                    part * self.basis.dx, gradient))
+                             for part in parts])
+            return rows if conductance.ndim == 5 else rows[0]
+        tested = np.einsum("ideq,deq->ieq", self._gradients, gradient)
         if conductance.ndim == 2:
             return self._summed((tested * (conductance * self.basis.dx)).sum(axis=2))
         return np.array([self._summed((tested * (part * self.basis.dx)).sum(axis=2))
@@ -313,11 +326,15 @@ def conductance_action(basis: Basis, conductance: np.ndarray, pressure: np.ndarr
                        ) -> np.ndarray:
     """∫ k ∇p·∇φ_i dA per node i, with k at the quadrature points and p at the nodes
     (``forms.conductance_action``; on the polar grid by ``QuadCells``); for conductances
-    stacked (k, cells, points), one row each (the gradient of p interpolated once)."""
+    stacked (k, cells, points), one row each (the gradient of p interpolated once); a tensor K
+    (2, 2, cells, points) or stacked tensors: ∫ ∇φ_i·K ∇p dA."""
     if isinstance(basis.elem, ElementQuad1):
         return QuadCells.of(basis).stiffness_action(conductance, pressure)
-    if np.ndim(conductance) == 3:
+    if np.ndim(conductance) in (3, 5):
         return np.array([conductance_action(basis, part, pressure) for part in conductance])
+    if np.ndim(conductance) == 4:
+        return asm(forms.conductance_tensor_action, basis, pressure=interpolate(basis, pressure),
+                   conductance=conductance)
     return asm(forms.conductance_action, basis, pressure=pressure, conductance=conductance)
 
 

@@ -163,7 +163,7 @@ def _source_parts(system, pressure, transport_sensitivity, shapes) -> np.ndarray
 
 def _conductance_change(system: ReynoldsSystem, shape: np.ndarray) -> np.ndarray:
     """∂k/∂q of the conductance at the quadrature points for a gap change of shape s: 3h² s/(12μ),
-    or with rough faces d(φ_p h³)/dh s/(12μ) (``fem.film.assembly.RoughFilm``)."""
+    or with rough faces the tensor's dK/dh s (``fem.film.assembly.RoughFilm``)."""
     if system.flow is None:
         return system.film_thickness ** 2 * shape / (4.0 * system.viscosity)
     return system.flow.conductance_slope * shape

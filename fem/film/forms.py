@@ -7,13 +7,26 @@ Coefficients come in as arrays at the quadrature points (``conductance`` = h³/(
 """
 
 from skfem import BilinearForm, Functional, LinearForm
-from skfem.helpers import dot, grad
+from skfem.helpers import dot, grad, mul
 
 
 @BilinearForm
 def film_conductance(p, v, w):
     """∫ k ∇p·∇v dA with k = w.conductance: the Reynolds (Poiseuille) operator."""
     return w.conductance * dot(grad(p), grad(v))
+
+
+@BilinearForm
+def film_conductance_tensor(p, v, w):
+    """∫ ∇v·K ∇p dA with the conductance tensor K = w.conductance (2, 2, ...): the operator of
+    an oriented flow factor (rough faces: K = h³/(12μ) (φ_r r̂r̂ᵀ + φ_θ θ̂θ̂ᵀ))."""
+    return dot(mul(w.conductance, grad(p)), grad(v))
+
+
+@LinearForm
+def conductance_tensor_action(v, w):
+    """∫ ∇v·K ∇p dA for a given pressure field w.pressure and the tensor K = w.conductance."""
+    return dot(mul(w.conductance, grad(w.pressure)), grad(v))
 
 
 @LinearForm

@@ -150,9 +150,10 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
     couette = fraction * mu * (speed * radius) ** 2 / gap * weights
     poiseuille = gap ** 3 / (12.0 * mu) * np.sum(pressure_gradient ** 2, axis=0) * weights
     flow = getattr(system, "flow", None)
-    if flow is not None:  # rough faces: the sliding shear's φ_f + φ_fs, the pressure flow's φ_p
+    if flow is not None:  # rough faces: the sliding shear's φ_f + φ_fs, the pressure flow's ∇p·K∇p
         couette = couette * shear_stress_factors(flow.roughness, gap)[0]
-        poiseuille = poiseuille * flow.factors.radial
+        poiseuille = np.einsum("deq,dfeq,feq->eq", pressure_gradient, flow.conductance,
+                               pressure_gradient) * weights
     reformation = reformation_heat(model, film, gap)
     if model.asperities is not None:
         contact = (model.contact.friction_coefficient

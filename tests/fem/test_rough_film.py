@@ -94,10 +94,32 @@ def test_the_damping_is_the_rough_films_own_squeeze_derivative():
                                       MeshOptions(8, 96)).solve(SPEED).damping
 
 
-def test_an_oriented_roughness_is_refused_by_the_film_for_now():
-    with pytest.raises(ParameterError) as error:
-        film(rough(roughness=replace(ROUGH, orientation=3.0)), JFO)
-    assert error.value.parameter == "orientation"
+@pytest.mark.parametrize("fluid", [JFO, REYNOLDS])
+def test_an_oriented_roughness_leaks_phi_r_times_the_smooth_film(fluid):
+    # a flat face at rest has a radial pressure flow only: a circumferential lay (gamma 3) leaks
+    # phi_y(H, 3) = phi_x(H, 1/3) times the smooth film, a radial one phi_x(H, 3)
+    flat = FaceGeometry(0.0315, 0.0375, 1.0e-6)
+    smooth = film(flat, fluid, speed=0.0)
+    for gamma in (3.0, 1 / 3):
+        oriented = film(rough(flat, replace(ROUGH, rms=0.5e-6, orientation=gamma)), fluid, speed=0.0)
+        assert oriented.leakage_inner == pytest.approx(
+            pressure_flow(2.0, 1 / gamma) * smooth.leakage_inner, rel=1e-12)
+
+
+def test_an_oriented_roughness_keeps_the_linearisation_exact():
+    # the conductance tensor's derivative: the stiffness of a cavitated film with a
+    # circumferential lay against its own central differences, the set held
+    face = rough(roughness=replace(ROUGH, orientation=6.0))
+    model = FilmModel(face, JFO, PRESSURES, MeshOptions(8, 96))
+    solved = model.solve(SPEED)
+    step = 1e-5 * face.film_thickness
+    above = model.solve(SPEED, gap=face.film_thickness + step)
+    below = model.solve(SPEED, gap=face.film_thickness - step)
+    assert np.array_equal(above.cavitated, solved.cavitated)
+    assert np.array_equal(below.cavitated, solved.cavitated)
+    assert solved.stiffness == pytest.approx(-(above.load - below.load) / (2 * step), rel=1e-7)
+    np.testing.assert_array_equal(solved.flow_factor_pressure_circumferential
+                                  > solved.flow_factor_pressure_radial, True)
 
 
 def test_the_cavitated_films_stiffness_is_its_own_load_derivative_with_the_set_held():

@@ -514,7 +514,6 @@ def test_the_carbon_on_sic_contact_defaults_are_in_the_ranges_they_cite():
     ({"rms": 0.0}, "roughness.rms"),
     ({"orientation": 0.0}, "roughness.orientation"),
     ({"orientation": 20.0}, "roughness.orientation"),
-    ({"orientation": 3.0}, "roughness.orientation"),   # the film takes isotropic roughness so far
     ({"rotating_share": 1.5}, "roughness.rotating_share"),
     ({"model": "rough"}, "roughness.model"),
 ])

@@ -103,7 +103,7 @@ properties:
     properties:
       model: {enum: [smooth, patir_cheng], default: smooth, description: "smooth: the smooth-film Reynolds equation; patir_cheng: flow factors, mean gap, shear-stress factors"}
       rms: {$ref: "#/$defs/positive", default: 3.0e-7, units: m, description: "sigma, the combined RMS height of both faces"}
-      orientation: {$ref: "#/$defs/positive", default: 1.0, units: "1", description: "Peklenik gamma = correlation length circumferential / radial (1: isotropic, the only one the film takes so far)"}
+      orientation: {$ref: "#/$defs/positive", default: 1.0, units: "1", description: "Peklenik gamma = correlation length circumferential / radial (1: isotropic; > 1 a circumferential lay), 1/9 to 9"}
       rotating_share: {type: number, minimum: 0, maximum: 1, default: 0.5, units: "1", description: "sigma_rotating^2 / sigma^2: the shear flow factor's sign and size (0.5: faces alike, none)"}
   fluid:
     type: object
