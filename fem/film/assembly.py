@@ -89,18 +89,22 @@ class RoughFilm:
     def of(cls, roughness, gap: np.ndarray, viscosity: np.ndarray, x: np.ndarray,
            y: np.ndarray) -> RoughFilm:
         factors = factors_of(roughness, gap)
+        scale = gap**3 / (12.0 * viscosity)
+        dragged = factors.mean_gap + roughness.rms * factors.shear
+        dragged_slope = factors.contact + roughness.rms * factors.shear_slope
+        if roughness.orientation == 1.0:  # φ_r = φ_θ: the tensor is a scalar, and costs one
+            return cls(roughness, factors, factors.radial * scale,
+                       (factors.radial_slope * gap + 3.0 * factors.radial) * gap**2
+                       / (12.0 * viscosity), dragged, dragged_slope)
         radius = np.hypot(x, y)
         radial, circumferential = np.array([x, y]) / radius, np.array([-y, x]) / radius
         along_r = radial[:, None] * radial[None, :]
         along_theta = circumferential[:, None] * circumferential[None, :]
-        scale = gap**3 / (12.0 * viscosity)
         conductance = scale * (factors.radial * along_r + factors.circumferential * along_theta)
         slope = ((factors.radial_slope * gap + 3.0 * factors.radial) * along_r
                  + (factors.circumferential_slope * gap + 3.0 * factors.circumferential)
                  * along_theta) * gap**2 / (12.0 * viscosity)
-        return cls(roughness, factors, conductance, slope,
-                   factors.mean_gap + roughness.rms * factors.shear,
-                   factors.contact + roughness.rms * factors.shear_slope)
+        return cls(roughness, factors, conductance, slope, dragged, dragged_slope)
 
 
 #: The vertex (trapezoidal) rule on the reference square: each cell corner, weight 1/4.
@@ -190,8 +194,8 @@ def assemble_reynolds(face: FaceGeometry, fluid: Fluid, speed: float, basis: Bas
                                                       face.outer_radius)
         inner_dofs = basis.get_dofs(inner_facets).all()
         outer_dofs = basis.get_dofs(outer_facets).all()
-        operator = asm(forms.film_conductance if flow is None else forms.film_conductance_tensor,
-                       basis, conductance=conductance).tocsr()
+        operator = asm(forms.film_conductance if conductance.ndim == 2
+                       else forms.film_conductance_tensor, basis, conductance=conductance).tocsr()
         area = nodal_area(basis)
         couette = asm(forms.couette_flow, basis, film_thickness=dragged, sliding_velocity=velocity)
         squeeze = area if flow is None else asm(forms.weighted_source, basis, weight=squeezed)

@@ -245,8 +245,13 @@ def squeeze_weights(system: ReynoldsSystem,
     if system.flow is None:
         return interior_weights(system, coordinates)
     contact = system.flow.factors.contact
-    return np.array([asm(forms.weighted_source, system.basis, weight=contact * shape)
-                     for shape in _shapes(system, coordinates)])[:, system.interior_dofs]
+    if isinstance(system.basis.elem, ElementQuad1):
+        cells = QuadCells.of(system.basis)
+        weights = [cells.load(contact * shape, values=True) for shape in _shapes(system, coordinates)]
+    else:
+        weights = [asm(forms.weighted_source, system.basis, weight=contact * shape)
+                   for shape in _shapes(system, coordinates)]
+    return np.array(weights)[:, system.interior_dofs]
 
 
 def squeeze_damping(system: ReynoldsSystem,

@@ -142,18 +142,20 @@ _MOMENTS = tuple(35 / 96 * 2 * 3 ** (2 * k + 1) * sum(
 def shear_stress(H) -> np.ndarray:
     """φ_f(H): the mean of h/h_T for Patir & Cheng's polynomial height distribution (±3σ), the
     local gap's cut at the contact taken at h_T = σ/100 (their ε* = 1/300 of 3σ); above
-    ``SERIES_FROM`` the series 1 + Σ E[δ^2k]/h^2k."""
+    ``SERIES_FROM`` the series 1 + Σ E[δ^2k]/h^2k. Each branch only where it holds."""
     H = np.maximum(np.asarray(H, dtype=float), VALID_FROM)
-    z = np.minimum(H, SERIES_FROM) / 3.0
-    cube = (1.0 - z * z) ** 3
-    low = 35 / 32 * z * (cube * np.log(300.0 * (z + 1.0)) + (-55.0 + z * (132.0 + z * (
-        345.0 + z * (-160.0 + z * (-405.0 + z * (60.0 + 147.0 * z)))))) / 60.0)
-    safe = np.where(z > 1.0, z, 2.0)
-    high = 35 / 32 * safe * ((1.0 - safe * safe) ** 3 * np.log((safe + 1.0) / (safe - 1.0))
-                             + safe / 15.0 * (66.0 + safe * safe * (30.0 * safe * safe - 80.0)))
-    inverse = 1.0 / np.maximum(H, SERIES_FROM) ** 2
-    series = 1.0 + sum(moment * inverse ** k for k, moment in enumerate(_MOMENTS, start=1))
-    return np.where(H > SERIES_FROM, series, np.where(z <= 1.0, low, high))
+    result = np.empty_like(H)
+    low, series = H <= 3.0, H > SERIES_FROM
+    high = ~low & ~series
+    z = H[low] / 3.0
+    result[low] = 35 / 32 * z * ((1.0 - z * z) ** 3 * np.log(300.0 * (z + 1.0)) + (-55.0 + z * (
+        132.0 + z * (345.0 + z * (-160.0 + z * (-405.0 + z * (60.0 + 147.0 * z)))))) / 60.0)
+    z = H[high] / 3.0
+    result[high] = 35 / 32 * z * ((1.0 - z * z) ** 3 * np.log((z + 1.0) / (z - 1.0))
+                                  + z / 15.0 * (66.0 + z * z * (30.0 * z * z - 80.0)))
+    inverse = 1.0 / H[series] ** 2
+    result[series] = 1.0 + sum(moment * inverse ** k for k, moment in enumerate(_MOMENTS, start=1))
+    return result
 
 
 def sliding_shear_stress(H, gamma: float) -> np.ndarray:

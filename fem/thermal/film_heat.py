@@ -152,8 +152,9 @@ def film_heat(model, film: FilmResult, viscosity: Callable | None = None) -> Fil
     flow = getattr(system, "flow", None)
     if flow is not None:  # rough faces: the sliding shear's φ_f + φ_fs, the pressure flow's ∇p·K∇p
         couette = couette * shear_stress_factors(flow.roughness, gap)[0]
-        poiseuille = np.einsum("deq,dfeq,feq->eq", pressure_gradient, flow.conductance,
-                               pressure_gradient) * weights
+        poiseuille = (np.einsum("deq,dfeq,feq->eq", pressure_gradient, flow.conductance,
+                                pressure_gradient) if flow.conductance.ndim == 4
+                      else flow.conductance * np.sum(pressure_gradient ** 2, axis=0)) * weights
     reformation = reformation_heat(model, film, gap)
     if model.asperities is not None:
         contact = (model.contact.friction_coefficient
