@@ -9,6 +9,7 @@ the mass-conserving film's solve over the polar grid sizes against one spsolve o
     python benchmarks/bench_film.py thermal --repeats 2   # thermal films in one process
     python benchmarks/bench_film.py impedance --grids 16x192 96x1536   # the film's impedance
     python benchmarks/bench_film.py roughness --grids 16x192 48x768 --repeats 3  # flow factors
+    python benchmarks/bench_film.py homogenisation --pixels 512   # a surface's flow factors
 
 Each measurement of the first form is a separate process, timed from the outside
 (``timing.measure_command``: wall time, and the CPU time of the process and its children, the
@@ -466,17 +467,57 @@ def roughness(grids, repeats: int) -> None:
                   f"s = {best['rough', kind] / best['smooth', kind]:.2f}x (limit 1.3)", flush=True)
 
 
+def homogenisation(pixels: int) -> None:
+    """The pressure flow factors of a generated isotropic Gaussian height map of ``pixels`` ×
+    ``pixels`` over 12 separations H = 0.5 .. 6, both directions (issue 28: a 512 × 512 map in
+    <= 60 s), in this process, CPU time, against one ``spsolve`` of the patch's matrix at H = 3."""
+    from scipy.sparse import identity
+    from scipy.sparse.linalg import spsolve
+
+    from fem.film.homogenisation import gaussian_surface, pressure_flow_factors
+    from fem.film.roughness import pressure_flow
+
+    sigma = 1.0e-6
+    patch = gaussian_surface(pixels, 1.0, sigma, 8.0, 8.0, seed=0)
+    separations = np.linspace(0.5, 6.0, 12)
+    started = time.process_time()
+    factors = [pressure_flow_factors(patch, H * sigma) for H in separations]
+    total = time.process_time() - started
+    # the baseline: the same size's periodic five-point matrix of the smooth gap, one spsolve
+    n = pixels * pixels
+    index = np.arange(n).reshape(pixels, pixels)
+    from scipy.sparse import coo_matrix
+    pairs = [(index, np.roll(index, -1, axis=axis)) for axis in (0, 1)]
+    rows = np.concatenate([np.concatenate([a.ravel(), a.ravel(), b.ravel(), b.ravel()])
+                           for a, b in pairs])
+    columns = np.concatenate([np.concatenate([a.ravel(), b.ravel(), b.ravel(), a.ravel()])
+                              for a, b in pairs])
+    values = np.concatenate([np.concatenate([np.ones(n), -np.ones(n), np.ones(n), -np.ones(n)])
+                             for _ in pairs])
+    matrix = coo_matrix((values, (rows, columns)), shape=(n, n)).tocsc() + 1e-12 * identity(n)
+    started = time.process_time()
+    spsolve(matrix.tocsc(), np.random.default_rng(0).standard_normal(n))
+    plain = time.process_time() - started
+    for H, (along, across) in zip(separations, factors):
+        print(f"H {H:4.2f}: phi_x {along:.4f}, phi_y {across:.4f} (Patir & Cheng "
+              f"{pressure_flow(H, 1.0):.4f})")
+    print(f"{pixels} x {pixels} pixels, {separations.size} separations, both directions: "
+          f"{total:.1f} s CPU (limit 60 s) = {total / plain:.1f}x one spsolve of its size "
+          f"({plain:.2f} s)", flush=True)
+
+
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("mode", nargs="?", default="compare",
                         choices=["compare", "baseline", "film", "sizes", "solve", "thermal",
-                                 "impedance", "roughness"])
+                                 "impedance", "roughness", "homogenisation"])
     parser.add_argument("--radial", type=int, default=8)
     parser.add_argument("--circumferential", type=int, default=96)
     parser.add_argument("--case", choices=sorted(CASES), default="JFO, imposed gap")
     parser.add_argument("--cases", nargs="+", choices=list(CASES), default=list(CASES),
                         help="the cases compared (with the cases their ratios are taken to)")
     parser.add_argument("--repeats", type=int, default=1)
+    parser.add_argument("--pixels", type=int, default=512, help="homogenisation: the patch size")
     parser.add_argument("--grids", nargs="+", default=[f"{r}x{c}" for r, c in GRIDS],
                         help="polar grids of sizes, RADIALxCIRCUMFERENTIAL")
     arguments = parser.parse_args(argv)
@@ -491,6 +532,8 @@ def main(argv=None) -> None:
     elif arguments.mode == "impedance":
         impedance([tuple(int(n) for n in grid.split("x")) for grid in arguments.grids],
                   arguments.repeats)
+    elif arguments.mode == "homogenisation":
+        homogenisation(arguments.pixels)
     elif arguments.mode == "roughness":
         roughness([tuple(int(n) for n in grid.split("x")) for grid in arguments.grids],
                   arguments.repeats)
