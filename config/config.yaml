@@ -20,7 +20,7 @@ roughness:                     # the faces at the roughness scale (docs/model.md
   model: patir_cheng           # smooth | patir_cheng
   rms: 0.32e-6                 # m, sigma of both faces: lapped carbon Rq 0.3 um with SiC 0.1 um; the contact's sigma_s = 0.95 sigma
   orientation: 1.0             # Peklenik gamma: lapped faces, isotropic
-  rotating_share: 0.5          # sigma_rot^2 / sigma^2: taken alike (no shear flow) until the shear flow's sign is checked on a surface
+  rotating_share: 0.5          # sigma_rot^2 / sigma^2: taken alike (no shear flow, no phi_fs) until phi_fs's sign is checked
 fluid:
   viscosity: 0.03              # Pa s: the constant law's (viscosity_law: constant)
   cavitation_pressure: 0.0     # Pa (absolute); null switches cavitation off

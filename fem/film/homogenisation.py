@@ -15,9 +15,9 @@ resistance 1/⟨g⁻³⟩ and one varying across it the parallel ⟨g³⟩ exact
 factorisation per separation serves both directions.
 
 `gaussian_surface` generates the patches the checks use: white noise filtered to a Gaussian
-autocorrelation exp(−(x/λ_x)² − (y/λ_y)²), scaled to the RMS asked for. What is not here yet: the
-shear flow factor (a sliding rough face), the film taking a surface's tabulated factors
-(``roughness.model: surface``) and its workflow rule.
+autocorrelation exp(−(x/λ_x)² − (y/λ_y)²), scaled to the RMS asked for; `shear_flow_factor`
+the shear flow factor of the patch as a sliding face's roughness. What is not here yet: the film
+taking a surface's tabulated factors (``roughness.model: surface``) and its workflow rule.
 """
 
 from __future__ import annotations
@@ -67,14 +67,7 @@ def pressure_flow_factors(heights: np.ndarray, separation: float) -> tuple[float
     # the faces between a pixel and its neighbour along x (axis 1) and along y (axis 0)
     faces = [(axis, np.roll(index, -1, axis=axis), _harmonic(cube, np.roll(cube, -1, axis=axis)))
              for axis in (1, 0)]
-    rows, columns, values = [], [], []
-    for _, neighbour, conductance in faces:
-        for a, b in ((index, neighbour), (neighbour, index)):
-            rows += [a.ravel(), a.ravel()]
-            columns += [a.ravel(), b.ravel()]
-            values += [conductance.ravel(), -conductance.ravel()]
-    matrix = coo_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(columns))),
-                        shape=(n * n, n * n)).tocsc()
+    matrix = _laplacian(index, faces, n)
     # the periodic problem leaves p̃ free by a constant (and in every pocket a contact spot
     # encloses): a diagonal of 1e-12 of the largest conductance fixes them, at that size
     matrix = matrix + REGULARISATION * float(cube.max()) * identity(n * n, format="csc")
@@ -93,6 +86,56 @@ def pressure_flow_factors(heights: np.ndarray, separation: float) -> tuple[float
         flow = conductance * (1.0 + field - np.roll(field, -1, axis=axis))
         factors.append(float(flow.mean() / separation**3))
     return factors[0], factors[1]
+
+
+def shear_flow_factor(heights: np.ndarray, separation: float, rms: float) -> float:
+    """φ_s of the patch `heights` (m, rows y, columns x; periodic) as the roughness of a face
+    sliding along x over a smooth one, at the nominal separation `separation` (m), σ = `rms` (m).
+
+    In the sliding face's frame the gap is steady and the smooth face moves at −U: the flow
+    q′ = −g³∇p/(12μ) − (U/2) g e_x keeps ∇·q′ = 0. Back in the frame of the smooth face the
+    liquid the rough one carries adds U g, so the mean flow is ⟨q′_x⟩ + U⟨g⟩ = (U/2) h̄_T +
+    (U/2) σ φ_s, h̄_T = ⟨g⟩: φ_s = (2⟨q′_x⟩/U + ⟨g⟩)/σ. In one dimension
+    σ φ_s = ⟨g⟩ − ⟨g⁻²⟩/⟨g⁻³⟩ > 0: the rough face drags more than its mean gap's share, Patir &
+    Cheng's sign for the moving face rough (tests). On the pixels: the faces' g³ harmonic, their
+    gaps arithmetic, both 0 at a contact spot."""
+    heights = np.asarray(heights, dtype=float)
+    if heights.ndim != 2 or heights.shape[0] != heights.shape[1] or not np.all(
+            np.isfinite(heights)):
+        raise ParameterError("heights", heights.shape,
+                             f"heights must be a finite square patch, got shape {heights.shape}")
+    positive_number("separation", separation)
+    positive_number("rms", rms)
+    gap = np.maximum(separation + heights, 0.0)
+    cube = gap**3
+    n = gap.shape[0]
+    index = np.arange(n * n).reshape(n, n)
+    faces = [(axis, np.roll(index, -1, axis=axis), _harmonic(cube, np.roll(cube, -1, axis=axis)))
+             for axis in (1, 0)]
+    matrix = _laplacian(index, faces, n) + REGULARISATION * float(cube.max()) * identity(
+        n * n, format="csc")
+    # the drag (U/2) g_f through each x face (U = 1, 12 μ = 1): its divergence is the source
+    right = faces[0][1]
+    dragged = np.where(faces[0][2] > 0.0, 0.5 * (gap + np.roll(gap, -1, axis=1)), 0.0)
+    source = np.zeros(n * n)
+    np.add.at(source, index.ravel(), 0.5 * dragged.ravel())
+    np.add.at(source, right.ravel(), -0.5 * dragged.ravel())
+    pressure = splu(matrix, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                    options={"SymmetricMode": True}).solve(source).reshape(n, n)
+    flow = faces[0][2] * (pressure - np.roll(pressure, -1, axis=1)) - 0.5 * dragged
+    return float((2.0 * flow.mean() + gap.mean()) / rms)
+
+
+def _laplacian(index: np.ndarray, faces, n: int):
+    """The pixels' matrix Σ_faces c (e_a − e_b)(e_a − e_b)ᵀ (CSC)."""
+    rows, columns, values = [], [], []
+    for _, neighbour, conductance in faces:
+        for a, b in ((index, neighbour), (neighbour, index)):
+            rows += [a.ravel(), a.ravel()]
+            columns += [a.ravel(), b.ravel()]
+            values += [conductance.ravel(), -conductance.ravel()]
+    return coo_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(columns))),
+                      shape=(n * n, n * n)).tocsc()
 
 
 def _harmonic(a: np.ndarray, b: np.ndarray) -> np.ndarray:

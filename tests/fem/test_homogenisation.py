@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from fem import ParameterError
-from fem.film.homogenisation import gaussian_surface, pressure_flow_factors
-from fem.film.roughness import pressure_flow
+from fem.film.homogenisation import gaussian_surface, pressure_flow_factors, shear_flow_factor
+from fem.film.roughness import pressure_flow, shear_flow
 
 SIGMA = 1.0e-6
 
@@ -55,6 +55,29 @@ def test_a_lay_favours_the_flow_along_it():
     assert pressure_flow(2.0, 3.0) > pressure_flow(2.0, 1 / 3)
 
 
+def test_a_sliding_rough_face_drags_more_than_its_mean_gap_as_patir_and_cheng_say():
+    # transverse ridges on the sliding face: sigma phi_s = <g> - <g^-2>/<g^-3> > 0 (the steady
+    # problem in the sliding face's frame); on the pixels exactly its discrete form
+    n, h = 256, 1.0e-6
+    gap = h + 0.4e-6 * np.sin(2 * np.pi * np.arange(n) / n)
+    patch = np.tile(gap - h, (n, 1))
+    sigma = patch.std()
+    faces = 2 * gap**3 * np.roll(gap, -1) ** 3 / (gap**3 + np.roll(gap, -1) ** 3)
+    middle = 0.5 * (gap + np.roll(gap, -1))
+    discrete = (gap.mean() - np.sum(middle / faces) / np.sum(1 / faces)) / sigma
+    continuous = (gap.mean() - np.mean(gap**-2) / np.mean(gap**-3)) / sigma
+    found = shear_flow_factor(patch, h, sigma)
+    assert found == pytest.approx(discrete, rel=1e-8)
+    assert found == pytest.approx(continuous, rel=1e-3) and found > 0
+
+
+def test_gaussian_sliding_faces_have_the_shear_flow_factors_sign_and_size(isotropic):
+    # Patir & Cheng's Phi_s > 0 for the moving face rough; the patches give 10-20 % less
+    for H in (1.0, 2.0):
+        found = np.mean([shear_flow_factor(patch, H * SIGMA, SIGMA) for patch in isotropic[:3]])
+        assert 0.7 * shear_flow(H, 1.0) < found < shear_flow(H, 1.0)
+
+
 def test_the_generated_surface_has_its_rms_and_no_mean():
     patch = gaussian_surface(64, 0.5e-6, 0.3e-6, 2e-6, 4e-6, seed=3)
     assert patch.std() == pytest.approx(0.3e-6, rel=1e-12)
@@ -66,6 +89,7 @@ def test_the_generated_surface_has_its_rms_and_no_mean():
     (lambda: pressure_flow_factors(np.full((4, 4), np.nan), 1e-6), "heights"),
     (lambda: pressure_flow_factors(np.zeros((4, 4)), 0.0), "separation"),
     (lambda: gaussian_surface(8, 0.0, 1e-6, 1.0, 1.0), "pixel"),
+    (lambda: shear_flow_factor(np.zeros((4, 4)), 1e-6, 0.0), "rms"),
 ])
 def test_bad_input_names_the_field(call, field):
     with pytest.raises(ParameterError) as error:
