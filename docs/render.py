@@ -31,7 +31,7 @@ DOCS = Path(__file__).resolve().parent
 REPOSITORY = DOCS.parent
 SCHEMA = REPOSITORY / "workflow" / "schemas" / "config.schema.yaml"
 #: Figures of the default study the README shows.
-FIGURES = ("pressure_1200rpm.png", "operating.png", "campbell.png")
+FIGURES = ("pressure_1200rpm.png", "operating.png", "campbell.png", "stribeck.png")
 
 #: The paper's reported results (its Figs. 6-11; physics notes section 3), per 800/1200/1600 r/min.
 PAPER = {

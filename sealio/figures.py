@@ -13,6 +13,7 @@ import math
 import h5py
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import NullFormatter
 
 from dynamics import CampbellTable, HarmonicResponse
 from dynamics import figures as dynamics_figures
@@ -168,6 +169,7 @@ def stribeck_curve(study_path) -> Figure:
     ratio.set_ylabel("h_min / σ", color="C3")
     for ax in (curve, share):
         ax.grid(True, which="both", alpha=0.3)
+        ax.xaxis.set_minor_formatter(NullFormatter())  # the decades alone: no crowded labels
     return figure
 
 
