@@ -22,6 +22,8 @@ taking a surface's tabulated factors (``roughness.model: surface``) and its work
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from scipy.sparse import coo_matrix, identity
 from scipy.sparse.linalg import splu
@@ -51,37 +53,62 @@ def gaussian_surface(size: int, pixel: float, rms: float, correlation_x: float,
     return heights * rms / heights.std()
 
 
-def pressure_flow_factors(heights: np.ndarray, separation: float) -> tuple[float, float]:
-    """(φ_x, φ_y) of the patch `heights` (m, rows y, columns x; periodic) at the nominal
-    separation `separation` (m): the mean flows along the columns' direction x and the rows' y
-    (module docstring). Both share the patch's one matrix: one factorisation."""
+class _Patch(NamedTuple):
+    """A patch at one separation: its gaps g (m), the pixels' numbering, its faces (axis, the
+    neighbour's number, the face conductance g³) along x (axis 1) then y (axis 0), and the
+    factorisation of its matrix."""
+
+    gap: np.ndarray
+    index: np.ndarray
+    faces: list
+    factor: object
+
+
+def _patch(heights, separation: float) -> _Patch:
     heights = np.asarray(heights, dtype=float)
     if heights.ndim != 2 or heights.shape[0] != heights.shape[1] or not np.all(
             np.isfinite(heights)):
         raise ParameterError("heights", heights.shape,
                              f"heights must be a finite square patch, got shape {heights.shape}")
     positive_number("separation", separation)
-    cube = np.maximum(separation + heights, 0.0) ** 3
-    n = cube.shape[0]
+    gap = np.maximum(separation + heights, 0.0)
+    cube = gap**3
+    n = gap.shape[0]
     index = np.arange(n * n).reshape(n, n)
-    # the faces between a pixel and its neighbour along x (axis 1) and along y (axis 0)
     faces = [(axis, np.roll(index, -1, axis=axis), _harmonic(cube, np.roll(cube, -1, axis=axis)))
              for axis in (1, 0)]
-    matrix = _laplacian(index, faces, n)
+    rows, columns, values = [], [], []
+    for _, neighbour, conductance in faces:
+        for a, b in ((index, neighbour), (neighbour, index)):
+            rows += [a.ravel(), a.ravel()]
+            columns += [a.ravel(), b.ravel()]
+            values += [conductance.ravel(), -conductance.ravel()]
+    matrix = coo_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(columns))),
+                        shape=(n * n, n * n)).tocsc()
     # the periodic problem leaves p̃ free by a constant (and in every pocket a contact spot
     # encloses): a diagonal of 1e-12 of the largest conductance fixes them, at that size
     matrix = matrix + REGULARISATION * float(cube.max()) * identity(n * n, format="csc")
+    # symmetric, so a symmetric ordering with diagonal pivots (3x faster than spsolve's)
+    factor = splu(matrix, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                  options={"SymmetricMode": True})
+    return _Patch(gap, index, faces, factor)
+
+
+def pressure_flow_factors(heights: np.ndarray, separation: float) -> tuple[float, float]:
+    """(φ_x, φ_y) of the patch `heights` (m, rows y, columns x; periodic) at the nominal
+    separation `separation` (m): the mean flows along the columns' direction x and the rows' y
+    (module docstring). Both share the patch's one matrix: one factorisation."""
+    patch = _patch(heights, separation)
+    n = patch.gap.shape[0]
     # p = −x + p̃ (a unit gradient per pixel): the jump across each face along the flow is a
     # source, one right-hand side per direction
     sources = np.zeros((n * n, 2))
-    for k, (_, neighbour, conductance) in enumerate(faces):
-        np.add.at(sources[:, k], index.ravel(), -conductance.ravel())
+    for k, (_, neighbour, conductance) in enumerate(patch.faces):
+        np.add.at(sources[:, k], patch.index.ravel(), -conductance.ravel())
         np.add.at(sources[:, k], neighbour.ravel(), conductance.ravel())
-    # symmetric, so a symmetric ordering with diagonal pivots (3x faster than spsolve's)
-    periodic = splu(matrix, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                    options={"SymmetricMode": True}).solve(sources)
+    periodic = patch.factor.solve(sources)
     factors = []
-    for k, (axis, _, conductance) in enumerate(faces):
+    for k, (axis, _, conductance) in enumerate(patch.faces):
         field = periodic[:, k].reshape(n, n)
         flow = conductance * (1.0 + field - np.roll(field, -1, axis=axis))
         factors.append(float(flow.mean() / separation**3))
@@ -99,43 +126,18 @@ def shear_flow_factor(heights: np.ndarray, separation: float, rms: float) -> flo
     σ φ_s = ⟨g⟩ − ⟨g⁻²⟩/⟨g⁻³⟩ > 0: the rough face drags more than its mean gap's share, Patir &
     Cheng's sign for the moving face rough (tests). On the pixels: the faces' g³ harmonic, their
     gaps arithmetic, both 0 at a contact spot."""
-    heights = np.asarray(heights, dtype=float)
-    if heights.ndim != 2 or heights.shape[0] != heights.shape[1] or not np.all(
-            np.isfinite(heights)):
-        raise ParameterError("heights", heights.shape,
-                             f"heights must be a finite square patch, got shape {heights.shape}")
-    positive_number("separation", separation)
     positive_number("rms", rms)
-    gap = np.maximum(separation + heights, 0.0)
-    cube = gap**3
-    n = gap.shape[0]
-    index = np.arange(n * n).reshape(n, n)
-    faces = [(axis, np.roll(index, -1, axis=axis), _harmonic(cube, np.roll(cube, -1, axis=axis)))
-             for axis in (1, 0)]
-    matrix = _laplacian(index, faces, n) + REGULARISATION * float(cube.max()) * identity(
-        n * n, format="csc")
+    patch = _patch(heights, separation)
+    gap, index = patch.gap, patch.index
+    _, right, conductance = patch.faces[0]
     # the drag (U/2) g_f through each x face (U = 1, 12 μ = 1): its divergence is the source
-    right = faces[0][1]
-    dragged = np.where(faces[0][2] > 0.0, 0.5 * (gap + np.roll(gap, -1, axis=1)), 0.0)
-    source = np.zeros(n * n)
+    dragged = np.where(conductance > 0.0, 0.5 * (gap + np.roll(gap, -1, axis=1)), 0.0)
+    source = np.zeros(gap.size)
     np.add.at(source, index.ravel(), 0.5 * dragged.ravel())
     np.add.at(source, right.ravel(), -0.5 * dragged.ravel())
-    pressure = splu(matrix, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                    options={"SymmetricMode": True}).solve(source).reshape(n, n)
-    flow = faces[0][2] * (pressure - np.roll(pressure, -1, axis=1)) - 0.5 * dragged
+    pressure = patch.factor.solve(source).reshape(gap.shape)
+    flow = conductance * (pressure - np.roll(pressure, -1, axis=1)) - 0.5 * dragged
     return float((2.0 * flow.mean() + gap.mean()) / rms)
-
-
-def _laplacian(index: np.ndarray, faces, n: int):
-    """The pixels' matrix Σ_faces c (e_a − e_b)(e_a − e_b)ᵀ (CSC)."""
-    rows, columns, values = [], [], []
-    for _, neighbour, conductance in faces:
-        for a, b in ((index, neighbour), (neighbour, index)):
-            rows += [a.ravel(), a.ravel()]
-            columns += [a.ravel(), b.ravel()]
-            values += [conductance.ravel(), -conductance.ravel()]
-    return coo_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(columns))),
-                      shape=(n * n, n * n)).tocsc()
 
 
 def _harmonic(a: np.ndarray, b: np.ndarray) -> np.ndarray:
