@@ -15,7 +15,9 @@ the temperature (``_BalancedGap``): one film per thermal step and a Newton step 
 force balance, to the balance's own tolerance, a full balance only where Newton is not to be
 trusted. No fixed point below
 ``LARGEST_RISE`` above T_s (the heat grows faster with T than the rings remove it) is a thermal
-runaway: a ``fem.operating.NoEquilibrium`` with remedy "thermal".
+runaway: a ``fem.operating.NoEquilibrium`` with remedy "thermal"; an iteration that neither
+settles nor runs away (its rise bounded, not growing) is a NoEquilibrium without a remedy, told
+apart: a numerical failure, not a physical verdict.
 
 The dynamic coefficients of the film are those of the last film, at the equilibrium temperature
 held fixed (thermal time constants are seconds, vibration periods milliseconds);
@@ -693,8 +695,15 @@ class ThermalFilm:
                 return _Equilibrium(film, model, *solved_at, following, loads, sink, heat,
                                     iteration)
             separation = following_separation * opening * scale
-        raise self._runaway(temperature, heat, f"no thermal equilibrium in "
-                            f"{MAX_THERMAL_ITERATIONS} iterations")
+        rises = [rise for _, rise in history]
+        # heating beyond what a film survives, or on without slowing down, is a runaway;
+        # anything else (a cycle, a slow creep within bounds) is the iteration failing
+        accelerating = len(rises) >= 3 and rises[-1] - rises[-2] >= rises[-2] - rises[-3] > 0.0
+        if accelerating or max(rises[-3:], default=0.0) > 0.5 * LARGEST_RISE:
+            raise self._runaway(temperature, heat, f"no thermal equilibrium in "
+                                f"{MAX_THERMAL_ITERATIONS} iterations, the face heating faster "
+                                "and faster")
+        raise self._not_converged(temperature, rises)
 
     def _step(self, following, history, exponent: float = 1.0) -> tuple[np.ndarray, float]:
         """The next temperatures: the rise the path gives, ``following`` − T_s, rescaled to the
@@ -733,6 +742,17 @@ class ThermalFilm:
         mean = float(np.mean(temperature))
         step = 10.0 * TEMPERATURE_TOLERANCE
         return abs(math.log(float(self.law(mean + step)) / float(self.law(mean))))
+
+    def _not_converged(self, temperature, rises) -> NoEquilibrium:
+        """The iteration neither settled nor ran away (its rise bounded and not growing): a
+        numerical failure, told apart from a thermal runaway (remedy None: no seal key to
+        change)."""
+        spread = (max(rises[-3:]) - min(rises[-3:])) if rises else math.nan
+        return NoEquilibrium(
+            f"the thermal iteration did not converge in {MAX_THERMAL_ITERATIONS} iterations: "
+            f"the face stays below {float(np.max(temperature)):.6g} K, its mean rise over the "
+            f"last iterations within {spread:.3g} K, so this is the iteration failing, not a "
+            "thermal runaway; please report it with the config")
 
     def _runaway(self, temperature, heat, reason) -> NoEquilibrium:
         last = "" if heat is None else f" (last film: {heat.total:.4g} W of heat)"

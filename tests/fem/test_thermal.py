@@ -443,3 +443,20 @@ def test_the_thermal_coning_adds_to_the_models_own_gap_change():
     assert abs(one.coning_change) > 1e-5
     for name in ("gap", "temperature_max", "coning_change", "minimum_gap", "heat_generated"):
         assert getattr(one, name) == pytest.approx(getattr(two, name), rel=1e-5), name
+
+
+def test_an_iteration_that_does_not_settle_is_told_apart_from_a_runaway(monkeypatch):
+    # two thermal steps cannot settle a seal that has an equilibrium: a numerical failure,
+    # reported as one (no remedy, no seal key to change), not as "thermal runaway"
+    from fem.thermal import iteration
+
+    monkeypatch.setattr(iteration, "MAX_THERMAL_ITERATIONS", 2)
+    model = flat_film(mesh=MeshOptions(2, 24, 2))
+    film = ThermalFilm(model, VG32, Liquid(), ThermalOptions("global", conductance=50.0))
+    with pytest.raises(NoEquilibrium) as error:
+        film.solve(speed_rad_s(3000))
+    assert error.value.remedy is None
+    assert "did not converge in 2 iterations" in str(error.value)
+    assert "runaway" not in str(error.value).replace("not a thermal runaway", "")
+    monkeypatch.setattr(iteration, "MAX_THERMAL_ITERATIONS", 60)
+    film.solve(speed_rad_s(3000))  # and it has one
