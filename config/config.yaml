@@ -35,7 +35,7 @@ fluid:
 thermal:                       # the seal at its temperature (docs/model.md)
   model: rings                 # isothermal | global | rings: conduction in both rings' sections
   sealed_temperature: 313.15   # K, the sealed oil
-  convection: {rotating: becker, stationary: becker}   # W/(m^2 K) or becker (Becker 1963)
+  convection: {rotating: becker, stationary: becker, stationary_swirl: 0.5}   # W/(m^2 K) or becker (Becker 1963); the stator's at half the speed
   deformation: true            # thermal coning: the rings' thermoelastic coning joins the gap
 rings:                         # paper Table 1 sections; materials: carbon-graphite / SiC; density: the ring's mass and inertias (kg/m^3)
   rotating: {inner_radius: 0.0315, outer_radius: 0.040, length: 0.030, conductivity: 10.0,

@@ -102,8 +102,12 @@ class ThermalOptions:
     to the sealed liquid through ``conductance``) or "rings" (the rings' meridian sections).
     sealed_temperature: T_s, K. conductance: H, W/K (> 0), or "auto" (from the rings' response to
     a uniform face flux). convection_rotating / convection_stationary: h_c on the wetted surfaces
-    of each ring, W/(m² K) (>= 0), or "becker" (Becker 1963). deformation: the rings'
-    thermoelastic displacement joins the gap (model "rings").
+    of each ring, W/(m² K) (>= 0), or "becker" (Becker 1963). convection_stationary_swirl:
+    the stationary ring's Becker correlation taken at this fraction of the shaft speed (0..1):
+    the liquid that cools it only swirls past, its core turning at about half the rotor's
+    (Daily & Nece, J. Basic Eng. 82 (1960) 217: 0.4–0.5 between a rotor and a stator); 1, the
+    full speed as before. deformation: the rings' thermoelastic displacement joins the gap
+    (model "rings").
     """
 
     model: str = "isothermal"
@@ -111,6 +115,7 @@ class ThermalOptions:
     conductance: float | str = "auto"
     convection_rotating: float | str = "becker"
     convection_stationary: float | str = "becker"
+    convection_stationary_swirl: float = 0.5
     deformation: bool = False
 
     def __post_init__(self):
@@ -126,6 +131,11 @@ class ThermalOptions:
             positive_number("conductance", self.conductance)
         _convection("convection_rotating", self.convection_rotating)
         _convection("convection_stationary", self.convection_stationary)
+        swirl = finite_number("convection_stationary_swirl", self.convection_stationary_swirl)
+        if not 0.0 <= swirl <= 1.0:
+            raise ParameterError("convection_stationary_swirl", self.convection_stationary_swirl,
+                                 "convection_stationary_swirl must lie in [0, 1] (a fraction of "
+                                 f"the shaft speed), got {self.convection_stationary_swirl!r}")
         if not isinstance(self.deformation, bool):
             raise ParameterError("deformation", self.deformation,
                                  f"deformation must be true or false, got {self.deformation!r}")
@@ -363,16 +373,19 @@ class ThermalFilm:
         self._imposed_exponent, self._load_slope = 1.0, None
 
     def convection(self, speed: float) -> tuple[float, float]:
-        """(h_c rotating, h_c stationary), W/(m² K): as given, or Becker's correlation at
-        ``speed`` (rad/s) in the liquid at the sealed temperature, on each ring's own outer
-        diameter (the stationary ring in the liquid the rotor swirls)."""
+        """(h_c rotating, h_c stationary), W/(m² K): as given, or Becker's correlation in the
+        liquid at the sealed temperature, on each ring's own outer diameter, at ``speed``
+        (rad/s) for the rotating ring and at its ``convection_stationary_swirl`` for the
+        stationary ring (the liquid the rotor swirls past it)."""
         values = []
-        for ring, value in (("rotating", self.options.convection_rotating),
-                            ("stationary", self.options.convection_stationary)):
+        for ring, value, turning in (
+                ("rotating", self.options.convection_rotating, speed),
+                ("stationary", self.options.convection_stationary,
+                 self.options.convection_stationary_swirl * speed)):
             if value == "becker":
                 sealed = self.options.sealed_temperature
                 value = becker_convection(
-                    speed, 2.0 * self.rings.sections[ring].outer_radius,
+                    turning, 2.0 * self.rings.sections[ring].outer_radius,
                     float(self.law(sealed)) / self.liquid.density, self.liquid.density,
                     self.liquid.specific_heat, self.liquid.thermal_conductivity)
             values.append(float(value))

@@ -460,3 +460,29 @@ def test_an_iteration_that_does_not_settle_is_told_apart_from_a_runaway(monkeypa
     assert "runaway" not in str(error.value).replace("not a thermal runaway", "")
     monkeypatch.setattr(iteration, "MAX_THERMAL_ITERATIONS", 60)
     film.solve(speed_rad_s(3000))  # and it has one
+
+
+def test_the_stationary_ring_is_cooled_by_the_liquid_the_rotor_swirls_past_it():
+    # Becker's correlation on the stationary ring at the swirl's fraction of the shaft speed
+    from fem import becker_convection
+
+    model = flat_film(mesh=MeshOptions(2, 24, 2))
+    rings = RingsModel(0.0315, 0.0375)
+    liquid, speed = Liquid(), speed_rad_s(3000)
+    half = ThermalFilm(model, VG32, liquid, ThermalOptions("rings"), rings).convection(speed)
+    full = ThermalFilm(model, VG32, liquid, ThermalOptions("rings", convection_stationary_swirl=1.0),
+                       rings).convection(speed)
+    oil = dict(kinematic_viscosity=float(VG32(313.15)) / liquid.density, density=liquid.density,
+               specific_heat=liquid.specific_heat, thermal_conductivity=liquid.thermal_conductivity)
+    diameter = 2 * rings.sections["stationary"].outer_radius
+    assert half[1] == pytest.approx(becker_convection(0.5 * speed, diameter, **oil), rel=1e-12)
+    assert full[1] == pytest.approx(becker_convection(speed, diameter, **oil), rel=1e-12)
+    assert half[0] == full[0]                 # the rotating ring keeps the full speed
+    assert full[1] / half[1] == pytest.approx(0.5 ** (-2 / 3), rel=0.05)   # ~1.6x: the notes'
+
+
+@pytest.mark.parametrize("swirl", [-0.1, 1.5, float("nan")])
+def test_a_swirl_outside_zero_to_one_is_refused(swirl):
+    with pytest.raises(ParameterError) as error:
+        ThermalOptions("rings", convection_stationary_swirl=swirl)
+    assert error.value.parameter == "convection_stationary_swirl"

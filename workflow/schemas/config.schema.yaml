@@ -185,7 +185,14 @@ properties:
             oneOf: [{$ref: "#/$defs/non_negative"}, {const: becker}]
             default: becker
             units: W/(m^2 K)
-            description: "h_c on the stationary ring's wetted surfaces; becker: the same correlation on its own outer diameter at the shaft speed (the liquid the rotor swirls)"
+            description: "h_c on the stationary ring's wetted surfaces; becker: the same correlation on its own outer diameter at stationary_swirl times the shaft speed (the liquid the rotor swirls past it)"
+          stationary_swirl:
+            type: number
+            minimum: 0
+            maximum: 1
+            default: 0.5
+            units: "1"
+            description: "the stationary ring's becker at this fraction of the shaft speed: the liquid only swirls past it (core swirl ~0.4-0.5, Daily & Nece 1960); 1: the full speed"
       deformation: {type: boolean, default: false, description: "thermal coning: the rings' thermoelastic displacement joins the gap (model rings)"}
   rings:
     type: object
