@@ -284,8 +284,9 @@ def temperature(film: Film, found: Mapping[str, object]) -> dict:
         "temperature": np.full(nodes, math.nan), "viscosity": np.full(nodes, math.nan),
         "temperature_max": math.nan, "temperature_mean": math.nan, "heat_generated": math.nan,
         "heat_rotating_ring": math.nan, "heat_stationary_ring": math.nan,
-        "heat_leakage": math.nan, "coning_change": 0.0, "quasi_static_stiffness": math.nan,
-        "thermal_iterations": 0,
+        "heat_leakage": math.nan, "convection_rotating": math.nan,
+        "convection_stationary": math.nan, "coning_change": 0.0,
+        "quasi_static_stiffness": math.nan, "thermal_iterations": 0,
     }
 
 

@@ -192,6 +192,11 @@ class FilmResult:
     heat_stationary_ring: float = quantity("W", "heat into the stationary ring (nan: not known)")
     heat_leakage: float = quantity(
         "W", "heat carried away by the leakage, rho c_p Q (T_exit - T_s)")
+    convection_rotating: float = quantity(
+        "W/(m^2 K)", "h_c used on the rotating ring's wetted surfaces, to the sealed liquid at "
+                     "T_s, the seal chamber's temperature (nan: no rings model)")
+    convection_stationary: float = quantity(
+        "W/(m^2 K)", "h_c used on the stationary ring's wetted surfaces (nan: no rings model)")
     coning_change: float = quantity(
         "rad", "coning change from the rings' thermal deformation (0 without it)")
     quasi_static_stiffness: float = quantity(

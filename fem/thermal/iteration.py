@@ -786,8 +786,11 @@ class ThermalFilm:
             rotating, stationary = self.path(film.speed).ring_heat(loads)
         else:
             rotating = stationary = 0.0
+        h_rotating, h_stationary = ((math.nan, math.nan) if self.rings is None
+                                    else self.convection(film.speed))
         return replace(
             film, temperature=nodal, viscosity=np.asarray(self.law(nodal), dtype=float),
+            convection_rotating=h_rotating, convection_stationary=h_stationary,
             temperature_max=float(np.max(temperature)),
             temperature_mean=strip_mean(self.radii, temperature),
             heat_generated=heat.total, heat_rotating_ring=rotating,

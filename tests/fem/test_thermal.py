@@ -486,3 +486,16 @@ def test_a_swirl_outside_zero_to_one_is_refused(swirl):
     with pytest.raises(ParameterError) as error:
         ThermalOptions("rings", convection_stationary_swirl=swirl)
     assert error.value.parameter == "convection_stationary_swirl"
+
+
+def test_the_film_says_which_convection_it_was_cooled_by():
+    model = flat_film(mesh=MeshOptions(2, 24, 2))
+    rings = RingsModel(0.0315, 0.0375)
+    thermal = ThermalFilm(model, VG32, Liquid(), ThermalOptions("rings"), rings)
+    speed = speed_rad_s(1600)
+    film, _ = thermal.solve(speed)
+    assert (film.convection_rotating, film.convection_stationary) == thermal.convection(speed)
+    assert film.convection_stationary < film.convection_rotating     # the swirl, not the rotor
+    glob, _ = ThermalFilm(model, VG32, Liquid(), ThermalOptions("global", conductance=5.0)).solve(
+        speed)
+    assert np.isnan(glob.convection_rotating) and np.isnan(glob.convection_stationary)

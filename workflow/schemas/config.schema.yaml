@@ -165,7 +165,7 @@ properties:
           isothermal: the film at sealed_temperature; global: one face temperature from the heat
           balance with the conductance face -> sealed liquid; rings: steady conduction in both
           rings' meridian sections (rings.*), the face temperature T_f(r) and mu(T_f(r))
-      sealed_temperature: {$ref: "#/$defs/positive", default: 313.15, units: K, description: "temperature of the sealed liquid (and of the isothermal film)"}
+      sealed_temperature: {$ref: "#/$defs/positive", default: 313.15, units: K, description: "T_s, the sealed liquid's temperature in the seal chamber, away from the faces: what the convection cools the rings to (and the isothermal film's)"}
       conductance:
         oneOf: [{$ref: "#/$defs/positive"}, {const: auto}]
         default: auto
