@@ -194,16 +194,20 @@ def thermal_inputs(cfg: dict) -> ThermalInputs:
 
 
 def rings_model(cfg: dict) -> RingsModel:
-    """The two rings around the config's contact strip (``fem.rings.RingsModel``)."""
+    """The two rings around the config's contact strip (``fem.rings.RingsModel``), cooled on
+    the side the sealed liquid wets: the higher of the two pressures (pressure.inner above
+    pressure.outer: a seal pressurised at its bore)."""
     inputs = thermal_inputs(cfg)
-    face = cfg["face"]
-    return _rings(face["inner_radius"], face["outer_radius"], inputs.rotating, inputs.stationary)
+    face, pressure = cfg["face"], cfg["pressure"]
+    wetted = "inner" if pressure["inner"] > pressure["outer"] else "outer"
+    return _rings(face["inner_radius"], face["outer_radius"], inputs.rotating, inputs.stationary,
+                  wetted)
 
 
 @functools.lru_cache(maxsize=4)
-def _rings(inner_radius, outer_radius, rotating, stationary) -> RingsModel:
+def _rings(inner_radius, outer_radius, rotating, stationary, wetted) -> RingsModel:
     # meshed once per job for all its speeds (sections are frozen, hence hashable)
-    return RingsModel(inner_radius, outer_radius, rotating, stationary)
+    return RingsModel(inner_radius, outer_radius, rotating, stationary, wetted=wetted)
 
 
 def contact_inputs(cfg: dict) -> HertzContact | AsperityContact:

@@ -13,8 +13,9 @@ the circumferentially averaged film dissipation Φ̄(r) (W/m²) enters as a line
 so the heat into the rotating and the stationary face adds up to Φ̄ at every radius. Boundaries:
 
 - wetted by the sealed liquid (the high-pressure side: each ring's outer cylinder and its face
-  beyond the strip at r > r_o): −k_s ∂T/∂n = h_c (T − T_s), one h_c per ring;
-- every other surface (the bores, the faces inside r_i, the backs): adiabatic.
+  beyond the strip at r > r_o; for a seal pressurised at its bore, ``wetted="inner"``, the
+  bores and the faces inside r_i): −k_s ∂T/∂n = h_c (T − T_s), one h_c per ring;
+- every other surface (the other side's cylinders and faces, the backs): adiabatic.
 
 The problem is linear in the rise θ = T − T_s: θ = K⁻¹ B Φ̄. ``RingConduction`` factorises K once
 per pair of convection coefficients; ``face_response`` returns the dense map from the flux at a
@@ -158,19 +159,29 @@ class RingDeformation:
         "m", "stationary ring displacement (u_r, u_z)", ("stationary_node", "component"))
 
 
+#: The side of the rings the sealed liquid wets: the high-pressure one (``fem.rings.mesh``).
+WETTED_SIDES = ("outer", "inner")
+
+
 class RingsModel:
     """The two rings meshed once around the contact strip ``inner_radius`` … ``outer_radius``
     (m, the face annulus): ``cells`` equal Q2 cells across the strip, no larger elsewhere, halved
     ``corner_levels`` times towards the strip's ends (``fem.rings.mesh``).
 
     ``rotating``, ``stationary``: RingSection; each must cover the strip (inner radius ≤ r_i,
-    outer radius ≥ r_o), else a ParameterError naming e.g. ``rotating.inner_radius``."""
+    outer radius ≥ r_o), else a ParameterError naming e.g. ``rotating.inner_radius``.
+    ``wetted``: where the sealed liquid is, ``"outer"`` (pressurised outside, the default) or
+    ``"inner"`` (at the bore): its surfaces are the cooled ones (`WETTED_SIDES`)."""
 
     def __init__(self, inner_radius: float, outer_radius: float,
                  rotating: RingSection = ROTATING_RING,
                  stationary: RingSection = STATIONARY_RING, cells: int = 8,
-                 corner_levels: int = 6):
+                 corner_levels: int = 6, wetted: str = "outer"):
         self.inner_radius, self.outer_radius = check_radii(inner_radius, outer_radius)
+        if wetted not in WETTED_SIDES:
+            raise ParameterError("wetted", wetted, f"wetted must be one of {WETTED_SIDES}, got "
+                                 f"{wetted!r}")
+        self.wetted_side = wetted
         self.sections = {"rotating": rotating, "stationary": stationary}
         for ring, section in self.sections.items():
             if not isinstance(section, RingSection):
@@ -189,7 +200,7 @@ class RingsModel:
         self.cells = whole_number("cells", cells, minimum=1)
         self.corner_levels = whole_number("corner_levels", corner_levels, minimum=0)
         self.rings = rings_mesh(self.inner_radius, self.outer_radius, rotating, stationary,
-                                self.cells, self.corner_levels)
+                                self.cells, self.corner_levels, wetted)
         self.basis = self.rings.basis()
         self.trace = StripTrace(self.rings, self.basis)
         self.conductivity = {

@@ -40,8 +40,9 @@ class RingsMesh:
 
     mesh: the skfem MeshQuad of both rings. cells: ring name → its cell indices.
     strip_facets: the interior facets on the contact strip, by increasing r.
-    convection_facets: ring name → its wetted boundary facets (outer cylinder; the face beyond
-    the strip on the outer, high-pressure side). back_facets: ring name → the facets of its back
+    convection_facets: ring name → its wetted boundary facets (the cylinder and the face beyond
+    the strip on the high-pressure side: outer, or inner for a seal pressurised at its bore).
+    back_facets: ring name → the facets of its back
     (the end opposite the contact: z = −L_rot, z = L_stat).
     """
 
@@ -75,11 +76,11 @@ def _grid_lines(breakpoints, size: float, corners, levels: int) -> np.ndarray:
 
 
 def rings_mesh(inner_radius: float, outer_radius: float, rotating, stationary, cells: int,
-               corner_levels: int) -> RingsMesh:
+               corner_levels: int, wetted: str = "outer") -> RingsMesh:
     """The two rings meshed with ``cells`` equal cells across the contact strip r_i … r_o (m),
     cells of at most the same size elsewhere, halved ``corner_levels`` times towards the strip's
     ends. ``rotating``, ``stationary``: RingSection (validated by the caller, covering the
-    strip)."""
+    strip). ``wetted``: the side the sealed liquid is on, ``"outer"`` or ``"inner"`` (bore)."""
     size = (outer_radius - inner_radius) / cells
     radial = _grid_lines([inner_radius, outer_radius, rotating.inner_radius,
                           rotating.outer_radius, stationary.inner_radius,
@@ -127,9 +128,13 @@ def rings_mesh(inner_radius: float, outer_radius: float, rotating, stationary, c
     convection, back = {}, {}
     for k, (ring, section) in enumerate(zip(RINGS, (rotating, stationary))):
         own = boundary & (owner[first] == k)
-        outer_cylinder = np.abs(r_mid - section.outer_radius) <= tolerance
-        outer_face = (np.abs(z_mid) <= tolerance) & (r_mid > outer_radius)
-        convection[ring] = np.flatnonzero(own & (outer_cylinder | outer_face))
+        if wetted == "outer":
+            cylinder = np.abs(r_mid - section.outer_radius) <= tolerance
+            face = (np.abs(z_mid) <= tolerance) & (r_mid > outer_radius)
+        else:
+            cylinder = np.abs(r_mid - section.inner_radius) <= tolerance
+            face = (np.abs(z_mid) <= tolerance) & (r_mid < inner_radius)
+        convection[ring] = np.flatnonzero(own & (cylinder | face))
         back_z = -section.length if ring == "rotating" else section.length
         back[ring] = np.flatnonzero(own & (np.abs(z_mid - back_z) <= tolerance))
     return RingsMesh(mesh, cells, strip, convection, back)

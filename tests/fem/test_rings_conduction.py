@@ -412,3 +412,32 @@ def test_faces_beyond_the_strip_are_separate_boundaries():
     state = model.conduction(1600.0, 1100.0).solve(RADII, HEAT_FLUX, T_S)
     assert (state.heat_rotating_ring + state.heat_stationary_ring
             == pytest.approx(state.heat_into_faces, rel=1e-10))
+
+
+def test_a_seal_pressurised_at_its_bore_is_cooled_at_its_bore():
+    # the sealed liquid inside: the bores and the faces inside r_i are the wetted surfaces, the
+    # outer ones adiabatic; the heat then leaves through the bores (their temperature nearer T_s)
+    rotating = RingSection(0.030, 0.040, 0.020, 10.0, 4.9e-6, 1.3e10, 0.2)
+    stationary = RingSection(0.029, 0.039, 0.010, 120.0, 4.3e-6, 4.1e11, 0.15)
+    outside, inside = (RingsModel(R_I, R_O, rotating=rotating, stationary=stationary, cells=6,
+                                  wetted=wetted) for wetted in ("outer", "inner"))
+    mesh = inside.rings.mesh
+    for ring, section in (("rotating", rotating), ("stationary", stationary)):
+        ends = mesh.p[:, mesh.facets[:, inside.rings.convection_facets[ring]]]
+        r_mid, z_mid = ends.mean(axis=1)
+        on_bore = np.isclose(r_mid, section.inner_radius)
+        assert np.all(on_bore | (np.isclose(z_mid, 0.0, atol=1e-12) & (r_mid < R_I)))
+        lengths = np.hypot(*(ends[:, 1] - ends[:, 0]))
+        assert lengths.sum() == pytest.approx(section.length + R_I - section.inner_radius,
+                                              rel=1e-12)
+    hot_outside, hot_inside = (model.conduction(1600.0, 1100.0).solve(RADII, HEAT_FLUX, T_S)
+                               for model in (outside, inside))
+    for state in (hot_outside, hot_inside):
+        assert (state.heat_rotating_ring + state.heat_stationary_ring
+                == pytest.approx(state.heat_into_faces, rel=1e-10))
+    # the face runs cooler at the wetted edge: r_o when wetted outside, r_i inside
+    assert hot_outside.face_temperature[-1] < hot_outside.face_temperature[0]
+    assert hot_inside.face_temperature[0] < hot_inside.face_temperature[-1]
+    with pytest.raises(ParameterError) as error:
+        RingsModel(R_I, R_O, wetted="both")
+    assert error.value.parameter == "wetted"

@@ -104,3 +104,13 @@ def test_isothermal_constant_law_reproduces_the_film_exactly(gap):
     np.testing.assert_array_equal(film.viscosity, 0.03)
     assert film.heat_leakage == 0.0
     assert film.heat_generated == pytest.approx(film.friction_power, rel=1e-3)
+
+
+def test_the_rings_are_cooled_on_the_side_the_sealed_liquid_wets():
+    from sealio.inputs import rings_model
+
+    cfg = small_config()
+    assert rings_model(cfg).wetted_side == "outer"           # 5 bar outside, 1 bar at the bore
+    bore = small_config()
+    bore["pressure"].update(inner=5.0e5, outer=1.0e5)
+    assert rings_model(bore).wetted_side == "inner"
