@@ -283,7 +283,7 @@ class FilmElement(Quantities):
                                                    and np.all(np.isfinite(imag)))):
             raise ParameterError("harmonic_frequency (n), harmonic_impedance_real and _imag "
                                  "(n x 3 x 3) come together, finite", "harmonic_frequency",
-                                 getattr(self, "harmonic_frequency"))
+                                 self.harmonic_frequency)
         object.__setattr__(self, "harmonic_frequency", tuple(float(w) for w in frequency))
         for name, value in zip(names[1:], (real, imag)):
             object.__setattr__(self, name, tuple(tuple(tuple(float(x) for x in row)

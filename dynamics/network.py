@@ -24,7 +24,7 @@ at L1 + L2 (paper eqs. 7-8): its 2x2 stiffness matrix joins the shaft's lateral 
 those two stations. ``y3``/``z3`` is the shaft at the rotating-ring station (where the rotating
 ring sits and where the paper's Fig. 9 reads the shaft); the shaft at the stationary-ring
 station, ``y3_stationary``/``z3_stationary``, is a massless coordinate (the shaft's mass is
-lumped at y3) that only springs touch, so it is condensed out exactly (`condense`): the model
+lumped at y3) that only springs touch, so it is condensed out exactly (`station_map`): the model
 keeps its 11 coordinates. Shaft readings (`SHAFT_MODELS`):
 
 * ``"two_station"`` (default): k_ey2 joins the stationary ring y1 to the shaft at its own
@@ -391,7 +391,8 @@ def seal_springs(params: SealParameters, shaft_stiffness, shaft_model: str = "tw
 def station_map(dof: tuple[str, ...], springs) -> tuple[tuple[str, ...], np.ndarray]:
     """(dof + the massless station coordinates the `springs` touch, P): P ((n + e) x n) gives
     every coordinate of the network from the model's, q_full = P q, the stations where the
-    springs leave them (static condensation, `condense`: P = [I; -K_dd^-1 K_dk])."""
+    springs leave them (exact static condensation, P = [I; -K_dd^-1 K_dk]: nothing but springs
+    acts on a station)."""
     springs, dof = tuple(springs), tuple(dof)
     named = {c for s in springs for c in ((s.coordinates if isinstance(s, StiffnessBlock)
                                             else (s.a, s.b)))}
@@ -409,19 +410,12 @@ def project(P: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     return P.T @ matrix @ P
 
 
-def network_stiffness(dof: tuple[str, ...], springs) -> np.ndarray:
-    """K over `dof` of a network that may also touch the massless station coordinates
-    (`STATION_COORDINATES`): assembled over dof + stations, the stations condensed out."""
-    full, P = station_map(dof, springs)
-    K = project(P, stiffness_matrix(full, springs))
-    return (K + K.T) / 2
-
-
 def seal_inertias(params: SealParameters, tilt: TiltParameters | None = None) -> tuple[Inertia, ...]:
     """Each coordinate's mass or inertia: the rings' (with their seats) and the shaft's masses
     on their x, y, z, the polar inertias of the rotating ring (with its seat) and the shaft on
     theta1, theta2 and, with `tilt`, the rings' own transverse inertias about their mass
-    centres on their tilts (`TiltParameters.bodies`; the offset's m d^2 is `ring_offsets`')."""
+    centres on their tilts (`TiltParameters.bodies`; the mass centre's offset adds its m d^2
+    through `ring_offsets`)."""
     p = params
     inertias = [Inertia(f"mass {body}", f"{axis}{k}", mass)
                 for k, (body, mass) in enumerate((("stationary ring", p.mass_stationary_ring),

@@ -28,7 +28,7 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import cholesky, expm
+from scipy.linalg import expm
 
 from dynamics.coordinates import PER_COORDINATE, coordinate_unit
 from dynamics.loads import Harmonics, element_rows, harmonics, split_loads

@@ -27,7 +27,7 @@ from .film.mesh import elimination_order, film_mesh, is_polar_grid
 from .film.nested import coarse_pressure, nested_fields
 from .film.pressure import solve_pressure
 from .film.thickness import film_thickness
-from .film.roughness import factors_of
+from .film.roughness import mean_gap
 from .film.transport import film_content_transport
 from .operating import SMALLEST_GAP, NoEquilibrium, OperatingPoint, balance_gap, gap_bounds
 from .outputs import Film, SolvedFilm, film_result
@@ -252,7 +252,7 @@ class FilmModel:
             if self.gap_change is not None:
                 gap = gap + self.gap_change(*nodes)
             if face.roughness.rough:  # the content is θ h̄_T
-                gap = factors_of(face.roughness, gap).mean_gap
+                gap = face.roughness.rms * mean_gap(gap / face.roughness.rms)
             return mass_conserving_impedance(
                 system.operator[interior][:, interior], transport.matrix[interior][:, interior],
                 solution.cavitated[interior], fraction[interior], system.area[interior], gap,

@@ -291,11 +291,11 @@ def ring_body(cfg: dict, ring: str) -> RingBody:
     return _construct(RingBody, values, {name: ("rings", ring, name) for name in names})
 
 
-def tilt_parameters(cfg: dict) -> TiltParameters | None:
+def tilt_parameters(cfg: dict, params: SealParameters) -> TiltParameters | None:
     """TiltParameters of `dynamics.model: tilt` from its keys (`dynamics.mount.*` as
     ``mount_*``, `dynamics.inertia_*`, `dynamics.mass_centre_offset_rotating`,
     `dynamics.shaft_slope`, `dynamics.runout`, `dynamics.initial_misalignment`) and the rings'
-    bodies (`ring_body`), checked against the rings' masses with their seats
+    bodies (`ring_body`), checked against the rings' masses with their seats in `params`
     (`dynamics.parameters.mass_*_ring`); None for the paper model."""
     if cfg["dynamics"].get("model", "paper") != "tilt":
         return None
@@ -309,10 +309,10 @@ def tilt_parameters(cfg: dict) -> TiltParameters | None:
                        "rotating_ring": ("rings", "rotating"),
                        "stationary_ring": ("rings", "stationary")})
     try:
-        tilt.check_masses(seal_parameters(cfg))
+        tilt.check_masses(params)
     except ValueError as error:
         raise ConfigError(f"dynamics.parameters.{error.parameter}",
-                          getattr(seal_parameters(cfg), error.parameter), str(error)) from None
+                          getattr(params, error.parameter), str(error)) from None
     return tilt
 
 
@@ -321,9 +321,10 @@ def dynamics_inputs(cfg: dict) -> DynamicsInputs:
     sample rate (Hz), film overrides and, for the tilt model, its parameters and the face's
     radii of a config."""
     dynamics = cfg["dynamics"]
-    tilt = tilt_parameters(cfg)
+    parameters = seal_parameters(cfg)
+    tilt = tilt_parameters(cfg, parameters)
     return DynamicsInputs(
-        parameters=seal_parameters(cfg),
+        parameters=parameters,
         loads=loads(cfg) + (() if tilt is None else tilt_loads(tilt)),
         duration=float(dynamics["duration"]),
         sample_rate=float(dynamics["sample_rate"]),

@@ -46,7 +46,6 @@ from typing import NamedTuple
 import h5py
 import numpy as np
 
-from dynamics.validation import to_rpm
 from fem import FilmResult
 from sealio.hdf5 import (
     atomic_h5,

@@ -195,10 +195,13 @@ def flow_factors(H, gamma: float, rotating_share: float, rms: float) -> FlowFact
         step = 1e-6
         return (function(H + step) - function(H - step)) / (2.0 * step * rms)
 
-    contact = contact_factor(H)
+    across, across_slope = radial(H), slope(radial)
+    # isotropic: the same fit both ways, evaluated once
+    along, along_slope = ((across, across_slope) if gamma == 1.0
+                          else (circumferential(H), slope(circumferential)))
     return FlowFactors(
-        radial=radial(H), circumferential=circumferential(H), shear=shear(H),
-        mean_gap=rms * mean_gap(H), contact=contact, radial_slope=slope(radial), circumferential_slope=slope(circumferential),
+        radial=across, circumferential=along, shear=shear(H), mean_gap=rms * mean_gap(H),
+        contact=contact_factor(H), radial_slope=across_slope, circumferential_slope=along_slope,
         shear_slope=slope(shear),
         contact_slope=np.exp(-0.5 * H * H) / (math.sqrt(2 * math.pi) * rms))
 
