@@ -81,7 +81,7 @@ def test_gaussian_sliding_faces_have_the_shear_flow_factors_sign_and_size(isotro
 def test_the_generated_surface_has_its_rms_and_no_mean():
     patch = gaussian_surface(64, 0.5e-6, 0.3e-6, 2e-6, 4e-6, seed=3)
     assert patch.std() == pytest.approx(0.3e-6, rel=1e-12)
-    assert abs(patch.mean()) < 1e-22
+    assert abs(patch.mean()) < 1e-12 * 0.3e-6   # zero to the round-off of its heights
 
 
 @pytest.mark.parametrize("call, field", [
