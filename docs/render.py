@@ -167,8 +167,17 @@ ROUGHNESS_COLUMNS = (*THERMAL_COLUMNS[:4],
 def roughness_table(average: Path, smooth: Path) -> str:
     """The operating curves of the smooth-faced and the default (average flow) study side by side
     at THERMAL_SPEEDS: each quantity as smooth / average flow."""
-    return _side_by_side((smooth, average), ("smooth", "average"), ROUGHNESS_COLUMNS,
-                         THERMAL_SPEEDS)
+    from fem.film.roughness import pressure_flow
+
+    with h5py.File(average / "study.h5", "r") as file:
+        rpm, H = file["operating"]["speed"][()], file["operating"]["film_parameter_min"][()]
+    running = H[(rpm >= THERMAL_SPEEDS[0]) & np.isfinite(H)]
+    low, high = float(running.min()), float(running.max())
+    return (_side_by_side((smooth, average), ("smooth", "average"), ROUGHNESS_COLUMNS,
+                          THERMAL_SPEEDS)
+            + f"\n- h_min/σ of the average-flow film from {THERMAL_SPEEDS[0]:g} r/min up: "
+              f"{low:.2f}–{high:.2f}, where Patir & Cheng's pressure flow factor is "
+              f"{pressure_flow(low, 1.0):.2f}–{pressure_flow(high, 1.0):.2f}\n")
 
 
 def _side_by_side(studies, labels, columns, speeds) -> str:
